@@ -15,6 +15,13 @@ option(SPECULA_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SPECULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPECULA_BUILD_TESTS "Build the test executables" ON)
 
+# ccache, when installed, makes rebuilds in several checkouts cheap; nothing depends on it.
+find_program(SPECULA_CCACHE ccache)
+if(SPECULA_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${SPECULA_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${SPECULA_CCACHE}")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SpeculaDependencies)
 include(SpeculaWarnings)

@@ -1,15 +1,18 @@
 // `specula render`: one headless frame of a scene to PNG or EXR, with the planar reflection
 // method, depth, map size and culling chosen on the command line, the reflection statistics
 // (--stats, --stats-json) and a frame-time loop for benchmarks (--frames), which also lets the
-// curved reflectors' cube maps converge (--curved, --env-size).
+// curved reflectors' environment maps converge (--curved, --env, --env-size, ...).
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "app/cli_common.h"
@@ -35,8 +38,11 @@ struct RenderOptions {
   bool stats = false;
   std::string statsJson;
   int frames = 0;
-  std::string curved = "cube";
+  std::string curved = "view-independent";
   int envSize = 256;
+  // Options named after their settings-table rows (core/render/settings_io.h), applied with
+  // setSettingFromText when given: "sphere-fov", "env", "distance-correction", ...
+  std::vector<std::pair<std::string, std::string>> tableOptions;
   std::string settingsPath;     // --settings: a settings file (a viewer screenshot's .json)
   CLI::App* command = nullptr;  // to tell options given on the command line from defaults
 };
@@ -95,7 +101,7 @@ int runRender(const RenderOptions& given) {
   const auto fromCli = [&](const char* option) { return !file || options.command->count(option) > 0; };
   if (!options.settingsPath.empty()) {
     RenderSettings defaults;
-    defaults.curved = parseCurvedMethod(options.curved).value_or(CurvedMethod::CubeMap);
+    defaults.curved = parseCurvedMethod(options.curved).value_or(CurvedMethod::ViewIndependent);
     auto read = readSettingsFile(options.settingsPath, defaults);
     if (!read) {
       std::fprintf(stderr, "specula: %s\n", read.error().message.c_str());
@@ -112,12 +118,19 @@ int runRender(const RenderOptions& given) {
     std::fprintf(stderr, "specula: %s\n", size.error().message.c_str());
     return kExitBadInput;
   }
-  const auto method = parseReflectionMethod(options.method);
+  // --method also names the curved methods: view-dependent and view-independent mean
+  // reflection tracing with that curved method.
+  const CurvedMethod curvedByMethod = options.method == "view-dependent"     ? CurvedMethod::ViewDependent
+                                      : options.method == "view-independent" ? CurvedMethod::ViewIndependent
+                                                                             : CurvedMethod::None;
+  const auto method = curvedByMethod != CurvedMethod::None
+                          ? std::optional(ReflectionMethod::ReflectionTracing)
+                          : parseReflectionMethod(options.method);
   if (!method) {
-    std::fprintf(
-        stderr,
-        "specula: --method: expected reflection-tracing, stencil or traditional, got '%s'\n",
-        options.method.c_str());
+    std::fprintf(stderr,
+                 "specula: --method: expected reflection-tracing, stencil, traditional, "
+                 "view-dependent or view-independent, got '%s'\n",
+                 options.method.c_str());
     return kExitBadInput;
   }
   if (options.depth < -1 || options.depth > kMaxReflectionDepth) {
@@ -130,7 +143,8 @@ int runRender(const RenderOptions& given) {
   }
   const auto curvedMethod = parseCurvedMethod(options.curved);
   if (!curvedMethod) {
-    std::fprintf(stderr, "specula: --curved: expected cube or none, got '%s'\n",
+    std::fprintf(stderr,
+                 "specula: --curved: expected none, view-dependent or view-independent, got '%s'\n",
                  options.curved.c_str());
     return kExitBadInput;
   }
@@ -189,7 +203,15 @@ int runRender(const RenderOptions& given) {
   if (fromCli("--map-size")) settings.mapSize = options.mapSize;
   if (fromCli("--no-culling")) settings.culling = !options.noCulling;
   if (fromCli("--curved")) settings.curved = *curvedMethod;
+  if (curvedByMethod != CurvedMethod::None) settings.curved = curvedByMethod;
   if (fromCli("--env-size")) settings.envSize = options.envSize;
+  for (const auto& [name, text] : options.tableOptions) {
+    if (options.command->count("--" + name) == 0) continue;
+    if (auto set = setSettingFromText(*findSettingField(name), settings, text); !set) {
+      std::fprintf(stderr, "specula: --%s\n", set.error().message.c_str());
+      return kExitBadInput;
+    }
+  }
   const auto frameStart = std::chrono::steady_clock::now();
   auto image = (*renderer)->render(*scene, *view, settings);
   const auto frameEnd = std::chrono::steady_clock::now();
@@ -262,7 +284,7 @@ int runRender(const RenderOptions& given) {
                 toString(firstStats.curved), firstStats.curvedReflectors, firstStats.envSize,
                 firstStats.envSize, firstStats.cubeFacesRendered, firstStats.cubeBytes);
   } else if (curved > 0 && settings.curved != CurvedMethod::None) {
-    std::printf("curved      R = 0 (cube maps need --method reflection-tracing)\n");
+    std::printf("curved      R = 0 (curved methods need --method reflection-tracing)\n");
   }
   if (options.frames > 0) {
     std::printf("frames      %d: median %.3f ms (min %.3f), gpu median %.3f ms\n", options.frames,
@@ -290,7 +312,8 @@ Command addRenderCommand(CLI::App& app) {
                 "Overwrite the output (and --stats-json) file if it exists");
   cmd->add_option("--method", options->method,
                   "Planar reflections: reflection-tracing (one map per recursion level), stencil "
-                  "(nested stencil masks, no textures) or traditional (a texture per reflection)")
+                  "(nested stencil masks, no textures) or traditional (a texture per reflection); "
+                  "view-dependent or view-independent: reflection-tracing with that --curved")
       ->default_str("reflection-tracing");
   cmd->add_option("--depth", options->depth,
                   "Reflection depth (0 = none, at most 64); default: the scene's, else 2");
@@ -311,11 +334,23 @@ Command addRenderCommand(CLI::App& app) {
                   "frame)")
       ->default_str("0");
   cmd->add_option("--curved", options->curved,
-                  "Curved reflectors: cube (one cube map per reflector, view-independent; with "
-                  "reflection-tracing only) or none (R = 0)")
-      ->default_str("cube");
-  cmd->add_option("--env-size", options->envSize, "Cube map face size in texels")
+                  "Curved reflectors: view-independent (an environment map per reflector, see "
+                  "--env), view-dependent (a sphere map per view that sees it) or none (R = 0); "
+                  "with reflection-tracing only")
+      ->default_str("view-independent");
+  cmd->add_option("--env-size", options->envSize,
+                  "Environment map face (or paraboloid) size in texels")
       ->default_str("256");
+  // The rest straight from the settings table: its help, its checks.
+  options->tableOptions.reserve(5);  // CLI11 keeps references to the strings
+  for (const char* name : {"sphere-fov", "env", "distance-correction", "env-update", "env-slice"}) {
+    const SettingField* field = findSettingField(name);
+    options->tableOptions.emplace_back(name, settingText(*field, RenderSettings{}));
+    std::string help = field->help;
+    help[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(help[0])));
+    cmd->add_option(std::string("--") + name, options->tableOptions.back().second, help)
+        ->default_str(options->tableOptions.back().second);
+  }
   cmd->add_option("--settings", options->settingsPath,
                   "Settings file (a viewer screenshot's .json): scene, size, camera, time and "
                   "render settings; options given here win over it");

@@ -63,7 +63,7 @@ void RendererTaps::update(const RenderSettings& settings, const FrameStats& stat
     expectedMaps = static_cast<std::size_t>(stats.maxDepth);
   if (settings.method == ReflectionMethod::Traditional) expectedMaps = static_cast<std::size_t>(stats.reflections);
   const std::size_t expectedCubes =
-      stats.curved == CurvedMethod::CubeMap ? static_cast<std::size_t>(std::max(stats.curvedReflectors, 0)) : 0;
+      stats.curved == CurvedMethod::ViewIndependent ? static_cast<std::size_t>(std::max(stats.curvedReflectors, 0)) : 0;
 
   bool ok = sceneLabel == mSceneLabel && expectedMaps == mExpectedMaps && expectedCubes == mExpectedCubes &&
             valid(mScene, mSceneLabel) && mScene.width == stats.width && mScene.height == stats.height &&

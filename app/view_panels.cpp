@@ -200,7 +200,7 @@ void Viewer::mapsPanel() {
       mUi->textf("texture memory %s", bytesText(static_cast<double>(mStats.textureBytes)).c_str());
     }
     // The environment maps of the curved reflectors: both buffers, faces +X -X +Y -Y +Z -Z.
-    if (mFrameOk && mStats.curved == CurvedMethod::CubeMap) {
+    if (mFrameOk && mStats.curved == CurvedMethod::ViewIndependent) {
       mUi->separator();
       const auto& cubes = mTaps.cubes();
       mUi->textf("cube maps %dx%d, %s", mStats.envSize, mStats.envSize,

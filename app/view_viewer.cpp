@@ -95,7 +95,7 @@ int Viewer::run(const ViewerOptions& options) {
 Status Viewer::loadInitial(const ViewerOptions& options, glm::ivec2& windowSize) {
   // The defaults of `specula render`, so that the viewer and the CLI start from the same image.
   RenderSettings defaults;
-  defaults.curved = CurvedMethod::CubeMap;
+  defaults.curved = CurvedMethod::ViewIndependent;
   mSettings = defaults;
   std::optional<SettingsFile> file;
   if (!options.settingsPath.empty()) {

@@ -1,6 +1,8 @@
 // Names of the reflection methods (see render_settings.h).
 #include "core/render/render_settings.h"
 
+#include <initializer_list>
+
 namespace specula {
 
 const char* toString(ReflectionMethod method) {
@@ -20,19 +22,70 @@ std::optional<ReflectionMethod> parseReflectionMethod(std::string_view text) {
   return std::nullopt;
 }
 
+namespace {
+
+// The enum value whose toString() is `text`, among `values`.
+template <typename E>
+std::optional<E> parseAmong(std::string_view text, std::initializer_list<E> values) {
+  for (E value : values) {
+    if (text == toString(value)) return value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 const char* toString(CurvedMethod method) {
   switch (method) {
     case CurvedMethod::None: return "none";
-    case CurvedMethod::CubeMap: return "cube";
+    case CurvedMethod::ViewDependent: return "view-dependent";
+    case CurvedMethod::ViewIndependent: return "view-independent";
   }
   return "unknown";
 }
 
 std::optional<CurvedMethod> parseCurvedMethod(std::string_view text) {
-  for (CurvedMethod m : {CurvedMethod::None, CurvedMethod::CubeMap}) {
-    if (text == toString(m)) return m;
+  if (text == "cube") return CurvedMethod::ViewIndependent;
+  return parseAmong(text, {CurvedMethod::None, CurvedMethod::ViewDependent,
+                           CurvedMethod::ViewIndependent});
+}
+
+const char* toString(EnvMap map) {
+  switch (map) {
+    case EnvMap::Cube: return "cube";
+    case EnvMap::Paraboloid: return "paraboloid";
   }
-  return std::nullopt;
+  return "unknown";
+}
+
+std::optional<EnvMap> parseEnvMap(std::string_view text) {
+  return parseAmong(text, {EnvMap::Cube, EnvMap::Paraboloid});
+}
+
+const char* toString(EnvCorrection correction) {
+  switch (correction) {
+    case EnvCorrection::Off: return "off";
+    case EnvCorrection::Distance: return "distance";
+    case EnvCorrection::Box: return "box";
+  }
+  return "unknown";
+}
+
+std::optional<EnvCorrection> parseEnvCorrection(std::string_view text) {
+  return parseAmong(text, {EnvCorrection::Off, EnvCorrection::Distance, EnvCorrection::Box});
+}
+
+const char* toString(EnvUpdate update) {
+  switch (update) {
+    case EnvUpdate::OnChange: return "on-change";
+    case EnvUpdate::EveryFrame: return "every-frame";
+    case EnvUpdate::TimeSliced: return "time-sliced";
+  }
+  return "unknown";
+}
+
+std::optional<EnvUpdate> parseEnvUpdate(std::string_view text) {
+  return parseAmong(text, {EnvUpdate::OnChange, EnvUpdate::EveryFrame, EnvUpdate::TimeSliced});
 }
 
 }  // namespace specula

@@ -28,15 +28,49 @@ std::optional<ReflectionMethod> parseReflectionMethod(std::string_view text);
 enum class CurvedMethod {
   // R = 0: curved reflectors show only their base shading.
   None,
-  // The paper's view-independent method (Fig. 6): one cube map per curved reflector, rendered
-  // from its bounding-sphere centre before the main view and looked up with the reflected
-  // direction; regenerated only while the scene changes or interreflections settle.
-  CubeMap,
+  // The paper's view-dependent method (Fig. 5): per view that sees it, one wide field-of-view
+  // render from the reflector's centre towards that view's (possibly mirrored) eye, used as an
+  // approximate sphere map; generated recursively like the planar maps, with the reflector
+  // hidden in its own map and visible again deeper (objref).
+  ViewDependent,
+  // The paper's view-independent method (Fig. 6): one environment map per curved reflector
+  // (RenderSettings::envMap), rendered from its bounding-sphere centre before the main view and
+  // looked up with the reflected direction; double-buffered, regenerated as envUpdate says.
+  ViewIndependent,
 };
 
-// "none", "cube" (the CLI's spelling).
+// "none", "view-dependent", "view-independent" (the CLI's spelling); parsing also accepts
+// "cube", the earlier name of view-independent.
 const char* toString(CurvedMethod method);
 std::optional<CurvedMethod> parseCurvedMethod(std::string_view text);
+
+// The parameterization of the view-independent environment maps.
+enum class EnvMap {
+  Cube,        // six 90-degree faces (seamless cube filtering)
+  Paraboloid,  // two paraboloids (front and back hemisphere): two renders per update
+};
+const char* toString(EnvMap map);  // "cube", "paraboloid"
+std::optional<EnvMap> parseEnvMap(std::string_view text);
+
+// How an environment map lookup finds the texel along the reflected ray (core/SHADING.md).
+enum class EnvCorrection {
+  Off,       // the direction alone: exact only for an environment at infinity
+  Distance,  // distance impostors: each texel keeps its distance from the map's centre and the
+             // lookup walks the reflected ray to where it meets that distance
+  Box,       // parallax-corrected: the ray is intersected with the reflector's proxy box
+             // (extras.specula.proxyBox); reflectors without one use Distance
+};
+const char* toString(EnvCorrection correction);  // "off", "distance", "box"
+std::optional<EnvCorrection> parseEnvCorrection(std::string_view text);
+
+// When the view-independent maps are regenerated.
+enum class EnvUpdate {
+  OnChange,    // when something they can see changed, until interreflections settle
+  EveryFrame,  // every map, every frame
+  TimeSliced,  // RenderSettings::envSlice faces (or paraboloid halves) per frame, round robin
+};
+const char* toString(EnvUpdate update);  // "on-change", "every-frame", "time-sliced"
+std::optional<EnvUpdate> parseEnvUpdate(std::string_view text);
 
 // Upper bound of maxDepth (the stencil method keeps recursion levels in 8 stencil bits).
 inline constexpr int kMaxReflectionDepth = 64;
@@ -62,8 +96,15 @@ struct RenderSettings {
   int maxReflections = 4096;
   // Curved reflectors (applied with ReflectionTracing only; the baselines keep R = 0 there).
   CurvedMethod curved = CurvedMethod::None;
-  // Cube map face size in texels (CurvedMethod::CubeMap), 1..GL_MAX_TEXTURE_SIZE.
+  // View-dependent: the field of view of each approximate sphere map, degrees (1..170).
+  float sphereFov = 120.0f;
+  // View-independent: parameterization, face (or paraboloid) size in texels
+  // (1..GL_MAX_TEXTURE_SIZE), lookup correction, and update mode.
+  EnvMap envMap = EnvMap::Cube;
   int envSize = 256;
+  EnvCorrection envCorrection = EnvCorrection::Off;
+  EnvUpdate envUpdate = EnvUpdate::OnChange;
+  int envSlice = 2;  // EnvUpdate::TimeSliced: faces (or paraboloid halves) per frame, >= 1
 
   static constexpr int kDefaultDepth = 2;
 

@@ -111,7 +111,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
                    glm::vec4(scene.background, 1.0f), marks, nullptr};
   const int frameMark = mTimeline.mark();
   // Curved reflectors' cube maps, before the main view (paper Fig. 6).
-  const bool cubes = settings.curved == CurvedMethod::CubeMap &&
+  const bool cubes = settings.curved == CurvedMethod::ViewIndependent &&
                      settings.method == ReflectionMethod::ReflectionTracing;
   int cubeStart = -1, cubeEnd = -1;
   if (cubes) {

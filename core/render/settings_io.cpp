@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <system_error>
 
@@ -36,18 +37,11 @@ void setEnumIndex(RenderSettings& s, int index) {
   s.*Member = static_cast<E>(index);
 }
 
-std::vector<std::string_view> curvedChoices() {
+// The spellings of an enum's values 0..N-1, in order.
+template <typename E>
+std::vector<std::string_view> choicesOf(std::initializer_list<E> values) {
   std::vector<std::string_view> names;
-  for (CurvedMethod m : {CurvedMethod::None, CurvedMethod::CubeMap}) names.emplace_back(toString(m));
-  return names;
-}
-
-std::vector<std::string_view> methodChoices() {
-  std::vector<std::string_view> names;
-  for (ReflectionMethod m : {ReflectionMethod::ReflectionTracing, ReflectionMethod::Stencil,
-                             ReflectionMethod::Traditional}) {
-    names.emplace_back(toString(m));
-  }
+  for (E value : values) names.emplace_back(toString(value));
   return names;
 }
 
@@ -59,7 +53,8 @@ const std::vector<SettingField>& fieldTable() {
        .kind = SettingKind::Int, .min = 1, .max = 16384, .intMember = &RenderSettings::height},
       {.key = "method", .name = "method", .label = "Method",
        .help = "planar reflections: reflection-tracing (one map per level), stencil, traditional",
-       .kind = SettingKind::Enum, .choices = methodChoices(),
+       .kind = SettingKind::Enum, .choices = choicesOf({ReflectionMethod::ReflectionTracing, ReflectionMethod::Stencil,
+                                   ReflectionMethod::Traditional}),
        .getIndex = &enumIndex<ReflectionMethod, &RenderSettings::method>,
        .setIndex = &setEnumIndex<ReflectionMethod, &RenderSettings::method>},
       {.key = "maxDepth", .name = "depth", .label = "Max depth",
@@ -77,13 +72,42 @@ const std::vector<SettingField>& fieldTable() {
        .kind = SettingKind::Int, .min = 0, .max = 1 << 30,
        .intMember = &RenderSettings::maxReflections},
       {.key = "curved", .name = "curved", .label = "Curved method",
-       .help = "curved reflectors: none (R = 0) or cube (a cube map each; reflection tracing only)",
-       .kind = SettingKind::Enum, .choices = curvedChoices(),
+       .help = "curved reflectors: none (R = 0), view-dependent (a sphere map per view) or "
+               "view-independent (an environment map each); reflection tracing only",
+       .kind = SettingKind::Enum,
+       .choices = choicesOf({CurvedMethod::None, CurvedMethod::ViewDependent,
+                             CurvedMethod::ViewIndependent}),
+       .aliases = {{"cube", static_cast<int>(CurvedMethod::ViewIndependent)}},
        .getIndex = &enumIndex<CurvedMethod, &RenderSettings::curved>,
        .setIndex = &setEnumIndex<CurvedMethod, &RenderSettings::curved>},
-      {.key = "envSize", .name = "env-size", .label = "Cube map size",
-       .help = "cube map face size in texels (curved method cube)", .kind = SettingKind::Int,
+      {.key = "sphereFov", .name = "sphere-fov", .label = "Sphere map FOV",
+       .help = "field of view of the view-dependent sphere maps, degrees",
+       .kind = SettingKind::Float, .min = 1, .max = 170,
+       .floatMember = &RenderSettings::sphereFov},
+      {.key = "envMap", .name = "env", .label = "Environment map",
+       .help = "view-independent maps: cube (six faces) or paraboloid (two hemispheres)",
+       .kind = SettingKind::Enum, .choices = choicesOf({EnvMap::Cube, EnvMap::Paraboloid}),
+       .getIndex = &enumIndex<EnvMap, &RenderSettings::envMap>,
+       .setIndex = &setEnumIndex<EnvMap, &RenderSettings::envMap>},
+      {.key = "envSize", .name = "env-size", .label = "Env map size",
+       .help = "environment map face (or paraboloid) size in texels", .kind = SettingKind::Int,
        .min = 1, .max = 16384, .intMember = &RenderSettings::envSize},
+      {.key = "envCorrection", .name = "distance-correction", .label = "Env correction",
+       .help = "environment lookups: off (direction only), distance (distance impostors) or box "
+               "(the reflector's proxy box)",
+       .kind = SettingKind::Enum,
+       .choices = choicesOf({EnvCorrection::Off, EnvCorrection::Distance, EnvCorrection::Box}),
+       .getIndex = &enumIndex<EnvCorrection, &RenderSettings::envCorrection>,
+       .setIndex = &setEnumIndex<EnvCorrection, &RenderSettings::envCorrection>},
+      {.key = "envUpdate", .name = "env-update", .label = "Env update",
+       .help = "when environment maps are regenerated: on-change, every-frame or time-sliced",
+       .kind = SettingKind::Enum,
+       .choices = choicesOf({EnvUpdate::OnChange, EnvUpdate::EveryFrame, EnvUpdate::TimeSliced}),
+       .getIndex = &enumIndex<EnvUpdate, &RenderSettings::envUpdate>,
+       .setIndex = &setEnumIndex<EnvUpdate, &RenderSettings::envUpdate>},
+      {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
+       .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
+       .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},
   };
   return kFields;
 }
@@ -108,6 +132,17 @@ std::string choicesText(const SettingField& field) {
     text += field.choices[i];
   }
   return text;
+}
+
+// The index of an Enum field's value spelled `text` (a choice or an alias).
+std::optional<int> choiceIndex(const SettingField& field, std::string_view text) {
+  for (std::size_t i = 0; i < field.choices.size(); ++i) {
+    if (field.choices[i] == text) return static_cast<int>(i);
+  }
+  for (const auto& [alias, index] : field.aliases) {
+    if (alias == text) return index;
+  }
+  return std::nullopt;
 }
 
 std::optional<long long> parseInteger(std::string_view text) {
@@ -267,12 +302,9 @@ class Reader {
         return Ok{};
       case SettingKind::Enum:
         if (value.is_string()) {
-          const std::string text = value.get<std::string>();
-          for (std::size_t i = 0; i < field.choices.size(); ++i) {
-            if (field.choices[i] == text) {
-              field.setIndex(out, static_cast<int>(i));
-              return Ok{};
-            }
+          if (const auto index = choiceIndex(field, value.get<std::string>())) {
+            field.setIndex(out, *index);
+            return Ok{};
           }
         }
         return fail(where, "expected " + choicesText(field) + ", got " + value.dump());
@@ -414,11 +446,9 @@ Status setSettingFromText(const SettingField& field, RenderSettings& settings, s
       }
       return makeError(std::string(field.name) + ": expected on or off" + got);
     case SettingKind::Enum:
-      for (std::size_t i = 0; i < field.choices.size(); ++i) {
-        if (field.choices[i] == text) {
-          field.setIndex(settings, static_cast<int>(i));
-          return Ok{};
-        }
+      if (const auto index = choiceIndex(field, text)) {
+        field.setIndex(settings, *index);
+        return Ok{};
       }
       return makeError(std::string(field.name) + ": expected " + choicesText(field) + got);
   }

@@ -21,6 +21,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/base/result.h"
@@ -48,6 +49,8 @@ struct SettingField {
   bool RenderSettings::*boolMember = nullptr;    // Bool
   // Enum: the values are 0..choices.size()-1 in the order of `choices` (their file spelling).
   std::vector<std::string_view> choices = {};
+  // Enum: other accepted spellings (earlier names) and the index each stands for.
+  std::vector<std::pair<std::string_view, int>> aliases = {};
   int (*getIndex)(const RenderSettings&) = nullptr;
   void (*setIndex)(RenderSettings&, int) = nullptr;
 };

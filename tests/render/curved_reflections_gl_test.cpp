@@ -33,7 +33,7 @@ RenderSettings cubeSettings(int depth, int envSize = 256) {
   s.width = kWidth;
   s.height = kHeight;
   s.maxDepth = depth;
-  s.curved = CurvedMethod::CubeMap;
+  s.curved = CurvedMethod::ViewIndependent;
   s.envSize = envSize;
   return s;
 }

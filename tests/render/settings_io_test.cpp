@@ -39,7 +39,8 @@ View someView() {
 
 TEST(SettingsIo, TableCoversTheKnownFieldsWithUniqueKeysAndNames) {
   for (const char* key : {"width", "height", "method", "maxDepth", "mapSize", "culling", "maxReflections",
-                          "curved", "envSize"})
+                          "curved", "sphereFov", "envMap", "envSize", "envCorrection", "envUpdate",
+                          "envSlice"})
     EXPECT_NE(findSettingField(key), nullptr) << key;
   EXPECT_EQ(findSettingField("depth"), findSettingField("maxDepth"));
   EXPECT_EQ(findSettingField("map-size"), findSettingField("mapSize"));
@@ -50,6 +51,18 @@ TEST(SettingsIo, TableCoversTheKnownFieldsWithUniqueKeysAndNames) {
       EXPECT_STRNE(fields[i].key, fields[j].key);
       EXPECT_STRNE(fields[i].name, fields[j].name);
     }
+}
+
+TEST(SettingsIo, EnumAliasesReadAsTheirValue) {
+  // Files written before view-dependent maps existed say "cube" for view-independent.
+  RenderSettings s;
+  const SettingField& curved = *findSettingField("curved");
+  ASSERT_TRUE(setSettingFromText(curved, s, "cube"));
+  EXPECT_EQ(s.curved, CurvedMethod::ViewIndependent);
+  ASSERT_TRUE(setSettingFromText(curved, s, "view-dependent"));
+  EXPECT_EQ(s.curved, CurvedMethod::ViewDependent);
+  EXPECT_FALSE(setSettingFromText(curved, s, "sphere"));
+  EXPECT_EQ(settingText(curved, s), "view-dependent");
 }
 
 TEST(SettingsIo, RoundTripKeepsEverySettingAndTheCameraExactly) {
