@@ -279,12 +279,20 @@ int runRender(const RenderOptions& given) {
               firstStats.mapHeight);
   std::printf("reflections %d rendered, %lld texels, %zu bytes of reflection textures\n",
               firstStats.reflections, firstStats.texelsRendered, firstStats.textureBytes);
-  if (firstStats.curved != CurvedMethod::None) {
+  if (firstStats.curved == CurvedMethod::ViewDependent) {
+    int maps = 0;
+    for (const NodeStats& n : firstStats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
+    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%.0f degrees) in the "
+                "levels' maps\n",
+                firstStats.curvedReflectors, maps, static_cast<double>(firstStats.sphereFov));
+  } else if (firstStats.curved != CurvedMethod::None) {
     std::printf("curved      %s, %d reflectors, faces %dx%d, %d faces this frame, %zu bytes\n",
                 toString(firstStats.curved), firstStats.curvedReflectors, firstStats.envSize,
                 firstStats.envSize, firstStats.cubeFacesRendered, firstStats.cubeBytes);
   } else if (curved > 0 && settings.curved != CurvedMethod::None) {
-    std::printf("curved      R = 0 (curved methods need --method reflection-tracing)\n");
+    std::printf("curved      R = 0 (%s needs --method reflection-tracing%s)\n",
+                toString(settings.curved),
+                settings.curved == CurvedMethod::ViewDependent ? " or traditional" : "");
   }
   if (options.frames > 0) {
     std::printf("frames      %d: median %.3f ms (min %.3f), gpu median %.3f ms\n", options.frames,

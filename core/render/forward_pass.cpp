@@ -94,6 +94,10 @@ layout(binding = 2) uniform sampler2D uReflectionMap;
 // 3 = the curved reflector's cube map in the mirror direction (core/SHADING.md: curved
 // reflectors mirror about the shading normal).
 layout(binding = 3) uniform samplerCube uReflectionCube;
+// 4 = the view-dependent sphere map (a wide perspective render from the reflector's centre
+// towards the eye): the mirror direction's clip position under uSphereViewProj, clamped to the
+// map (directions behind it or outside it take the nearest border texel).
+uniform mat4 uSphereViewProj;
 uniform float uReflectivity;  // r = Object::reflectivity
 uniform vec3 uTint;           // Object::tint
 
@@ -149,7 +153,18 @@ vec3 diffuseLighting(vec3 x, vec3 n) {
 // R: radiance arriving along the mirror direction, from the reflection map of this recursion
 // level. At the recursion limit (and for curved reflectors, until issue #7) it is 0, so a
 // perfect mirror shows black there.
+vec3 sphereMapRadiance(vec3 direction) {
+  vec4 clip = uSphereViewProj * vec4(direction, 0.0);
+  float extent = max(abs(clip.x), abs(clip.y));
+  // In front of the map's eye: the perspective divide; beside or behind it: the border texel
+  // in the direction's image-plane direction.
+  vec2 ndc = clip.w > 1e-6 * extent ? clip.xy / clip.w : clip.xy / max(extent, 1e-30);
+  vec2 uv = clamp(0.5 * ndc + 0.5, 0.0, 1.0);
+  return texture(uReflectionMap, uv).rgb;
+}
+
 vec3 reflectedRadiance(vec3 x, vec3 n) {
+  if (uReflection == 4) return sphereMapRadiance(reflect(normalize(x - uEye), n));
   if (uReflection == 3) return texture(uReflectionCube, reflect(normalize(x - uEye), n)).rgb;
   if (uReflection == 1) return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
   if (uReflection == 2) return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel).rgb;
@@ -236,6 +251,7 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   loc.tint = p.uniformLocation("uTint");
   loc.reflection = p.uniformLocation("uReflection");
   loc.reflectionTexel = p.uniformLocation("uReflectionTexel");
+  loc.sphereViewProj = p.uniformLocation("uSphereViewProj");
   gl::SamplerDesc mapSampler;  // linear, clamped: a scaled lookup never wraps around the map
   mapSampler.wrapS = gl::WrapMode::ClampToEdge;
   mapSampler.wrapT = gl::WrapMode::ClampToEdge;
@@ -334,6 +350,12 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
     if (reflection.cube != nullptr) {
       lookup = 3;
       gl::bindCubeTexture(kCubeUnit, *reflection.cube);
+    }
+  } else if (reflection.lookup == ReflectionLookup::SphereMap) {
+    if (reflection.map != nullptr) {
+      lookup = 4;
+      gl::bindTexture(kReflectionUnit, *reflection.map);
+      p.set(mLoc.sphereViewProj, reflection.sphereViewProj);
     }
   } else if (reflection.map != nullptr && reflection.lookup != ReflectionLookup::None) {
     lookup = reflection.lookup == ReflectionLookup::TexelFetch ? 1 : 2;

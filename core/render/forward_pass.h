@@ -38,6 +38,7 @@ enum class ReflectionLookup {
   TexelFetch,  // R = the map's texel at the fragment's pixel: map and target share the pixel grid
   Scaled,      // R = bilinear lookup at the pixel centre in normalised coordinates (smaller map)
   CubeMap,     // R = the cube map in the mirror direction reflect(-v, n), n the shading normal
+  SphereMap,   // R = the map at the mirror direction projected by sphereViewProj (view-dependent)
 };
 
 struct ReflectionInput {
@@ -45,6 +46,9 @@ struct ReflectionInput {
   const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted
   const gl::CubeTexture* cube = nullptr;  // CubeMap lookups (instead of `map`)
   glm::ivec2 targetSize{1, 1};       // pixels of the bound target (Scaled lookups)
+  // SphereMap lookups: the sphere-map view's projection * view; a direction d (w = 0) lands
+  // at its clip position, directions outside the map clamp to its border.
+  glm::mat4 sphereViewProj{1.0f};
 };
 
 // Fixed-function choices of one pass beyond the defaults (reversed-Z Greater depth test and
@@ -95,7 +99,7 @@ class ForwardPass {
     int baseColorFactor, hasBaseColorTexture, baseColorTexCoord, baseColorUvTransform;
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
-    int reflection, reflectionTexel;
+    int reflection, reflectionTexel, sphereViewProj;
   } mLoc{};
   // Between begin() and the next begin():
   gl::PipelineState mApplied;

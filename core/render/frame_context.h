@@ -29,4 +29,23 @@ struct FrameContext {
   const std::vector<ReflectionInput>* curved = nullptr;
 };
 
+// How a view draws tree node `child`'s reflector with the map its view was rendered into
+// (mapWidth x mapHeight): texel for pixel when the map shares the target's grid, scaled when it
+// is smaller, by direction for a curved reflector's sphere map.
+inline ReflectionInput mapInput(const ReflectionTree& tree, int child, const gl::Texture& map,
+                                int mapWidth, int mapHeight, int targetWidth, int targetHeight) {
+  ReflectionInput input;
+  input.map = &map;
+  input.targetSize = glm::ivec2(targetWidth, targetHeight);
+  if (tree.nodes[static_cast<std::size_t>(child)].curved) {
+    const TreeView& view = tree.viewOf(child);
+    input.lookup = ReflectionLookup::SphereMap;
+    input.sphereViewProj = view.pass.projection * view.pass.viewMatrix;
+  } else {
+    const bool samePixels = mapWidth == targetWidth && mapHeight == targetHeight;
+    input.lookup = samePixels ? ReflectionLookup::TexelFetch : ReflectionLookup::Scaled;
+  }
+  return input;
+}
+
 }  // namespace specula

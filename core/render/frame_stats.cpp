@@ -52,7 +52,8 @@ void printNode(const FrameStats& stats, const std::vector<std::vector<int>>& chi
         line, sizeof line,
         "%sL%d %s (object %d)  pixels [%d,%d)x[%d,%d), %lld texels, %s, %d objects, %.3f ms\n",
         indent.c_str(), n.level, n.name.c_str(), n.reflector, n.bounds.x0, n.bounds.x1, n.bounds.y0,
-        n.bounds.y1, n.texels, n.oblique ? "oblique near plane" : "clip plane", n.objectsDrawn,
+        n.bounds.y1, n.texels,
+        n.curved ? "sphere map" : n.oblique ? "oblique near plane" : "clip plane", n.objectsDrawn,
         n.gpuMs);
   }
   out << line;
@@ -92,7 +93,7 @@ std::size_t predictTextureBytes(ReflectionMethod method, const ReflectionTree& t
                              static_cast<std::size_t>(tree.settings.mapHeight);
   switch (method) {
     case ReflectionMethod::ReflectionTracing:
-      if (tree.planarReflectors.empty()) return 0;
+      if (tree.planarReflectors.empty() && tree.curvedReflectors.empty()) return 0;
       return static_cast<std::size_t>(tree.settings.maxDepth) * texels *
              (mapColorBytesPerTexel() + mapDepthBytesPerTexel());
     case ReflectionMethod::Stencil: return 0;
@@ -117,10 +118,16 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
   stats.maxDepth = s.maxDepth;
   stats.culling = s.culling;
   stats.planarReflectors = static_cast<int>(tree.planarReflectors.size());
+  if (s.viewDependent) {
+    stats.curved = CurvedMethod::ViewDependent;
+    stats.curvedReflectors = static_cast<int>(tree.curvedReflectors.size());
+    stats.sphereFov = s.sphereFov;
+  }
   stats.nodes.reserve(tree.nodes.size());
   for (const ReflectionNode& node : tree.nodes) {
     NodeStats n;
     n.reflector = node.reflector;
+    n.curved = node.curved;
     n.name = node.reflector < 0 ? "main view" : objectName(scene, node.reflector);
     n.level = node.level;
     n.parent = node.parent;
@@ -191,7 +198,15 @@ std::string formatStatsText(const FrameStats& stats) {
       << " bytes (" << bytesText(static_cast<double>(stats.traditionalBytes)) << "); worst case "
       << stats.traditionalWorstCaseTextures << " textures, "
       << bytesText(stats.traditionalWorstCaseBytes) << "\n";
-  if (stats.curved != CurvedMethod::None) {
+  if (stats.curved == CurvedMethod::ViewDependent) {
+    int maps = 0;
+    for (const NodeStats& n : stats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
+    std::snprintf(line, sizeof line,
+                  "curved      view-dependent: %d reflectors, %d sphere maps (%.0f degrees) in "
+                  "the levels' maps\n",
+                  stats.curvedReflectors, maps, static_cast<double>(stats.sphereFov));
+    out << line;
+  } else if (stats.curved != CurvedMethod::None) {
     std::snprintf(line, sizeof line,
                   "curved      %s: %d reflectors, faces %dx%d, %d faces rendered this frame "
                   "(generation %d), %.3f ms gpu\n",
@@ -226,6 +241,7 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["traditionalWorstCaseBytes"] = stats.traditionalWorstCaseBytes;
   j["curved"] = toString(stats.curved);
   j["curvedReflectors"] = stats.curvedReflectors;
+  j["sphereFov"] = stats.sphereFov;
   j["envSize"] = stats.envSize;
   j["cubeFacesRendered"] = stats.cubeFacesRendered;
   j["cubeGenerations"] = stats.cubeGenerations;
@@ -238,6 +254,7 @@ std::string formatStatsJson(const FrameStats& stats) {
   for (const NodeStats& n : stats.nodes) {
     nlohmann::json node;
     node["reflector"] = n.reflector;
+    node["curved"] = n.curved;
     node["name"] = n.name;
     node["level"] = n.level;
     node["parent"] = n.parent;

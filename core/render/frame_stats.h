@@ -16,6 +16,7 @@ namespace specula {
 
 struct NodeStats {
   int reflector = -1;  // Scene::objects index; -1 = the main view
+  bool curved = false;  // a curved reflector's sphere map (view-dependent method)
   std::string name;    // node name (the mesh's where the node has several), else
                        // "objects[i]"; "main view" for the root
   int level = 0;       // 0 = main view; L = a reflection seen in a level L-1 view
@@ -55,7 +56,8 @@ struct FrameStats {
   double traditionalWorstCaseBytes = 0.0;  // double: it overflows 64 bits for large trees
   // Curved reflectors (RenderSettings::curved; core/render/README.md, "Curved reflectors"):
   CurvedMethod curved = CurvedMethod::None;
-  int curvedReflectors = 0;    // curved reflectors with a cube map
+  int curvedReflectors = 0;    // curved reflectors with a cube map (view-dependent: traceable)
+  float sphereFov = 0.0f;      // view-dependent: the sphere maps' field of view, degrees
   int envSize = 0;             // cube map face size
   int cubeFacesRendered = 0;   // cube faces generated this frame (0 once the maps settled)
   int cubeGenerations = 0;     // generations rendered since the scene last changed

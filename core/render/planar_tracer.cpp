@@ -81,15 +81,13 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
     clearInside(map, ctx.tree.viewOf(childIndex).scissor, ctx.background);
     drawView(ctx, childIndex, map);
     // Then the reflector itself, reading its reflection texel for pixel (or scaled when the
-    // maps are smaller than the screen).
+    // maps are smaller than the screen), or by direction from a curved reflector's sphere map.
     target.bind();
     setScissor(view.scissor);
     ctx.forward.begin(ctx.gpu, ctx.scene, view.pass, state);
-    ReflectionInput input;
-    const bool samePixels = map.width() == target.width() && map.height() == target.height();
-    input.lookup = samePixels ? ReflectionLookup::TexelFetch : ReflectionLookup::Scaled;
-    input.map = &map.color();
-    input.targetSize = glm::ivec2(target.width(), target.height());
+    const ReflectionInput input =
+        mapInput(ctx.tree, childIndex, map.color(), map.width(), map.height(), target.width(),
+                 target.height());
     ctx.forward.drawObject(ctx.gpu, ctx.scene, static_cast<std::size_t>(child.reflector), input);
     ctx.nodeMarks[static_cast<std::size_t>(childIndex)] = {start, ctx.timeline.mark()};
   }

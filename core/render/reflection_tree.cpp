@@ -8,6 +8,8 @@
 #include <deque>
 #include <limits>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/render/projection.h"
 
 namespace specula {
@@ -85,6 +87,14 @@ bool traceable(const Scene& scene, const Object& o) {
   return !m.unlit;
 }
 
+// Can the object get a sphere map (view-dependent method): a lit curved reflector.
+bool traceableCurved(const Scene& scene, const Object& o) {
+  if (o.reflector != ReflectorClass::Curved || !(o.reflectivity > 0.0f) || degenerate(o))
+    return false;
+  const Material& m = scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]);
+  return !m.unlit;
+}
+
 struct Sphere {
   glm::vec3 centre{0.0f};
   float radius = 0.0f;
@@ -155,10 +165,14 @@ PixelRect clippedBounds(const std::vector<glm::vec3>& triangles, const Sphere& s
 // ---------------------------------------------------------------------------------------------
 // Mirrored views
 
-TreeView mirrorView(const TreeView& parent, const Camera& camera, float aspect, const glm::vec3& n,
-                    float d, const glm::vec3& boundsLo, const glm::vec3& boundsHi) {
+TreeView mirrorView(const TreeView& parent, const glm::vec3& n, float d, const glm::vec3& boundsLo,
+                    const glm::vec3& boundsHi) {
+  const Camera& camera = parent.lens;
+  const float aspect = parent.aspect;
   const glm::mat4 reflection = reflectionMatrix(n, d);
   TreeView child;
+  child.lens = parent.lens;
+  child.aspect = parent.aspect;
   child.pass.viewMatrix = parent.pass.viewMatrix * reflection;
   child.pass.eye = glm::vec3(reflection * glm::vec4(parent.pass.eye, 1.0f));
   child.pass.mirrored = !parent.pass.mirrored;
@@ -218,6 +232,38 @@ TreeView mirrorView(const TreeView& parent, const Camera& camera, float aspect, 
   return child;
 }
 
+TreeView sphereMapView(const glm::vec3& centre, float radius, const glm::vec3& eye,
+                       const glm::vec3& fallbackForward, float fovDegrees, float aspect) {
+  glm::vec3 towardEye = eye - centre;
+  const float distance = glm::length(towardEye);
+  // An eye at the centre (up to rounding at the centre's magnitude) gives no direction.
+  const float tiny = 1e-6f * (glm::length(centre) + radius) + 1e-30f;
+  towardEye = distance > tiny && std::isfinite(distance) ? towardEye / distance
+                                                         : -glm::normalize(fallbackForward);
+  // Any up vector not parallel to the view direction: the map is looked up by direction.
+  const glm::vec3 up = std::abs(towardEye.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  TreeView view;
+  view.pass.viewMatrix = glm::lookAt(centre, centre + towardEye, up);
+  view.pass.eye = centre;
+  view.pass.mirrored = false;
+  view.forward = towardEye;
+  view.perspective = true;
+  view.sphereMap = true;
+  Camera lens;
+  lens.name = "sphere map";
+  lens.perspective = true;
+  // fovDegrees across the smaller dimension; Camera::yfov is vertical.
+  const float half = 0.5f * glm::radians(std::clamp(fovDegrees, 1.0f, 170.0f));
+  lens.yfov = aspect >= 1.0f ? 2.0f * half : 2.0f * std::atan(std::tan(half) / aspect);
+  // Inside the bounding sphere only the reflector itself could be seen (hidden in its own map).
+  lens.znear = std::max(0.01f * radius, 1e-30f);
+  lens.zfar = 0.0f;
+  view.lens = lens;
+  view.aspect = aspect;
+  view.pass.projection = projectionMatrix(lens, aspect);
+  return view;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The tree
 
@@ -233,10 +279,18 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
   for (const Object& o : scene.objects) spheres.push_back(boundingSphere(scene, o));
   std::vector<std::vector<glm::vec3>> triangles(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    if (!traceable(scene, scene.objects[i])) continue;
-    tree.planarReflectors.push_back(static_cast<int>(i));
+    if (traceable(scene, scene.objects[i])) {
+      tree.planarReflectors.push_back(static_cast<int>(i));
+    } else if (settings.viewDependent && traceableCurved(scene, scene.objects[i])) {
+      tree.curvedReflectors.push_back(static_cast<int>(i));
+    } else {
+      continue;
+    }
     if (settings.culling) triangles[i] = worldTriangles(scene, scene.objects[i]);
   }
+  // Planar reflectors first, then curved ones: the order children are visited and drawn.
+  std::vector<int> reflectors = tree.planarReflectors;
+  reflectors.insert(reflectors.end(), tree.curvedReflectors.begin(), tree.curvedReflectors.end());
   glm::vec3 lo, hi;
   scene.worldBounds(lo, hi);
 
@@ -245,6 +299,8 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
   root.pass.viewMatrix = view.viewMatrix;
   root.pass.projection = projectionMatrix(view.camera, aspect);
   root.pass.eye = view.eye;
+  root.lens = view.camera;
+  root.aspect = aspect;
   root.perspective = view.camera.perspective;
   root.forward = glm::normalize(glm::vec3(glm::inverse(view.viewMatrix) * glm::vec4(0, 0, -1, 0)));
   root.scissor = PixelRect{0, 0, settings.width, settings.height};
@@ -269,17 +325,21 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
     const int gridHeight = level == 0 ? settings.height : settings.mapHeight;
     std::vector<int> tracedHere;
 
-    for (int j : tree.planarReflectors) {
+    for (int j : reflectors) {
       const Object& o = scene.objects[static_cast<std::size_t>(j)];
       const TreeView& parentView = tree.views[static_cast<std::size_t>(viewIndex)];
+      const bool curved = o.reflector == ReflectorClass::Curved;
       ReflectionNode child;
       child.reflector = j;
+      child.curved = curved;
       child.level = level + 1;
       child.parent = index;
       child.status = NodeStatus::Culled;
       if (j == self) {
+        // A planar mirror never sees itself; a curved reflector is hidden in its own sphere
+        // map (the paper's objref) and seen again in its children's views.
         child.reason = CullReason::Self;
-      } else if (!facesView(parentView, o.planeNormal, o.planeDistance)) {
+      } else if (!curved && !facesView(parentView, o.planeNormal, o.planeDistance)) {
         child.reason = CullReason::BackFacing;
       } else {
         child.bounds = settings.culling ? clippedBounds(triangles[static_cast<std::size_t>(j)],
@@ -292,9 +352,24 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
           child.reason = CullReason::DepthLimit;
         } else if (traced >= settings.maxReflections) {
           child.reason = CullReason::Budget;
+        } else if (curved) {
+          // The whole sphere map: it is looked up by direction, not texel for pixel.
+          const Sphere& sphere = spheres[static_cast<std::size_t>(j)];
+          TreeView map = sphereMapView(sphere.centre, sphere.radius, parentView.pass.eye,
+                                       parentView.forward,
+                                       settings.sphereFov,
+                                       static_cast<float>(settings.mapWidth) /
+                                           static_cast<float>(settings.mapHeight));
+          map.scissor = PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
+          map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
+                                      glm::vec2(1.0f), false);
+          child.status = NodeStatus::Rendered;
+          child.view = static_cast<int>(tree.views.size());
+          tree.views.push_back(std::move(map));
+          ++traced;
+          tracedHere.push_back(j);
         } else {
-          TreeView mirrored =
-              mirrorView(parentView, view.camera, aspect, o.planeNormal, o.planeDistance, lo, hi);
+          TreeView mirrored = mirrorView(parentView, o.planeNormal, o.planeDistance, lo, hi);
           mirrored.scissor = settings.culling
                                  ? convertRect(child.bounds, gridWidth, gridHeight,
                                                settings.mapWidth, settings.mapHeight)

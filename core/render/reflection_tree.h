@@ -2,8 +2,10 @@
 // built on the CPU before anything is drawn: for every view (the main view, then each mirrored
 // view) which planar reflectors are traced and which are culled and why, the exact mirrored
 // view of each traced one, its screen bounds and narrowed frustum, and the objects each view
-// draws. The three reflection methods render the same tree. Pure math on core/scene and
-// core/render/mirror_math.h; no GL.
+// draws. With view-dependent curved reflections (Fig. 5) curved reflectors are nodes too: each
+// gets a wide field-of-view view from its centre towards the viewing eye (an approximate sphere
+// map), hidden in its own view and traced again deeper. The methods render the same tree. Pure
+// math on core/scene and core/render/mirror_math.h; no GL.
 //
 // Grids: the main view draws into the screen (width x height pixels); every mirrored view draws
 // into a reflection map (mapWidth x mapHeight texels). All views share one projection for x, y
@@ -42,11 +44,20 @@ struct TreeSettings {
   int maxDepth = 2;  // 0 = no reflections
   bool culling = true;
   int maxReflections = 4096;
+  // View-dependent curved reflections (RenderSettings::curved == ViewDependent): curved
+  // reflectors are traced with sphere-map views of sphereFov degrees across the smaller map
+  // dimension.
+  bool viewDependent = false;
+  float sphereFov = 150.0f;
 };
 
 // A view of the tree: the main view (node 0) or a mirrored view (a rendered reflection).
 struct TreeView {
   PassView pass;                // world -> view, projection (oblique or not), eye, clip plane
+  // The lens of this view and of its mirrored children (far plane unused by them): the main
+  // view's camera, or a sphere map's wide lens.
+  Camera lens;
+  float aspect = 1.0f;  // of the grid it draws into
   glm::vec3 forward{0, 0, -1};  // world direction of the view's -Z (orthographic facing test)
   bool perspective = true;
   bool oblique = false;            // near plane = the mirror's plane; else pass.clipPlane is set
@@ -56,12 +67,16 @@ struct TreeView {
   // only touches it (a neighbouring facet of a convex ball) reflects nothing into this view.
   bool mirror = false;
   glm::vec4 mirrorPlane{0.0f};
+  // A curved reflector's sphere-map view (view-dependent method): the reflector is looked up
+  // with pass.projection * pass.viewMatrix applied to the reflected direction (w = 0).
+  bool sphereMap = false;
   std::vector<int> plain;  // objects drawn with R = 0 (everything visible but traced children)
   int drawnObjects = 0;    // plain plus traced children
 };
 
 struct ReflectionNode {
   int reflector = -1;  // Scene::objects index; -1 for the root (the main view)
+  bool curved = false;  // a curved reflector's sphere-map node (view-dependent method)
   int level = 0;       // 0 = the main view; L = a reflection seen in a level L-1 view
   int parent = -1;     // node index; -1 for the root
   NodeStatus status = NodeStatus::Rendered;
@@ -78,6 +93,7 @@ struct ReflectionTree {
   std::vector<ReflectionNode> nodes;  // nodes[0] = the main view; parents before children
   std::vector<TreeView> views;        // views[nodes[i].view]
   std::vector<int> planarReflectors;  // objects that can be traced (planar, r > 0, lit)
+  std::vector<int> curvedReflectors;  // curved ones, when TreeSettings::viewDependent
 
   const TreeView& viewOf(int node) const {
     return views[static_cast<std::size_t>(nodes[static_cast<std::size_t>(node)].view)];
@@ -96,10 +112,17 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
 // view matrix parent * reflection, the eye mirrored, winding flipped, and a near plane on the
 // mirror: oblique when obliqueProjection() accepts it, else an infinite reversed-Z projection
 // with a near plane small enough to keep everything in front of the mirror plus a clip plane.
-// `camera` gives the lens (its far plane does not apply: reflected rays are unbounded);
+// parent.lens gives the lens (its far plane does not apply: reflected rays are unbounded);
 // `boundsLo`/`boundsHi` (world) bound what the view must contain.
-TreeView mirrorView(const TreeView& parent, const Camera& camera, float aspect, const glm::vec3& n,
-                    float d, const glm::vec3& boundsLo, const glm::vec3& boundsHi);
+TreeView mirrorView(const TreeView& parent, const glm::vec3& n, float d, const glm::vec3& boundsLo,
+                    const glm::vec3& boundsHi);
+
+// The sphere-map view of a curved reflector with bounding sphere (centre, radius) seen from
+// `eye` (the parent view's, possibly mirrored): from the centre towards the eye, fovDegrees
+// across the smaller dimension of a grid of this aspect, infinite far plane, near plane inside
+// the bounding sphere. An eye at the centre looks along `fallbackForward`'s reverse.
+TreeView sphereMapView(const glm::vec3& centre, float radius, const glm::vec3& eye,
+                       const glm::vec3& fallbackForward, float fovDegrees, float aspect);
 
 // The worst-case reflection count of `planar` reflectors to `depth` with no culling (every
 // reflector sees every other): planar * sum_{k < depth} (planar - 1)^k, saturated at 2^62.

@@ -97,7 +97,7 @@ struct RenderSettings {
   // Curved reflectors (applied with ReflectionTracing only; the baselines keep R = 0 there).
   CurvedMethod curved = CurvedMethod::None;
   // View-dependent: the field of view of each approximate sphere map, degrees (1..170).
-  float sphereFov = 120.0f;
+  float sphereFov = 150.0f;
   // View-independent: parameterization, face (or paraboloid) size in texels
   // (1..GL_MAX_TEXTURE_SIZE), lookup correction, and update mode.
   EnvMap envMap = EnvMap::Cube;

@@ -28,6 +28,10 @@ Status checkSettings(const RenderSettings& settings, int depth) {
     return makeError("maximum reflections " + std::to_string(settings.maxReflections) +
                      " is invalid: it must be 0 or more");
   }
+  if (!(settings.sphereFov >= 1.0f && settings.sphereFov <= 170.0f)) {
+    return makeError("sphere map field of view " + std::to_string(settings.sphereFov) +
+                     " is invalid: it must be 1..170 degrees");
+  }
   if (settings.envSize < 1) {
     return makeError("cube map size " + std::to_string(settings.envSize) +
                      " is invalid: use a positive number of texels");
@@ -87,6 +91,10 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   treeSettings.maxDepth = depth;
   treeSettings.culling = settings.culling;
   treeSettings.maxReflections = settings.maxReflections;
+  // View-dependent curved maps live in the levels' maps: reflection tracing and traditional
+  // (the stencil method has no maps; its curved reflectors keep R = 0).
+  treeSettings.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
+  treeSettings.sphereFov = settings.sphereFov;
   const auto treeStart = std::chrono::steady_clock::now();
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   const double treeMs = millisecondsSince(treeStart);
@@ -94,7 +102,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   if (settings.method != ReflectionMethod::ReflectionTracing) {
     status = mTracer.prepare(0, 0, 0);
   } else {
-    const int levels = tree.planarReflectors.empty() ? 0 : depth;
+    const int levels = tree.planarReflectors.empty() && tree.curvedReflectors.empty() ? 0 : depth;
     status = mTracer.prepare(levels, treeSettings.mapWidth, treeSettings.mapHeight);
   }
   if (!status) return status;

@@ -95,12 +95,10 @@ void TraditionalReflections::drawView(FrameContext& ctx, int nodeIndex, int targ
   for (int childIndex : node.children) {
     const ReflectionNode& child = ctx.tree.nodes[static_cast<std::size_t>(childIndex)];
     if (child.status != NodeStatus::Rendered) continue;
-    ReflectionInput input;
-    const bool samePixels = mWidth == targetWidth && mHeight == targetHeight;
-    input.lookup = samePixels ? ReflectionLookup::TexelFetch : ReflectionLookup::Scaled;
-    input.map =
-        &mTextures[static_cast<std::size_t>(mTextureOf[static_cast<std::size_t>(childIndex)])];
-    input.targetSize = glm::ivec2(targetWidth, targetHeight);
+    const gl::Texture& texture =
+        mTextures[static_cast<std::size_t>(mTextureOf[static_cast<std::size_t>(childIndex)])];
+    const ReflectionInput input =
+        mapInput(ctx.tree, childIndex, texture, mWidth, mHeight, targetWidth, targetHeight);
     ctx.forward.drawObject(ctx.gpu, ctx.scene, static_cast<std::size_t>(child.reflector), input);
   }
 }

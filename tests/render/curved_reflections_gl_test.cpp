@@ -212,7 +212,7 @@ TEST_F(CurvedReflectionsGlTest, CubeMemoryIsTwoMapsPerReflectorPlusTheFaceTarget
   EXPECT_EQ(stats.cubeBytes, 2u * 2u * 6u * texels * 8u + texels * (8u + 4u));
   EXPECT_EQ(stats.envSize, kEnv);
   const std::string text = formatStatsText(stats);
-  EXPECT_NE(text.find("curved      cube: 2 reflectors"), std::string::npos) << text;
+  EXPECT_NE(text.find("curved      view-independent: 2 reflectors"), std::string::npos) << text;
   EXPECT_NE(formatStatsJson(stats).find("\"cubeFacesRendered\": 12"), std::string::npos);
 }
 

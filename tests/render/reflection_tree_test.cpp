@@ -118,10 +118,10 @@ TEST(ReflectionTree, EyeNearlyOnTheMirrorFallsBackToAClipPlane) {
   parent.pass.eye = glm::vec3(0.0f, 0.0f, 1e-4f);  // 0.1 mm in front of z = 0
   parent.pass.viewMatrix =
       glm::lookAt(parent.pass.eye, glm::vec3(1.0f, 0.0f, -1.0f), glm::vec3(0, 1, 0));
-  Camera lens;
-  lens.znear = 0.05f;
+  parent.lens.znear = 0.05f;
+  parent.aspect = 1.0f;
   const TreeView child =
-      mirrorView(parent, lens, 1.0f, glm::vec3(0, 0, 1), 0.0f, glm::vec3(-10.0f), glm::vec3(10.0f));
+      mirrorView(parent, glm::vec3(0, 0, 1), 0.0f, glm::vec3(-10.0f), glm::vec3(10.0f));
   EXPECT_FALSE(child.oblique);
   ASSERT_TRUE(child.pass.clipPlane.has_value());
   EXPECT_NEAR(child.pass.clipPlane->z, 1.0f, 1e-6f);
@@ -135,8 +135,34 @@ TEST(ReflectionTree, EyeNearlyOnTheMirrorFallsBackToAClipPlane) {
   parent.pass.eye = glm::vec3(0.0f, 0.0f, 2.0f);
   parent.pass.viewMatrix = glm::lookAt(parent.pass.eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
   EXPECT_TRUE(
-      mirrorView(parent, lens, 1.0f, glm::vec3(0, 0, 1), 0.0f, glm::vec3(-10.0f), glm::vec3(10.0f))
-          .oblique);
+      mirrorView(parent, glm::vec3(0, 0, 1), 0.0f, glm::vec3(-10.0f), glm::vec3(10.0f)).oblique);
+}
+
+TEST(ReflectionTree, SphereMapViewLooksFromTheCentreAtTheEye) {
+  const glm::vec3 centre(1.0f, 2.0f, 3.0f);
+  const glm::vec3 eye(4.0f, 6.0f, 3.0f);
+  const TreeView map = sphereMapView(centre, 0.5f, eye, glm::vec3(0, 0, -1), 150.0f, 4.0f / 3.0f);
+  EXPECT_TRUE(map.sphereMap);
+  EXPECT_EQ(map.pass.eye, centre);
+  EXPECT_FALSE(map.pass.mirrored);
+  // The eye is at the map's centre; 75 degrees off the axis is the border of the smaller (y)
+  // dimension.
+  const glm::mat4 viewProj = map.pass.projection * map.pass.viewMatrix;
+  const glm::vec4 atEye = viewProj * glm::vec4(eye - centre, 0.0f);
+  EXPECT_GT(atEye.w, 0.0f);
+  EXPECT_NEAR(atEye.x / atEye.w, 0.0f, 1e-5f);
+  EXPECT_NEAR(atEye.y / atEye.w, 0.0f, 1e-5f);
+  const glm::vec3 axis = glm::normalize(eye - centre);
+  const glm::vec3 up = glm::normalize(glm::vec3(glm::inverse(map.pass.viewMatrix) * glm::vec4(0, 1, 0, 0)));
+  const float a = glm::radians(75.0f);
+  const glm::vec4 edge = viewProj * glm::vec4(std::cos(a) * axis + std::sin(a) * up, 0.0f);
+  EXPECT_NEAR(edge.y / edge.w, 1.0f, 1e-4f);
+  // An eye at the centre looks back along the fallback direction; no NaN anywhere.
+  const TreeView inside = sphereMapView(centre, 0.5f, centre, glm::vec3(0, 0, -1), 150.0f, 1.0f);
+  const glm::vec4 back = inside.pass.projection * inside.pass.viewMatrix * glm::vec4(0, 0, 1, 0);
+  EXPECT_GT(back.w, 0.0f);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(inside.pass.viewMatrix[c][r]));
 }
 
 TEST(ReflectionTree, ReflectorsBehindOrOutsideOrSelfAreCulledWithTheirReason) {
