@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <system_error>
 #include <utility>
@@ -350,8 +351,10 @@ Command addRenderCommand(CLI::App& app) {
                   "Environment map face (or paraboloid) size in texels")
       ->default_str("256");
   // The rest straight from the settings table: its help, its checks.
-  options->tableOptions.reserve(5);  // CLI11 keeps references to the strings
-  for (const char* name : {"sphere-fov", "env", "distance-correction", "env-update", "env-slice"}) {
+  constexpr const char* kTableOptions[] = {"sphere-fov", "env",   "distance-correction",
+                                           "env-update", "env-slice", "gloss", "gloss-filter"};
+  options->tableOptions.reserve(std::size(kTableOptions));  // CLI11 keeps references to them
+  for (const char* name : kTableOptions) {
     const SettingField* field = findSettingField(name);
     options->tableOptions.emplace_back(name, settingText(*field, RenderSettings{}));
     std::string help = field->help;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/render/forward_pass.h"
+#include "core/render/gloss_blur.h"
 #include "core/render/gpu_scene.h"
 #include "core/render/gpu_timeline.h"
 #include "core/render/reflection_tree.h"
@@ -27,7 +28,28 @@ struct FrameContext {
   // Per Scene::objects index, R of the curved reflectors (their cube maps) in views above the
   // depth limit; null or ReflectionLookup::None: R = 0. Used by PlanarTracer.
   const std::vector<ReflectionInput>* curved = nullptr;
+  // Glossy reflections (RenderSettings::gloss): maps of reflectors with roughness > 0 are
+  // blurred with this before the reflector reads them; null: every reflector a perfect mirror.
+  GlossBlur* gloss = nullptr;
+  GlossFilter glossFilter = GlossFilter::Gaussian;
 };
+
+// Blurs the map of tree node `child` (rendered into color/depth inside its view's scissor)
+// when its reflector is glossy and ctx.gloss is set (core/render/gloss_blur.h).
+inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
+                         const gl::Texture& depth) {
+  if (ctx.gloss == nullptr) return;
+  const ReflectionNode& node = ctx.tree.nodes[static_cast<std::size_t>(child)];
+  const float sigma =
+      glossLobeSigma(ctx.scene.objects[static_cast<std::size_t>(node.reflector)].roughness);
+  if (!(sigma > 0.0f)) return;  // a perfect mirror pays nothing
+  const TreeView& view = ctx.tree.viewOf(child);
+  GlossView gloss;
+  gloss.projection = view.pass.projection;
+  if (!node.curved && ctx.glossFilter == GlossFilter::Gaussian)
+    gloss.mirrorPlane = transformPlane(view.pass.viewMatrix, view.mirrorPlane);
+  ctx.gloss->apply(color, depth, view.scissor, gloss, sigma);
+}
 
 // How a view draws tree node `child`'s reflector with the map its view was rendered into
 // (mapWidth x mapHeight): texel for pixel when the map shares the target's grid, scaled when it

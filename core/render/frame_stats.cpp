@@ -215,6 +215,13 @@ std::string formatStatsText(const FrameStats& stats) {
     out << line << "            cube memory " << stats.cubeBytes << " bytes ("
         << bytesText(static_cast<double>(stats.cubeBytes)) << ")\n";
   }
+  if (stats.gloss) {
+    std::snprintf(line, sizeof line,
+                  "gloss       %s filter: %d maps, %lld texels filtered, %zu bytes\n",
+                  toString(stats.glossFilter), stats.glossMaps, stats.glossTexels,
+                  stats.glossBytes);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "time        gpu %.3f ms, tree %.3f ms, cpu %.3f ms\n",
                 stats.gpuMs, stats.treeMs, stats.cpuMs);
   out << line;
@@ -247,6 +254,11 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["cubeGenerations"] = stats.cubeGenerations;
   j["cubeBytes"] = stats.cubeBytes;
   j["cubeGpuMs"] = stats.cubeGpuMs;
+  j["gloss"] = stats.gloss;
+  j["glossFilter"] = toString(stats.glossFilter);
+  j["glossMaps"] = stats.glossMaps;
+  j["glossTexels"] = stats.glossTexels;
+  j["glossBytes"] = stats.glossBytes;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
   j["cpuMs"] = stats.cpuMs;

@@ -65,6 +65,13 @@ struct FrameStats {
   // planar maps used inside faces; not part of textureBytes.
   std::size_t cubeBytes = 0;
   double cubeGpuMs = 0.0;                  // GPU time generating cube faces this frame
+  // Glossy reflections (core/render/gloss_blur.h): whether a map was filtered this frame, by
+  // which filter, how many maps, texels written (both passes) and the intermediate's bytes.
+  bool gloss = false;
+  GlossFilter glossFilter = GlossFilter::Gaussian;
+  int glossMaps = 0;
+  long long glossTexels = 0;
+  std::size_t glossBytes = 0;
   double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded

@@ -80,6 +80,7 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
     // target's colour and depth stay intact meanwhile.
     clearInside(map, ctx.tree.viewOf(childIndex).scissor, ctx.background);
     drawView(ctx, childIndex, map);
+    filterGlossy(ctx, childIndex, map.color(), map.depth());
     // Then the reflector itself, reading its reflection texel for pixel (or scaled when the
     // maps are smaller than the screen), or by direction from a curved reflector's sphere map.
     target.bind();

@@ -88,4 +88,16 @@ std::optional<EnvUpdate> parseEnvUpdate(std::string_view text) {
   return parseAmong(text, {EnvUpdate::OnChange, EnvUpdate::EveryFrame, EnvUpdate::TimeSliced});
 }
 
+const char* toString(GlossFilter filter) {
+  switch (filter) {
+    case GlossFilter::Gaussian: return "gaussian";
+    case GlossFilter::Uniform: return "uniform";
+  }
+  return "unknown";
+}
+
+std::optional<GlossFilter> parseGlossFilter(std::string_view text) {
+  return parseAmong(text, {GlossFilter::Gaussian, GlossFilter::Uniform});
+}
+
 }  // namespace specula

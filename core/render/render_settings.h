@@ -72,6 +72,19 @@ enum class EnvUpdate {
 const char* toString(EnvUpdate update);  // "on-change", "every-frame", "time-sliced"
 std::optional<EnvUpdate> parseEnvUpdate(std::string_view text);
 
+// How glossy reflectors (Object::roughness > 0) blur the reflection images (core/SHADING.md,
+// "Glossy lobe"; core/render/README.md, "Glossy reflections").
+enum class GlossFilter {
+  // Separable Gaussian whose width follows the lobe's angle and, per texel, the distance from
+  // the mirror to the reflected point: contact reflections stay sharp, far ones blur.
+  Gaussian,
+  // The same Gaussian at one width for the whole map (as if everything were at infinity):
+  // the classic blurred mirror, for comparison.
+  Uniform,
+};
+const char* toString(GlossFilter filter);  // "gaussian", "uniform"
+std::optional<GlossFilter> parseGlossFilter(std::string_view text);
+
 // Upper bound of maxDepth (the stencil method keeps recursion levels in 8 stencil bits).
 inline constexpr int kMaxReflectionDepth = 64;
 
@@ -105,6 +118,10 @@ struct RenderSettings {
   EnvCorrection envCorrection = EnvCorrection::Off;
   EnvUpdate envUpdate = EnvUpdate::OnChange;
   int envSlice = 2;  // EnvUpdate::TimeSliced: faces (or paraboloid halves) per frame, >= 1
+  // Glossy reflections: filter the maps of reflectors with roughness > 0 (off: every
+  // reflector is a perfect mirror). Perfect mirrors are never filtered.
+  bool gloss = true;
+  GlossFilter glossFilter = GlossFilter::Gaussian;
 
   static constexpr int kDefaultDepth = 2;
 

@@ -15,8 +15,9 @@ Status RenderTarget::resize(int width, int height) {
   Result<gl::Texture> color = gl::Texture::create2D(
       {width, height, 1, mColorFormat, mLabel + " colour"});
   if (!color) return color.error();
-  Result<gl::Renderbuffer> depth =
-      gl::Renderbuffer::create(mDepthFormat, width, height, mLabel + " depth");
+  // A texture rather than a renderbuffer: the gloss filter reads a map's depth.
+  Result<gl::Texture> depth =
+      gl::Texture::create2D({width, height, 1, mDepthFormat, mLabel + " depth"});
   if (!depth) return depth.error();
   gl::Framebuffer framebuffer = gl::Framebuffer::create(mLabel);
   framebuffer.attachColor(0, color.value());

@@ -1,5 +1,5 @@
 // RenderTarget: a colour texture (RGBA32F unless told otherwise) plus a 32-bit float depth (or
-// depth-stencil) buffer in one framebuffer, resized on demand, read back as a linear Image.
+// depth-stencil) texture in one framebuffer, resized on demand, read back as a linear Image.
 // The screen of every render and the reflection maps are RenderTargets. Depends on core/gl and
 // core/image.
 #pragma once
@@ -40,6 +40,7 @@ class RenderTarget {
 
   gl::Framebuffer& framebuffer() { return mFramebuffer; }
   const gl::Texture& color() const { return mColor; }
+  const gl::Texture& depth() const { return mDepth; }  // sampleable (texelFetch)
   int width() const { return mWidth; }
   int height() const { return mHeight; }
   gl::TextureFormat colorFormat() const { return mColorFormat; }
@@ -51,7 +52,7 @@ class RenderTarget {
   gl::TextureFormat mDepthFormat;
   gl::Framebuffer mFramebuffer;
   gl::Texture mColor;
-  gl::Renderbuffer mDepth;
+  gl::Texture mDepth;
   int mWidth = 0;
   int mHeight = 0;
 };

@@ -113,10 +113,35 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     mStencil = std::move(created).value();
   }
 
+  // Glossy reflections: only when a traced reflector is glossy (perfect mirrors pay nothing).
+  bool glossy = false;
+  if (settings.gloss && !stencil) {
+    for (const ReflectionNode& n : tree.nodes) {
+      glossy |= n.status == NodeStatus::Rendered && n.reflector >= 0 &&
+                scene.objects[static_cast<std::size_t>(n.reflector)].roughness > 0.0f;
+    }
+  }
+  if (glossy) {
+    if (!mGloss) {
+      Result<GlossBlur> created = GlossBlur::create();
+      if (!created) return created.error();
+      mGloss = std::move(created).value();
+    }
+    status = mGloss->prepare(treeSettings.mapWidth, treeSettings.mapHeight);
+    if (!status) return status;
+    mGloss->resetStats();
+  } else if (mGloss) {
+    mGloss->release();
+  }
+
   std::vector<std::pair<int, int>> marks(tree.nodes.size(), {-1, -1});
   mTimeline.beginFrame();
   FrameContext ctx{scene, *mGpu, tree, mForward, mTimeline,
                    glm::vec4(scene.background, 1.0f), marks, nullptr};
+  if (glossy) {
+    ctx.gloss = &*mGloss;
+    ctx.glossFilter = settings.glossFilter;
+  }
   const int frameMark = mTimeline.mark();
   // Curved reflectors' cube maps, before the main view (paper Fig. 6).
   const bool cubes = settings.curved == CurvedMethod::ViewIndependent &&
@@ -164,6 +189,13 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     stats.cubeGenerations = mCubes.generations();
     stats.cubeBytes = mCubes.bytes();
     stats.cubeGpuMs = mTimeline.milliseconds(cubeStart, cubeEnd);
+  }
+  if (glossy) {
+    stats.gloss = true;
+    stats.glossFilter = settings.glossFilter;
+    stats.glossMaps = mGloss->stats().maps;
+    stats.glossTexels = mGloss->stats().texels;
+    stats.glossBytes = mGloss->bytes();
   }
   stats.treeMs = treeMs;
   stats.cpuMs = millisecondsSince(frameStart);

@@ -15,6 +15,7 @@
 #include "core/render/forward_pass.h"
 #include "core/render/frame_stats.h"
 #include "core/render/gpu_scene.h"
+#include "core/render/gloss_blur.h"
 #include "core/render/gpu_timeline.h"
 #include "core/render/planar_tracer.h"
 #include "core/render/projection.h"
@@ -64,6 +65,7 @@ class SceneRenderer {
   PlanarTracer mTracer;
   TraditionalReflections mTraditional;
   CubeReflections mCubes;
+  std::optional<GlossBlur> mGloss;  // built when a glossy reflector is first traced
   GpuTimeline mTimeline;
   RenderTarget mTarget{"scene renderer"};
   RenderTarget mStencilTarget{"scene renderer (stencil)", gl::TextureFormat::RGBA32F,

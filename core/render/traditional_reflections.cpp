@@ -14,7 +14,7 @@ Status TraditionalReflections::render(FrameContext& ctx, RenderTarget& screen) {
   const int count = ctx.tree.renderedReflections();
   if (s.mapWidth != mWidth || s.mapHeight != mHeight) {
     mTextures.clear();
-    mDepth = gl::Renderbuffer{};
+    mDepth = gl::Texture{};
     mWidth = s.mapWidth;
     mHeight = s.mapHeight;
   }
@@ -28,10 +28,10 @@ Status TraditionalReflections::render(FrameContext& ctx, RenderTarget& screen) {
     mTextures.push_back(std::move(texture).value());
   }
   if (count == 0) {
-    mDepth = gl::Renderbuffer{};
+    mDepth = gl::Texture{};
   } else if (!mDepth.valid()) {
-    Result<gl::Renderbuffer> depth =
-        gl::Renderbuffer::create(gl::TextureFormat::Depth32F, mWidth, mHeight, "traditional depth");
+    Result<gl::Texture> depth = gl::Texture::create2D(
+        {mWidth, mHeight, 1, gl::TextureFormat::Depth32F, "traditional depth"});
     if (!depth) return depth.error();
     mDepth = std::move(depth).value();
   }
@@ -55,7 +55,7 @@ Status TraditionalReflections::render(FrameContext& ctx, RenderTarget& screen) {
 
 void TraditionalReflections::release() {
   mTextures.clear();
-  mDepth = gl::Renderbuffer{};
+  mDepth = gl::Texture{};
   mTextureOf.clear();
 }
 
@@ -82,6 +82,7 @@ void TraditionalReflections::generate(FrameContext& ctx, int nodeIndex) {
   mFramebuffer.clearColor(0, ctx.background);
   mFramebuffer.clearDepth(0.0f);
   drawView(ctx, nodeIndex, mWidth, mHeight);
+  filterGlossy(ctx, nodeIndex, mTextures[static_cast<std::size_t>(texture)], mDepth);
   ctx.nodeMarks[static_cast<std::size_t>(nodeIndex)] = {start, ctx.timeline.mark()};
 }
 

@@ -39,7 +39,7 @@ class TraditionalReflections {
 
   std::vector<gl::Texture> mTextures;
   std::vector<int> mTextureOf;  // per tree node: index into mTextures, -1 for none
-  gl::Renderbuffer mDepth;
+  gl::Texture mDepth;  // sampleable: the gloss filter reads it
   gl::Framebuffer mFramebuffer;
   int mWidth = 0;
   int mHeight = 0;
