@@ -217,5 +217,67 @@ TEST_F(GlossGlTest, PaperBGlossyFloorReaches30dBAgainstAConvergedReference) {
   EXPECT_EQ(newGlErrors(), 0u);
 }
 
+TEST_F(GlossGlTest, DistanceAwareFilterKeepsContactSharperThanAUniformBlur) {
+  // A ball resting on a rough floor: its reflection touches it sharply and blurs with the
+  // distance behind the mirror, as the reference's lobe does; one width everywhere cannot.
+  Scene scene = stripedRoom(0.35f);
+  const int ball = test::addMaterial(scene, glm::vec3(0.9f, 0.3f, 0.1f));
+  test::addSphere(scene, {0.0f, 0.4f, -0.5f}, 0.4f, ball);
+  test::finish(scene);
+  const int floor = findObject(scene, ReflectorClass::Planar);
+  const View view = scene.cameraView(0);
+  const ObjectReference ref = referenceOf(scene, view, 1, 512, floor);
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok());
+  RenderSettings settings = glossSettings(1);
+  settings.glossFilter = GlossFilter::Uniform;
+  auto uniform = (*renderer)->render(scene, view, settings);
+  settings.glossFilter = GlossFilter::Gaussian;
+  auto gaussian = (*renderer)->render(scene, view, settings);
+  ASSERT_TRUE(uniform.ok() && gaussian.ok());
+  EXPECT_GT(maskedPsnr(*gaussian, ref, "gloss_contact_gaussian"),
+            maskedPsnr(*uniform, ref, "gloss_contact_uniform") + 1.0);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Recursion
+
+TEST_F(GlossGlTest, GlossyFloorSeenInAMirrorIsFilteredAtLevelTwo) {
+  // A perfect mirror wall beside the rough floor: the main view sees the floor (level 1,
+  // filtered) and the mirror (level 1, not filtered), the mirror sees the floor (level 2,
+  // filtered) and the floor sees the mirror (level 2, not filtered).
+  Scene scene = stripedRoom(0.25f);
+  const int mirror = test::addMaterial(scene, glm::vec3(0.95f), 1.0f, 0.0f);
+  test::addQuad(scene, 3.0f, 1.5f, mirror, test::facing({-2.2f, 1.5f, 0.0f}, {1, 0, 0}));
+  test::finish(scene);
+  const View view = scene.cameraView(0);
+  const ObjectReference ref = referenceOf(scene, view, 2, 256, -1);
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok());
+  auto sharp = (*renderer)->render(scene, view, glossSettings(2, false));
+  auto glossy = (*renderer)->render(scene, view, glossSettings(2, true));
+  ASSERT_TRUE(sharp.ok() && glossy.ok());
+  const FrameStats& stats = (*renderer)->lastStats();
+  int floorNodes = 0;
+  for (const NodeStats& n : stats.nodes)
+    floorNodes += n.level > 0 && n.status == NodeStatus::Rendered &&
+                  scene.objects[static_cast<std::size_t>(n.reflector)].roughness > 0.0f;
+  EXPECT_GE(floorNodes, 2);
+  EXPECT_EQ(stats.glossMaps, floorNodes);  // every glossy node filtered, no mirror filtered
+  EXPECT_GT(maskedPsnr(*glossy, ref, "gloss_in_mirror_on"),
+            maskedPsnr(*sharp, ref, "gloss_in_mirror_off"));
+  // The traditional method filters the same nodes and gives the same image.
+  RenderSettings traditional = glossSettings(2, true);
+  traditional.method = ReflectionMethod::Traditional;
+  auto pre = (*renderer)->render(scene, view, traditional);
+  ASSERT_TRUE(pre.ok());
+  EXPECT_EQ((*renderer)->lastStats().glossMaps, floorNodes);
+  auto c = compareImages(*pre, *glossy);
+  ASSERT_TRUE(c.ok());
+  EXPECT_GE(c->all.psnr, 50.0);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
 }  // namespace
 }  // namespace specula
