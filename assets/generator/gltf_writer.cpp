@@ -227,6 +227,10 @@ std::string GltfDocument::serialize() const {
     if (n.mesh >= 0) j["mesh"] = n.mesh;
     if (n.camera >= 0) j["camera"] = n.camera;
     if (n.light >= 0) j["extensions"] = {{"KHR_lights_punctual", {{"light", n.light}}}};
+    if (n.proxyBox) {
+      j["extras"] = {{"specula", {{"proxyBox", {{"min", vec(n.proxyBox->first)},
+                                                {"max", vec(n.proxyBox->second)}}}}}};
+    }
     nodes.push_back(std::move(j));
   }
   doc["nodes"] = std::move(nodes);

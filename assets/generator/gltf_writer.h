@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -50,6 +51,8 @@ struct NodeDesc {
   int camera = -1;
   int light = -1;
   std::vector<int> children;
+  // extras.specula.proxyBox {min, max} (world units) for box-projected environment lookups.
+  std::optional<std::pair<glm::vec3, glm::vec3>> proxyBox;
 };
 
 struct CameraDesc {

@@ -294,6 +294,36 @@ BuiltScene closeToCurved() {
                                  "each reflection touching its object"));
 }
 
+BuiltScene ballInRoom() {
+  GltfDocument doc("stiff_ball_in_room");
+  const Kit k = makeKit(doc);
+  RoomDesc room;
+  room.size = {3.0f, 2.4f, 3.0f};
+  room.floorMaterial = k.floor;
+  const int wallChecker = doc.addTexture(
+      checkerTexture("wall_checker", kSmallTextureSize, 4, {0.8f, 0.55f, 0.3f}, {0.15f, 0.3f, 0.45f}));
+  room.wallMaterial = diffuseMaterial(doc, "wall_checker", glm::vec3(1.0f), wallChecker);
+  room.ceilingMaterial = diffuseMaterial(doc, "ceiling", glm::vec3(0.6f));
+  room.floorCells = 4;
+  room.wallCellsU = 4;
+  room.wallCellsV = 3;
+  room.floorUvPerMetre = 1.0f;
+  room.wallUvPerMetre = 1.0f;
+  addRoom(doc, "room", room);
+  // A large ball off the room's centre: the walls are 0.6 to 2 m from its centre, so a map
+  // from the centre misplaces them; the room's own box is the proxy.
+  const int ball = addObject(doc, "mirror_ball", makeSphere(0.45f, 48, 24), k.mirror, {0.45f, 0.85f, -0.35f});
+  doc.node(ball).proxyBox = std::make_pair(glm::vec3(-1.5f, 0.0f, -1.5f), glm::vec3(1.5f, 2.4f, 1.5f));
+  addObject(doc, "red_box", makeBox(glm::vec3(0.3f)), k.red, {1.3f, 0.15f, -1.1f}, yawRotation(20.0f));
+  addCamera(doc, "camera", {-1.0f, 1.35f, 1.2f}, {0.4f, 0.8f, -0.35f}, 0.9f, 0.01f, 20.0f);
+  addPointLight(doc, "light", {-0.3f, 2.1f, 0.3f}, 3.0f);
+  return finish(std::move(doc), "stiff_ball_in_room.gltf",
+                stiffSettings(2, "a 0.45 m mirror ball off the centre of a 3 x 2.4 x 3 m checkered room whose "
+                                 "box is the ball's extras.specula.proxyBox: a cube map from the ball's centre "
+                                 "misplaces the walls; box-projected lookups (--distance-correction box) put "
+                                 "them back, distance impostors nearly so"));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Classification stress
 
@@ -439,6 +469,7 @@ std::vector<BuiltScene> buildStiffScenes() {
   out.push_back(sphereTouchingWall());
   out.push_back(insideSphere());
   out.push_back(closeToCurved());
+  out.push_back(ballInRoom());
   out.push_back(facetedBall());
   out.push_back(bent("stiff_bent_0p1", 0.001f, true,
                      "an almost planar mirror: 2 m square bent into an arc 2 mm deep (0.1% of its size); it "

@@ -46,6 +46,17 @@ void CubeTexture::clear(const float rgba[4]) {
   glClearTexImage(id(), 0, GL_RGBA, GL_FLOAT, rgba);
 }
 
+void CubeTexture::downloadFace(int face, PixelType type, void* dst, std::size_t bytes) const {
+  SPECULA_CHECK(valid() && face >= 0 && face < kCubeFaces);
+  const std::size_t texels = static_cast<std::size_t>(mSize) * static_cast<std::size_t>(mSize);
+  SPECULA_CHECK(bytes >= texels * static_cast<std::size_t>(bytesPerPixel(type)));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  // A cube map's faces are the layers (z) of its image.
+  glGetTextureSubImage(id(), 0, 0, 0, face, mSize, mSize, 1, pixelFormatOf(type), pixelTypeOf(type),
+                       static_cast<GLsizei>(bytes), dst);
+}
+
 void bindCubeTexture(int unit, const CubeTexture& texture) {
   SPECULA_CHECK(texture.valid() && unit >= 0);
   glBindTextureUnit(static_cast<GLuint>(unit), texture.id());

@@ -3,6 +3,7 @@
 // environment maps of curved reflectors (core/render/cube_reflections.h). Free of GL headers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -28,6 +29,9 @@ class CubeTexture {
   void copyFace(int face, const Texture& source);
   // Fills every face with one colour (RGBA float; any colour format).
   void clear(const float rgba[4]);
+  // Reads face `face` (size x size texels, row 0 at the bottom as GL stores it) into `dst`,
+  // which holds at least `bytes` bytes, as `type`. For tests and tools.
+  void downloadFace(int face, PixelType type, void* dst, std::size_t bytes) const;
 
   bool valid() const { return mName.get() != 0; }
   std::uint32_t id() const { return mName.get(); }

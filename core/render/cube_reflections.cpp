@@ -121,6 +121,7 @@ void CubeReflections::release() {
   mPending = 0;
   mGenerations = 0;
   mFacesRendered = 0;
+  mBoxReflectors = 0;
 }
 
 Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
@@ -167,10 +168,27 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
   h.value(settings.maxDepth);
   h.value(settings.culling);
   h.value(settings.maxReflections);
+  h.value(settings.correction);  // the faces look other reflectors' maps up with it
   if (h.h != mStateHash || !same) {
     mStateHash = h.h;
     mPending = settings.maxDepth;
     mGenerations = 0;
+  }
+
+  // Where each map is looked up from, and how (transforms may have changed since last frame).
+  mBoxReflectors = 0;
+  for (Entry& e : mEntries) {
+    const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
+    boundingSphere(scene, reflector, e.env.centre, e.env.radius);
+    e.env.correction = settings.correction;
+    if (settings.correction == EnvCorrection::Box) {
+      if (reflector.proxyBox) {
+        e.env.box = *reflector.proxyBox;
+        ++mBoxReflectors;
+      } else {
+        e.env.correction = EnvCorrection::Distance;
+      }
+    }
   }
 
   if (mPending > 0) {
@@ -183,18 +201,29 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
       ReflectionInput& in = previous[static_cast<std::size_t>(e.object)];
       in.lookup = ReflectionLookup::CubeMap;
       in.cube = &e.maps[static_cast<std::size_t>(e.complete)];
+      in.env = e.env;
     }
     TreeSettings tree;
     tree.width = tree.height = tree.mapWidth = tree.mapHeight = settings.envSize;
     tree.maxDepth = settings.maxDepth - 1;  // the face itself is the first bounce
     tree.culling = settings.culling;
     tree.maxReflections = settings.maxReflections;
-    const glm::vec4 background(scene.background, 1.0f);
+    // Corrected lookups need the distances: alpha = radius / distance, 0 for the background
+    // (infinitely far). Off keeps the paper's maps as they were, alpha 1.
+    const bool distances = settings.correction != EnvCorrection::Off;
+    const glm::vec4 background(scene.background, distances ? 0.0f : 1.0f);
+    // The main view and the stencil and traditional methods write alpha 1 again, however the
+    // loop below ends.
+    struct ResetDistanceOutput {
+      ForwardPass& pass;
+      ~ResetDistanceOutput() { pass.setDistanceOutput(std::nullopt); }
+    } reset{forward};
     for (Entry& e : mEntries) {
-      const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
-      glm::vec3 centre;
-      float radius = 0.0f;
-      boundingSphere(scene, reflector, centre, radius);
+      const glm::vec3 centre = e.env.centre;
+      const float radius = e.env.radius;
+      // Every pass of the faces writes its inverse distance from the centre into alpha.
+      if (distances)
+        forward.setDistanceOutput(EnvLookup{EnvCorrection::Off, centre, std::max(radius, 1e-30f), {}});
       // Inside the bounding sphere only the reflector itself could be seen (hidden anyway).
       const float znear = std::max(0.01f * radius, 1e-30f);
       const int building = e.complete == 0 ? 1 : 0;
@@ -225,6 +254,7 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
     ReflectionInput& in = mInputs[static_cast<std::size_t>(e.object)];
     in.lookup = ReflectionLookup::CubeMap;
     in.cube = &e.maps[static_cast<std::size_t>(e.complete)];
+    in.env = e.env;
   }
   return Ok{};
 }

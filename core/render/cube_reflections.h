@@ -2,7 +2,8 @@
 // curved reflector gets a cube map rendered from its bounding-sphere centre before the main
 // view, with the reflector itself hidden and planar reflections traced inside every face
 // (PlanarTracer, depth - 1 levels); it is then drawn looking its cube map up in the mirror
-// direction. Maps are double-buffered: a curved reflector seen in another's map shows its last
+// direction, or along a corrected direction (distance impostors: each texel's alpha holds the
+// inverse distance of what it shows, relative to the bounding radius; or a proxy box). Maps are double-buffered: a curved reflector seen in another's map shows its last
 // complete map, so interreflections build up one bounce per frame. A static scene stops
 // regenerating once they have settled (core/render/README.md, "Curved reflectors").
 // Depends on core/render and core/gl; includes no GL header.
@@ -29,6 +30,9 @@ struct CubeSettings {
   int maxDepth = 2;   // the frame's reflection depth; 0 = no curved reflections
   bool culling = true;
   int maxReflections = 4096;  // per face tree
+  // How the maps are looked up (ForwardPass EnvLookup); Box falls back to Distance for a
+  // reflector without a proxy box. When not Off, the maps store inverse distances in alpha.
+  EnvCorrection correction = EnvCorrection::Off;
 };
 
 class CubeReflections {
@@ -47,6 +51,7 @@ class CubeReflections {
   const std::vector<ReflectionInput>& inputs() const { return mInputs; }
 
   int reflectors() const { return static_cast<int>(mEntries.size()); }
+  int boxReflectors() const { return mBoxReflectors; }  // looked up through their proxy box
   int facesRendered() const { return mFacesRendered; }  // by the last update()
   int generations() const { return mGenerations; }      // since the last change
   // Two cube maps per curved reflector plus the face target and the face tracer's maps.
@@ -58,6 +63,7 @@ class CubeReflections {
     int object = -1;
     std::array<gl::CubeTexture, 2> maps;
     int complete = -1;  // index into maps of the last complete map; -1 = none yet
+    EnvLookup env;      // centre, radius and correction of its lookups
   };
   std::vector<Entry> mEntries;
   PlanarTracer mFaceTracer;
@@ -68,6 +74,7 @@ class CubeReflections {
   int mPending = 0;  // generations still to render before the maps have settled
   int mGenerations = 0;
   int mFacesRendered = 0;
+  int mBoxReflectors = 0;
 };
 
 // The view of cube face `face` (GL order +X, -X, +Y, -Y, +Z, -Z) from `centre`: 90 degrees,

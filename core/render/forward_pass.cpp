@@ -146,11 +146,122 @@ vec3 diffuseLighting(vec3 x, vec3 n) {
   return d;
 }
 
+// ---- Environment lookups of curved reflectors (core/SHADING.md "Corrected environment
+// lookups"). envFetch is the one place that reads the map for a direction from its centre.
+uniform int uEnvCorrection;  // 0 off (the mirror direction), 1 distance impostor, 2 proxy box
+uniform vec4 uEnvCentre;     // xyz: the map's centre (world); w: its reflector's bounding radius
+uniform vec3 uEnvBoxMin;     // the proxy box (world), for 2
+uniform vec3 uEnvBoxMax;
+// Face rendering: w > 0 writes alpha = w / |x - xyz|, the relative inverse distance that
+// distance impostors store (0 = the background, infinitely far); w = 0 writes alpha 1.
+uniform vec4 uDistanceOutput;
+
+// The alpha written for a surface point x (clamped: fp16 maps, and nothing nearer than the
+// faces' near plane at 1/100 radius is drawn anyway).
+float outputAlpha(vec3 x) {
+  if (!(uDistanceOutput.w > 0.0)) return 1.0;
+  return min(uDistanceOutput.w / max(length(x - uDistanceOutput.xyz), 1e-30), 1e4);
+}
+
+// The map's texel for a direction from its centre: rgb radiance, a = radius / distance.
+vec4 envFetch(vec3 dirFromCentre) { return texture(uReflectionCube, dirFromCentre); }
+
+// Distance impostors (Szirmay-Kalos et al. 2005). The mirror ray is p(t) = xr + t r, xr the
+// shaded point relative to the centre in units of the radius. Its points are parametrised by
+// s in [0, 1] with t = L s / (1 - s), L = |xr|: then 1 / |p| falls linearly in s along a radial
+// ray, so the gap g(s) = 1 / |p| - stored(p / |p|) is nearly linear and the secant converges
+// fast. g > 0 in front of the stored surface, g < 0 behind it; s = 1 is the direction r at
+// infinity, where g = -stored(r). Returns the direction from the centre to the hit.
+const int ENV_LINEAR_STEPS = 12;
+const int ENV_SECANT_STEPS = 6;
+
+float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir) {
+  if (s >= 1.0) {
+    dir = r;
+    return -envFetch(r).a;
+  }
+  vec3 p = xr + r * (l * s / (1.0 - s));
+  float len = length(p);
+  if (len < 1e-6) {  // through the centre: no direction of its own, and nothing is that close
+    dir = r;
+    return 1.0;
+  }
+  dir = p / len;
+  return 1.0 / len - envFetch(dir).a;
+}
+
+vec3 distanceCorrectedDirection(vec3 x, vec3 r) {
+  float radius = max(uEnvCentre.w, 1e-30);
+  vec3 xr = (x - uEnvCentre.xyz) / radius;
+  float l = length(xr);
+  if (!(l > 1e-4)) return r;  // at the centre the map is exact
+  vec3 dir0 = xr / l;
+  float g0 = 1.0 / l - envFetch(dir0).a;
+  if (!(g0 > 0.0)) return dir0;  // x itself is at or behind the stored surface: the hit is x
+  // Linear search for the first sample behind the stored surface...
+  float a = 0.0, ga = g0, b = 1.0, gb = 0.0;
+  vec3 dir = r;
+  bool found = false;
+  for (int i = 1; i <= ENV_LINEAR_STEPS && !found; ++i) {
+    float s = float(i) / float(ENV_LINEAR_STEPS);
+    float g = envGap(xr, r, l, s, dir);
+    if (g < 0.0) {
+      b = s;
+      gb = g;
+      found = true;
+    } else {
+      a = s;
+      ga = g;
+    }
+  }
+  if (!found) return r;  // nothing stored along the ray (the background): at infinity
+  // ...then false position (Illinois) on the bracket a (in front) .. b (behind).
+  int side = 0;
+  for (int k = 0; k < ENV_SECANT_STEPS; ++k) {
+    float s = (ga * b - gb * a) / (ga - gb);  // ga > 0 > gb: a finite point inside [a, b]
+    float g = envGap(xr, r, l, s, dir);
+    if (g < 0.0) {
+      b = s;
+      gb = g;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = s;
+      ga = g;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir);
+  return dir;
+}
+
+// Box projection: where the ray leaves the proxy box, seen from the centre. A ray that
+// leaves it behind x (x outside the box, looking away) keeps its own direction.
+vec3 boxCorrectedDirection(vec3 x, vec3 r) {
+  float tExit = 3.4e38;
+  for (int i = 0; i < 3; ++i) {
+    if (abs(r[i]) < 1e-12) continue;  // parallel to this slab: it never leaves through it
+    float t1 = (uEnvBoxMin[i] - x[i]) / r[i];
+    float t2 = (uEnvBoxMax[i] - x[i]) / r[i];
+    tExit = min(tExit, max(t1, t2));
+  }
+  if (!(tExit > 0.0) || tExit >= 3.4e38) return r;
+  vec3 d = x + tExit * r - uEnvCentre.xyz;
+  float len = length(d);
+  return len > 1e-6 * max(uEnvCentre.w, 1e-30) ? d / len : r;
+}
+
+vec3 envDirection(vec3 x, vec3 r) {
+  if (uEnvCorrection == 1) return distanceCorrectedDirection(x, r);
+  if (uEnvCorrection == 2) return boxCorrectedDirection(x, r);
+  return r;
+}
+
 // R: radiance arriving along the mirror direction, from the reflection map of this recursion
-// level. At the recursion limit (and for curved reflectors, until issue #7) it is 0, so a
-// perfect mirror shows black there.
+// level. At the recursion limit it is 0, so a perfect mirror shows black there.
 vec3 reflectedRadiance(vec3 x, vec3 n) {
-  if (uReflection == 3) return texture(uReflectionCube, reflect(normalize(x - uEye), n)).rgb;
+  if (uReflection == 3) return envFetch(envDirection(x, reflect(normalize(x - uEye), n))).rgb;
   if (uReflection == 1) return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
   if (uReflection == 2) return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel).rgb;
   return vec3(0.0);
@@ -162,7 +273,7 @@ void main() {
     a *= texture(uBaseColorTexture, textureUv(uBaseColorTexCoord, uBaseColorUvTransform));
   }
   if (uUnlit) {
-    outColor = vec4(a.rgb, 1.0);
+    outColor = vec4(a.rgb, outputAlpha(vWorldPosition));
 #ifdef COMPOSE
     outFactor = vec4(0.0);
 #endif
@@ -180,7 +291,7 @@ void main() {
   outColor = vec4(base, 1.0);
   outFactor = vec4(uReflectivity * uTint * a.rgb, 0.0);
 #else
-  outColor = vec4(base + uReflectivity * uTint * a.rgb * reflectedRadiance(x, n), 1.0);
+  outColor = vec4(base + uReflectivity * uTint * a.rgb * reflectedRadiance(x, n), outputAlpha(x));
 #endif
 }
 )glsl";
@@ -236,6 +347,11 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   loc.tint = p.uniformLocation("uTint");
   loc.reflection = p.uniformLocation("uReflection");
   loc.reflectionTexel = p.uniformLocation("uReflectionTexel");
+  loc.envCorrection = p.uniformLocation("uEnvCorrection");
+  loc.envCentre = p.uniformLocation("uEnvCentre");
+  loc.envBoxMin = p.uniformLocation("uEnvBoxMin");
+  loc.envBoxMax = p.uniformLocation("uEnvBoxMax");
+  loc.distanceOutput = p.uniformLocation("uDistanceOutput");
   gl::SamplerDesc mapSampler;  // linear, clamped: a scaled lookup never wraps around the map
   mapSampler.wrapS = gl::WrapMode::ClampToEdge;
   mapSampler.wrapT = gl::WrapMode::ClampToEdge;
@@ -262,6 +378,9 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   p.set(mLoc.eye, view.eye);
   p.set(mLoc.lightCount, gpu.lightCount());
   p.set(mLoc.ambient, scene.ambient);
+  const bool distance = mDistanceOutput.has_value() && mOutput == Output::Radiance;
+  p.set(mLoc.distanceOutput, distance ? glm::vec4(mDistanceOutput->centre, mDistanceOutput->radius)
+                                      : glm::vec4(0.0f));
 
   gl::useProgram(p);
   gl::bindVertexArray(gpu.vertexArray());
@@ -283,6 +402,16 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   mApplied = state;
   mMirrored = view.mirrored;
   mBegun = true;
+}
+
+void ForwardPass::setEnvLookup(const EnvLookup& env) const {
+  const int correction = env.correction == EnvCorrection::Distance ? 1
+                         : env.correction == EnvCorrection::Box    ? 2
+                                                                   : 0;
+  mProgram.set(mLoc.envCorrection, correction);
+  mProgram.set(mLoc.envCentre, glm::vec4(env.centre, env.radius));
+  mProgram.set(mLoc.envBoxMin, env.box.min);
+  mProgram.set(mLoc.envBoxMax, env.box.max);
 }
 
 bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_t index,
@@ -334,6 +463,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
     if (reflection.cube != nullptr) {
       lookup = 3;
       gl::bindCubeTexture(kCubeUnit, *reflection.cube);
+      setEnvLookup(reflection.env);
     }
   } else if (reflection.map != nullptr && reflection.lookup != ReflectionLookup::None) {
     lookup = reflection.lookup == ReflectionLookup::TexelFetch ? 1 : 2;

@@ -15,6 +15,7 @@
 #include "core/gl/program.h"
 #include "core/gl/texture.h"
 #include "core/render/gpu_scene.h"
+#include "core/render/render_settings.h"
 #include "core/scene/scene.h"
 
 namespace specula {
@@ -40,8 +41,20 @@ enum class ReflectionLookup {
   CubeMap,     // R = the cube map in the mirror direction reflect(-v, n), n the shading normal
 };
 
+// How a CubeMap lookup turns the mirror ray x + t r into a direction from the map's centre
+// (core/SHADING.md "Corrected environment lookups"). Off: r itself (the paper's lookup).
+// Distance: the ray is marched against the distances stored in the map's alpha (distance
+// impostors). Box: the ray's exit point from `box`, seen from the centre (parallax-corrected).
+struct EnvLookup {
+  EnvCorrection correction = EnvCorrection::Off;
+  glm::vec3 centre{0.0f};  // world position the map was rendered from
+  float radius = 1.0f;     // the reflector's bounding radius: the unit of the stored distances
+  Aabb box;                // world space, for Box
+};
+
 struct ReflectionInput {
   ReflectionLookup lookup = ReflectionLookup::None;
+  EnvLookup env;                     // CubeMap lookups
   const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted
   const gl::CubeTexture* cube = nullptr;  // CubeMap lookups (instead of `map`)
   glm::ivec2 targetSize{1, 1};       // pixels of the bound target (Scaled lookups)
@@ -84,7 +97,14 @@ class ForwardPass {
 
   Output output() const { return mOutput; }
 
+  // While set, every pass writes alpha = radius / |x - centre| (the stored inverse distance
+  // of a distance impostor, 0 = infinitely far) instead of 1; for rendering cube map faces.
+  // Persists across begin() calls until reset. Compose passes ignore it.
+  void setDistanceOutput(std::optional<EnvLookup> from) { mDistanceOutput = from; }
+
  private:
+  void setEnvLookup(const EnvLookup& env) const;  // the uEnv* uniforms of a CubeMap lookup
+
   gl::Program mProgram;
   gl::Sampler mMapSampler;
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
@@ -96,7 +116,9 @@ class ForwardPass {
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
     int reflection, reflectionTexel;
+    int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput;
   } mLoc{};
+  std::optional<EnvLookup> mDistanceOutput;
   // Between begin() and the next begin():
   gl::PipelineState mApplied;
   bool mMirrored = false;

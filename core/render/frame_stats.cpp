@@ -198,7 +198,11 @@ std::string formatStatsText(const FrameStats& stats) {
                   toString(stats.curved), stats.curvedReflectors, stats.envSize, stats.envSize,
                   stats.cubeFacesRendered, stats.cubeGenerations, stats.cubeGpuMs);
     out << line << "            cube memory " << stats.cubeBytes << " bytes ("
-        << bytesText(static_cast<double>(stats.cubeBytes)) << ")\n";
+        << bytesText(static_cast<double>(stats.cubeBytes)) << "), lookup "
+        << toString(stats.envCorrection);
+    if (stats.envCorrection == EnvCorrection::Box)
+      out << " (" << stats.proxyBoxReflectors << " with a proxy box, the others distance)";
+    out << "\n";
   }
   std::snprintf(line, sizeof line, "time        gpu %.3f ms, tree %.3f ms, cpu %.3f ms\n",
                 stats.gpuMs, stats.treeMs, stats.cpuMs);
@@ -231,6 +235,8 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["cubeGenerations"] = stats.cubeGenerations;
   j["cubeBytes"] = stats.cubeBytes;
   j["cubeGpuMs"] = stats.cubeGpuMs;
+  j["envCorrection"] = toString(stats.envCorrection);
+  j["proxyBoxReflectors"] = stats.proxyBoxReflectors;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
   j["cpuMs"] = stats.cpuMs;

@@ -63,6 +63,8 @@ struct FrameStats {
   // planar maps used inside faces; not part of textureBytes.
   std::size_t cubeBytes = 0;
   double cubeGpuMs = 0.0;                  // GPU time generating cube faces this frame
+  EnvCorrection envCorrection = EnvCorrection::Off;  // how the cube maps were looked up
+  int proxyBoxReflectors = 0;  // Box: reflectors with a proxy box (the others use Distance)
   double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded

@@ -118,7 +118,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     cubeStart = mTimeline.mark();
     status = mCubes.update(scene, *mGpu, mForward, mTimeline,
                            CubeSettings{settings.envSize, depth, settings.culling,
-                                        settings.maxReflections});
+                                        settings.maxReflections, settings.envCorrection});
     if (!status) return status;
     cubeEnd = mTimeline.mark();
     ctx.curved = &mCubes.inputs();
@@ -156,6 +156,8 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     stats.cubeGenerations = mCubes.generations();
     stats.cubeBytes = mCubes.bytes();
     stats.cubeGpuMs = mTimeline.milliseconds(cubeStart, cubeEnd);
+    stats.envCorrection = settings.envCorrection;
+    stats.proxyBoxReflectors = mCubes.boxReflectors();
   }
   stats.treeMs = treeMs;
   stats.cpuMs = millisecondsSince(frameStart);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 
 #include "core/scene/gltf_images.h"
 
@@ -31,6 +32,41 @@ bool readColor(const tinygltf::Value& v, glm::vec3& out) {
     out[i] = f(c.GetNumberAsDouble());
   }
   return true;
+}
+
+// [x, y, z] with 3 finite numbers.
+bool readPoint(const tinygltf::Value& v, glm::vec3& out) {
+  if (!v.IsArray() || v.ArrayLen() != 3) return false;
+  for (int i = 0; i < 3; ++i) {
+    const tinygltf::Value& c = v.Get(i);
+    if (!finiteNumber(c)) return false;
+    out[i] = f(c.GetNumberAsDouble());
+  }
+  return std::isfinite(out.x) && std::isfinite(out.y) && std::isfinite(out.z);
+}
+
+// extras.specula.proxyBox = {"min": [x, y, z], "max": [x, y, z]}, min < max on every axis.
+Status readProxyBox(const tinygltf::Value& v, const std::string& name, Aabb& out) {
+  if (!v.IsObject()) return makeError(name + ": expected {\"min\": [x, y, z], \"max\": [x, y, z]}");
+  for (const std::string& key : v.Keys()) {
+    if (key != "min" && key != "max")
+      return makeError(name + ": unknown key " + quote(key) + " (expected 'min' and 'max')");
+  }
+  for (const char* key : {"min", "max"}) {
+    glm::vec3& p = std::string(key) == "min" ? out.min : out.max;
+    if (!v.Has(key)) return makeError(name + ": missing " + quote(key));
+    if (!readPoint(v.Get(key), p))
+      return makeError(name + "." + key + ": expected [x, y, z] with 3 finite numbers");
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!(out.min[i] < out.max[i])) {
+      std::ostringstream what;
+      what << name << ": min must be less than max on every axis (" << "xyz"[i] << ": "
+           << out.min[i] << " >= " << out.max[i] << ")";
+      return makeError(what.str());
+    }
+  }
+  return Ok{};
 }
 
 // The parts of a glTF scene that Specula draws: the roots and everything below them.
@@ -267,6 +303,10 @@ Result<Material> convertMaterial(const tinygltf::Model& model, std::size_t index
   }
   if (auto s = parseReflectorOverride(m.extras, name + ".extras", out.override_, diag); !s)
     return s.error();
+  if (out.override_.proxyBox) {  // world units: only a node places it
+    diag.warn(name + ".extras.specula.proxyBox", "is read from node extras only; ignored");
+    out.override_.proxyBox.reset();
+  }
   return out;
 }
 
@@ -626,6 +666,10 @@ Status parseReflectorOverride(const tinygltf::Value& extras, const std::string& 
       glm::vec3 c(0.0f);
       if (!readColor(v, c)) return makeError(name + ": expected [r, g, b] with 3 numbers >= 0");
       out.tint = c;
+    } else if (key == "proxyBox") {
+      Aabb box;
+      if (Status st = readProxyBox(v, name, box); !st) return st;
+      out.proxyBox = box;
     } else {
       diag.warn(base, "ignoring unknown key " + quote(key));
     }

@@ -89,6 +89,7 @@ ReflectorOverride nodeOverride(const Scene& scene, int node) {
     if (!merged.reflectivity) merged.reflectivity = o.reflectivity;
     if (!merged.roughness) merged.roughness = o.roughness;
     if (!merged.tint) merged.tint = o.tint;
+    if (!merged.proxyBox) merged.proxyBox = o.proxyBox;
   }
   return merged;
 }
@@ -97,6 +98,7 @@ void classify(const Scene& scene, Object& object) {
   const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
   const Material& material = scene.materialOf(mesh);
   const ReflectorOverride byNode = nodeOverride(scene, object.node);
+  object.proxyBox = byNode.proxyBox;
 
   Material effective = material;
   if (byNode.reflector) effective.override_.reflector = byNode.reflector;

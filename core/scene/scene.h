@@ -60,6 +60,12 @@ struct TextureRef {
 enum class ReflectorClass { None, Planar, Curved };
 const char* toString(ReflectorClass c);
 
+// An axis-aligned box in world space, min < max on every axis.
+struct Aabb {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+};
+
 // What the user may force through {"specula": {...}} in a material's or node's extras.
 // Every field is optional; a node's override wins over its material's.
 struct ReflectorOverride {
@@ -67,6 +73,9 @@ struct ReflectorOverride {
   std::optional<float> reflectivity;        // 0..1
   std::optional<float> roughness;           // 0..1
   std::optional<glm::vec3> tint;            // linear RGB
+  // A curved reflector's proxy box for box-projected environment lookups (world units; node
+  // extras only: a material's is ignored with a warning). See core/render/README.md.
+  std::optional<Aabb> proxyBox;
 };
 
 struct Material {
@@ -219,6 +228,8 @@ struct Object {
   // The plane in the mesh's local space, kept so that setTime() can move it with the node.
   glm::vec3 localPlanePoint{0.0f};
   glm::vec3 localPlaneNormal{0.0f, 1.0f, 0.0f};
+  // The nearest proxy box of the node and its ancestors (extras.specula.proxyBox), world space.
+  std::optional<Aabb> proxyBox;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -128,6 +128,7 @@ TEST(SceneGenerator, StiffSuiteCountsAreWhatEachSceneIsAbout) {
       {"stiff_corridor.gltf", {2, 0}},           {"stiff_faceted_ball.gltf", {100, 0}},
       {"stiff_bent_0p1.gltf", {1, 0}},           {"stiff_bent_5.gltf", {0, 1}},
       {"stiff_degenerate_triangles.gltf", {1, 0}}, {"stiff_inside_sphere.gltf", {0, 1}},
+      {"stiff_ball_in_room.gltf", {0, 1}},
       {"stiff_no_reflectors.gltf", {0, 0}},      {"stiff_reflectors_outside_view.gltf", {2, 1}},
   };
   for (const auto& [name, counts] : expected) {

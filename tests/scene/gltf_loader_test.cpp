@@ -1063,6 +1063,57 @@ TEST(GltfExtras, BadTypesAreErrors) {
   EXPECT_CONTAINS(errorOf(g.write()), "nodes[0].extras.specula.tint: expected [r, g, b]");
 }
 
+TEST(GltfExtras, ProxyBoxOnANodeReachesItsObject) {
+  Gltf g;
+  g.triangle();
+  g.j["nodes"][0]["extras"] = {
+      {"specula", {{"reflector", "curved"}, {"proxyBox", {{"min", {-1, -2, -3}}, {"max", {1, 2, 3.5}}}}}}};
+  // A material's box is ignored: world units mean nothing for a material shared by nodes.
+  g.j["materials"] = {{{"extras", {{"specula", {{"proxyBox", {{"min", {0, 0, 0}}, {"max", {1, 1, 1}}}}}}}}}};
+  g.j["meshes"][0]["primitives"][0]["material"] = 0;
+  Warnings warnings;
+  Scene s = load(g.write());
+  ASSERT_TRUE(s.nodes[0].override_.proxyBox.has_value());
+  ASSERT_EQ(s.objects.size(), 1u);
+  ASSERT_TRUE(s.objects[0].proxyBox.has_value());
+  EXPECT_EQ(s.objects[0].proxyBox->min, glm::vec3(-1, -2, -3));
+  EXPECT_EQ(s.objects[0].proxyBox->max, glm::vec3(1, 2, 3.5f));
+  EXPECT_FALSE(s.materials[0].override_.proxyBox.has_value());
+  EXPECT_TRUE(warnings.contains("materials[0].extras.specula.proxyBox: is read from node extras only"));
+
+  g.j["nodes"][0]["extras"]["specula"].erase("proxyBox");
+  s = load(g.write());
+  EXPECT_FALSE(s.objects[0].proxyBox.has_value());
+}
+
+TEST(GltfExtras, BadProxyBoxesAreErrors) {
+  struct Case {
+    json box;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"room", "nodes[0].extras.specula.proxyBox: expected {\"min\": [x, y, z], \"max\": [x, y, z]}"},
+      {{{"min", {0, 0, 0}}}, "nodes[0].extras.specula.proxyBox: missing 'max'"},
+      {{{"min", {0, 0}}, {"max", {1, 1, 1}}},
+       "nodes[0].extras.specula.proxyBox.min: expected [x, y, z] with 3 finite numbers"},
+      {{{"min", {0, 0, 0}}, {"max", {1, "1", 1}}},
+       "nodes[0].extras.specula.proxyBox.max: expected [x, y, z] with 3 finite numbers"},
+      {{{"min", {0, 0, 0}}, {"max", {1, 0, 1}}},
+       "nodes[0].extras.specula.proxyBox: min must be less than max on every axis (y: 0 >= 0)"},
+      {{{"min", {0, 0, 2.5}}, {"max", {1, 1, 1}}},
+       "nodes[0].extras.specula.proxyBox: min must be less than max on every axis (z: 2.5 >= 1)"},
+      {{{"min", {0, 0, 0}}, {"max", {1, 1, 1}}, {"centre", {0, 0, 0}}},
+       "nodes[0].extras.specula.proxyBox: unknown key 'centre' (expected 'min' and 'max')"},
+  };
+  for (const Case& c : cases) {
+    Gltf g;
+    g.triangle();
+    g.j["nodes"][0]["extras"] = {{"specula", {{"proxyBox", c.box}}}};
+    const std::string path = g.write();
+    EXPECT_EQ(errorOf(path), path + ": " + c.expected);
+  }
+}
+
 TEST(GltfExtras, SceneSettings) {
   Gltf g;
   g.triangle();

@@ -1,0 +1,270 @@
+// Corrected environment lookups of curved reflectors (issue 7, "beyond the paper"): distance
+// impostors and box-projected lookups against the reference ray tracer on the reflective
+// pixels, the inverse distances stored in the maps' alpha (only when correcting), alpha 1 in
+// the main view, the statistics, and no NaN where rays point inwards (camera inside a mirror
+// sphere), graze or start behind the stored surface.
+//
+// Sections: helpers · accuracy · what the maps store · robustness.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/metrics/metrics.h"
+#include "core/render/cube_reflections.h"
+#include "core/render/forward_pass.h"
+#include "core/render/frame_stats.h"
+#include "core/render/gpu_scene.h"
+#include "core/render/gpu_timeline.h"
+#include "core/render/scene_renderer.h"
+#include "core/scene/gltf_loader.h"
+#include "tests/support/gl_test_context.h"
+#include "tests/support/reflective_psnr.h"
+#include "tests/support/scene_builder.h"
+
+namespace specula {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+constexpr int kWidth = 160;
+constexpr int kHeight = 120;
+
+RenderSettings settingsFor(EnvCorrection correction, int depth, int envSize = 256) {
+  RenderSettings s;
+  s.width = kWidth;
+  s.height = kHeight;
+  s.maxDepth = depth;
+  s.curved = CurvedMethod::ViewIndependent;
+  s.envSize = envSize;
+  s.envCorrection = correction;
+  return s;
+}
+
+Scene loadAsset(const std::string& name) {
+  auto loaded = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + name + ".gltf");
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  return loaded.ok() ? std::move(loaded).value() : Scene{};
+}
+
+// The image after `frames` frames (depth generations settle the interreflections).
+Image renderFrames(SceneRenderer& renderer, const Scene& scene, const View& view,
+                   const RenderSettings& settings, int frames) {
+  Image last;
+  for (int i = 0; i < frames; ++i) {
+    auto image = renderer.render(scene, view, settings);
+    EXPECT_TRUE(image.ok()) << image.error().message;
+    if (!image.ok()) return {};
+    last = std::move(image).value();
+  }
+  return last;
+}
+
+std::size_t nonFinitePixels(const Image& im) {
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < im.pixelCount(); ++i) {
+    const glm::vec4& p = im.data()[i];
+    bad += !(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a));
+  }
+  return bad;
+}
+
+struct Psnrs {
+  double off = 0.0, distance = 0.0, box = 0.0;
+};
+
+// Reflective-pixel PSNR of the three lookups on a committed scene, at its default depth.
+Psnrs measure(const std::string& name, double floor) {
+  const Scene scene = loadAsset(name);
+  auto renderer = SceneRenderer::create(scene);
+  EXPECT_TRUE(renderer.ok()) << renderer.error().message;
+  if (!renderer.ok()) return {};
+  const View view = scene.cameraView(0);
+  const int depth = scene.defaultDepth;
+  const test::ReferenceImages ref = test::renderReference(scene, view, kWidth, kHeight, depth);
+  Psnrs p;
+  const auto run = [&](EnvCorrection c) {
+    const Image im = renderFrames(**renderer, scene, view, settingsFor(c, depth), depth + 1);
+    return test::reflectivePsnr(im, ref, name + "_" + toString(c), floor);
+  };
+  p.off = run(EnvCorrection::Off);
+  p.distance = run(EnvCorrection::Distance);
+  p.box = run(EnvCorrection::Box);
+  return p;
+}
+
+class EnvCorrectionGlTest : public test::GlTest {};
+
+// ---------------------------------------------------------------------------------------------
+// Accuracy
+
+// The paper's admitted failure case: objects 1 mm from a 0.15 m mirror ball. A map from the
+// ball's centre shows them displaced; marching the ray against the stored distances puts
+// their reflections back against the objects.
+TEST_F(EnvCorrectionGlTest, DistanceImpostorsGainOver4dBOnAnObjectCloseToABall) {
+  const Psnrs p = measure("stiff_close_to_curved", 0.0);
+  EXPECT_GE(p.distance, p.off + 4.0) << "off " << p.off << " dB, distance " << p.distance << " dB";
+  // No proxy box in this scene: Box falls back to distance impostors.
+  EXPECT_EQ(p.box, p.distance);
+}
+
+// A ball off the centre of a box-shaped room whose box is its proxy: box projection is exact
+// for the walls, distance impostors nearly so; both beat the plain lookup.
+TEST_F(EnvCorrectionGlTest, BoxProjectionBeatsThePlainLookupInARoom) {
+  const Psnrs p = measure("stiff_ball_in_room", 0.0);
+  EXPECT_GE(p.box, p.off + 4.0) << "off " << p.off << " dB, box " << p.box << " dB";
+  EXPECT_GE(p.distance, p.off + 2.0) << "off " << p.off << " dB, distance " << p.distance << " dB";
+}
+
+TEST_F(EnvCorrectionGlTest, StatsSayWhichLookupWasUsed) {
+  const Scene scene = loadAsset("stiff_ball_in_room");
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  ASSERT_TRUE((*renderer)->render(scene, scene.cameraView(0), settingsFor(EnvCorrection::Box, 2, 32)).ok());
+  const FrameStats& stats = (*renderer)->lastStats();
+  EXPECT_EQ(stats.envCorrection, EnvCorrection::Box);
+  EXPECT_EQ(stats.proxyBoxReflectors, 1);
+  const std::string text = formatStatsText(stats);
+  EXPECT_NE(text.find("lookup box (1 with a proxy box, the others distance)"), std::string::npos) << text;
+  const std::string json = formatStatsJson(stats);
+  EXPECT_NE(json.find("\"envCorrection\": \"box\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"proxyBoxReflectors\": 1"), std::string::npos) << json;
+
+  ASSERT_TRUE((*renderer)->render(scene, scene.cameraView(0), settingsFor(EnvCorrection::Off, 2, 32)).ok());
+  EXPECT_NE(formatStatsText((*renderer)->lastStats()).find("lookup off\n"), std::string::npos);
+  EXPECT_EQ((*renderer)->lastStats().proxyBoxReflectors, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// What the maps store
+
+// Alpha of every texel of face `face` of the map of scene.objects[object].
+std::vector<float> faceAlpha(const CubeReflections& cubes, std::size_t object, int face) {
+  const gl::CubeTexture* cube = cubes.inputs()[object].cube;
+  EXPECT_NE(cube, nullptr);
+  if (cube == nullptr) return {};
+  std::vector<glm::vec4> texels(static_cast<std::size_t>(cube->size() * cube->size()));
+  cube->downloadFace(face, gl::PixelType::RGBA32F, texels.data(), texels.size() * sizeof(glm::vec4));
+  std::vector<float> alpha;
+  for (const glm::vec4& t : texels) alpha.push_back(t.a);
+  return alpha;
+}
+
+// A mirror ball (r 0.5: bounding radius 0.5 sqrt 3, its box's half diagonal) at the centre of
+// an inward sphere of radius 10 open at the top (+Y), with the background beyond: the map's
+// alpha is radius / distance = 0.0866 towards the sphere and 0 (infinitely far) towards the
+// background when correcting, and 1 everywhere with Off, the paper's maps as they were.
+TEST_F(EnvCorrectionGlTest, MapsStoreInverseDistancesOnlyWhenCorrecting) {
+  Scene s;
+  s.background = glm::vec3(0.3f, 0.5f, 0.8f);
+  s.ambient = glm::vec3(0.1f);
+  const int mirror = test::addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  const int wall = test::addMaterial(s, glm::vec3(0.6f));
+  test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 32, 64);
+  // A closed inward sphere, then the -Y face of the map looks at its bottom while +Y looks at
+  // a hole: remove the triangles above y = 5.
+  test::addSphere(s, {0, 0, 0}, 10.0f, wall, 64, 128, true);
+  Mesh& sky = s.meshes.back();
+  std::vector<std::uint32_t> kept;
+  for (std::size_t t = 0; t + 2 < sky.indices.size(); t += 3) {
+    bool high = true;
+    for (std::size_t k = 0; k < 3; ++k) high = high && sky.positions[sky.indices[t + k]].y > 5.0f;
+    if (!high) kept.insert(kept.end(), sky.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                           sky.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+  }
+  sky.indices = kept;
+  test::addCamera(s, {0.3f, 0.4f, 2.2f}, {0, 0, 0}, 0.6f, 0.01f);
+  test::addDirectionalLight(s, {-0.3f, -1.0f, -0.4f}, 2.0f);
+  test::finish(s);
+  ASSERT_EQ(s.objects[0].reflector, ReflectorClass::Curved);
+
+  auto gpu = GpuScene::create(s);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  auto forward = ForwardPass::create();
+  ASSERT_TRUE(forward.ok()) << forward.error().message;
+  GpuTimeline timeline;
+  (*gpu)->updateLights(s.placedLights());
+  CubeReflections cubes;
+  constexpr int kEnv = 16;
+  const float radius = 0.5f * std::sqrt(3.0f);
+  for (EnvCorrection c : {EnvCorrection::Distance, EnvCorrection::Off}) {
+    SCOPED_TRACE(toString(c));
+    timeline.beginFrame();
+    CubeSettings settings{kEnv, 1, true, 4096, c};
+    ASSERT_TRUE(cubes.update(s, **gpu, *forward, timeline, settings).ok());
+    const std::vector<float> side = faceAlpha(cubes, 0, 0);   // +X: the sphere at 10 m
+    const std::vector<float> bottom = faceAlpha(cubes, 0, 3); // -Y: its bottom
+    const std::vector<float> top = faceAlpha(cubes, 0, 2);    // +Y: the hole, the background
+    ASSERT_EQ(side.size(), static_cast<std::size_t>(kEnv * kEnv));
+    const std::size_t centre = static_cast<std::size_t>(kEnv / 2 * kEnv + kEnv / 2);
+    if (c == EnvCorrection::Off) {
+      for (const auto* face : {&side, &bottom, &top})
+        for (float a : *face) ASSERT_EQ(a, 1.0f);
+      continue;
+    }
+    // fp16 and the tessellated sphere (64 x 128 facets): within 0.5%.
+    EXPECT_NEAR(side[centre], radius / 10.0f, 0.005f * radius / 10.0f);
+    EXPECT_NEAR(bottom[centre], radius / 10.0f, 0.005f * radius / 10.0f);
+    EXPECT_EQ(top[centre], 0.0f);
+  }
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+// The main view writes alpha 1 although the cube faces wrote distances.
+TEST_F(EnvCorrectionGlTest, MainViewAlphaStaysOne) {
+  const Scene scene = loadAsset("stiff_close_to_curved");
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  for (EnvCorrection c : {EnvCorrection::Off, EnvCorrection::Distance, EnvCorrection::Box}) {
+    const Image im = renderFrames(**renderer, scene, scene.cameraView(0), settingsFor(c, 2, 32), 2);
+    std::size_t notOne = 0;
+    for (std::size_t i = 0; i < im.pixelCount(); ++i) notOne += im.data()[i].a != 1.0f;
+    EXPECT_EQ(notOne, 0u) << toString(c);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Robustness
+
+// Inside a mirror sphere every mirror ray points inwards, past the centre; the ball that
+// touches a wall and the objects 1 mm from a ball give grazing and behind-the-surface starts.
+TEST_F(EnvCorrectionGlTest, NoNanWithRaysInwardsGrazingOrStartingBehindTheStoredSurface) {
+  for (const char* name : {"stiff_inside_sphere", "stiff_sphere_touching_wall",
+                           "stiff_close_to_curved", "stiff_scale_1mm", "stiff_scale_10km"}) {
+    SCOPED_TRACE(name);
+    Scene scene = loadAsset(name);
+    auto renderer = SceneRenderer::create(scene);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    for (EnvCorrection c : {EnvCorrection::Distance, EnvCorrection::Box}) {
+      RenderSettings settings = settingsFor(c, 2, 32);
+      settings.width = 64;
+      settings.height = 48;
+      const Image im = renderFrames(**renderer, scene, scene.cameraView(0), settings, 2);
+      EXPECT_EQ(nonFinitePixels(im), 0u) << toString(c);
+    }
+    EXPECT_EQ(newGlErrors(), 0u);
+  }
+}
+
+// The camera at the centre of the inward mirror sphere: the shaded points' mirror rays pass
+// through the map's centre; the lookup must stay finite and see the props' reflections.
+TEST_F(EnvCorrectionGlTest, InsideASphereTheDistanceLookupMatchesTheReferenceBetter) {
+  const Scene scene = loadAsset("stiff_inside_sphere");
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  const test::ReferenceImages ref = test::renderReference(scene, view, kWidth, kHeight, 2);
+  const Image off = renderFrames(**renderer, scene, view, settingsFor(EnvCorrection::Off, 2), 3);
+  const Image distance = renderFrames(**renderer, scene, view, settingsFor(EnvCorrection::Distance, 2), 3);
+  EXPECT_EQ(nonFinitePixels(distance), 0u);
+  const double pOff = test::reflectivePsnr(off, ref, "inside_sphere_off", 0.0);
+  const double pDistance = test::reflectivePsnr(distance, ref, "inside_sphere_distance", 0.0);
+  EXPECT_GE(pDistance, pOff);
+}
+
+}  // namespace
+}  // namespace specula
