@@ -173,7 +173,7 @@ vec4 envFetch(vec3 dirFromCentre) { return texture(uReflectionCube, dirFromCentr
 // fast. g > 0 in front of the stored surface, g < 0 behind it; s = 1 is the direction r at
 // infinity, where g = -stored(r). Returns the direction from the centre to the hit.
 const int ENV_LINEAR_STEPS = 12;
-const int ENV_SECANT_STEPS = 6;
+const int ENV_SECANT_STEPS = 8;
 
 float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir) {
   if (s >= 1.0) {

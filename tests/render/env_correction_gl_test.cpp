@@ -250,9 +250,11 @@ TEST_F(EnvCorrectionGlTest, NoNanWithRaysInwardsGrazingOrStartingBehindTheStored
   }
 }
 
-// The camera at the centre of the inward mirror sphere: the shaded points' mirror rays pass
-// through the map's centre; the lookup must stay finite and see the props' reflections.
-TEST_F(EnvCorrectionGlTest, InsideASphereTheDistanceLookupMatchesTheReferenceBetter) {
+// The camera inside the inward mirror sphere: the mirror rays point inwards, many pass near
+// the map's centre. The lookup stays finite and sees the props' reflections at least as well
+// as the plain one. (Both stay near 5 dB: the sphere is hidden in its own map, so its
+// reflections of itself, which the reference traces, are the background here.)
+TEST_F(EnvCorrectionGlTest, InsideASphereTheDistanceLookupIsFiniteAndNoWorse) {
   const Scene scene = loadAsset("stiff_inside_sphere");
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
