@@ -1,6 +1,6 @@
 // End-to-end checks of `specula render`: output files, overwrite protection, pixels, exit codes,
 // and the planar reflection options (--method, --depth, --map-size, --no-culling, --stats,
-// --stats-json, --frames).
+// --stats-json, --frames) and --distance-correction.
 #include <filesystem>
 #include <fstream>
 
@@ -124,6 +124,25 @@ TEST(CliRender, ReflectionOptionsAndStatsTree) {
   ASSERT_EQ(off.exitCode, 0) << off.err;
   EXPECT_NE(off.out.find("culling off, maps 32x24"), std::string::npos) << off.out;
   EXPECT_NE(off.out.find("frames      2: median"), std::string::npos) << off.out;
+}
+
+TEST(CliRender, DistanceCorrectionOptionReachesTheCubeLookups) {
+  const std::string dir = test::freshTestDir();
+  const std::string json = dir + "/stats.json";
+  const auto r = runSpecula({"render", sceneAsset("stiff_ball_in_room"), "--out", dir + "/b.png",
+                             "--size", "64x48", "--env-size", "32", "--distance-correction", "box",
+                             "--stats", "--stats-json", json});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("lookup box (1 with a proxy box, the others distance)"), std::string::npos)
+      << r.out;
+  std::ifstream in(json);
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  EXPECT_EQ(stats["envCorrection"], "box");
+  EXPECT_EQ(stats["proxyBoxReflectors"], 1);
+  const auto bad = runSpecula({"render", sceneAsset("stiff_ball_in_room"), "--out", dir + "/c.png",
+                               "--size", "16x16", "--distance-correction", "parallax"});
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--distance-correction"), std::string::npos) << bad.err;
 }
 
 TEST(CliRender, StatsJsonHasTheTreeAndIsNeverOverwrittenWithoutForce) {

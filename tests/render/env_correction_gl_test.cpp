@@ -120,6 +120,29 @@ TEST_F(EnvCorrectionGlTest, BoxProjectionBeatsThePlainLookupInARoom) {
   EXPECT_GE(p.distance, p.off + 2.0) << "off " << p.off << " dB, distance " << p.distance << " dB";
 }
 
+// The stored distances are relative to the reflector's radius: the 1 mm and the 10 km
+// versions of one layout store the same values and give the same corrected image.
+TEST_F(EnvCorrectionGlTest, DistanceImpostorsDoNotDependOnTheScenesScale) {
+  Image images[2];
+  const char* names[2] = {"stiff_scale_1mm", "stiff_scale_10km"};
+  for (int i = 0; i < 2; ++i) {
+    const Scene scene = loadAsset(names[i]);
+    auto renderer = SceneRenderer::create(scene);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    const View view = scene.cameraView(0);
+    const int depth = scene.defaultDepth;
+    images[i] = renderFrames(**renderer, scene, view, settingsFor(EnvCorrection::Distance, depth), depth + 1);
+    const test::ReferenceImages ref = test::renderReference(scene, view, kWidth, kHeight, depth);
+    const Image off = renderFrames(**renderer, scene, view, settingsFor(EnvCorrection::Off, depth), depth + 1);
+    const double pOff = test::reflectivePsnr(off, ref, std::string(names[i]) + "_off", 0.0);
+    const double pDistance = test::reflectivePsnr(images[i], ref, std::string(names[i]) + "_distance", 0.0);
+    EXPECT_GE(pDistance, pOff + 4.0) << names[i];
+  }
+  auto c = compareImages(images[0], images[1]);
+  ASSERT_TRUE(c.ok());
+  EXPECT_GE(c->all.psnr, 60.0);  // measured 98 dB (off: 79 dB)
+}
+
 TEST_F(EnvCorrectionGlTest, StatsSayWhichLookupWasUsed) {
   const Scene scene = loadAsset("stiff_ball_in_room");
   auto renderer = SceneRenderer::create(scene);
