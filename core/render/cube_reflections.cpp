@@ -161,20 +161,6 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
     mStateHash = 0;
   }
 
-  // Anything visible changed: regenerate for maxDepth generations from what is there.
-  Hasher h;
-  h.value(sceneStateHash(scene));
-  h.value(settings.envSize);  // field by field: the struct's padding is not initialised
-  h.value(settings.maxDepth);
-  h.value(settings.culling);
-  h.value(settings.maxReflections);
-  h.value(settings.correction);  // the faces look other reflectors' maps up with it
-  if (h.h != mStateHash || !same) {
-    mStateHash = h.h;
-    mPending = settings.maxDepth;
-    mGenerations = 0;
-  }
-
   // Where each map is looked up from, and how (transforms may have changed since last frame).
   mBoxReflectors = 0;
   for (Entry& e : mEntries) {
@@ -189,6 +175,24 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
         e.env.correction = EnvCorrection::Distance;
       }
     }
+  }
+
+  // Anything visible changed: regenerate for maxDepth generations from what is there.
+  Hasher h;
+  h.value(sceneStateHash(scene));
+  h.value(settings.envSize);  // field by field: the struct's padding is not initialised
+  h.value(settings.maxDepth);
+  h.value(settings.culling);
+  h.value(settings.maxReflections);
+  // The faces look the other reflectors' maps up with these.
+  for (const Entry& e : mEntries) {
+    h.value(e.env.correction);
+    if (e.env.correction == EnvCorrection::Box) h.value(e.env.box);
+  }
+  if (h.h != mStateHash || !same) {
+    mStateHash = h.h;
+    mPending = settings.maxDepth;
+    mGenerations = 0;
   }
 
   if (mPending > 0) {

@@ -162,6 +162,29 @@ TEST_F(EnvCorrectionGlTest, StatsSayWhichLookupWasUsed) {
   EXPECT_EQ((*renderer)->lastStats().proxyBoxReflectors, 0);
 }
 
+// The maps hold distances only when correcting, and the faces look other reflectors' maps up
+// with the correction (and box) in force: changing either regenerates them.
+TEST_F(EnvCorrectionGlTest, ChangingTheLookupOrTheProxyBoxRegeneratesTheMaps) {
+  Scene scene = loadAsset("stiff_ball_in_room");
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  const auto faces = [&](EnvCorrection c) {
+    EXPECT_TRUE((*renderer)->render(scene, view, settingsFor(c, 1, 16)).ok());
+    return (*renderer)->lastStats().cubeFacesRendered;
+  };
+  EXPECT_EQ(faces(EnvCorrection::Off), 6);
+  EXPECT_EQ(faces(EnvCorrection::Off), 0);
+  EXPECT_EQ(faces(EnvCorrection::Distance), 6);
+  EXPECT_EQ(faces(EnvCorrection::Distance), 0);
+  EXPECT_EQ(faces(EnvCorrection::Box), 6);
+  EXPECT_EQ(faces(EnvCorrection::Box), 0);
+  for (Object& o : scene.objects)
+    if (o.proxyBox) o.proxyBox->max.y += 0.5f;
+  EXPECT_EQ(faces(EnvCorrection::Box), 6);
+  EXPECT_EQ(faces(EnvCorrection::Box), 0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // What the maps store
 
