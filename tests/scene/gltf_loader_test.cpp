@@ -1084,6 +1084,15 @@ TEST(GltfExtras, ProxyBoxOnANodeReachesItsObject) {
   g.j["nodes"][0]["extras"]["specula"].erase("proxyBox");
   s = load(g.write());
   EXPECT_FALSE(s.objects[0].proxyBox.has_value());
+
+  // An ancestor's box reaches the objects below it, as the other node overrides do.
+  g.j["nodes"].push_back({{"children", {0}},
+                          {"extras", {{"specula", {{"proxyBox", {{"min", {0, 0, 0}}, {"max", {4, 3, 4}}}}}}}}});
+  g.j["scenes"][0]["nodes"] = {1};
+  s = load(g.write());
+  ASSERT_EQ(s.objects.size(), 1u);
+  ASSERT_TRUE(s.objects[0].proxyBox.has_value());
+  EXPECT_EQ(s.objects[0].proxyBox->max, glm::vec3(4, 3, 4));
 }
 
 TEST(GltfExtras, BadProxyBoxesAreErrors) {
