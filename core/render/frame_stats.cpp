@@ -213,7 +213,11 @@ std::string formatStatsText(const FrameStats& stats) {
                   toString(stats.curved), stats.curvedReflectors, stats.envSize, stats.envSize,
                   stats.cubeFacesRendered, stats.cubeGenerations, stats.cubeGpuMs);
     out << line << "            cube memory " << stats.cubeBytes << " bytes ("
-        << bytesText(static_cast<double>(stats.cubeBytes)) << ")\n";
+        << bytesText(static_cast<double>(stats.cubeBytes)) << "), lookup "
+        << toString(stats.envCorrection);
+    if (stats.envCorrection == EnvCorrection::Box)
+      out << " (" << stats.proxyBoxReflectors << " with a proxy box, the others distance)";
+    out << "\n";
   }
   if (stats.gloss) {
     std::snprintf(line, sizeof line,
@@ -259,6 +263,8 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["glossMaps"] = stats.glossMaps;
   j["glossTexels"] = stats.glossTexels;
   j["glossBytes"] = stats.glossBytes;
+  j["envCorrection"] = toString(stats.envCorrection);
+  j["proxyBoxReflectors"] = stats.proxyBoxReflectors;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
   j["cpuMs"] = stats.cpuMs;

@@ -72,6 +72,8 @@ struct FrameStats {
   int glossMaps = 0;
   long long glossTexels = 0;
   std::size_t glossBytes = 0;
+  EnvCorrection envCorrection = EnvCorrection::Off;  // how the cube maps were looked up
+  int proxyBoxReflectors = 0;  // Box: reflectors with a proxy box (the others use Distance)
   double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded
