@@ -200,6 +200,17 @@ TEST_F(UiGlTest, ShowsCubeMapFacesAnd2DTextures) {
   const TextureId opaqueId = renderer->registerTexture(*texture);
   const TextureId alphaId = renderer->registerTexture(*texture, ImageOptions{false, false});
   EXPECT_NE(opaqueId, alphaId);
+  // A red texel of alpha 128 shown as its alpha alone: mid grey.
+  gl::TextureDesc halfDesc;
+  halfDesc.width = 1;
+  halfDesc.height = 1;
+  Result<gl::Texture> half = gl::Texture::create2D(halfDesc);
+  ASSERT_TRUE(half) << half.error().message;
+  const Color halfTexel = rgba(255, 0, 0, 128);
+  half->upload(0, 0, 0, 1, 1, gl::PixelType::RGBA8, &halfTexel);
+  ImageOptions greyOptions;
+  greyOptions.alphaAsGrey = true;
+  const TextureId greyId = renderer->registerTexture(*half, greyOptions);
 
   ui->style().panelBackground = rgba(0, 0, 0);
   Input input;
@@ -207,6 +218,7 @@ TEST_F(UiGlTest, ShowsCubeMapFacesAnd2DTextures) {
   std::array<Rect, 6> faceRects;
   Rect opaqueRect;
   Rect alphaRect;
+  Rect greyRect;
   ui->beginFrame(input);
   PanelDesc panel;
   panel.position = {0.0f, 0.0f};
@@ -221,6 +233,9 @@ TEST_F(UiGlTest, ShowsCubeMapFacesAnd2DTextures) {
   ui->sameLine();
   ui->image({alphaId, 0}, {32.0f, 32.0f});
   alphaRect = ui->lastItemRect();
+  ui->sameLine();
+  ui->image({greyId, 0}, {32.0f, 32.0f});
+  greyRect = ui->lastItemRect();
   ui->endPanel();
   const DrawList& list = ui->endFrame();
 
@@ -245,6 +260,10 @@ TEST_F(UiGlTest, ShowsCubeMapFacesAnd2DTextures) {
   // With its alpha respected, the transparent texture leaves the black background.
   const Pixel transparent = target.atLogical(alphaRect.center(), 1.0f);
   EXPECT_EQ(transparent.r + transparent.g + transparent.b, 0);
+  const Pixel grey = target.atLogical(greyRect.center(), 1.0f);
+  EXPECT_NEAR(grey.r, 128, 1);
+  EXPECT_NEAR(grey.g, 128, 1);
+  EXPECT_NEAR(grey.b, 128, 1);
 
   // Unregistered textures are skipped, not drawn with whatever is bound.
   renderer->unregisterTexture(alphaId);

@@ -41,6 +41,7 @@ uniform int uMode;
 uniform int uFace;
 uniform int uIgnoreAlpha;
 uniform int uLinearToSrgb;
+uniform int uAlphaAsGrey;
 in vec2 vUv;
 in vec4 vColor;
 layout(location = 0) out vec4 fragColor;
@@ -62,6 +63,7 @@ vec3 linearToSrgb(vec3 c) {
 
 void main() {
   vec4 t = uMode == 1 ? texture(uTextureCube, faceDirection(uFace, vUv)) : texture(uTexture2D, vUv);
+  if (uAlphaAsGrey != 0) t = vec4(vec3(t.a), 1.0);
   if (uIgnoreAlpha != 0) t.a = 1.0;
   if (uLinearToSrgb != 0) t.rgb = linearToSrgb(t.rgb);
   fragColor = vColor * t;
@@ -185,6 +187,7 @@ Result<std::unique_ptr<GlRenderer>> GlRenderer::create(FontAtlas& atlas) {
   r->mFaceLocation = r->mProgram.uniformLocation("uFace");
   r->mIgnoreAlphaLocation = r->mProgram.uniformLocation("uIgnoreAlpha");
   r->mSrgbLocation = r->mProgram.uniformLocation("uLinearToSrgb");
+  r->mAlphaAsGreyLocation = r->mProgram.uniformLocation("uAlphaAsGrey");
 
   gl::SamplerDesc sampler;
   sampler.wrapS = sampler.wrapT = sampler.wrapR = gl::WrapMode::ClampToEdge;
@@ -364,6 +367,7 @@ void GlRenderer::render(const DrawList& list) {
       mProgram.set(mFaceLocation, std::clamp(command.texture.layer, 0, 5));
       mProgram.set(mIgnoreAlphaLocation, entry->options.ignoreAlpha ? 1 : 0);
       mProgram.set(mSrgbLocation, entry->options.linearToSrgb ? 1 : 0);
+      mProgram.set(mAlphaAsGreyLocation, entry->options.alphaAsGrey ? 1 : 0);
       bound = entry;
       boundFace = command.texture.layer;
     }

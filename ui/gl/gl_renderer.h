@@ -31,6 +31,7 @@ namespace specula::ui {
 struct ImageOptions {
   bool ignoreAlpha = true;    // show RGB opaque (rendered maps rarely carry a meaningful alpha)
   bool linearToSrgb = false;  // encode linear values (HDR renders, sRGB textures) for display
+  bool alphaAsGrey = false;   // show the alpha channel alone, as grey (distance maps)
 };
 
 class GlRenderer {
@@ -87,6 +88,7 @@ class GlRenderer {
   int mFaceLocation = -1;
   int mIgnoreAlphaLocation = -1;
   int mSrgbLocation = -1;
+  int mAlphaAsGreyLocation = -1;
   gl::Sampler mSampler;
   gl::Texture mAtlasTexture;
   TextureId mAtlasId;
