@@ -194,6 +194,8 @@ std::string formatStatsText(const FrameStats& stats) {
   out << "memory      " << toString(stats.method) << ": " << stats.textureBytes << " bytes ("
       << bytesText(static_cast<double>(stats.textureBytes)) << "), predicted "
       << stats.predictedTextureBytes << "\n";
+  out << "            " << stats.mapLevels << " map levels held, " << stats.plannedLevels
+      << " planned\n";
   out << "            traditional: " << stats.reflections << " textures, " << stats.traditionalBytes
       << " bytes (" << bytesText(static_cast<double>(stats.traditionalBytes)) << "); worst case "
       << stats.traditionalWorstCaseTextures << " textures, "
@@ -265,6 +267,8 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["glossBytes"] = stats.glossBytes;
   j["envCorrection"] = toString(stats.envCorrection);
   j["proxyBoxReflectors"] = stats.proxyBoxReflectors;
+  j["plannedLevels"] = stats.plannedLevels;
+  j["mapLevels"] = stats.mapLevels;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
   j["cpuMs"] = stats.cpuMs;

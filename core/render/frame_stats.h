@@ -74,6 +74,10 @@ struct FrameStats {
   std::size_t glossBytes = 0;
   EnvCorrection envCorrection = EnvCorrection::Off;  // how the cube maps were looked up
   int proxyBoxReflectors = 0;  // Box: reflectors with a proxy box (the others use Distance)
+  // Reflection-map levels the render plan asked for (core/render/render_plan.h) and those the
+  // reflection tracer holds after this frame (0 for the other methods).
+  int plannedLevels = 0;
+  int mapLevels = 0;
   double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded
@@ -84,8 +88,8 @@ std::size_t mapColorBytesPerTexel();
 std::size_t mapDepthBytesPerTexel();
 
 // The method's texture memory for a frame with this tree (the figure a test compares with what
-// was allocated): reflection tracing: maxDepth maps when the scene has a traceable planar
-// reflector; stencil: none; traditional: one colour texture per rendered reflection plus one
+// was allocated): reflection tracing: maxDepth maps when the scene has a traceable reflector
+// (SceneRenderer replaces it with the render plan's levels, core/render/render_plan.h); stencil: none; traditional: one colour texture per rendered reflection plus one
 // depth buffer.
 std::size_t predictTextureBytes(ReflectionMethod method, const ReflectionTree& tree);
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/gl/pipeline.h"
+#include "core/render/render_plan.h"
 
 namespace specula {
 namespace {
@@ -96,13 +97,23 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   treeSettings.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
   treeSettings.sphereFov = settings.sphereFov;
   const auto treeStart = std::chrono::steady_clock::now();
+  const RenderPlan plan = planRender(scene, settings);
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   const double treeMs = millisecondsSince(treeStart);
 
   if (settings.method != ReflectionMethod::ReflectionTracing) {
     status = mTracer.prepare(0, 0, 0);
   } else {
-    const int levels = tree.planarReflectors.empty() && tree.curvedReflectors.empty() ? 0 : depth;
+    // The plan's levels (no more than any chain of reflectors reaches), grown if this frame's
+    // tree goes deeper (it never should: the plan is conservative).
+    int levels = plan.mapLevels;
+    for (const ReflectionNode& n : tree.nodes) {
+      if (n.status == NodeStatus::Rendered && !n.children.empty()) {
+        for (int c : n.children)
+          if (tree.nodes[static_cast<std::size_t>(c)].status == NodeStatus::Rendered)
+            levels = std::max(levels, n.level + 1);
+      }
+    }
     status = mTracer.prepare(levels, treeSettings.mapWidth, treeSettings.mapHeight);
   }
   if (!status) return status;
@@ -199,6 +210,10 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     stats.glossTexels = mGloss->stats().texels;
     stats.glossBytes = mGloss->bytes();
   }
+  stats.plannedLevels = plan.mapLevels;
+  // Reflection tracing holds the plan's levels, not the depth setting's.
+  if (settings.method == ReflectionMethod::ReflectionTracing) stats.predictedTextureBytes = plan.mapBytes;
+  stats.mapLevels = settings.method == ReflectionMethod::ReflectionTracing ? mTracer.levels() : 0;
   stats.treeMs = treeMs;
   stats.cpuMs = millisecondsSince(frameStart);
   mStats = std::move(stats);
