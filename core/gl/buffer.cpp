@@ -25,7 +25,8 @@ Buffer Buffer::create(std::size_t bytes, const void* data, BufferUsage usage,
     glObjectLabel(GL_BUFFER, name, static_cast<GLsizei>(label.size()), label.data());
   }
   Buffer buffer;
-  buffer.mName = detail::UniqueName<detail::deleteBuffer>(name);
+  buffer.mName = detail::UniqueName<ObjectKind::Buffer, detail::deleteBuffer>(
+      name, static_cast<std::int64_t>(storage));
   buffer.mSize = bytes;
   buffer.mUsage = usage;
   return buffer;

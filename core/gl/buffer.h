@@ -30,7 +30,7 @@ class Buffer {
   BufferUsage usage() const { return mUsage; }
 
  private:
-  detail::UniqueName<detail::deleteBuffer> mName;
+  detail::UniqueName<ObjectKind::Buffer, detail::deleteBuffer> mName;
   std::size_t mSize = 0;
   BufferUsage mUsage = BufferUsage::Static;
 };

@@ -27,9 +27,10 @@ Result<CubeTexture> CubeTexture::create(int size, TextureFormat format, const st
   glTextureParameteri(id, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
   if (!label.empty()) glObjectLabel(GL_TEXTURE, id, static_cast<GLsizei>(label.size()), label.data());
   CubeTexture texture;
-  texture.mName = detail::UniqueName<detail::deleteTexture>(id);
   texture.mSize = size;
   texture.mFormat = format;
+  texture.mName = detail::UniqueName<ObjectKind::CubeTexture, detail::deleteTexture>(
+      id, static_cast<std::int64_t>(texture.bytes()));
   return texture;
 }
 

@@ -39,7 +39,7 @@ class CubeTexture {
   }
 
  private:
-  detail::UniqueName<detail::deleteTexture> mName;
+  detail::UniqueName<ObjectKind::CubeTexture, detail::deleteTexture> mName;
   int mSize = 0;
   TextureFormat mFormat = TextureFormat::RGBA16F;
 };

@@ -30,7 +30,8 @@ Result<Renderbuffer> Renderbuffer::create(TextureFormat format, int width, int h
     glObjectLabel(GL_RENDERBUFFER, id, static_cast<GLsizei>(label.size()), label.data());
   }
   Renderbuffer renderbuffer;
-  renderbuffer.mName = detail::UniqueName<detail::deleteRenderbuffer>(id);
+  renderbuffer.mName = detail::UniqueName<ObjectKind::Renderbuffer, detail::deleteRenderbuffer>(
+      id, static_cast<std::int64_t>(width) * height * bytesPerTexel(format));
   renderbuffer.mWidth = width;
   renderbuffer.mHeight = height;
   renderbuffer.mFormat = format;
@@ -44,7 +45,7 @@ Framebuffer Framebuffer::create(std::string_view label) {
     glObjectLabel(GL_FRAMEBUFFER, id, static_cast<GLsizei>(label.size()), label.data());
   }
   Framebuffer framebuffer;
-  framebuffer.mName = detail::UniqueName<detail::deleteFramebuffer>(id);
+  framebuffer.mName = detail::UniqueName<ObjectKind::Framebuffer, detail::deleteFramebuffer>(id);
   framebuffer.mLabel = std::string(label);
   return framebuffer;
 }

@@ -29,7 +29,7 @@ class Renderbuffer {
   TextureFormat format() const { return mFormat; }
 
  private:
-  detail::UniqueName<detail::deleteRenderbuffer> mName;
+  detail::UniqueName<ObjectKind::Renderbuffer, detail::deleteRenderbuffer> mName;
   int mWidth = 0;
   int mHeight = 0;
   TextureFormat mFormat = TextureFormat::Depth32F;
@@ -59,7 +59,7 @@ class Framebuffer {
   const std::string& label() const { return mLabel; }
 
  private:
-  detail::UniqueName<detail::deleteFramebuffer> mName;
+  detail::UniqueName<ObjectKind::Framebuffer, detail::deleteFramebuffer> mName;
   std::string mLabel;
   std::uint32_t mColorMask = 0;  // bit i: colour attachment i present
 };

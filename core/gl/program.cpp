@@ -57,7 +57,7 @@ std::string programLog(GLuint program) {
 
 Result<Shader> Shader::compile(ShaderStage stage, std::string_view source, std::string name) {
   Shader shader;
-  shader.mName = detail::UniqueName<detail::deleteShader>(glCreateShader(toGL(stage)));
+  shader.mName = detail::UniqueName<ObjectKind::Shader, detail::deleteShader>(glCreateShader(toGL(stage)));
   shader.mStage = stage;
   shader.mLabel = std::move(name);
   const GLuint id = shader.mName.get();
@@ -78,7 +78,7 @@ Result<Shader> Shader::compile(ShaderStage stage, std::string_view source, std::
 
 Result<Program> Program::link(std::string name, const std::vector<const Shader*>& shaders) {
   Program program;
-  program.mName = detail::UniqueName<detail::deleteProgram>(glCreateProgram());
+  program.mName = detail::UniqueName<ObjectKind::Program, detail::deleteProgram>(glCreateProgram());
   program.mLabel = std::move(name);
   const GLuint id = program.mName.get();
   for (const Shader* shader : shaders) glAttachShader(id, shader->id());

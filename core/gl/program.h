@@ -29,7 +29,7 @@ class Shader {
   const std::string& name() const { return mLabel; }
 
  private:
-  detail::UniqueName<detail::deleteShader> mName;
+  detail::UniqueName<ObjectKind::Shader, detail::deleteShader> mName;
   ShaderStage mStage = ShaderStage::Vertex;
   std::string mLabel;
 };
@@ -65,7 +65,7 @@ class Program {
   const std::string& name() const { return mLabel; }
 
  private:
-  detail::UniqueName<detail::deleteProgram> mName;
+  detail::UniqueName<ObjectKind::Program, detail::deleteProgram> mName;
   std::string mLabel;
 };
 

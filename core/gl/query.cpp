@@ -13,7 +13,7 @@ TimestampQuery TimestampQuery::create() {
   GLuint id = 0;
   glCreateQueries(GL_TIMESTAMP, 1, &id);
   TimestampQuery query;
-  query.mName = detail::UniqueName<detail::deleteQuery>(id);
+  query.mName = detail::UniqueName<ObjectKind::Query, detail::deleteQuery>(id);
   return query;
 }
 

@@ -24,7 +24,7 @@ class TimestampQuery {
   bool valid() const { return mName.get() != 0; }
 
  private:
-  detail::UniqueName<detail::deleteQuery> mName;
+  detail::UniqueName<ObjectKind::Query, detail::deleteQuery> mName;
 };
 
 }  // namespace specula::gl

@@ -22,6 +22,17 @@ int maxLevelsFor(int width, int height) {
   return levels;
 }
 
+// Every level of the mipmap chain at the format's nominal texel size.
+std::size_t storageBytes(const TextureDesc& desc) {
+  std::size_t total = 0;
+  for (int level = 0; level < desc.levels; ++level) {
+    total += static_cast<std::size_t>(std::max(1, desc.width >> level)) *
+             static_cast<std::size_t>(std::max(1, desc.height >> level)) *
+             static_cast<std::size_t>(bytesPerTexel(desc.format));
+  }
+  return total;
+}
+
 }  // namespace
 
 Result<Texture> Texture::create2D(const TextureDesc& desc) {
@@ -47,7 +58,8 @@ Result<Texture> Texture::create2D(const TextureDesc& desc) {
     glObjectLabel(GL_TEXTURE, id, static_cast<GLsizei>(desc.label.size()), desc.label.data());
   }
   Texture texture;
-  texture.mName = detail::UniqueName<detail::deleteTexture>(id);
+  texture.mName = detail::UniqueName<ObjectKind::Texture, detail::deleteTexture>(
+      id, static_cast<std::int64_t>(storageBytes(desc)));
   texture.mWidth = desc.width;
   texture.mHeight = desc.height;
   texture.mLevels = desc.levels;
@@ -97,7 +109,7 @@ Sampler Sampler::create(const SamplerDesc& desc, std::string_view label) {
     glObjectLabel(GL_SAMPLER, id, static_cast<GLsizei>(label.size()), label.data());
   }
   Sampler sampler;
-  sampler.mName = detail::UniqueName<detail::deleteSampler>(id);
+  sampler.mName = detail::UniqueName<ObjectKind::Sampler, detail::deleteSampler>(id);
   sampler.mDesc = desc;
   return sampler;
 }

@@ -44,9 +44,11 @@ class Texture {
   int height() const { return mHeight; }
   int levels() const { return mLevels; }
   TextureFormat format() const { return mFormat; }
+  // Storage of every level at bytesPerTexel (what liveObjects() counts for it).
+  std::size_t bytes() const { return static_cast<std::size_t>(mName.bytes()); }
 
  private:
-  detail::UniqueName<detail::deleteTexture> mName;
+  detail::UniqueName<ObjectKind::Texture, detail::deleteTexture> mName;
   int mWidth = 0;
   int mHeight = 0;
   int mLevels = 0;
@@ -73,7 +75,7 @@ class Sampler {
   const SamplerDesc& desc() const { return mDesc; }
 
  private:
-  detail::UniqueName<detail::deleteSampler> mName;
+  detail::UniqueName<ObjectKind::Sampler, detail::deleteSampler> mName;
   SamplerDesc mDesc;
 };
 

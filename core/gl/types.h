@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "core/gl/live_objects.h"
+
 namespace specula::gl {
 
 // Internal formats of textures and renderbuffers.
@@ -77,33 +79,47 @@ void deleteShader(std::uint32_t name);
 void deleteProgram(std::uint32_t name);
 void deleteQuery(std::uint32_t name);
 
-// Owns one GL object name; move-only. Each wrapper class holds one with its own deleter, so
-// the wrappers are distinct types (a Texture cannot be passed where a Buffer is wanted).
+// Owns one GL object name; move-only. Each wrapper class holds one with its own kind and
+// deleter, so the wrappers are distinct types (a Texture cannot be passed where a Buffer is
+// wanted). It also keeps the live-object counters (core/gl/live_objects.h): taking a non-zero
+// name counts one object of `Kind` with `bytes` of storage, reset() or destruction uncounts it,
+// and a move hands the name and its bytes over without touching the counters.
 // Precondition for destruction and reset(): the context that made the name is current.
-template <void (*Delete)(std::uint32_t)>
+template <ObjectKind Kind, void (*Delete)(std::uint32_t)>
 class UniqueName {
  public:
   UniqueName() = default;
-  explicit UniqueName(std::uint32_t name) : mName(name) {}
+  explicit UniqueName(std::uint32_t name, std::int64_t bytes = 0)
+      : mName(name), mBytes(name != 0 ? bytes : 0) {
+    if (mName != 0) countCreated(Kind, mBytes);
+  }
   ~UniqueName() { reset(); }
   UniqueName(const UniqueName&) = delete;
   UniqueName& operator=(const UniqueName&) = delete;
-  UniqueName(UniqueName&& other) noexcept : mName(std::exchange(other.mName, 0u)) {}
+  UniqueName(UniqueName&& other) noexcept
+      : mName(std::exchange(other.mName, 0u)), mBytes(std::exchange(other.mBytes, 0)) {}
   UniqueName& operator=(UniqueName&& other) noexcept {
     if (this != &other) {
       reset();
       mName = std::exchange(other.mName, 0u);
+      mBytes = std::exchange(other.mBytes, 0);
     }
     return *this;
   }
   std::uint32_t get() const { return mName; }
+  std::int64_t bytes() const { return mBytes; }
   void reset() {
-    if (mName != 0) Delete(mName);
+    if (mName != 0) {
+      Delete(mName);
+      countDestroyed(Kind, mBytes);
+    }
     mName = 0;
+    mBytes = 0;
   }
 
  private:
   std::uint32_t mName = 0;
+  std::int64_t mBytes = 0;
 };
 
 }  // namespace detail

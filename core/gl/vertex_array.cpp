@@ -18,7 +18,7 @@ VertexArray VertexArray::create(std::string_view label) {
     glObjectLabel(GL_VERTEX_ARRAY, id, static_cast<GLsizei>(label.size()), label.data());
   }
   VertexArray vertexArray;
-  vertexArray.mName = detail::UniqueName<detail::deleteVertexArray>(id);
+  vertexArray.mName = detail::UniqueName<ObjectKind::VertexArray, detail::deleteVertexArray>(id);
   return vertexArray;
 }
 

@@ -30,7 +30,7 @@ class VertexArray {
   std::uint32_t id() const { return mName.get(); }
 
  private:
-  detail::UniqueName<detail::deleteVertexArray> mName;
+  detail::UniqueName<ObjectKind::VertexArray, detail::deleteVertexArray> mName;
 };
 
 }  // namespace specula::gl
