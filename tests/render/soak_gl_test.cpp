@@ -1,0 +1,86 @@
+// Soak (core/render/soak.h) of the dynamic variants of the paper's scenes (a)-(d): 500 frames
+// each, cycling through every reflection method, curved method, env map kind, update mode and
+// two depths while the animation plays. No frame may have a NaN/Inf pixel, raise a GL error or
+// fail; live GL objects must repeat exactly from one schedule period to the next and return to
+// their starting values when the renderer is gone; resident memory must stay within the
+// tolerance after the warm-up. Tiny frames keep the 2000 frames cheap on llvmpipe.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/render/soak.h"
+#include "core/scene/gltf_loader.h"
+#include "tests/support/gl_test_context.h"
+
+namespace specula {
+namespace {
+
+class SoakGlTest : public test::GlTest, public ::testing::WithParamInterface<const char*> {};
+using SoakOptionsGlTest = test::GlTest;
+
+TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
+  const std::string path =
+      std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + GetParam() + "_animated.gltf";
+  auto scene = loadScene(path);
+  ASSERT_TRUE(scene) << scene.error().message;
+  ASSERT_FALSE(scene->animations.empty());
+
+  RenderSettings base;
+  base.width = 32;
+  base.height = 24;
+  base.envSize = 16;
+  const int depth = base.effectiveDepth(scene->defaultDepth);
+  const std::vector<SoakConfiguration> configurations = soakConfigurations(base, {1, depth});
+  ASSERT_EQ(configurations.size(), 20u);
+  SoakOptions options;
+  options.frames = 500;
+  options.readEvery = 4;
+  // 7 animation samples against a 20-frame configuration cycle: period lcm(20, 7) = 140, so
+  // each configuration meets all 7 times per period; frames 280..499 are compared with the
+  // frame 140 earlier.
+  options.timeSamples = 7;
+  // The default 4 MiB on the floor of RSS (README.md, "Soak").
+
+  auto report = runSoak(*scene, context(), configurations, options);
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_TRUE(report->passed()) << formatSoakReport(*report);
+  EXPECT_EQ(report->frames, 500);
+  EXPECT_EQ(report->period, 140);
+  EXPECT_EQ(report->objectFramesChecked, 500 - 280);
+  EXPECT_EQ(report->objectMismatches, 0);
+  EXPECT_EQ(report->totalNanFrames(), 0);
+  EXPECT_EQ(report->totalGlErrors(), 0u);
+  for (const SoakConfigurationResult& c : report->configurations) {
+    EXPECT_EQ(c.frames, 25) << c.name;
+    EXPECT_GE(c.framesRead, 6) << c.name;
+    EXPECT_EQ(c.failedFrames, 0) << c.name << ": " << c.firstError;
+  }
+  EXPECT_EQ(report->released.objects, report->start.objects);
+  EXPECT_GT(report->warm.objects.totalCount(), report->start.objects.totalCount());
+  EXPECT_GT(report->rssFloorReference, 0);
+  EXPECT_LE(report->rssFloorEnd - report->rssFloorReference, options.rssToleranceBytes)
+      << formatSoakReport(*report);
+  // The scene's time really moved: the last frame was at sample 499 % 7 = 2 of 7.
+  EXPECT_NEAR(scene->time, report->duration * 2.0f / 7.0f, 1e-4f);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperScenes, SoakGlTest,
+                         ::testing::Values("paper_a", "paper_b", "paper_c", "paper_d"));
+
+TEST_F(SoakOptionsGlTest, RejectsTooFewFramesForTheObjectCheck) {
+  auto scene = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/paper_d_animated.gltf");
+  ASSERT_TRUE(scene) << scene.error().message;
+  RenderSettings base;
+  base.width = 8;
+  base.height = 8;
+  SoakOptions options;
+  options.timeSamples = 3;
+  options.frames = 89;  // 10 configurations against 3 samples: period 30, needs 3 x 30
+  auto report = runSoak(*scene, context(), soakConfigurations(base, {1}), options);
+  ASSERT_FALSE(report);
+  EXPECT_NE(report.error().message.find("too few"), std::string::npos) << report.error().message;
+  EXPECT_EQ(report.error().message.find('\n'), std::string::npos);
+}
+
+}  // namespace
+}  // namespace specula
