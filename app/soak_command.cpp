@@ -23,7 +23,7 @@ namespace {
 
 struct SoakCliOptions {
   ViewOptions view;
-  int frames = 2000;
+  int frames = 3000;
   int every = 10;
   int perConfiguration = 1;
   int timeSamples = 0;
@@ -32,7 +32,8 @@ struct SoakCliOptions {
   int mapSize = 0;
   int envSize = 16;
   int envSlice = 2;
-  double rssToleranceMiB = 4.0;
+  double rssToleranceMiB = 16.0;
+  double heapToleranceMiB = 3.0;
 };
 
 // "0,1,3" -> {0, 1, 3}; each 0..kMaxReflectionDepth.
@@ -95,6 +96,10 @@ int runSoakCommand(const SoakCliOptions& options) {
     std::fprintf(stderr, "specula: --rss-tolerance must be 0 or more MiB\n");
     return kExitBadInput;
   }
+  if (!(options.heapToleranceMiB >= 0.0)) {
+    std::fprintf(stderr, "specula: --heap-tolerance must be 0 or more MiB\n");
+    return kExitBadInput;
+  }
   auto scene = loadSceneFor(options.view);
   if (!scene) {
     std::fprintf(stderr, "specula: %s\n", scene.error().message.c_str());
@@ -133,6 +138,7 @@ int runSoakCommand(const SoakCliOptions& options) {
   soak.timeSamples = options.timeSamples;
   soak.warmupFrames = options.warmup;
   soak.rssToleranceBytes = static_cast<std::int64_t>(options.rssToleranceMiB * 1048576.0);
+  soak.heapToleranceBytes = static_cast<std::int64_t>(options.heapToleranceMiB * 1048576.0);
 
   auto context = gl::Context::createHeadless();
   if (!context) {
@@ -161,11 +167,12 @@ int runSoakCommand(const SoakCliOptions& options) {
     lastPrint = now;
     const double seconds = std::chrono::duration<double>(now - started).count();
     std::fprintf(stderr, "%ssoak: frame %d/%d, %.1f frames/s, GL objects %lld, RSS %.1f MiB, "
-                 "NaN frames %d, GL errors %llu%s",
+                 "heap %.1f MiB, NaN frames %d, GL errors %llu%s",
                  terminal ? "\r" : "", frame + 1, options.frames,
                  seconds > 0.0 ? (frame + 1) / seconds : 0.0,
                  static_cast<long long>(r.end.objects.totalCount()),
-                 static_cast<double>(r.end.rss) / 1048576.0, r.totalNanFrames(),
+                 static_cast<double>(r.end.rss) / 1048576.0,
+                 static_cast<double>(r.end.heap) / 1048576.0, r.totalNanFrames(),
                  static_cast<unsigned long long>(r.totalGlErrors()),
                  terminal && !last ? "   " : "\n");
     std::fflush(stderr);
@@ -198,8 +205,9 @@ Command addSoakCommand(CLI::App& app) {
   cmd->add_option("--size", options->view.size, "Frame size WxH in pixels")->default_str("64x48");
   cmd->add_option("--camera", options->view.camera, "Use glTF camera N (0-based)");
   cmd->add_option("--frames", options->frames,
-                  "Frames to draw; at least the warm-up plus one schedule period")
-      ->default_str("2000");
+                  "Frames to draw; at least the warm-up plus two schedule periods (2790 for the "
+                  "default 30 configurations)")
+      ->default_str("3000");
   cmd->add_option("--every", options->every,
                   "Read every K-th frame back and check it for NaN/Inf pixels")
       ->default_str("10");
@@ -226,7 +234,11 @@ Command addSoakCommand(CLI::App& app) {
   cmd->add_option("--rss-tolerance", options->rssToleranceMiB,
                   "Allowed growth of the resident memory's floor (lowest RSS of a period) from "
                   "the period after the warm-up to the last, MiB")
-      ->default_str("4");
+      ->default_str("16");
+  cmd->add_option("--heap-tolerance", options->heapToleranceMiB,
+                  "Allowed growth of the malloc heap's floor (lowest bytes in use of a period) "
+                  "from the period after the warm-up to the last, MiB")
+      ->default_str("3");
   return [options] { return runSoakCommand(*options); };
 }
 

@@ -1,6 +1,7 @@
 // Resident memory from /proc/self (see memory.h).
 #include "core/base/memory.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -30,6 +31,15 @@ std::optional<std::int64_t> peakResidentBytes() {
     return kilobytes * 1024;
   }
   return std::nullopt;
+}
+
+std::optional<std::int64_t> heapInUseBytes() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 info = ::mallinfo2();
+  return static_cast<std::int64_t>(info.uordblks + info.hblkhd);
+#else
+  return std::nullopt;
+#endif
 }
 
 }  // namespace specula

@@ -17,4 +17,11 @@ std::optional<std::int64_t> residentBytes();
 // The peak of residentBytes() over the process's life: VmHWM of /proc/self/status.
 std::optional<std::int64_t> peakResidentBytes();
 
+// Bytes the C allocator has handed out and not had back, over every arena (glibc mallinfo2:
+// uordblks + hblkhd). Unlike RSS it ignores fragmentation and pages kept after free(), so it
+// tells a leak (it climbs) from an allocator that holds on to memory (RSS climbs, this does
+// not). Memory the GL driver maps itself (not through malloc) is not in it. nullopt without
+// glibc.
+std::optional<std::int64_t> heapInUseBytes();
+
 }  // namespace specula

@@ -102,7 +102,8 @@ std::uint64_t SoakReport::totalGlErrors() const {
 namespace {
 
 SoakSnapshot snapshot(int frame) {
-  return SoakSnapshot{frame, gl::liveObjects(), residentBytes().value_or(0)};
+  return SoakSnapshot{frame, gl::liveObjects(), residentBytes().value_or(0),
+                      heapInUseBytes().value_or(0)};
 }
 
 float animationDuration(const Scene& scene) {
@@ -141,6 +142,7 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
   report.period = soakPeriod(count, options.framesPerConfiguration, report.timeSamples);
   report.warmupFrames = std::max(options.warmupFrames, report.period);
   report.rssToleranceBytes = options.rssToleranceBytes;
+  report.heapToleranceBytes = options.heapToleranceBytes;
   const int needed = report.warmupFrames + 2 * report.period;
   if (options.frames < needed) {
     return makeError("soak: " + std::to_string(options.frames) +
@@ -167,6 +169,10 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
     // The live objects of the last `period` frames, by frame % period.
     std::vector<gl::LiveObjects> history(static_cast<std::size_t>(report.period));
     std::vector<std::int64_t> rssHistory(static_cast<std::size_t>(report.period), 0);
+    std::vector<std::int64_t> heapHistory(static_cast<std::size_t>(report.period), 0);
+    const auto lowest = [](const std::vector<std::int64_t>& v) {
+      return *std::min_element(v.begin(), v.end());
+    };
     std::string firstMismatch;
 
     for (int frame = 0; frame < options.frames; ++frame) {
@@ -214,17 +220,21 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
       before = now.objects;
       if (frame + 1 == report.warmupFrames) report.warm = now;
       rssHistory[static_cast<std::size_t>(frame % report.period)] = now.rss;
+      heapHistory[static_cast<std::size_t>(frame % report.period)] = now.heap;
       if (frame >= report.warmupFrames) {
         report.rssPeakAfterWarmup = std::max(report.rssPeakAfterWarmup, now.rss);
-        if (frame + 1 == report.warmupFrames + report.period)
-          report.rssFloorReference = *std::min_element(rssHistory.begin(), rssHistory.end());
+        if (frame + 1 == report.warmupFrames + report.period) {
+          report.rssFloorReference = lowest(rssHistory);
+          report.heapFloorReference = lowest(heapHistory);
+        }
       }
       report.end = now;
       report.frames = frame + 1;
       if (progress) progress(frame, report);
     }
     // The ring holds the last period now.
-    report.rssFloorEnd = *std::min_element(rssHistory.begin(), rssHistory.end());
+    report.rssFloorEnd = lowest(rssHistory);
+    report.heapFloorEnd = lowest(heapHistory);
     if (report.objectMismatches > 0) {
       report.failures.push_back(firstMismatch + (report.objectMismatches > 1
                                                      ? " (and " + std::to_string(report.objectMismatches - 1) + " more frames)"
@@ -249,18 +259,22 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
     report.failures.push_back("live GL objects after the renderer was destroyed differ from before it was created by " +
                               describeDifference(report.released.objects, report.start.objects));
   }
-  const std::int64_t growth = report.rssFloorEnd - report.rssFloorReference;
-  if (report.rssFloorReference > 0 && growth > report.rssToleranceBytes) {
-    char line[200];
+  const auto checkFloor = [&](const char* what, std::int64_t reference, std::int64_t end,
+                              std::int64_t tolerance) {
+    if (reference <= 0 || end <= 0 || end - reference <= tolerance) return;
+    char line[240];
     std::snprintf(line, sizeof line,
-                  "resident memory grew: its floor rose %.1f MiB from the period after the warm-up "
-                  "to the last (%.1f -> %.1f MiB), more than the %.1f MiB allowed",
-                  static_cast<double>(growth) / 1048576.0,
-                  static_cast<double>(report.rssFloorReference) / 1048576.0,
-                  static_cast<double>(report.rssFloorEnd) / 1048576.0,
-                  static_cast<double>(report.rssToleranceBytes) / 1048576.0);
+                  "%s grew: its floor rose %.1f MiB from the period after the warm-up to the "
+                  "last (%.1f -> %.1f MiB), more than the %.1f MiB allowed",
+                  what, static_cast<double>(end - reference) / 1048576.0,
+                  static_cast<double>(reference) / 1048576.0, static_cast<double>(end) / 1048576.0,
+                  static_cast<double>(tolerance) / 1048576.0);
     report.failures.push_back(line);
-  }
+  };
+  checkFloor("resident memory", report.rssFloorReference, report.rssFloorEnd,
+             report.rssToleranceBytes);
+  checkFloor("heap in use", report.heapFloorReference, report.heapFloorEnd,
+             report.heapToleranceBytes);
   return report;
 }
 
@@ -302,10 +316,12 @@ std::string formatSoakReport(const SoakReport& report) {
                 static_cast<double>(report.duration), report.warmupFrames);
   out += line;
   const auto row = [&](const char* label, const SoakSnapshot& s) {
-    std::snprintf(line, sizeof line, "%-16s frame %-6d GL objects %5lld (%s textures, %s in all), RSS %s\n",
+    std::snprintf(line, sizeof line,
+                  "%-16s frame %-6d GL objects %5lld (%s textures, %s in all), RSS %s, heap %s\n",
                   label, s.frame, static_cast<long long>(s.objects.totalCount()),
                   mib(s.objects.textureBytes()).c_str(), mib(s.objects.totalBytes()).c_str(),
-                  s.rss > 0 ? mib(s.rss).c_str() : "unknown");
+                  s.rss > 0 ? mib(s.rss).c_str() : "unknown",
+                  s.heap > 0 ? mib(s.heap).c_str() : "unknown");
     out += line;
   };
   row("start", report.start);
@@ -315,11 +331,16 @@ std::string formatSoakReport(const SoakReport& report) {
   std::snprintf(line, sizeof line,
                 "GL objects: %d frames compared with the frame one period earlier, %d differ\n"
                 "RSS floor (lowest of a period): after warm-up %s, last period %s, growth %s "
-                "(allowed %s); peak after warm-up %s\n",
+                "(allowed %s); peak after warm-up %s\n"
+                "heap floor (lowest of a period): after warm-up %s, last period %s, growth %s "
+                "(allowed %s)\n",
                 report.objectFramesChecked, report.objectMismatches,
                 mib(report.rssFloorReference).c_str(), mib(report.rssFloorEnd).c_str(),
                 mib(report.rssFloorEnd - report.rssFloorReference).c_str(),
-                mib(report.rssToleranceBytes).c_str(), mib(report.rssPeakAfterWarmup).c_str());
+                mib(report.rssToleranceBytes).c_str(), mib(report.rssPeakAfterWarmup).c_str(),
+                mib(report.heapFloorReference).c_str(), mib(report.heapFloorEnd).c_str(),
+                mib(report.heapFloorEnd - report.heapFloorReference).c_str(),
+                mib(report.heapToleranceBytes).c_str());
   out += line;
   if (report.passed()) {
     out += "PASS\n";

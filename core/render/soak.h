@@ -48,17 +48,21 @@ struct SoakOptions {
   // Frames before the growth checks start; -1 = one schedule period (every configuration has
   // been visited, at every time sample). At least one period either way.
   int warmupFrames = -1;
-  // Allowed growth of the resident memory's floor: the lowest RSS of the last period minus the
-  // lowest RSS of the reference period (the one after the warm-up). Floors, not single frames:
-  // RSS has transient peaks of a few MiB within a period (README.md, "Soak", has the figures).
-  std::int64_t rssToleranceBytes = std::int64_t{4} << 20;
+  // Allowed growth of the memory floors: the lowest value of the last period minus the lowest
+  // value of the reference period (the one after the warm-up), for resident memory and for the
+  // malloc heap in use. Floors, not single frames: both have transient peaks of a few MiB
+  // within a period; RSS also steps up now and then without the heap growing (pages the
+  // allocator and the driver keep). README.md, "Soak", has the measurements behind the values.
+  std::int64_t rssToleranceBytes = std::int64_t{16} << 20;
+  std::int64_t heapToleranceBytes = std::int64_t{3} << 20;
 };
 
 // What the counters said at one frame.
 struct SoakSnapshot {
   int frame = 0;
   gl::LiveObjects objects;
-  std::int64_t rss = 0;  // bytes; 0 when unknown
+  std::int64_t rss = 0;   // resident bytes (core/base/memory.h); 0 when unknown
+  std::int64_t heap = 0;  // malloc'd bytes in use (heapInUseBytes); 0 when unknown
 };
 
 struct SoakConfigurationResult {
@@ -91,6 +95,9 @@ struct SoakReport {
   std::int64_t rssFloorReference = 0;   // lowest RSS of the period after the warm-up
   std::int64_t rssFloorEnd = 0;         // lowest RSS of the last period
   std::int64_t rssToleranceBytes = 0;
+  std::int64_t heapFloorReference = 0;  // the same for heapInUseBytes()
+  std::int64_t heapFloorEnd = 0;
+  std::int64_t heapToleranceBytes = 0;
   // Frames after warm-up + one period whose live objects differed from those of the frame one
   // period earlier (same configuration, same animation time, same predecessor).
   int objectMismatches = 0;
@@ -123,9 +130,10 @@ View soakDefaultView(const Scene& scene, float aspect);
 //    one texture per reflection this frame, reflection tracing one map per level), so they vary
 //    within a period but must repeat; anything that grows breaks the equality;
 //  - after the renderer is destroyed, live objects equal those before it was created;
-//  - RSS: the lowest RSS of the last period exceeds the lowest RSS of the reference period
-//    (the one after the warm-up) by at most rssToleranceBytes. A leak raises the floor for
-//    good; transient peaks within a frame do not.
+//  - memory: the lowest RSS of the last period exceeds the lowest RSS of the reference period
+//    (the one after the warm-up) by at most rssToleranceBytes, and likewise the malloc heap in
+//    use by at most heapToleranceBytes. A leak raises the floors for good; transient peaks
+//    within a period do not. Skipped where the figure is unknown (0).
 // Fails (Error) only on unusable input: no configurations, frames < warm-up + 2 periods (the
 // object check would not cover a period), readEvery or framesPerConfiguration < 1, or a renderer that
 // cannot be created. The scene's time is left at the last frame's.

@@ -74,7 +74,8 @@ TEST(CliSoak, BadInputExitsWith2AndOneLine) {
 
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--depths", "1,x"}, {"--depths", "65"}, {"--every", "0"},
-        {"--size", "0x4"}, {"--env-size", "0"}, {"--per-config", "0"}}) {
+        {"--size", "0x4"}, {"--env-size", "0"}, {"--per-config", "0"},
+        {"--heap-tolerance", "-1"}}) {
     std::vector<std::string> args = {"soak", asset("paper_d_animated"), "--frames", "60"};
     args.insert(args.end(), bad.begin(), bad.end());
     r = runSpecula(args);

@@ -1,6 +1,8 @@
-// Resident memory (core/base/memory.h): known, and it follows memory the process touches.
+// Process memory (core/base/memory.h): resident memory follows memory the process touches,
+// the heap in use follows allocations and frees.
 #include <cstring>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -25,6 +27,23 @@ TEST(Memory, ResidentBytesFollowTouchedMemory) {
   const auto peak = peakResidentBytes();
   ASSERT_TRUE(peak.has_value());
   EXPECT_GE(*peak, *after - (std::int64_t{1} << 20));  // VmHWM is sampled by the kernel in pages
+}
+
+TEST(Memory, HeapInUseFollowsSmallAllocationsAndFrees) {
+  const auto before = heapInUseBytes();
+  ASSERT_TRUE(before.has_value());
+  EXPECT_GT(*before, 0);
+  // 8 MiB in 1 KiB blocks: below the mmap threshold, so from the heap proper.
+  std::vector<std::unique_ptr<char[]>> blocks;
+  for (int i = 0; i < 8 * 1024; ++i) blocks.push_back(std::make_unique<char[]>(1024));
+  const auto during = heapInUseBytes();
+  ASSERT_TRUE(during.has_value());
+  EXPECT_GT(*during - *before, std::int64_t{8} << 20);
+  blocks.clear();
+  blocks.shrink_to_fit();
+  const auto after = heapInUseBytes();
+  ASSERT_TRUE(after.has_value());
+  EXPECT_LT(*after - *before, std::int64_t{1} << 20);
 }
 
 }  // namespace

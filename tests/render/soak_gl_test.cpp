@@ -39,7 +39,8 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
   // each configuration meets all 7 times per period; frames 280..499 are compared with the
   // frame 140 earlier.
   options.timeSamples = 7;
-  // The default 4 MiB on the floor of RSS (README.md, "Soak").
+  // The default memory tolerances: 16 MiB on the RSS floor, 3 MiB on the heap floor
+  // (README.md, "Soak").
 
   auto report = runSoak(*scene, context(), configurations, options);
   ASSERT_TRUE(report) << report.error().message;
@@ -59,6 +60,9 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
   EXPECT_GT(report->warm.objects.totalCount(), report->start.objects.totalCount());
   EXPECT_GT(report->rssFloorReference, 0);
   EXPECT_LE(report->rssFloorEnd - report->rssFloorReference, options.rssToleranceBytes)
+      << formatSoakReport(*report);
+  EXPECT_GT(report->heapFloorReference, 0);
+  EXPECT_LE(report->heapFloorEnd - report->heapFloorReference, options.heapToleranceBytes)
       << formatSoakReport(*report);
   // The scene's time really moved: the last frame was at sample 499 % 7 = 2 of 7.
   EXPECT_NEAR(scene->time, report->duration * 2.0f / 7.0f, 1e-4f);
