@@ -166,7 +166,8 @@ int runSoakCommand(const SoakCliOptions& options) {
       return;
     lastPrint = now;
     const double seconds = std::chrono::duration<double>(now - started).count();
-    std::fprintf(stderr, "%ssoak: frame %d/%d, %.1f frames/s, GL objects %lld, RSS %.1f MiB, "
+    std::fprintf(stderr,
+                 "%ssoak: frame %d/%d, %.1f frames/s, GL objects %lld, RSS %.1f MiB, "
                  "heap %.1f MiB, NaN frames %d, GL errors %llu%s",
                  terminal ? "\r" : "", frame + 1, options.frames,
                  seconds > 0.0 ? (frame + 1) / seconds : 0.0,
@@ -180,8 +181,10 @@ int runSoakCommand(const SoakCliOptions& options) {
 
   auto report = runSoak(*scene, **context, configurations, soak, view, progress);
   if (!report) {
-    std::fprintf(stderr, "specula: %s\n", report.error().message.c_str());
-    return kExitBadInput;
+    // "soak: ..." is about the options (too few frames); anything else is the renderer failing.
+    const std::string& message = report.error().message;
+    std::fprintf(stderr, "specula: %s\n", message.c_str());
+    return message.rfind("soak: ", 0) == 0 ? kExitBadInput : kExitFailure;
   }
   std::printf("scene       %s\n", scene->sourcePath.c_str());
   std::printf("image       %dx%d, map size %d, env size %d, read back every %d frames\n",

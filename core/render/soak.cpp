@@ -236,9 +236,11 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
     report.rssFloorEnd = lowest(rssHistory);
     report.heapFloorEnd = lowest(heapHistory);
     if (report.objectMismatches > 0) {
-      report.failures.push_back(firstMismatch + (report.objectMismatches > 1
-                                                     ? " (and " + std::to_string(report.objectMismatches - 1) + " more frames)"
-                                                     : std::string()));
+      report.failures.push_back(
+          firstMismatch +
+          (report.objectMismatches > 1
+               ? " (and " + std::to_string(report.objectMismatches - 1) + " more frames)"
+               : std::string()));
     }
   }
   report.released = snapshot(report.frames);
@@ -246,9 +248,9 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
   // The per-frame checks, one line each.
   for (const SoakConfigurationResult& c : report.configurations) {
     if (c.nanFrames > 0)
-      report.failures.push_back(c.name + ": " + std::to_string(c.nanFrames) + " of " +
-                                std::to_string(c.framesRead) + " frames read had non-finite pixels (" +
-                                std::to_string(c.nanPixels) + " pixels)");
+      report.failures.push_back(
+          c.name + ": " + std::to_string(c.nanFrames) + " of " + std::to_string(c.framesRead) +
+          " frames read had non-finite pixels (" + std::to_string(c.nanPixels) + " pixels)");
     if (c.glErrors > 0)
       report.failures.push_back(c.name + ": " + std::to_string(c.glErrors) + " GL errors");
     if (c.failedFrames > 0)
@@ -256,8 +258,9 @@ Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
                                 " frames failed: " + c.firstError);
   }
   if (report.released.objects != report.start.objects) {
-    report.failures.push_back("live GL objects after the renderer was destroyed differ from before it was created by " +
-                              describeDifference(report.released.objects, report.start.objects));
+    report.failures.push_back(
+        "live GL objects after the renderer was destroyed differ from before it was created by " +
+        describeDifference(report.released.objects, report.start.objects));
   }
   const auto checkFloor = [&](const char* what, std::int64_t reference, std::int64_t end,
                               std::int64_t tolerance) {
@@ -295,18 +298,19 @@ std::string formatSoakReport(const SoakReport& report) {
   std::string out;
   char line[512];
   std::size_t width = 13;
-  for (const SoakConfigurationResult& c : report.configurations) width = std::max(width, c.name.size());
+  for (const SoakConfigurationResult& c : report.configurations)
+    width = std::max(width, c.name.size());
   const int w = static_cast<int>(width);
   std::snprintf(line, sizeof line, "%-*s %7s %6s %5s %9s %6s %8s %12s %9s\n", w, "configuration",
-                "frames", "read", "NaN", "GL errors", "failed", "objects", "tex memory", "ms/frame");
+                "frames", "read", "NaN", "GL errors", "failed", "objects", "tex memory",
+                "ms/frame");
   out += line;
   for (const SoakConfigurationResult& c : report.configurations) {
-    std::snprintf(line, sizeof line, "%-*s %7d %6d %5d %9llu %6d %8lld %12s %9.2f\n", w,
-                  c.name.c_str(), c.frames, c.framesRead, c.nanFrames,
-                  static_cast<unsigned long long>(c.glErrors), c.failedFrames,
-                  static_cast<long long>(c.lastObjects.totalCount()),
-                  mib(c.lastObjects.textureBytes()).c_str(),
-                  c.frames > 0 ? c.milliseconds / c.frames : 0.0);
+    std::snprintf(
+        line, sizeof line, "%-*s %7d %6d %5d %9llu %6d %8lld %12s %9.2f\n", w, c.name.c_str(),
+        c.frames, c.framesRead, c.nanFrames, static_cast<unsigned long long>(c.glErrors),
+        c.failedFrames, static_cast<long long>(c.lastObjects.totalCount()),
+        mib(c.lastObjects.textureBytes()).c_str(), c.frames > 0 ? c.milliseconds / c.frames : 0.0);
     out += line;
   }
   std::snprintf(line, sizeof line,

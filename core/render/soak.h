@@ -67,14 +67,14 @@ struct SoakSnapshot {
 
 struct SoakConfigurationResult {
   std::string name;
-  int frames = 0;         // frames drawn in this configuration
-  int framesRead = 0;     // of which read back for the NaN/Inf check
-  int nanFrames = 0;      // read-back frames with a non-finite channel
+  int frames = 0;      // frames drawn in this configuration
+  int framesRead = 0;  // of which read back for the NaN/Inf check
+  int nanFrames = 0;   // read-back frames with a non-finite channel
   std::int64_t nanPixels = 0;
-  std::uint64_t glErrors = 0;  // KHR_debug errors raised while drawing its frames
-  int failedFrames = 0;        // draw() returned an error
-  std::string firstError;      // the first draw() error, "" when none
-  gl::LiveObjects lastObjects; // live objects after its last frame
+  std::uint64_t glErrors = 0;   // KHR_debug errors raised while drawing its frames
+  int failedFrames = 0;         // draw() returned an error
+  std::string firstError;       // the first draw() error, "" when none
+  gl::LiveObjects lastObjects;  // live objects after its last frame
   // Wall time of its draw() calls (CPU and GPU: draw() waits for the frame), for the table
   // only; nothing checks it.
   double milliseconds = 0.0;
@@ -87,10 +87,10 @@ struct SoakReport {
   int timeSamples = 1;
   float duration = 0.0f;  // animation loop, seconds
   std::vector<SoakConfigurationResult> configurations;
-  SoakSnapshot start;     // before the renderer was created
-  SoakSnapshot warm;      // after the warm-up
-  SoakSnapshot end;       // after the last frame
-  SoakSnapshot released;  // after the renderer was destroyed
+  SoakSnapshot start;                   // before the renderer was created
+  SoakSnapshot warm;                    // after the warm-up
+  SoakSnapshot end;                     // after the last frame
+  SoakSnapshot released;                // after the renderer was destroyed
   std::int64_t rssPeakAfterWarmup = 0;  // highest RSS seen after the warm-up (for the table)
   std::int64_t rssFloorReference = 0;   // lowest RSS of the period after the warm-up
   std::int64_t rssFloorEnd = 0;         // lowest RSS of the last period
@@ -135,9 +135,10 @@ View soakDefaultView(const Scene& scene, float aspect);
 //    use by at most heapToleranceBytes. A leak raises the floors for good; transient peaks
 //    within a period do not. Skipped where the figure is unknown (0).
 // Fails (Error) only on unusable input: no configurations, frames < warm-up + 2 periods (the
-// object check would not cover a period), readEvery or framesPerConfiguration < 1, or a renderer that
-// cannot be created. The scene's time is left at the last frame's.
-// Frames needed: warm-up + 2 x period (a reference period, then at least one compared).
+// object check would not cover a period), readEvery or framesPerConfiguration < 1, or a renderer
+// that cannot be created. Input errors start with "soak: ", renderer errors do not. The scene's
+// time is left at the last frame's. Frames needed: warm-up + 2 x period (a reference period,
+// then at least one period compared with it).
 Result<SoakReport> runSoak(Scene& scene, const gl::Context& context,
                            const std::vector<SoakConfiguration>& configurations,
                            const SoakOptions& options, const SoakView& view = soakDefaultView,

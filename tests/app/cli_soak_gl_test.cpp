@@ -1,9 +1,9 @@
 // End-to-end checks of `specula soak`: a clean run exits 0 with the per-configuration table and
 // PASS; a run that produces non-finite pixels exits 1 and says which configurations; bad input
 // (missing scene, too few frames, bad options) exits 2 with a one-line error.
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "tests/support/process.h"
 #include "tests/support/test_gltf.h"
@@ -27,9 +27,9 @@ void expectOneLineError(const test::ProcessResult& r) {
 TEST(CliSoak, CleanRunPassesWithTableAndProgress) {
   // 10 configurations at depth 1 against 3 animation samples: period 30; warm-up, reference
   // and compared periods: 90 frames.
-  const auto r = runSpecula({"soak", asset("paper_d_animated"), "--frames", "90", "--size",
-                             "16x12", "--depths", "1", "--time-samples", "3", "--every", "5",
-                             "--env-size", "8"});
+  const auto r =
+      runSpecula({"soak", asset("paper_d_animated"), "--frames", "90", "--size", "16x12",
+                  "--depths", "1", "--time-samples", "3", "--every", "5", "--env-size", "8"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("reflection-tracing view-independent paraboloid time-sliced, depth 1"),
             std::string::npos)
@@ -66,16 +66,19 @@ TEST(CliSoak, BadInputExitsWith2AndOneLine) {
   expectOneLineError(r);
   EXPECT_NE(r.err.find("/nonexistent/scene.gltf"), std::string::npos) << r.err;
 
-  r = runSpecula({"soak", asset("paper_d_animated"), "--frames", "89", "--size", "8x8",
-                  "--depths", "1", "--time-samples", "3"});
+  r = runSpecula({"soak", asset("paper_d_animated"), "--frames", "89", "--size", "8x8", "--depths",
+                  "1", "--time-samples", "3"});
   EXPECT_EQ(r.exitCode, 2);
   expectOneLineError(r);
   EXPECT_NE(r.err.find("too few"), std::string::npos) << r.err;
 
-  for (const std::vector<std::string>& bad :
-       {std::vector<std::string>{"--depths", "1,x"}, {"--depths", "65"}, {"--every", "0"},
-        {"--size", "0x4"}, {"--env-size", "0"}, {"--per-config", "0"},
-        {"--heap-tolerance", "-1"}}) {
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--depths", "1,x"},
+                                              {"--depths", "65"},
+                                              {"--every", "0"},
+                                              {"--size", "0x4"},
+                                              {"--env-size", "0"},
+                                              {"--per-config", "0"},
+                                              {"--heap-tolerance", "-1"}}) {
     std::vector<std::string> args = {"soak", asset("paper_d_animated"), "--frames", "60"};
     args.insert(args.end(), bad.begin(), bad.end());
     r = runSpecula(args);

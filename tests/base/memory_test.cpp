@@ -1,12 +1,12 @@
 // Process memory (core/base/memory.h): resident memory follows memory the process touches,
 // the heap in use follows allocations and frees.
-#include <cstring>
-#include <memory>
-#include <vector>
+#include "core/base/memory.h"
 
 #include <gtest/gtest.h>
 
-#include "core/base/memory.h"
+#include <cstring>
+#include <memory>
+#include <vector>
 
 namespace specula {
 namespace {

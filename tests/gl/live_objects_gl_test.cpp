@@ -73,8 +73,8 @@ TEST_F(LiveObjectsGlTest, EveryWrapperCountsItsObjectAndBytes) {
 
 TEST_F(LiveObjectsGlTest, FailedShaderCompileLeavesNothingBehind) {
   const gl::LiveObjects start = gl::liveObjects();
-  auto shader = gl::Shader::compile(gl::ShaderStage::Vertex, "#version 450 core\nnot glsl;\n",
-                                    "broken.vert");
+  auto shader =
+      gl::Shader::compile(gl::ShaderStage::Vertex, "#version 450 core\nnot glsl;\n", "broken.vert");
   EXPECT_FALSE(shader);
   EXPECT_EQ(gl::liveObjects(), start) << gl::formatLiveObjects(gl::liveObjects() - start);
 }

@@ -1,11 +1,12 @@
 // The live GL object counters (core/gl/live_objects.h) without GL: UniqueName with a stand-in
 // deleter counts creation, destruction and bytes, and moves hand the count over.
-#include <utility>
-#include <vector>
+#include "core/gl/live_objects.h"
 
 #include <gtest/gtest.h>
 
-#include "core/gl/live_objects.h"
+#include <utility>
+#include <vector>
+
 #include "core/gl/types.h"
 
 namespace specula {

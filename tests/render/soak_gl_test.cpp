@@ -4,10 +4,13 @@
 // fail; live GL objects must repeat exactly from one schedule period to the next and return to
 // their starting values when the renderer is gone; resident memory must stay within the
 // tolerance after the warm-up. Tiny frames keep the 2000 frames cheap on llvmpipe.
-#include <string>
-
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/gl/buffer.h"
 #include "core/render/soak.h"
 #include "core/scene/gltf_loader.h"
 #include "tests/support/gl_test_context.h"
@@ -70,6 +73,44 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
 
 INSTANTIATE_TEST_SUITE_P(PaperScenes, SoakGlTest,
                          ::testing::Values("paper_a", "paper_b", "paper_c", "paper_d"));
+
+// A progress callback that leaks on purpose after the warm-up: the checks must notice.
+TEST_F(SoakOptionsGlTest, GrowingGlObjectsAndHeapFail) {
+  auto scene = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/paper_d_animated.gltf");
+  ASSERT_TRUE(scene) << scene.error().message;
+  RenderSettings base;
+  base.width = 8;
+  base.height = 8;
+  base.envSize = 4;
+  SoakOptions options;
+  options.timeSamples = 3;  // period 30: warm-up 30, reference 30..59, compared 60..89
+  options.frames = 90;
+  std::vector<gl::Buffer> leakedBuffers;
+  std::vector<std::unique_ptr<char[]>> leakedHeap;
+  const SoakProgress leak = [&](int frame, const SoakReport&) {
+    if (frame < 35) return;
+    if (frame % 10 == 0) {
+      leakedBuffers.push_back(gl::Buffer::create(256, nullptr, gl::BufferUsage::Static, "leak"));
+    }
+    for (int i = 0; i < 256; ++i) leakedHeap.push_back(std::make_unique<char[]>(1024));
+  };
+  auto report =
+      runSoak(*scene, context(), soakConfigurations(base, {1}), options, soakDefaultView, leak);
+  ASSERT_TRUE(report) << report.error().message;
+  EXPECT_FALSE(report->passed());
+  EXPECT_GT(report->objectMismatches, 0);
+  // 256 KiB of heap a frame from frame 35 on: the last period's floor (frame 60) is at least
+  // 25 x 256 KiB = 6.25 MiB above the reference floor, over the 3 MiB allowed.
+  EXPECT_GT(report->heapFloorEnd - report->heapFloorReference, options.heapToleranceBytes);
+  const std::string table = formatSoakReport(*report);
+  EXPECT_NE(table.find("FAIL frame 60 ("), std::string::npos) << table;
+  EXPECT_NE(table.find("by buffer 2 (512 B)"), std::string::npos) << table;  // frames 40, 50
+  EXPECT_NE(table.find("FAIL heap in use grew"), std::string::npos) << table;
+  // The leaked buffers are still alive when the renderer is gone.
+  EXPECT_NE(table.find("FAIL live GL objects after the renderer was destroyed"), std::string::npos)
+      << table;
+  EXPECT_EQ(report->totalNanFrames(), 0);
+}
 
 TEST_F(SoakOptionsGlTest, RejectsTooFewFramesForTheObjectCheck) {
   auto scene = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/paper_d_animated.gltf");

@@ -1,13 +1,13 @@
 // The soak's configurations and schedule (core/render/soak.h), without GL: every method and
 // curved variant per depth, the period after which (configuration, animation time) repeats,
 // and the NaN/Inf pixel count.
-#include <cmath>
-#include <limits>
-#include <set>
+#include "core/render/soak.h"
 
 #include <gtest/gtest.h>
 
-#include "core/render/soak.h"
+#include <cmath>
+#include <limits>
+#include <set>
 
 namespace specula {
 namespace {
