@@ -313,11 +313,17 @@ std::string formatSoakReport(const SoakReport& report) {
         mib(c.lastObjects.textureBytes()).c_str(), c.frames > 0 ? c.milliseconds / c.frames : 0.0);
     out += line;
   }
+  char timing[96];
+  if (report.duration > 0.0f) {
+    std::snprintf(timing, sizeof timing, "%d animation samples over %.2f s", report.timeSamples,
+                  static_cast<double>(report.duration));
+  } else {
+    std::snprintf(timing, sizeof timing, "no animation");
+  }
   std::snprintf(line, sizeof line,
-                "\n%d frames, schedule period %d (%zu configurations, %d animation samples over "
-                "%.2f s), warm-up %d frames\n",
-                report.frames, report.period, report.configurations.size(), report.timeSamples,
-                static_cast<double>(report.duration), report.warmupFrames);
+                "\n%d frames, schedule period %d (%zu configurations, %s), warm-up %d frames\n",
+                report.frames, report.period, report.configurations.size(), timing,
+                report.warmupFrames);
   out += line;
   const auto row = [&](const char* label, const SoakSnapshot& s) {
     std::snprintf(line, sizeof line,
