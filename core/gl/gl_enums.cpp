@@ -13,6 +13,8 @@ const char* toString(ShaderStage stage) {
     case ShaderStage::Fragment: return "fragment";
     case ShaderStage::Geometry: return "geometry";
     case ShaderStage::Compute: return "compute";
+    case ShaderStage::TessControl: return "tessellation control";
+    case ShaderStage::TessEvaluation: return "tessellation evaluation";
   }
   return "unknown";
 }
@@ -92,6 +94,8 @@ GLenum toGL(ShaderStage stage) {
     case ShaderStage::Fragment: return GL_FRAGMENT_SHADER;
     case ShaderStage::Geometry: return GL_GEOMETRY_SHADER;
     case ShaderStage::Compute: return GL_COMPUTE_SHADER;
+    case ShaderStage::TessControl: return GL_TESS_CONTROL_SHADER;
+    case ShaderStage::TessEvaluation: return GL_TESS_EVALUATION_SHADER;
   }
   SPECULA_CHECK_MSG(false, "unknown ShaderStage");
   return GL_NONE;

@@ -33,6 +33,7 @@ void applyPipelineState(const PipelineState& state) {
   if (state.cull != CullMode::None) glCullFace(state.cull == CullMode::Back ? GL_BACK : GL_FRONT);
   glFrontFace(toGL(state.frontFace));
   setEnabled(GL_CLIP_DISTANCE0, state.clipDistance0);
+  setEnabled(GL_CLIP_DISTANCE1, state.clipDistance1);
   const GLboolean write = state.colorWrite ? GL_TRUE : GL_FALSE;
   glColorMask(write, write, write, write);
   setEnabled(GL_BLEND, state.blendAlpha || state.blendAddScaledDestination);
@@ -97,6 +98,14 @@ void drawTriangles(int indexCount, std::size_t firstIndex, int baseVertex) {
   if (indexCount <= 0) return;
   const auto offset = static_cast<std::uintptr_t>(firstIndex * sizeof(std::uint32_t));
   glDrawElementsBaseVertex(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(offset), baseVertex);
+}
+
+void drawTrianglePatches(int indexCount, std::size_t firstIndex, int baseVertex) {
+  if (indexCount <= 0) return;
+  const auto offset = static_cast<std::uintptr_t>(firstIndex * sizeof(std::uint32_t));
+  glPatchParameteri(GL_PATCH_VERTICES, 3);
+  glDrawElementsBaseVertex(GL_PATCHES, indexCount, GL_UNSIGNED_INT,
                            reinterpret_cast<const void*>(offset), baseVertex);
 }
 

@@ -42,6 +42,7 @@ struct PipelineState {
   CullMode cull = CullMode::Back;
   FrontFace frontFace = FrontFace::CounterClockwise;
   bool clipDistance0 = false;  // GL_CLIP_DISTANCE0: clip against the shader's gl_ClipDistance[0]
+  bool clipDistance1 = false;  // GL_CLIP_DISTANCE1: the same for gl_ClipDistance[1]
   bool colorWrite = true;      // all four channels
   bool blendAlpha = false;     // src-alpha / one-minus-src-alpha blending (overlays)
   // Dual-source blending out = src0 + src1 * dst (glBlendFunc(GL_ONE, GL_SRC1_COLOR)): a shader
@@ -75,6 +76,8 @@ void drawArrays(int vertexCount, int firstVertex = 0);
 // Indexed triangles from the bound vertex array: `indexCount` 32-bit indices starting at index
 // `firstIndex` of the element buffer, each offset by `baseVertex`.
 void drawTriangles(int indexCount, std::size_t firstIndex, int baseVertex);
+// The same triangles as patches of 3 vertices, for a program with tessellation stages.
+void drawTrianglePatches(int indexCount, std::size_t firstIndex, int baseVertex);
 
 // Largest width/height of a 2D texture or renderbuffer (GL_MAX_TEXTURE_SIZE).
 int maxTextureSize();

@@ -76,6 +76,13 @@ void Texture::download(int level, PixelType type, void* dst, std::size_t bytes) 
                     static_cast<GLsizei>(bytes), dst);
 }
 
+void Texture::copyFrom(const Texture& source, int x, int y) {
+  SPECULA_CHECK(valid() && source.valid() && source.format() == mFormat);
+  SPECULA_CHECK(x >= 0 && y >= 0 && x + source.width() <= mWidth && y + source.height() <= mHeight);
+  glCopyImageSubData(source.id(), GL_TEXTURE_2D, 0, 0, 0, 0, mName.get(), GL_TEXTURE_2D, 0, x, y, 0,
+                     source.width(), source.height(), 1);
+}
+
 void Texture::generateMipmaps() {
   SPECULA_CHECK(valid());
   glGenerateTextureMipmap(mName.get());

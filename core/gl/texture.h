@@ -37,6 +37,9 @@ class Texture {
   // of `type`). Rows come back in GL order (row 0 = t = 0 = the bottom of a rendered image).
   void download(int level, PixelType type, void* dst, std::size_t bytes) const;
   void generateMipmaps();
+  // Copies the whole of `source` (this texture's format) into level 0 at (x, y).
+  // Precondition: it fits.
+  void copyFrom(const Texture& source, int x, int y);
 
   bool valid() const { return mName.get() != 0; }
   std::uint32_t id() const { return mName.get(); }

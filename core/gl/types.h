@@ -61,7 +61,7 @@ enum class FrontFace { CounterClockwise, Clockwise };
 enum class VertexFormat { Float1, Float2, Float3, Float4 };
 enum class BufferUsage { Static, Dynamic };  // Dynamic: may be rewritten with Buffer::update
 
-enum class ShaderStage { Vertex, Fragment, Geometry, Compute };
+enum class ShaderStage { Vertex, Fragment, Geometry, Compute, TessControl, TessEvaluation };
 const char* toString(ShaderStage stage);
 
 namespace detail {

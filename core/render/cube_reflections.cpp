@@ -11,6 +11,7 @@
 #include "core/base/check.h"
 #include "core/gl/pipeline.h"
 #include "core/render/frame_context.h"
+#include "core/render/paraboloid.h"
 #include "core/render/reflection_tree.h"
 
 namespace specula {
@@ -108,7 +109,15 @@ std::uint64_t sceneStateHash(const Scene& scene) {
 
 std::size_t CubeReflections::bytes() const {
   std::size_t total = mFace.bytes() + mFaceTracer.bytes();
-  for (const Entry& e : mEntries) total += e.maps[0].bytes() + e.maps[1].bytes();
+  for (const Entry& e : mEntries) {
+    total += e.maps[0].bytes() + e.maps[1].bytes();
+    for (const gl::Texture& t : e.paraboloids) {
+      if (t.valid()) {
+        total += static_cast<std::size_t>(t.width()) * static_cast<std::size_t>(t.height()) *
+                 static_cast<std::size_t>(gl::bytesPerTexel(t.format()));
+      }
+    }
+  }
   return total;
 }
 
@@ -121,11 +130,89 @@ void CubeReflections::release() {
   mPending = 0;
   mGenerations = 0;
   mFacesRendered = 0;
+  mMapsCompleted = 0;
+}
+
+std::vector<ReflectionInput> CubeReflections::inputsFrom(std::size_t objects, bool useSource) const {
+  std::vector<ReflectionInput> inputs(objects);
+  for (const Entry& e : mEntries) {
+    const int index = useSource ? e.source : e.complete;
+    if (index < 0) continue;
+    ReflectionInput& in = inputs[static_cast<std::size_t>(e.object)];
+    if (mMap == EnvMap::Paraboloid) {
+      in.lookup = ReflectionLookup::Paraboloid;
+      in.map = &e.paraboloids[static_cast<std::size_t>(index)];
+    } else {
+      in.lookup = ReflectionLookup::CubeMap;
+      in.cube = &e.maps[static_cast<std::size_t>(index)];
+    }
+  }
+  return inputs;
+}
+
+void CubeReflections::restartGeneration() {
+  for (Entry& e : mEntries) {
+    e.source = e.complete;
+    e.nextFace = 0;
+  }
+}
+
+Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
+                                   GpuTimeline& timeline, const CubeSettings& settings, Entry& e,
+                                   int face, const std::vector<ReflectionInput>& previous) {
+  const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
+  glm::vec3 centre;
+  float radius = 0.0f;
+  boundingSphere(scene, reflector, centre, radius);
+  // Inside the bounding sphere only the reflector itself could be seen (hidden anyway).
+  const float znear = std::max(0.01f * radius, 1e-30f);
+  const bool paraboloid = mMap == EnvMap::Paraboloid;
+  TreeSettings tree;
+  tree.width = tree.height = tree.mapWidth = tree.mapHeight = settings.envSize;
+  tree.maxDepth = settings.maxDepth - 1;  // the face itself is the first bounce
+  // Paraboloid halves: the tree's screen bounds and frusta assume a linear projection, so
+  // nothing is culled there (every planar reflector facing the eye is traced).
+  tree.culling = settings.culling && !paraboloid;
+  tree.maxReflections = settings.maxReflections;
+  View view = cubeFaceView(centre, paraboloid ? 4 : face, znear);
+  if (paraboloid) view.viewMatrix = paraboloidViewMatrix(centre, face);
+  ReflectionTree faceTree = buildReflectionTree(scene, view, tree);
+  if (paraboloid) {
+    // Every view of the tree is projected onto the half's paraboloid after its (mirrored) view
+    // matrix, texel for texel like the perspective views; a mirror's near plane becomes a clip
+    // plane (no oblique paraboloid exists).
+    const ParaboloidProjection projection = paraboloidProjection(settings.envSize, znear);
+    for (TreeView& v : faceTree.views) {
+      v.pass.paraboloid = projection;
+      if (v.mirror) {
+        v.pass.clipPlane = v.mirrorPlane;
+        v.oblique = false;
+      }
+    }
+  }
+  // The reflector is hidden in its own map (its mirror views may see it again, deeper).
+  std::vector<int>& plain = faceTree.views[0].plain;
+  plain.erase(std::remove(plain.begin(), plain.end(), e.object), plain.end());
+  Status status = mFaceTracer.prepare(faceTree.planarReflectors.empty() ? 0 : tree.maxDepth,
+                                      settings.envSize, settings.envSize);
+  if (!status) return status;
+  std::vector<std::pair<int, int>> marks(faceTree.nodes.size(), {-1, -1});
+  FrameContext ctx{scene, gpu, faceTree, forward, timeline, glm::vec4(scene.background, 1.0f),
+                   marks, &previous};
+  mFaceTracer.render(ctx, mFace);
+  const auto building = static_cast<std::size_t>(e.source == 0 ? 1 : 0);
+  if (paraboloid) {
+    e.paraboloids[building].copyFrom(mFace.color(), face * settings.envSize, 0);
+  } else {
+    e.maps[building].copyFace(face, mFace.color());
+  }
+  return Ok{};
 }
 
 Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
                                GpuTimeline& timeline, const CubeSettings& settings) {
   mFacesRendered = 0;
+  mMapsCompleted = 0;
   std::vector<int> curved;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (usesCubeMap(scene, scene.objects[i])) curved.push_back(static_cast<int>(i));
@@ -134,25 +221,49 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
     mInputs.assign(scene.objects.size(), ReflectionInput{});
     return Ok{};
   }
+  const bool paraboloid = settings.map == EnvMap::Paraboloid;
   if (settings.envSize < 1) {
     return makeError("cube map size " + std::to_string(settings.envSize) +
                      " is invalid: use a positive number of texels");
   }
+  if (paraboloid && settings.envSize < kMinParaboloidSize) {
+    return makeError("paraboloid map size " + std::to_string(settings.envSize) +
+                     " is too small: use at least " + std::to_string(kMinParaboloidSize) +
+                     " texels");
+  }
+  if (settings.update == EnvUpdate::TimeSliced && settings.slice < 1) {
+    return makeError("environment map slice " + std::to_string(settings.slice) +
+                     " is invalid: render at least 1 face per frame");
+  }
 
-  // The set of curved reflectors or the face size changed: new maps, nothing complete yet.
-  bool same = curved.size() == mEntries.size() && settings.envSize == mEnvSize;
+  // The set of curved reflectors, the parameterization or the size changed: new maps, nothing
+  // complete yet.
+  bool same = curved.size() == mEntries.size() && settings.envSize == mEnvSize &&
+              settings.map == mMap;
   for (std::size_t i = 0; same && i < curved.size(); ++i) same = mEntries[i].object == curved[i];
   if (!same) {
     mEntries.clear();
+    mMap = settings.map;
     for (int object : curved) {
       Entry e;
       e.object = object;
       for (int k = 0; k < 2; ++k) {
-        Result<gl::CubeTexture> map =
-            gl::CubeTexture::create(settings.envSize, gl::TextureFormat::RGBA16F,
-                                    "cube map " + std::to_string(object) + "/" + std::to_string(k));
-        if (!map) return map.error();
-        e.maps[static_cast<std::size_t>(k)] = std::move(map).value();
+        const std::string label = std::to_string(object) + "/" + std::to_string(k);
+        if (paraboloid) {
+          gl::TextureDesc desc;
+          desc.width = 2 * settings.envSize;
+          desc.height = settings.envSize;
+          desc.format = gl::TextureFormat::RGBA16F;
+          desc.label = "paraboloid map " + label;
+          Result<gl::Texture> map = gl::Texture::create2D(desc);
+          if (!map) return map.error();
+          e.paraboloids[static_cast<std::size_t>(k)] = std::move(map).value();
+        } else {
+          Result<gl::CubeTexture> map = gl::CubeTexture::create(
+              settings.envSize, gl::TextureFormat::RGBA16F, "cube map " + label);
+          if (!map) return map.error();
+          e.maps[static_cast<std::size_t>(k)] = std::move(map).value();
+        }
       }
       mEntries.push_back(std::move(e));
     }
@@ -167,65 +278,58 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
   h.value(settings.maxDepth);
   h.value(settings.culling);
   h.value(settings.maxReflections);
+  h.value(settings.map);
   if (h.h != mStateHash || !same) {
     mStateHash = h.h;
     mPending = settings.maxDepth;
     mGenerations = 0;
+    restartGeneration();
   }
 
-  if (mPending > 0) {
+  // This frame's faces: a whole generation (what is left of one) or a slice of it.
+  const int perMap = facesPerMap();
+  const int perGeneration = perMap * static_cast<int>(mEntries.size());
+  int budget = 0;
+  if (settings.update == EnvUpdate::EveryFrame) {
+    restartGeneration();  // a whole generation every frame, even after a partial one
+    budget = perGeneration;
+  } else if (mPending > 0) {
+    int done = 0;
+    for (const Entry& e : mEntries) done += e.nextFace;
+    budget = settings.update == EnvUpdate::TimeSliced ? settings.slice : perGeneration - done;
+  }
+
+  if (budget > 0) {
     Status status = mFace.resize(settings.envSize, settings.envSize);
     if (!status) return status;
-    // What the faces see of the curved reflectors: their last complete maps (double buffering).
-    std::vector<ReflectionInput> previous(scene.objects.size());
-    for (const Entry& e : mEntries) {
-      if (e.complete < 0) continue;
-      ReflectionInput& in = previous[static_cast<std::size_t>(e.object)];
-      in.lookup = ReflectionLookup::CubeMap;
-      in.cube = &e.maps[static_cast<std::size_t>(e.complete)];
-    }
-    TreeSettings tree;
-    tree.width = tree.height = tree.mapWidth = tree.mapHeight = settings.envSize;
-    tree.maxDepth = settings.maxDepth - 1;  // the face itself is the first bounce
-    tree.culling = settings.culling;
-    tree.maxReflections = settings.maxReflections;
-    const glm::vec4 background(scene.background, 1.0f);
-    for (Entry& e : mEntries) {
-      const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
-      glm::vec3 centre;
-      float radius = 0.0f;
-      boundingSphere(scene, reflector, centre, radius);
-      // Inside the bounding sphere only the reflector itself could be seen (hidden anyway).
-      const float znear = std::max(0.01f * radius, 1e-30f);
-      const int building = e.complete == 0 ? 1 : 0;
-      for (int face = 0; face < gl::kCubeFaces; ++face) {
-        ReflectionTree faceTree = buildReflectionTree(scene, cubeFaceView(centre, face, znear), tree);
-        // The reflector is hidden in its own map (its mirror views may see it again, deeper).
-        std::vector<int>& plain = faceTree.views[0].plain;
-        plain.erase(std::remove(plain.begin(), plain.end(), e.object), plain.end());
-        status = mFaceTracer.prepare(faceTree.planarReflectors.empty() ? 0 : tree.maxDepth,
-                                     settings.envSize, settings.envSize);
-        if (!status) return status;
-        std::vector<std::pair<int, int>> marks(faceTree.nodes.size(), {-1, -1});
-        FrameContext ctx{scene, gpu, faceTree, forward, timeline, background, marks, &previous};
-        mFaceTracer.render(ctx, mFace);
-        e.maps[static_cast<std::size_t>(building)].copyFace(face, mFace.color());
-        ++mFacesRendered;
-      }
-    }
-    gl::applyPipelineState({});  // no scissor left behind for the main view
-    for (Entry& e : mEntries) e.complete = e.complete == 0 ? 1 : 0;
-    --mPending;
-    ++mGenerations;
   }
+  // What the faces see of the curved reflectors: the maps complete when the generation began
+  // (double buffering), so every face of a generation sees the same maps however it is sliced.
+  std::vector<ReflectionInput> previous = inputsFrom(scene.objects.size(), true);
+  while (budget > 0) {
+    auto it = std::find_if(mEntries.begin(), mEntries.end(),
+                           [&](const Entry& e) { return e.nextFace < perMap; });
+    SPECULA_CHECK(it != mEntries.end());
+    Status status = renderFace(scene, gpu, forward, timeline, settings, *it, it->nextFace, previous);
+    if (!status) return status;
+    ++mFacesRendered;
+    --budget;
+    if (++it->nextFace == perMap) {  // this map is complete: the frame's views see it now
+      it->complete = it->source == 0 ? 1 : 0;
+      ++mMapsCompleted;
+    }
+    if (std::all_of(mEntries.begin(), mEntries.end(),
+                    [&](const Entry& e) { return e.nextFace == perMap; })) {
+      restartGeneration();
+      mPending = std::max(mPending - 1, 0);
+      ++mGenerations;
+      if (mPending == 0 && settings.update != EnvUpdate::EveryFrame) break;
+      previous = inputsFrom(scene.objects.size(), true);
+    }
+  }
+  gl::applyPipelineState({});  // no scissor or clip distance left behind for the main view
 
-  mInputs.assign(scene.objects.size(), ReflectionInput{});
-  for (const Entry& e : mEntries) {
-    if (e.complete < 0) continue;
-    ReflectionInput& in = mInputs[static_cast<std::size_t>(e.object)];
-    in.lookup = ReflectionLookup::CubeMap;
-    in.cube = &e.maps[static_cast<std::size_t>(e.complete)];
-  }
+  mInputs = inputsFrom(scene.objects.size(), false);
   return Ok{};
 }
 

@@ -1,9 +1,12 @@
 // CubeReflections: the paper's view-independent method for curved reflectors (Fig. 6). Each
-// curved reflector gets a cube map rendered from its bounding-sphere centre before the main
-// view, with the reflector itself hidden and planar reflections traced inside every face
-// (PlanarTracer, depth - 1 levels); it is then drawn looking its cube map up in the mirror
-// direction. Maps are double-buffered: a curved reflector seen in another's map shows its last
-// complete map, so interreflections build up one bounce per frame. A static scene stops
+// curved reflector gets an environment map rendered from its bounding-sphere centre before the
+// main view, with the reflector itself hidden and planar reflections traced inside every face
+// (PlanarTracer, depth - 1 levels); it is then drawn looking its map up in the mirror
+// direction. The map is a cube (six 90-degree faces) or a dual paraboloid (two halves, each
+// rendered through the forward pass's tessellated paraboloid variant; core/render/
+// paraboloid.h); "face" below means either. Maps are double-buffered: a curved reflector seen
+// in another's map shows its last complete map, so interreflections build up one bounce per
+// generation. When maps are regenerated is EnvUpdate's choice; a static scene stops
 // regenerating once they have settled (core/render/README.md, "Curved reflectors").
 // Depends on core/render and core/gl; includes no GL header.
 #pragma once
@@ -15,51 +18,78 @@
 
 #include "core/base/result.h"
 #include "core/gl/cube_texture.h"
+#include "core/gl/texture.h"
 #include "core/render/forward_pass.h"
 #include "core/render/gpu_scene.h"
 #include "core/render/gpu_timeline.h"
 #include "core/render/planar_tracer.h"
+#include "core/render/render_settings.h"
 #include "core/render/render_target.h"
 #include "core/scene/scene.h"
 
 namespace specula {
 
 struct CubeSettings {
-  int envSize = 256;  // face size in texels
+  int envSize = 256;  // face (or paraboloid half) size in texels
   int maxDepth = 2;   // the frame's reflection depth; 0 = no curved reflections
+  // Culling inside the faces' reflection trees. Paraboloid halves always trace with culling
+  // off: the tree's screen bounds assume a perspective or orthographic projection.
   bool culling = true;
   int maxReflections = 4096;  // per face tree
+  EnvMap map = EnvMap::Cube;
+  EnvUpdate update = EnvUpdate::OnChange;
+  int slice = 2;  // faces per frame when time-sliced, >= 1
 };
 
 class CubeReflections {
  public:
-  // Brings the cube maps up to date for `scene` at its current time: when anything that can
-  // be seen changed (objects, materials, lights, ambient, background, settings), every map is
-  // regenerated for maxDepth frames (a curved chain of k bounces needs k generations), then
-  // not at all until the next change. Preconditions: gpu.checkMatches(scene) succeeded,
-  // gpu.updateLights(...) was called, `timeline` is in a frame. Leaves no framebuffer bound
-  // that the caller relies on: bind the screen afterwards.
+  // Brings the maps up to date for `scene` at its current time. A generation renders every
+  // face of every map from the previous generation's complete maps; a map is complete (and its
+  // double buffer swaps) when all its faces of a generation are done. When anything that can
+  // be seen changed (objects, materials, lights, ambient, background, settings) the maps need
+  // maxDepth generations (a curved chain of k bounces needs k), a partial generation starting
+  // over. OnChange renders one whole generation per frame while some are needed; TimeSliced
+  // renders `slice` faces per frame, round robin over the maps; both stop once settled.
+  // EveryFrame renders a whole generation every frame. Preconditions: gpu.checkMatches(scene)
+  // succeeded, gpu.updateLights(...) was called, `timeline` is in a frame. Leaves no
+  // framebuffer bound that the caller relies on: bind the screen afterwards.
   Status update(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
                 GpuTimeline& timeline, const CubeSettings& settings);
 
-  // Per Scene::objects index: R for the views of the frame (CubeMap for a curved reflector
-  // with a complete map, else None). Valid until the next update() or release().
+  // Per Scene::objects index: R for the views of the frame (CubeMap or Paraboloid for a curved
+  // reflector with a complete map, else None). Valid until the next update() or release().
   const std::vector<ReflectionInput>& inputs() const { return mInputs; }
 
   int reflectors() const { return static_cast<int>(mEntries.size()); }
   int facesRendered() const { return mFacesRendered; }  // by the last update()
-  int generations() const { return mGenerations; }      // since the last change
-  // Two cube maps per curved reflector plus the face target and the face tracer's maps.
+  int mapsCompleted() const { return mMapsCompleted; }  // maps swapped by the last update()
+  int generations() const { return mGenerations; }      // completed since the last change
+  // Faces per map of the current parameterization: 6 (cube) or 2 (paraboloid halves).
+  int facesPerMap() const { return mMap == EnvMap::Paraboloid ? 2 : gl::kCubeFaces; }
+  // Two maps per curved reflector (cube: 6 N^2 texels; paraboloid: 2 N^2) plus the face
+  // target and the face tracer's maps.
   std::size_t bytes() const;
   void release();
 
  private:
   struct Entry {
     int object = -1;
-    std::array<gl::CubeTexture, 2> maps;
-    int complete = -1;  // index into maps of the last complete map; -1 = none yet
+    std::array<gl::CubeTexture, 2> maps;        // EnvMap::Cube
+    std::array<gl::Texture, 2> paraboloids;     // EnvMap::Paraboloid: 2N x N, halves side by side
+    int complete = -1;  // index of the last complete map (the frame's views see it); -1 = none
+    int source = -1;    // the complete map when the current generation began (faces see it)
+    int nextFace = 0;   // faces of the current generation done
   };
+  // Renders face `face` of `e` into its building map, from the `previous` maps.
+  Status renderFace(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
+                    GpuTimeline& timeline, const CubeSettings& settings, Entry& e, int face,
+                    const std::vector<ReflectionInput>& previous);
+  // R per object from each entry's `complete` (useSource: `source`) map.
+  std::vector<ReflectionInput> inputsFrom(std::size_t objects, bool useSource) const;
+  void restartGeneration();
+
   std::vector<Entry> mEntries;
+  EnvMap mMap = EnvMap::Cube;
   PlanarTracer mFaceTracer;
   RenderTarget mFace{"cube face", gl::TextureFormat::RGBA16F, gl::TextureFormat::Depth32F};
   std::vector<ReflectionInput> mInputs;
@@ -68,6 +98,7 @@ class CubeReflections {
   int mPending = 0;  // generations still to render before the maps have settled
   int mGenerations = 0;
   int mFacesRendered = 0;
+  int mMapsCompleted = 0;
 };
 
 // The view of cube face `face` (GL order +X, -X, +Y, -Y, +Z, -Z) from `centre`: 90 degrees,

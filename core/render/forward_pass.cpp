@@ -1,7 +1,7 @@
 // The forward shader and the pass that draws a scene with it (see forward_pass.h). The GLSL
 // below is the executable form of core/SHADING.md: change both together.
 //
-// Sections: vertex shader · fragment shader · ForwardPass.
+// Sections: vertex shader · paraboloid tessellation stages · fragment shader · ForwardPass.
 #include "core/render/forward_pass.h"
 
 #include <algorithm>
@@ -17,7 +17,8 @@ namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Vertex shader: world position, world normal, uvs and colour; gl_ClipDistance[0] for mirror
-// views (ignored while GL_CLIP_DISTANCE0 is disabled).
+// views (ignored while GL_CLIP_DISTANCE0 is disabled). PARABOLOID: the tessellation stages
+// below project instead, so this stage only passes the attributes on.
 constexpr const char* kVertexShader = R"glsl(
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -30,10 +31,12 @@ uniform mat3 uNormalMatrix;  // inverse-transpose of mat3(uWorld)
 uniform mat4 uViewProj;      // world -> clip (reversed Z)
 uniform vec4 uClipPlane;     // world-space plane; keeps dot(uClipPlane, vec4(x, 1)) >= 0
 
+#ifndef PARABOLOID
 out gl_PerVertex {
   vec4 gl_Position;
   float gl_ClipDistance[1];
 };
+#endif
 out vec3 vWorldPosition;
 out vec3 vWorldNormal;
 out vec2 vUv0;
@@ -47,8 +50,121 @@ void main() {
   vUv0 = aUv0;
   vUv1 = aUv1;
   vColor = aColor;
+#ifndef PARABOLOID
   gl_Position = uViewProj * world;
   gl_ClipDistance[0] = dot(uClipPlane, world);
+#endif
+}
+)glsl";
+
+// ---------------------------------------------------------------------------------------------
+// Paraboloid tessellation stages (core/render/paraboloid.h, core/SHADING.md "Paraboloid maps").
+// A paraboloid projection is not linear: a straight edge becomes a circular arc, so every
+// triangle is subdivided, each edge by its angle seen from the eye, before the evaluation
+// stage projects the vertices. Attributes are interpolated over the flat triangle in world
+// space, so the fragment stage gets the same inputs as from the plain vertex stage.
+
+// Texels of the map per tessellated segment at its densest (the rim): a great circle's image
+// has a radius of at least N/2 texels, so the segments' chords stay within 8^2 / (8 N/2) =
+// 16/N texels of the arc (0.06 texels at N = 256).
+constexpr float kParaboloidTexelsPerSegment = 8.0f;
+
+constexpr const char* kTessControlShader = R"glsl(
+layout(vertices = 3) out;
+
+uniform mat4 uView;  // world -> view of the half (mirrored in planar reflections)
+uniform float uParaboloidCosWidest;
+uniform float uParaboloidTexelsPerRadian;
+
+in vec3 vWorldPosition[];
+in vec3 vWorldNormal[];
+in vec2 vUv0[];
+in vec2 vUv1[];
+in vec4 vColor[];
+out vec3 tcWorldPosition[];
+out vec3 tcWorldNormal[];
+out vec2 tcUv0[];
+out vec2 tcUv1[];
+out vec4 tcColor[];
+
+// Segments for the edge a-b (view space, eye at the origin): its angle times the map's
+// density. An edge through the eye (angle pi) gets the most; the GL limit is at least 64.
+float edgeLevel(vec3 a, vec3 b) {
+  float la = length(a), lb = length(b);
+  if (la == 0.0 || lb == 0.0) return 1.0;
+  float angle = acos(clamp(dot(a, b) / (la * lb), -1.0, 1.0));
+  return clamp(ceil(angle * uParaboloidTexelsPerRadian / TEXELS_PER_SEGMENT), 1.0, 64.0);
+}
+
+// Entirely inside the other hemisphere's cone (which is convex: under 90 degrees wide)?
+bool outside(vec3 p) { return -p.z < uParaboloidCosWidest * length(p); }
+
+void main() {
+  tcWorldPosition[gl_InvocationID] = vWorldPosition[gl_InvocationID];
+  tcWorldNormal[gl_InvocationID] = vWorldNormal[gl_InvocationID];
+  tcUv0[gl_InvocationID] = vUv0[gl_InvocationID];
+  tcUv1[gl_InvocationID] = vUv1[gl_InvocationID];
+  tcColor[gl_InvocationID] = vColor[gl_InvocationID];
+  if (gl_InvocationID != 0) return;
+  vec3 p0 = (uView * vec4(vWorldPosition[0], 1.0)).xyz;
+  vec3 p1 = (uView * vec4(vWorldPosition[1], 1.0)).xyz;
+  vec3 p2 = (uView * vec4(vWorldPosition[2], 1.0)).xyz;
+  if (outside(p0) && outside(p1) && outside(p2)) {  // a level of 0 discards the patch
+    gl_TessLevelOuter[0] = gl_TessLevelOuter[1] = gl_TessLevelOuter[2] = 0.0;
+    gl_TessLevelInner[0] = 0.0;
+    return;
+  }
+  // Outer level i is the edge opposite vertex i.
+  gl_TessLevelOuter[0] = edgeLevel(p1, p2);
+  gl_TessLevelOuter[1] = edgeLevel(p2, p0);
+  gl_TessLevelOuter[2] = edgeLevel(p0, p1);
+  gl_TessLevelInner[0] = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));
+}
+)glsl";
+
+// Projects onto the half's paraboloid: uv = (x, y) / (|p| - z) = the unit direction's
+// (x, y) / (1 - z), scaled so that the oversized square [-s, s]^2 fills the viewport; depth
+// znear / |p| (reversed Z, like an infinite perspective projection but by distance).
+// gl_ClipDistance[1] keeps what lies within the widest angle from the axis.
+constexpr const char* kTessEvaluationShader = R"glsl(
+layout(triangles, equal_spacing, ccw) in;
+
+uniform mat4 uView;
+uniform vec4 uClipPlane;
+uniform float uParaboloidExtent;  // s
+uniform float uParaboloidNear;
+uniform float uParaboloidCosWidest;
+
+in vec3 tcWorldPosition[];
+in vec3 tcWorldNormal[];
+in vec2 tcUv0[];
+in vec2 tcUv1[];
+in vec4 tcColor[];
+out gl_PerVertex {
+  vec4 gl_Position;
+  float gl_ClipDistance[2];
+};
+out vec3 vWorldPosition;
+out vec3 vWorldNormal;
+out vec2 vUv0;
+out vec2 vUv1;
+out vec4 vColor;
+
+void main() {
+  vec3 b = gl_TessCoord;
+  vec3 world = b.x * tcWorldPosition[0] + b.y * tcWorldPosition[1] + b.z * tcWorldPosition[2];
+  vWorldPosition = world;
+  vWorldNormal = b.x * tcWorldNormal[0] + b.y * tcWorldNormal[1] + b.z * tcWorldNormal[2];
+  vUv0 = b.x * tcUv0[0] + b.y * tcUv0[1] + b.z * tcUv0[2];
+  vUv1 = b.x * tcUv1[0] + b.y * tcUv1[1] + b.z * tcUv1[2];
+  vColor = b.x * tcColor[0] + b.y * tcColor[1] + b.z * tcColor[2];
+  vec3 p = (uView * vec4(world, 1.0)).xyz;
+  float dist = length(p);
+  // Towards the other pole |p| - z goes to 0: such vertices are clipped (ClipDistance[1]).
+  vec2 uv = p.xy / max(dist - p.z, 1e-6 * dist + 1e-30);
+  gl_Position = vec4(uv / uParaboloidExtent, uParaboloidNear / max(dist, 1e-30), 1.0);
+  gl_ClipDistance[0] = dot(uClipPlane, vec4(world, 1.0));
+  gl_ClipDistance[1] = -p.z - uParaboloidCosWidest * dist;
 }
 )glsl";
 
@@ -94,6 +210,9 @@ layout(binding = 2) uniform sampler2D uReflectionMap;
 // 3 = the curved reflector's cube map in the mirror direction (core/SHADING.md: curved
 // reflectors mirror about the shading normal).
 layout(binding = 3) uniform samplerCube uReflectionCube;
+// 4 = the curved reflector's dual-paraboloid map (core/render/paraboloid.h): both halves side
+// by side in one 2N x N texture.
+layout(binding = 4) uniform sampler2D uReflectionParaboloid;
 uniform float uReflectivity;  // r = Object::reflectivity
 uniform vec3 uTint;           // Object::tint
 
@@ -146,11 +265,26 @@ vec3 diffuseLighting(vec3 x, vec3 n) {
   return d;
 }
 
+// The dual-paraboloid map's radiance in world direction `dirFromCentre` (from the map's
+// centre, any length): the half by the sign of y, uv = (x, z) / (1 + y) or (x, -z) / (1 - y),
+// scaled into the half's oversized square (the rim lies PARABOLOID_BORDER texels inside its
+// edge, so bilinear filtering at the rim never reads the other half).
+vec4 paraboloidFetch(vec3 dirFromCentre) {
+  vec3 d = normalize(dirFromCentre);
+  float size = float(textureSize(uReflectionParaboloid, 0).y);
+  float inner = 1.0 - 2.0 * PARABOLOID_BORDER / size;  // 1 / s
+  bool up = d.y >= 0.0;
+  vec2 uv = up ? vec2(d.x, d.z) / (1.0 + d.y) : vec2(d.x, -d.z) / (1.0 - d.y);
+  vec2 st = 0.5 + 0.5 * inner * uv;
+  return texture(uReflectionParaboloid, vec2((st.x + (up ? 0.0 : 1.0)) * 0.5, st.y));
+}
+
 // R: radiance arriving along the mirror direction, from the reflection map of this recursion
 // level. At the recursion limit (and for curved reflectors, until issue #7) it is 0, so a
 // perfect mirror shows black there.
 vec3 reflectedRadiance(vec3 x, vec3 n) {
   if (uReflection == 3) return texture(uReflectionCube, reflect(normalize(x - uEye), n)).rgb;
+  if (uReflection == 4) return paraboloidFetch(reflect(normalize(x - uEye), n)).rgb;
   if (uReflection == 1) return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
   if (uReflection == 2) return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel).rgb;
   return vec3(0.0);
@@ -190,6 +324,7 @@ constexpr int kBaseColorUnit = 0;
 constexpr int kEmissiveUnit = 1;
 constexpr int kReflectionUnit = 2;
 constexpr int kCubeUnit = 3;
+constexpr int kParaboloidUnit = 4;
 
 int texCoordOf(const TextureRef& ref) {
   return ref.transform.texCoord >= 0 ? ref.transform.texCoord : ref.texCoord;
@@ -200,21 +335,8 @@ int texCoordOf(const TextureRef& ref) {
 // ---------------------------------------------------------------------------------------------
 // ForwardPass
 
-Result<ForwardPass> ForwardPass::create(Output output) {
-  const std::string header = output == Output::Compose ? "#version 450 core\n#define COMPOSE 1\n"
-                                                       : "#version 450 core\n";
-  const std::string vertex = header + kVertexShader;
-  const std::string fragment = header + kFragmentShader;
-  const std::string name = output == Output::Compose ? "forward compose" : "forward";
-  Result<gl::Program> program =
-      gl::Program::build(name, {{gl::ShaderStage::Vertex, vertex, name + ".vert"},
-                                {gl::ShaderStage::Fragment, fragment, name + ".frag"}});
-  if (!program) return program.error();
-  ForwardPass pass;
-  pass.mOutput = output;
-  pass.mProgram = std::move(program).value();
-  const gl::Program& p = pass.mProgram;
-  Locations& loc = pass.mLoc;
+ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
+  Locations loc{};
   loc.world = p.uniformLocation("uWorld");
   loc.normalMatrix = p.uniformLocation("uNormalMatrix");
   loc.viewProj = p.uniformLocation("uViewProj");
@@ -236,6 +358,46 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   loc.tint = p.uniformLocation("uTint");
   loc.reflection = p.uniformLocation("uReflection");
   loc.reflectionTexel = p.uniformLocation("uReflectionTexel");
+  loc.view = p.uniformLocation("uView");
+  loc.paraboloidExtent = p.uniformLocation("uParaboloidExtent");
+  loc.paraboloidNear = p.uniformLocation("uParaboloidNear");
+  loc.paraboloidCosWidest = p.uniformLocation("uParaboloidCosWidest");
+  loc.paraboloidTexelsPerRadian = p.uniformLocation("uParaboloidTexelsPerRadian");
+  return loc;
+}
+
+Result<ForwardPass> ForwardPass::create(Output output) {
+  const std::string header =
+      std::string("#version 450 core\n") + (output == Output::Compose ? "#define COMPOSE 1\n" : "") +
+      "#define PARABOLOID_BORDER " + std::to_string(kParaboloidBorder) + ".0\n";
+  const std::string vertex = header + kVertexShader;
+  const std::string fragment = header + kFragmentShader;
+  const std::string name = output == Output::Compose ? "forward compose" : "forward";
+  Result<gl::Program> program =
+      gl::Program::build(name, {{gl::ShaderStage::Vertex, vertex, name + ".vert"},
+                                {gl::ShaderStage::Fragment, fragment, name + ".frag"}});
+  if (!program) return program.error();
+  ForwardPass pass;
+  pass.mOutput = output;
+  pass.mProgram = std::move(program).value();
+  pass.mPlainLoc = locationsOf(pass.mProgram);
+  if (output == Output::Radiance) {  // the stencil method's composition never draws a paraboloid
+    const std::string tessHeader = header + "#define PARABOLOID 1\n";
+    const std::string segment = "#define TEXELS_PER_SEGMENT " +
+                                std::to_string(kParaboloidTexelsPerSegment) + "\n";
+    const std::string pname = name + " paraboloid";
+    const std::string pvertex = tessHeader + kVertexShader;
+    const std::string control = tessHeader + segment + kTessControlShader;
+    const std::string evaluation = tessHeader + kTessEvaluationShader;
+    Result<gl::Program> paraboloid = gl::Program::build(
+        pname, {{gl::ShaderStage::Vertex, pvertex, pname + ".vert"},
+                {gl::ShaderStage::TessControl, control, pname + ".tesc"},
+                {gl::ShaderStage::TessEvaluation, evaluation, pname + ".tese"},
+                {gl::ShaderStage::Fragment, fragment, pname + ".frag"}});
+    if (!paraboloid) return paraboloid.error();
+    pass.mParaboloidProgram = std::move(paraboloid).value();
+    pass.mParaboloidLoc = locationsOf(pass.mParaboloidProgram);
+  }
   gl::SamplerDesc mapSampler;  // linear, clamped: a scaled lookup never wraps around the map
   mapSampler.wrapS = gl::WrapMode::ClampToEdge;
   mapSampler.wrapT = gl::WrapMode::ClampToEdge;
@@ -256,8 +418,19 @@ void ForwardPass::draw(const GpuScene& gpu, const Scene& scene, const PassView& 
 void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView& view,
                         const PassState& passState) {
   SPECULA_CHECK(mOutput == Output::Compose || !passState.composeReflection);
-  const gl::Program& p = mProgram;
+  mParaboloid = view.paraboloid.has_value();
+  SPECULA_CHECK(!mParaboloid || mParaboloidProgram.valid());
+  mActive = mParaboloid ? &mParaboloidProgram : &mProgram;
+  mLoc = mParaboloid ? mParaboloidLoc : mPlainLoc;
+  const gl::Program& p = *mActive;
   p.set(mLoc.viewProj, view.projection * view.viewMatrix);
+  if (mParaboloid) {
+    p.set(mLoc.view, view.viewMatrix);
+    p.set(mLoc.paraboloidExtent, view.paraboloid->extent);
+    p.set(mLoc.paraboloidNear, view.paraboloid->znear);
+    p.set(mLoc.paraboloidCosWidest, view.paraboloid->cosWidest);
+    p.set(mLoc.paraboloidTexelsPerRadian, view.paraboloid->texelsPerRadian);
+  }
   p.set(mLoc.clipPlane, view.clipPlane.value_or(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   p.set(mLoc.eye, view.eye);
   p.set(mLoc.lightCount, gpu.lightCount());
@@ -270,9 +443,12 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   gl::bindTexture(kReflectionUnit, gpu.whiteTexture());
   gl::bindSampler(kReflectionUnit, mMapSampler);
   gl::bindCubeTexture(kCubeUnit, mBlackCube);  // filters with its own (clamped) parameters
+  gl::bindTexture(kParaboloidUnit, gpu.whiteTexture());
+  gl::bindSampler(kParaboloidUnit, mMapSampler);
 
   gl::PipelineState state;  // reversed-Z depth test (Greater), zero-to-one clip space
   state.clipDistance0 = view.clipPlane.has_value();
+  state.clipDistance1 = mParaboloid;  // the other hemisphere
   state.scissorTest = passState.scissor;
   state.stencil = passState.stencil;
   state.colorWrite = passState.colorWrite;
@@ -294,7 +470,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   if (determinant == 0.0f || !std::isfinite(determinant)) return false;  // degenerate: invisible
   const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
   const Material& material = scene.materialOf(mesh);
-  const gl::Program& p = mProgram;
+  const gl::Program& p = *mActive;
 
   // glTF: a negative determinant flips the winding of the front face; so does a mirror view.
   gl::PipelineState state = mApplied;
@@ -335,6 +511,11 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
       lookup = 3;
       gl::bindCubeTexture(kCubeUnit, *reflection.cube);
     }
+  } else if (reflection.lookup == ReflectionLookup::Paraboloid) {
+    if (reflection.map != nullptr) {
+      lookup = 4;
+      gl::bindTexture(kParaboloidUnit, *reflection.map);
+    }
   } else if (reflection.map != nullptr && reflection.lookup != ReflectionLookup::None) {
     lookup = reflection.lookup == ReflectionLookup::TexelFetch ? 1 : 2;
     gl::bindTexture(kReflectionUnit, *reflection.map);
@@ -344,7 +525,11 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   p.set(mLoc.reflection, lookup);
 
   const GpuMeshRange& range = gpu.mesh(object.mesh);
-  gl::drawTriangles(range.indexCount, range.firstIndex, range.baseVertex);
+  if (mParaboloid) {
+    gl::drawTrianglePatches(range.indexCount, range.firstIndex, range.baseVertex);
+  } else {
+    gl::drawTriangles(range.indexCount, range.firstIndex, range.baseVertex);
+  }
   return true;
 }
 

@@ -15,6 +15,7 @@
 #include "core/gl/program.h"
 #include "core/gl/texture.h"
 #include "core/render/gpu_scene.h"
+#include "core/render/paraboloid.h"
 #include "core/scene/scene.h"
 
 namespace specula {
@@ -30,6 +31,11 @@ struct PassView {
   // True when viewMatrix mirrors (negative determinant, as in a planar reflection view): the
   // winding of every triangle flips on screen, so the front face does too.
   bool mirrored = false;
+  // Set: a half of a dual-paraboloid map (core/render/paraboloid.h) instead of `projection`:
+  // the pass tessellates every triangle and projects it onto the paraboloid of viewMatrix's
+  // -Z axis, clipping the other hemisphere. clipPlane still applies (mirror views use it as
+  // their near plane: no oblique projection exists for a paraboloid).
+  std::optional<ParaboloidProjection> paraboloid;
 };
 
 // Where an object's R comes from (core/SHADING.md "Radiance").
@@ -38,11 +44,13 @@ enum class ReflectionLookup {
   TexelFetch,  // R = the map's texel at the fragment's pixel: map and target share the pixel grid
   Scaled,      // R = bilinear lookup at the pixel centre in normalised coordinates (smaller map)
   CubeMap,     // R = the cube map in the mirror direction reflect(-v, n), n the shading normal
+  Paraboloid,  // R = the dual-paraboloid map (`map`, 2N x N) in the mirror direction
 };
 
 struct ReflectionInput {
   ReflectionLookup lookup = ReflectionLookup::None;
-  const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted
+  const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted (also the
+                                     // Paraboloid lookup's map)
   const gl::CubeTexture* cube = nullptr;  // CubeMap lookups (instead of `map`)
   glm::ivec2 targetSize{1, 1};       // pixels of the bound target (Scaled lookups)
 };
@@ -66,7 +74,8 @@ class ForwardPass {
   // dual-source output, r * tint * A (for PassState::composeReflection).
   enum class Output { Radiance, Compose };
 
-  // Compiles and links the forward shader; fails with the driver's log.
+  // Compiles and links the forward shader and its paraboloid variant (the same vertex and
+  // fragment stages plus tessellation stages); fails with the driver's log.
   static Result<ForwardPass> create(Output output = Output::Radiance);
 
   // Draws every object of scene.objects (their current world matrices) with R = 0 into the
@@ -85,7 +94,8 @@ class ForwardPass {
   Output output() const { return mOutput; }
 
  private:
-  gl::Program mProgram;
+  gl::Program mProgram;            // vertex + fragment
+  gl::Program mParaboloidProgram;  // the same with tessellation stages (PassView::paraboloid)
   gl::Sampler mMapSampler;
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
   Output mOutput = Output::Radiance;
@@ -96,8 +106,14 @@ class ForwardPass {
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
     int reflection, reflectionTexel;
-  } mLoc{};
-  // Between begin() and the next begin():
+    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerRadian;
+  };
+  static Locations locationsOf(const gl::Program& p);
+  Locations mPlainLoc{}, mParaboloidLoc{};
+  // Between begin() and the next begin(): the program of the pass and its uniforms.
+  const gl::Program* mActive = nullptr;
+  Locations mLoc{};
+  bool mParaboloid = false;
   gl::PipelineState mApplied;
   bool mMirrored = false;
   bool mBegun = false;

@@ -193,12 +193,14 @@ std::string formatStatsText(const FrameStats& stats) {
       << bytesText(stats.traditionalWorstCaseBytes) << "\n";
   if (stats.curved != CurvedMethod::None) {
     std::snprintf(line, sizeof line,
-                  "curved      %s: %d reflectors, faces %dx%d, %d faces rendered this frame "
-                  "(generation %d), %.3f ms gpu\n",
-                  toString(stats.curved), stats.curvedReflectors, stats.envSize, stats.envSize,
-                  stats.cubeFacesRendered, stats.cubeGenerations, stats.cubeGpuMs);
-    out << line << "            cube memory " << stats.cubeBytes << " bytes ("
-        << bytesText(static_cast<double>(stats.cubeBytes)) << ")\n";
+                  "curved      %s, %s maps (%s): %d reflectors, %d faces of %dx%d per map, %d "
+                  "rendered this frame, %d maps completed (generation %d), %.3f ms gpu\n",
+                  toString(stats.curved), toString(stats.envMap), toString(stats.envUpdate),
+                  stats.curvedReflectors, stats.envFacesPerMap, stats.envSize, stats.envSize,
+                  stats.cubeFacesRendered, stats.envMapsCompleted, stats.cubeGenerations,
+                  stats.cubeGpuMs);
+    out << line << "            " << toString(stats.envMap) << " memory " << stats.cubeBytes
+        << " bytes (" << bytesText(static_cast<double>(stats.cubeBytes)) << ")\n";
   }
   std::snprintf(line, sizeof line, "time        gpu %.3f ms, tree %.3f ms, cpu %.3f ms\n",
                 stats.gpuMs, stats.treeMs, stats.cpuMs);
@@ -227,6 +229,10 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["curved"] = toString(stats.curved);
   j["curvedReflectors"] = stats.curvedReflectors;
   j["envSize"] = stats.envSize;
+  j["envMap"] = toString(stats.envMap);
+  j["envUpdate"] = toString(stats.envUpdate);
+  j["envFacesPerMap"] = stats.envFacesPerMap;
+  j["envMapsCompleted"] = stats.envMapsCompleted;
   j["cubeFacesRendered"] = stats.cubeFacesRendered;
   j["cubeGenerations"] = stats.cubeGenerations;
   j["cubeBytes"] = stats.cubeBytes;

@@ -55,14 +55,19 @@ struct FrameStats {
   double traditionalWorstCaseBytes = 0.0;  // double: it overflows 64 bits for large trees
   // Curved reflectors (RenderSettings::curved; core/render/README.md, "Curved reflectors"):
   CurvedMethod curved = CurvedMethod::None;
-  int curvedReflectors = 0;    // curved reflectors with a cube map
-  int envSize = 0;             // cube map face size
-  int cubeFacesRendered = 0;   // cube faces generated this frame (0 once the maps settled)
-  int cubeGenerations = 0;     // generations rendered since the scene last changed
-  // Two RGBA16F cube maps per curved reflector (double-buffered), the face target and the
-  // planar maps used inside faces; not part of textureBytes.
+  // The cube* names predate paraboloid maps; they count whichever RenderSettings::envMap is.
+  int curvedReflectors = 0;    // curved reflectors with an environment map
+  EnvMap envMap = EnvMap::Cube;
+  EnvUpdate envUpdate = EnvUpdate::OnChange;
+  int envSize = 0;             // cube map face (paraboloid half) size
+  int envFacesPerMap = 0;      // 6 cube faces or 2 paraboloid halves
+  int cubeFacesRendered = 0;   // faces (or halves) rendered this frame (0 once the maps settled)
+  int envMapsCompleted = 0;    // maps whose generation completed (double buffer swapped) this frame
+  int cubeGenerations = 0;     // generations completed since the scene last changed
+  // Two RGBA16F maps per curved reflector (double-buffered; cube 6 N^2 texels, paraboloid
+  // 2N x N), the face target and the planar maps used inside faces; not part of textureBytes.
   std::size_t cubeBytes = 0;
-  double cubeGpuMs = 0.0;                  // GPU time generating cube faces this frame
+  double cubeGpuMs = 0.0;                  // GPU time generating faces this frame
   double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded

@@ -118,7 +118,8 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     cubeStart = mTimeline.mark();
     status = mCubes.update(scene, *mGpu, mForward, mTimeline,
                            CubeSettings{settings.envSize, depth, settings.culling,
-                                        settings.maxReflections});
+                                        settings.maxReflections, settings.envMap,
+                                        settings.envUpdate, settings.envSlice});
     if (!status) return status;
     cubeEnd = mTimeline.mark();
     ctx.curved = &mCubes.inputs();
@@ -151,7 +152,11 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   if (cubes) {
     stats.curved = settings.curved;
     stats.curvedReflectors = mCubes.reflectors();
+    stats.envMap = settings.envMap;
+    stats.envUpdate = settings.envUpdate;
     stats.envSize = settings.envSize;
+    stats.envFacesPerMap = mCubes.facesPerMap();
+    stats.envMapsCompleted = mCubes.mapsCompleted();
     stats.cubeFacesRendered = mCubes.facesRendered();
     stats.cubeGenerations = mCubes.generations();
     stats.cubeBytes = mCubes.bytes();

@@ -1,9 +1,11 @@
-// Curved reflectors with cube maps (issue 7, view-independent method) against the reference
-// ray tracer on the reflective pixels: a mirror sphere far from everything, two mirror spheres
-// whose interreflections converge frame by frame and then stop being regenerated, cube memory
-// as counted, and the animated paper scenes free of NaN, Inf and GL errors.
+// Curved reflectors with cube and dual-paraboloid maps (issue 7, view-independent method)
+// against the reference ray tracer on the reflective pixels: a mirror sphere far from
+// everything, two mirror spheres whose interreflections converge frame by frame and then stop
+// being regenerated, a planar mirror traced inside the maps, the update modes (on change,
+// every frame, time-sliced), memory as counted, and the animated paper scenes free of NaN, Inf
+// and GL errors.
 //
-// Sections: helpers · accuracy · convergence · memory · animated scenes.
+// Sections: helpers · accuracy · convergence · update modes · memory · animated scenes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,6 +37,12 @@ RenderSettings cubeSettings(int depth, int envSize = 256) {
   s.maxDepth = depth;
   s.curved = CurvedMethod::ViewIndependent;
   s.envSize = envSize;
+  return s;
+}
+
+RenderSettings paraboloidSettings(int depth, int envSize = 256) {
+  RenderSettings s = cubeSettings(depth, envSize);
+  s.envMap = EnvMap::Paraboloid;
   return s;
 }
 
@@ -113,6 +121,19 @@ Scene twoSpheres() {
   return s;
 }
 
+// The far sphere with a planar mirror 1.6 m behind it (facing it and the camera): the maps
+// trace the mirror inside their faces (or paraboloid halves).
+Scene sphereBeforeMirror() {
+  Scene s;
+  addFarEnvironment(s);
+  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
+  test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 64, 128);
+  test::addQuad(s, 1.2f, 1.2f, mirror, test::facing({0.2f, 0.0f, -1.6f}, {0, 0, 1}));
+  test::addCamera(s, {0.3f, 0.4f, 2.2f}, {0, 0, 0}, 0.6f, 0.01f);
+  test::finish(s);
+  return s;
+}
+
 int curvedCount(const Scene& s) {
   int n = 0;
   for (const Object& o : s.objects) n += o.reflector == ReflectorClass::Curved;
@@ -145,6 +166,48 @@ TEST_F(CurvedReflectionsGlTest, FarSphereReaches32dBWithCubeMaps) {
   ASSERT_TRUE(black.ok());
   EXPECT_EQ((*renderer)->lastStats().cubeFacesRendered, 0);
   EXPECT_LT(reflectivePsnr(*black, ref, "curved_far_sphere_none", 0.0), 20.0);
+}
+
+TEST_F(CurvedReflectionsGlTest, FarSphereReaches30dBWithParaboloidMaps) {
+  const Scene scene = farSphere();
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  auto image = (*renderer)->render(scene, view, paraboloidSettings(1));
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  const FrameStats& stats = (*renderer)->lastStats();
+  EXPECT_EQ(stats.curvedReflectors, 1);
+  EXPECT_EQ(stats.envMap, EnvMap::Paraboloid);
+  EXPECT_EQ(stats.envFacesPerMap, 2);
+  EXPECT_EQ(stats.cubeFacesRendered, 2);  // two halves, not six faces
+  EXPECT_EQ(stats.envMapsCompleted, 1);
+  const Reference ref = reference(scene, view, 1);
+  // Measured 33.0 dB (cube maps 33.3 dB at 256^2 per face).
+  EXPECT_GE(reflectivePsnr(*image, ref, "curved_far_sphere_paraboloid", 30.0), 30.0);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+TEST_F(CurvedReflectionsGlTest, PlanarMirrorIsTracedInsideParaboloidsAsInsideCubes) {
+  const Scene scene = sphereBeforeMirror();
+  ASSERT_EQ(curvedCount(scene), 1);
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  const Reference ref = reference(scene, view, 2);
+  auto cube = (*renderer)->render(scene, view, cubeSettings(2, 128));
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  const double cubePsnr = reflectivePsnr(*cube, ref, "curved_mirror_cube", 0.0);
+  auto para = (*renderer)->render(scene, view, paraboloidSettings(2, 256));
+  ASSERT_TRUE(para.ok()) << para.error().message;
+  const double paraPsnr = reflectivePsnr(*para, ref, "curved_mirror_paraboloid", 0.0);
+  // Without the mirror inside the maps the sphere would show the environment behind it there.
+  RenderSettings flat = paraboloidSettings(1, 256);
+  auto shallow = (*renderer)->render(scene, view, flat);
+  ASSERT_TRUE(shallow.ok());
+  const double shallowPsnr = reflectivePsnr(*shallow, ref, "curved_mirror_paraboloid_depth1", 0.0);
+  EXPECT_GT(paraPsnr, shallowPsnr + 1.0);
+  EXPECT_GT(paraPsnr, cubePsnr - 1.5);
+  EXPECT_EQ(newGlErrors(), 0u);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -197,6 +260,123 @@ TEST_F(CurvedReflectionsGlTest, InterreflectionsConvergeThenNoFacesAreRendered) 
   }
 }
 
+TEST_F(CurvedReflectionsGlTest, ParaboloidInterreflectionsConvergeThenNothingIsRendered) {
+  const Scene scene = twoSpheres();
+  constexpr int kDepth = 3;
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  const Reference ref = reference(scene, view, kDepth);
+  std::vector<Image> images;
+  double last = 0.0;
+  for (int frame = 0; frame < kDepth + 2; ++frame) {
+    auto image = (*renderer)->render(scene, view, paraboloidSettings(kDepth));
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    EXPECT_EQ((*renderer)->lastStats().cubeFacesRendered, frame < kDepth ? 4 : 0) << frame;
+    last = reflectivePsnr(*image, ref, "curved_two_spheres_paraboloid" + std::to_string(frame),
+                          frame >= kDepth - 1 ? 24.0 : 0.0);
+    images.push_back(std::move(image).value());
+  }
+  for (std::size_t frame = kDepth; frame < images.size(); ++frame) {
+    auto c = compareImages(images[frame], images[kDepth - 1]);
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->all.max, 0.0) << frame;
+  }
+  EXPECT_GE(last, 24.0);  // cube maps: 25.2 dB (parallax between the spheres dominates)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Update modes
+
+TEST_F(CurvedReflectionsGlTest, TimeSlicedMapsCompleteEveryThreeFramesAndConvergeToOnChange) {
+  const Scene scene = twoSpheres();
+  constexpr int kDepth = 3;
+  constexpr int kEnv = 64;
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  // On change: the converged image after kDepth frames.
+  Image onChange;
+  for (int frame = 0; frame < kDepth; ++frame) {
+    auto image = (*renderer)->render(scene, view, cubeSettings(kDepth, kEnv));
+    ASSERT_TRUE(image.ok());
+    onChange = std::move(image).value();
+  }
+  // Time-sliced, 2 faces per frame: 6 frames per map, the two maps one after the other, so one
+  // of them completes every 3 frames; kDepth generations of 12 faces take 18 frames.
+  RenderSettings sliced = cubeSettings(kDepth, kEnv);
+  sliced.envUpdate = EnvUpdate::TimeSliced;
+  sliced.envSlice = 2;
+  auto fresh = SceneRenderer::create(scene);
+  ASSERT_TRUE(fresh.ok());
+  constexpr int kFrames = kDepth * 12 / 2;
+  Image image;
+  int faces = 0;
+  for (int frame = 0; frame < kFrames + 3; ++frame) {
+    SCOPED_TRACE(frame);
+    auto out = (*fresh)->render(scene, view, sliced);
+    ASSERT_TRUE(out.ok()) << out.error().message;
+    const FrameStats& stats = (*fresh)->lastStats();
+    EXPECT_LE(stats.cubeFacesRendered, 2);
+    EXPECT_EQ(stats.cubeFacesRendered, frame < kFrames ? 2 : 0);
+    EXPECT_EQ(stats.envMapsCompleted, frame < kFrames && frame % 3 == 2 ? 1 : 0);
+    EXPECT_EQ(stats.cubeGenerations, std::min(frame + 1, kFrames) / 6);
+    faces += stats.cubeFacesRendered;
+    image = std::move(out).value();
+  }
+  EXPECT_EQ(faces, kDepth * 12);
+  // Every face of a generation sees the maps complete when it began: the same renders as on
+  // change, so the same converged image.
+  auto c = compareImages(image, onChange);
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c->all.max, 0.0);
+
+  // A change restarts the generation in progress and the count.
+  Scene moved = scene;
+  moved.objects.back().world[3][1] += 0.1f;
+  ASSERT_TRUE((*fresh)->render(moved, view, sliced).ok());
+  EXPECT_EQ((*fresh)->lastStats().cubeFacesRendered, 2);
+  EXPECT_EQ((*fresh)->lastStats().cubeGenerations, 0);
+}
+
+TEST_F(CurvedReflectionsGlTest, TimeSlicedParaboloidHalvesAndEveryFrameUpdates) {
+  const Scene scene = twoSpheres();
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  // Paraboloid, one half per frame: each map completes every 2 frames.
+  RenderSettings sliced = paraboloidSettings(2, 64);
+  sliced.envUpdate = EnvUpdate::TimeSliced;
+  sliced.envSlice = 1;
+  for (int frame = 0; frame < 10; ++frame) {
+    ASSERT_TRUE((*renderer)->render(scene, view, sliced).ok());
+    const FrameStats& stats = (*renderer)->lastStats();
+    EXPECT_EQ(stats.cubeFacesRendered, frame < 8 ? 1 : 0) << frame;
+    EXPECT_EQ(stats.envMapsCompleted, frame < 8 && frame % 2 == 1 ? 1 : 0) << frame;
+  }
+  // Every frame: all 6 faces of both maps, every frame, though nothing changes.
+  RenderSettings every = cubeSettings(2, 32);
+  every.envUpdate = EnvUpdate::EveryFrame;
+  for (int frame = 0; frame < 4; ++frame) {
+    ASSERT_TRUE((*renderer)->render(scene, view, every).ok());
+    EXPECT_EQ((*renderer)->lastStats().cubeFacesRendered, 12) << frame;
+    EXPECT_EQ((*renderer)->lastStats().envMapsCompleted, 2) << frame;
+  }
+  every.envMap = EnvMap::Paraboloid;
+  ASSERT_TRUE((*renderer)->render(scene, view, every).ok());
+  EXPECT_EQ((*renderer)->lastStats().cubeFacesRendered, 4);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+TEST_F(CurvedReflectionsGlTest, TooSmallParaboloidsAreAnError) {
+  const Scene scene = farSphere();
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok());
+  auto image = (*renderer)->render(scene, scene.cameraView(0), paraboloidSettings(1, 4));
+  ASSERT_FALSE(image.ok());
+  EXPECT_EQ(image.error().message, "paraboloid map size 4 is too small: use at least 8 texels");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Memory
 
@@ -212,8 +392,23 @@ TEST_F(CurvedReflectionsGlTest, CubeMemoryIsTwoMapsPerReflectorPlusTheFaceTarget
   EXPECT_EQ(stats.cubeBytes, 2u * 2u * 6u * texels * 8u + texels * (8u + 4u));
   EXPECT_EQ(stats.envSize, kEnv);
   const std::string text = formatStatsText(stats);
-  EXPECT_NE(text.find("curved      cube: 2 reflectors"), std::string::npos) << text;
+  EXPECT_NE(text.find("curved      view-independent, cube maps (on-change): 2 reflectors, 6 faces"),
+            std::string::npos)
+      << text;
   EXPECT_NE(formatStatsJson(stats).find("\"cubeFacesRendered\": 12"), std::string::npos);
+
+  // Paraboloids: two 2N x N maps per reflector, the same N x N face target.
+  RenderSettings para = paraboloidSettings(2, kEnv);
+  ASSERT_TRUE((*renderer)->render(scene, scene.cameraView(0), para).ok());
+  const FrameStats& p = (*renderer)->lastStats();
+  EXPECT_EQ(p.cubeBytes, 2u * 2u * 2u * texels * 8u + texels * (8u + 4u));
+  EXPECT_NE(formatStatsText(p).find("paraboloid maps (on-change): 2 reflectors, 2 faces of 64x64"),
+            std::string::npos)
+      << formatStatsText(p);
+  const std::string json = formatStatsJson(p);
+  EXPECT_NE(json.find("\"envMap\": \"paraboloid\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"cubeFacesRendered\": 4"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"envMapsCompleted\": 2"), std::string::npos) << json;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -235,6 +430,8 @@ TEST_F(CurvedReflectionsGlTest, AnimatedPaperScenesHaveNoNanOrGlError) {
     settings.height = 48;
     for (float t : {0.0f, 0.7f, 1.9f}) {
       scene.setTime(t);
+      // Alternating parameterizations: paraboloid halves with planar reflectors traced in them.
+      settings.envMap = t == 0.7f ? EnvMap::Paraboloid : EnvMap::Cube;
       auto image = (*renderer)->render(scene, scene.cameraView(0), settings);
       ASSERT_TRUE(image.ok()) << image.error().message;
       const Image& im = *image;

@@ -1,0 +1,73 @@
+// Dual-paraboloid mapping (see paraboloid.h). The forward shader's GLSL (forward_pass.cpp,
+// paraboloidFetch and the tessellation evaluation shader) is the same arithmetic.
+#include "core/render/paraboloid.h"
+
+#include <cmath>
+
+#include "core/base/check.h"
+
+namespace specula {
+namespace {
+
+// Rows of each half's view rotation: x, y, z of the view in world coordinates.
+glm::mat3 halfBasis(int half) {
+  SPECULA_CHECK(half == 0 || half == 1);
+  // Half 0: -Z = +Y world, x = +X, y = z cross x = +Z. Half 1: -Z = -Y, x = +X, y = -Z.
+  const glm::vec3 x(1, 0, 0);
+  const glm::vec3 z = half == 0 ? glm::vec3(0, -1, 0) : glm::vec3(0, 1, 0);
+  const glm::vec3 y = glm::cross(z, x);
+  return glm::mat3(x, y, z);  // columns: the view axes in world coordinates
+}
+
+}  // namespace
+
+float paraboloidExtent(int size) {
+  SPECULA_CHECK(size >= kMinParaboloidSize);
+  return static_cast<float>(size) / static_cast<float>(size - 2 * kParaboloidBorder);
+}
+
+ParaboloidProjection paraboloidProjection(int size, float znear) {
+  ParaboloidProjection p;
+  p.extent = paraboloidExtent(size);
+  p.znear = znear;
+  // Keep |uv| <= 1.25 s: beyond the texels' inscribed circle with a margin for the clipped
+  // edges' interpolation; cos(2 atan(k)) = (1 - k^2) / (1 + k^2).
+  const float k = 1.25f * p.extent;
+  p.cosWidest = (1.0f - k * k) / (1.0f + k * k);
+  // d|uv| / d(angle) = 1 / (2 cos^2(angle / 2)): 1 at the rim, (1 + k^2) / 2 at the widest.
+  p.texelsPerRadian = 0.5f * static_cast<float>(size) / p.extent * 0.5f * (1.0f + k * k);
+  return p;
+}
+
+glm::mat4 paraboloidViewMatrix(const glm::vec3& centre, int half) {
+  const glm::mat3 axes = halfBasis(half);
+  const glm::mat3 rotation = glm::transpose(axes);  // world -> view
+  glm::mat4 view(rotation);
+  view[3] = glm::vec4(-(rotation * centre), 1.0f);
+  return view;
+}
+
+int paraboloidHalf(const glm::vec3& direction) { return direction.y >= 0.0f ? 0 : 1; }
+
+glm::vec2 paraboloidUv(const glm::vec3& direction, int half) {
+  const glm::vec3 d = glm::transpose(halfBasis(half)) * glm::normalize(direction);
+  return glm::vec2(d.x, d.y) / (1.0f - d.z);
+}
+
+glm::vec2 paraboloidTexcoord(const glm::vec3& direction, int size) {
+  const int half = paraboloidHalf(direction);
+  const glm::vec2 st = 0.5f + 0.5f * paraboloidUv(direction, half) / paraboloidExtent(size);
+  return glm::vec2((st.x + static_cast<float>(half)) * 0.5f, st.y);
+}
+
+glm::vec3 paraboloidDirection(const glm::vec2& st, int size) {
+  const int half = st.x >= 0.5f ? 1 : 0;
+  const glm::vec2 local(st.x * 2.0f - static_cast<float>(half), st.y);
+  const glm::vec2 uv = (local * 2.0f - 1.0f) * paraboloidExtent(size);
+  const float r2 = glm::dot(uv, uv);
+  // The inverse of uv = (x, y) / (1 - z) on the unit sphere.
+  const glm::vec3 view(2.0f * uv.x, 2.0f * uv.y, -(1.0f - r2));
+  return halfBasis(half) * (view / (1.0f + r2));
+}
+
+}  // namespace specula
