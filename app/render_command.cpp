@@ -222,8 +222,9 @@ int runRender(const RenderOptions& given) {
   FrameStats firstStats = (*renderer)->lastStats();
   const auto printFrame = [&](int index, const FrameStats& stats) {
     if (!options.stats || stats.curved == CurvedMethod::None) return;
-    std::printf("frame %-5d cube faces %d (generation %d), gpu %.3f ms\n", index,
-                stats.cubeFacesRendered, stats.cubeGenerations, stats.gpuMs);
+    std::printf("frame %-5d %s faces %d, %d maps completed (generation %d), gpu %.3f ms\n", index,
+                toString(stats.envMap), stats.cubeFacesRendered, stats.envMapsCompleted,
+                stats.cubeGenerations, stats.gpuMs);
   };
   printFrame(0, firstStats);
 
@@ -280,9 +281,12 @@ int runRender(const RenderOptions& given) {
   std::printf("reflections %d rendered, %lld texels, %zu bytes of reflection textures\n",
               firstStats.reflections, firstStats.texelsRendered, firstStats.textureBytes);
   if (firstStats.curved != CurvedMethod::None) {
-    std::printf("curved      %s, %d reflectors, faces %dx%d, %d faces this frame, %zu bytes\n",
-                toString(firstStats.curved), firstStats.curvedReflectors, firstStats.envSize,
-                firstStats.envSize, firstStats.cubeFacesRendered, firstStats.cubeBytes);
+    std::printf("curved      %s, %s maps (%s), %d reflectors, %d faces of %dx%d per map, %d faces "
+                "this frame, %zu bytes\n",
+                toString(firstStats.curved), toString(firstStats.envMap),
+                toString(firstStats.envUpdate), firstStats.curvedReflectors,
+                firstStats.envFacesPerMap, firstStats.envSize, firstStats.envSize,
+                firstStats.cubeFacesRendered, firstStats.cubeBytes);
   } else if (curved > 0 && settings.curved != CurvedMethod::None) {
     std::printf("curved      R = 0 (curved methods need --method reflection-tracing)\n");
   }

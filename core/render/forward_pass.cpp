@@ -64,10 +64,17 @@ void main() {
 // stage projects the vertices. Attributes are interpolated over the flat triangle in world
 // space, so the fragment stage gets the same inputs as from the plain vertex stage.
 
-// Texels of the map per tessellated segment at its densest (the rim): a great circle's image
-// has a radius of at least N/2 texels, so the segments' chords stay within 8^2 / (8 N/2) =
-// 16/N texels of the arc (0.06 texels at N = 256).
-constexpr float kParaboloidTexelsPerSegment = 8.0f;
+// An edge with both ends drawn is split into n segments so that the projected midpoint of
+// each lies within kParaboloidTolerance texels of its chord's midpoint: the edge's own midpoint
+// error e shrinks as 1/n^2 (a smooth curve; a straight line's image is a circular arc and the
+// parameterization along it is smooth), so n = ceil(sqrt(e / tolerance)). The error covers
+// the arc and the interpolation of the attributes (depth, world position) along it.
+constexpr float kParaboloidTolerance = 0.25f;
+// An edge reaching into the clipped cone has no finite image to measure: it is split by its
+// angle seen from the eye, one segment per this many texels at the densest part of the map (a
+// great circle's image has a radius of at least N/2 texels, so a chord of 16 texels stays
+// within 16^2 / (8 N/2) texels of the arc: 0.25 at N = 256).
+constexpr float kParaboloidTexelsPerSegment = 16.0f;
 
 constexpr const char* kTessControlShader = R"glsl(
 layout(vertices = 3) out;
@@ -75,6 +82,7 @@ layout(vertices = 3) out;
 uniform mat4 uView;  // world -> view of the half (mirrored in planar reflections)
 uniform float uParaboloidCosWidest;
 uniform float uParaboloidTexelsPerRadian;
+uniform float uParaboloidTexelsPerUv;
 
 in vec3 vWorldPosition[];
 in vec3 vWorldNormal[];
@@ -87,17 +95,26 @@ out vec2 tcUv0[];
 out vec2 tcUv1[];
 out vec4 tcColor[];
 
-// Segments for the edge a-b (view space, eye at the origin): its angle times the map's
-// density. An edge through the eye (angle pi) gets the most; the GL limit is at least 64.
+// Inside the other hemisphere's cone (convex: under 90 degrees wide), which is clipped?
+bool outside(vec3 p) { return -p.z < uParaboloidCosWidest * length(p); }
+
+vec2 paraboloidUv(vec3 p) {
+  float d = length(p);
+  return p.xy / max(d - p.z, 1e-6 * d + 1e-30);
+}
+
+// Segments for the edge a-b (view space, eye at the origin); the GL limit is at least 64.
 float edgeLevel(vec3 a, vec3 b) {
   float la = length(a), lb = length(b);
   if (la == 0.0 || lb == 0.0) return 1.0;
+  if (!outside(a) && !outside(b)) {
+    vec2 chord = 0.5 * (paraboloidUv(a) + paraboloidUv(b));
+    float error = length(paraboloidUv(0.5 * (a + b)) - chord) * uParaboloidTexelsPerUv;
+    return clamp(ceil(sqrt(error / TOLERANCE)), 1.0, 64.0);
+  }
   float angle = acos(clamp(dot(a, b) / (la * lb), -1.0, 1.0));
   return clamp(ceil(angle * uParaboloidTexelsPerRadian / TEXELS_PER_SEGMENT), 1.0, 64.0);
 }
-
-// Entirely inside the other hemisphere's cone (which is convex: under 90 degrees wide)?
-bool outside(vec3 p) { return -p.z < uParaboloidCosWidest * length(p); }
 
 void main() {
   tcWorldPosition[gl_InvocationID] = vWorldPosition[gl_InvocationID];
@@ -363,6 +380,7 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.paraboloidNear = p.uniformLocation("uParaboloidNear");
   loc.paraboloidCosWidest = p.uniformLocation("uParaboloidCosWidest");
   loc.paraboloidTexelsPerRadian = p.uniformLocation("uParaboloidTexelsPerRadian");
+  loc.paraboloidTexelsPerUv = p.uniformLocation("uParaboloidTexelsPerUv");
   return loc;
 }
 
@@ -383,8 +401,9 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   pass.mPlainLoc = locationsOf(pass.mProgram);
   if (output == Output::Radiance) {  // the stencil method's composition never draws a paraboloid
     const std::string tessHeader = header + "#define PARABOLOID 1\n";
-    const std::string segment = "#define TEXELS_PER_SEGMENT " +
-                                std::to_string(kParaboloidTexelsPerSegment) + "\n";
+    const std::string segment =
+        "#define TEXELS_PER_SEGMENT " + std::to_string(kParaboloidTexelsPerSegment) +
+        "\n#define TOLERANCE " + std::to_string(kParaboloidTolerance) + "\n";
     const std::string pname = name + " paraboloid";
     const std::string pvertex = tessHeader + kVertexShader;
     const std::string control = tessHeader + segment + kTessControlShader;
@@ -430,6 +449,7 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
     p.set(mLoc.paraboloidNear, view.paraboloid->znear);
     p.set(mLoc.paraboloidCosWidest, view.paraboloid->cosWidest);
     p.set(mLoc.paraboloidTexelsPerRadian, view.paraboloid->texelsPerRadian);
+    p.set(mLoc.paraboloidTexelsPerUv, view.paraboloid->texelsPerUv);
   }
   p.set(mLoc.clipPlane, view.clipPlane.value_or(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   p.set(mLoc.eye, view.eye);

@@ -107,6 +107,7 @@ class ForwardPass {
     int unlit, doubleSided, reflectivity, tint;
     int reflection, reflectionTexel;
     int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerRadian;
+    int paraboloidTexelsPerUv;
   };
   static Locations locationsOf(const gl::Program& p);
   Locations mPlainLoc{}, mParaboloidLoc{};

@@ -25,8 +25,10 @@ struct ParaboloidProjection {
   // cos of the widest angle from the half's axis that is still drawn (gl_ClipDistance[1]): a
   // little more than the oversized square's inscribed circle, never the other pole.
   float cosWidest = -0.1f;
-  // Tessellation: texels per radian of the map at the rim (its densest part), so an edge's
-  // level is its angle seen from the eye times this over ForwardPass's texels per segment.
+  // Tessellation (ForwardPass): texels per unit of uv, to measure an edge's error in texels,
+  // and texels per radian of direction at the widest drawn angle (the map's densest part), to
+  // split edges that reach into the clipped cone by their angle seen from the eye.
+  float texelsPerUv = 64.0f;
   float texelsPerRadian = 64.0f;
 };
 
