@@ -39,6 +39,59 @@ void boundingSphere(const Scene& scene, const Object& o, glm::vec3& centre, floa
   radius = 0.5f * glm::length(mesh.boundsMax - mesh.boundsMin) * scale;
 }
 
+// The pixels of view `v` of a paraboloid half that the sphere can cover: its image in the
+// half within the view's scissor; empty when it lies wholly in the clipped cone around the
+// back axis or (mirror views) behind the mirror.
+PixelRect boundsInHalf(const TreeView& v, const glm::vec3& centre, float radius, int size,
+                       float cosWidest) {
+  if (v.mirror && glm::dot(glm::vec3(v.mirrorPlane), centre) + v.mirrorPlane.w < -radius) return {};
+  const glm::vec3 c(v.pass.viewMatrix * glm::vec4(centre, 1.0f));  // rigid: lengths kept
+  const float dist = glm::length(c);
+  if (dist > radius) {
+    const float fromAxis = std::acos(std::clamp(-c.z / dist, -1.0f, 1.0f));
+    if (fromAxis - std::asin(radius / dist) > std::acos(cosWidest)) return {};
+  }
+  return paraboloidSphereBounds(c, radius, size).intersect(v.scissor);
+}
+
+// The culling a paraboloid half's tree does without (its builder assumes a linear projection),
+// by bounding spheres: each traced reflector's view is narrowed to the reflector's image in
+// its parent (scissor), reflections with no image there are dropped with their subtrees, and
+// so are objects with none in the view that would draw them.
+void cullOutsideHalf(const Scene& scene, ReflectionTree& tree, int size, float cosWidest) {
+  std::vector<glm::vec3> centres(scene.objects.size());
+  std::vector<float> radii(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    boundingSphere(scene, scene.objects[i], centres[i], radii[i]);
+    radii[i] = radii[i] * 1.001f + 1e-30f;  // never cull what rasterisation would still draw
+  }
+  for (std::size_t n = 1; n < tree.nodes.size(); ++n) {  // parents before children
+    ReflectionNode& node = tree.nodes[n];
+    if (node.status != NodeStatus::Rendered) continue;
+    const ReflectionNode& parent = tree.nodes[static_cast<std::size_t>(node.parent)];
+    const auto j = static_cast<std::size_t>(node.reflector);
+    const PixelRect bounds =
+        parent.status == NodeStatus::Rendered
+            ? boundsInHalf(tree.viewOf(node.parent), centres[j], radii[j], size, cosWidest)
+            : PixelRect{};
+    if (bounds.empty()) {
+      node.status = NodeStatus::Culled;  // with its subtree: PlanarTracer skips culled children
+      node.reason = CullReason::OutsideFrustum;
+      continue;
+    }
+    node.bounds = bounds;
+    tree.views[static_cast<std::size_t>(node.view)].scissor = bounds;  // same grid, same texels
+  }
+  for (std::size_t n = 0; n < tree.nodes.size(); ++n) {
+    if (tree.nodes[n].status != NodeStatus::Rendered) continue;
+    TreeView& v = tree.views[static_cast<std::size_t>(tree.nodes[n].view)];
+    std::erase_if(v.plain, [&](int object) {
+      const auto i = static_cast<std::size_t>(object);
+      return boundsInHalf(v, centres[i], radii[i], size, cosWidest).empty();
+    });
+  }
+}
+
 struct Hasher {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
   void bytes(const void* data, std::size_t n) {
@@ -170,8 +223,8 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
   TreeSettings tree;
   tree.width = tree.height = tree.mapWidth = tree.mapHeight = settings.envSize;
   tree.maxDepth = settings.maxDepth - 1;  // the face itself is the first bounce
-  // Paraboloid halves: the tree's screen bounds and frusta assume a linear projection, so
-  // nothing is culled there (every planar reflector facing the eye is traced).
+  // Paraboloid halves: the tree's screen bounds and frusta assume a linear projection, so it
+  // culls nothing there; cullOutsideHalf below does a coarser culling by bounding spheres.
   tree.culling = settings.culling && !paraboloid;
   tree.maxReflections = settings.maxReflections;
   View view = cubeFaceView(centre, paraboloid ? 4 : face, znear);
@@ -189,6 +242,7 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
         v.oblique = false;
       }
     }
+    if (settings.culling) cullOutsideHalf(scene, faceTree, settings.envSize, projection.cosWidest);
   }
   // The reflector is hidden in its own map (its mirror views may see it again, deeper).
   std::vector<int>& plain = faceTree.views[0].plain;

@@ -32,8 +32,9 @@ namespace specula {
 struct CubeSettings {
   int envSize = 256;  // face (or paraboloid half) size in texels
   int maxDepth = 2;   // the frame's reflection depth; 0 = no curved reflections
-  // Culling inside the faces' reflection trees. Paraboloid halves always trace with culling
-  // off: the tree's screen bounds assume a perspective or orthographic projection.
+  // Culling inside the faces' reflection trees. Paraboloid halves build their trees with
+  // culling off (the tree's screen bounds assume a perspective or orthographic projection) and
+  // then, when this is on, drop what is wholly outside the half by bounding spheres.
   bool culling = true;
   int maxReflections = 4096;  // per face tree
   EnvMap map = EnvMap::Cube;

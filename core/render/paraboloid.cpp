@@ -2,6 +2,7 @@
 // paraboloidFetch and the tessellation evaluation shader) is the same arithmetic.
 #include "core/render/paraboloid.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/check.h"
@@ -69,6 +70,44 @@ glm::vec3 paraboloidDirection(const glm::vec2& st, int size) {
   // The inverse of uv = (x, y) / (1 - z) on the unit sphere.
   const glm::vec3 view(2.0f * uv.x, 2.0f * uv.y, -(1.0f - r2));
   return halfBasis(half) * (view / (1.0f + r2));
+}
+
+bool paraboloidSphereImage(const glm::vec3& viewCentre, float radius, glm::vec2& centreUv,
+                           float& radiusUv) {
+  const float dist = glm::length(viewCentre);
+  if (!(dist > radius)) return false;
+  const float fromAxis = std::acos(std::clamp(-viewCentre.z / dist, -1.0f, 1.0f));
+  const float halfAngle = std::asin(std::clamp(radius / dist, 0.0f, 1.0f));
+  constexpr float kPi = 3.14159265358979f;
+  if (fromAxis + halfAngle >= kPi * 0.999f) return false;
+  // The cone's two directions in the plane of the axis and the centre: the image's diameter
+  // (the first may lie across the axis: a negative radius along the azimuth).
+  const float nearRadius = std::tan(0.5f * (fromAxis - halfAngle));
+  const float farRadius = std::tan(0.5f * (fromAxis + halfAngle));
+  const glm::vec2 xy(viewCentre.x, viewCentre.y);
+  const float len = glm::length(xy);
+  const glm::vec2 azimuth = len > 0.0f ? xy / len : glm::vec2(1.0f, 0.0f);
+  centreUv = azimuth * (0.5f * (nearRadius + farRadius));
+  radiusUv = 0.5f * (farRadius - nearRadius);
+  return true;
+}
+
+PixelRect paraboloidSphereBounds(const glm::vec3& viewCentre, float radius, int size) {
+  const PixelRect whole{0, 0, size, size};
+  glm::vec2 centre;
+  float r = 0.0f;
+  if (!paraboloidSphereImage(viewCentre, radius, centre, r)) return whole;
+  const float texelsPerUv = 0.5f * static_cast<float>(size) / paraboloidExtent(size);
+  const glm::vec2 lo = (centre - r) * texelsPerUv + 0.5f * static_cast<float>(size);
+  const glm::vec2 hi = (centre + r) * texelsPerUv + 0.5f * static_cast<float>(size);
+  // Clamped as floats first: an image far outside the half has huge coordinates.
+  const auto texel = [&](float v, bool up) {
+    const float t = up ? std::ceil(v) + 1.0f : std::floor(v) - 1.0f;
+    return static_cast<int>(std::clamp(t, 0.0f, static_cast<float>(size)));
+  };
+  PixelRect out{texel(lo.x, false), texel(lo.y, false), texel(hi.x, true), texel(hi.y, true)};
+  if (out.empty()) return {};
+  return out;
 }
 
 }  // namespace specula

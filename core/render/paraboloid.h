@@ -9,6 +9,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/render/mirror_math.h"
+
 namespace specula {
 
 // Texels of each half beyond the hemisphere's rim (|uv| = 1), filled by the render.
@@ -58,5 +60,17 @@ glm::vec2 paraboloidTexcoord(const glm::vec3& direction, int size);
 // The inverse: the unit world direction at texture coordinates `st` of the whole texture (the
 // half is the one `st.x` falls in). Defined over the whole half, border included.
 glm::vec3 paraboloidDirection(const glm::vec2& st, int size);
+
+// The image of a sphere (view-space centre of a half's view, eye at the origin) in that half:
+// the cone of directions it covers is a circle on the sphere of directions, and the paraboloid
+// (a stereographic projection) maps circles to circles, so the image is the disc with centre
+// `centreUv` and radius `radiusUv`. False when it is unbounded (the eye in the sphere, or the
+// cone reaching the back pole).
+bool paraboloidSphereImage(const glm::vec3& viewCentre, float radius, glm::vec2& centreUv,
+                           float& radiusUv);
+
+// The pixels of a size x size half that the sphere can cover: its image's bounding box grown
+// by one texel and clamped; the whole half when the image is unbounded.
+PixelRect paraboloidSphereBounds(const glm::vec3& viewCentre, float radius, int size);
 
 }  // namespace specula

@@ -207,6 +207,15 @@ TEST_F(CurvedReflectionsGlTest, PlanarMirrorIsTracedInsideParaboloidsAsInsideCub
   const double shallowPsnr = reflectivePsnr(*shallow, ref, "curved_mirror_paraboloid_depth1", 0.0);
   EXPECT_GT(paraPsnr, shallowPsnr + 1.0);
   EXPECT_GT(paraPsnr, cubePsnr - 1.5);
+  // The halves' bounding-sphere culling (scissors narrowed to the mirror's image, objects
+  // outside dropped) changes nothing: the same image as tracing everything everywhere.
+  RenderSettings all = paraboloidSettings(2, 256);
+  all.culling = false;
+  auto unculled = (*renderer)->render(scene, view, all);
+  ASSERT_TRUE(unculled.ok());
+  auto c = compareImages(*para, *unculled);
+  ASSERT_TRUE(c.ok());
+  EXPECT_LE(c->all.max, 1e-3);
   EXPECT_EQ(newGlErrors(), 0u);
 }
 

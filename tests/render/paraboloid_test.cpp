@@ -83,5 +83,32 @@ TEST(Paraboloid, HalfViewsRenderWhereTheLookupSamples) {
   EXPECT_LT(-below.z - projection.cosWidest * glm::length(below), 0.0f);
 }
 
+TEST(Paraboloid, SphereBoundsContainEveryPointOfTheSphere) {
+  constexpr int kSize = 64;
+  const ParaboloidProjection projection = paraboloidProjection(kSize, 0.01f);
+  int bounded = 0;
+  for (int s = 0; s < 200; ++s) {
+    // Spheres all around the eye, some across the rim or the axis, some behind.
+    const glm::vec3 centre = sphereDirection(s, 200) * (1.0f + 0.05f * static_cast<float>(s % 7));
+    const float radius = 0.05f + 0.1f * static_cast<float>(s % 5);
+    const PixelRect bounds = paraboloidSphereBounds(centre, radius, kSize);
+    bounded += bounds.area() < kSize * kSize;
+    for (int i = 0; i < 300; ++i) {
+      const glm::vec3 p = centre + radius * sphereDirection(i, 300);
+      if (-p.z - projection.cosWidest * glm::length(p) < 0.0f) continue;  // clipped
+      const glm::vec2 uv = glm::vec2(p.x, p.y) / (glm::length(p) - p.z);
+      const glm::vec2 texel = (0.5f + 0.5f * uv / projection.extent) * static_cast<float>(kSize);
+      if (texel.x < 0 || texel.y < 0 || texel.x >= kSize || texel.y >= kSize) continue;  // off the half
+      const glm::vec2 lo(static_cast<float>(bounds.x0), static_cast<float>(bounds.y0));
+      const glm::vec2 hi(static_cast<float>(bounds.x1), static_cast<float>(bounds.y1));
+      EXPECT_TRUE(texel.x >= lo.x && texel.x <= hi.x && texel.y >= lo.y && texel.y <= hi.y)
+          << "sphere " << s << " point " << i;
+    }
+  }
+  EXPECT_GT(bounded, 50);  // most spheres get a real bound, not the whole half
+  // The eye inside the sphere: unbounded.
+  EXPECT_EQ(paraboloidSphereBounds({0, 0, -0.1f}, 0.5f, kSize), (PixelRect{0, 0, kSize, kSize}));
+}
+
 }  // namespace
 }  // namespace specula
