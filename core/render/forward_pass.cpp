@@ -64,24 +64,25 @@ void main() {
 // stage projects the vertices. Attributes are interpolated over the flat triangle in world
 // space, so the fragment stage gets the same inputs as from the plain vertex stage.
 
-// An edge with both ends drawn is split into n segments so that the projected midpoint of
-// each lies within kParaboloidTolerance texels of its chord's midpoint: the edge's own midpoint
-// error e shrinks as 1/n^2 (a smooth curve; a straight line's image is a circular arc and the
-// parameterization along it is smooth), so n = ceil(sqrt(e / tolerance)). The error covers
-// the arc and the interpolation of the attributes (depth, world position) along it.
+// An edge is split into n segments so that the projections of its points at 1/4, 1/2 and 3/4
+// of each lie within kParaboloidTolerance texels of where the segment's straight image puts
+// them: the edge's own error e shrinks as 1/n^2 (a smooth curve: a straight line's image is a
+// circular arc, and the parameterization along it is smooth), so n = ceil(sqrt(e /
+// tolerance)). The error covers the arc and the interpolation of the attributes (depth, world
+// position) along it; three probes, since one at the middle misses an edge symmetric about
+// its point closest to the eye.
 constexpr float kParaboloidTolerance = 0.25f;
-// An edge reaching into the clipped cone has no finite image to measure: it is split by its
-// angle seen from the eye, one segment per this many texels at the densest part of the map (a
-// great circle's image has a radius of at least N/2 texels, so a chord of 16 texels stays
-// within 16^2 / (8 N/2) texels of the arc: 0.25 at N = 256).
-constexpr float kParaboloidTexelsPerSegment = 16.0f;
+// The projection is bounded (|uv| <= tan(75 deg) = 3.7) within 150 degrees of the half's axis.
+// An edge reaching beyond is measured on its part within (from its other end to where it
+// leaves, by bisection): that part's n segments become n / t over the edge, t its fraction.
+// (Both ends in the clipped cone: the cone is convex, so the whole edge is clipped.)
+constexpr float kParaboloidCosFinite = -0.866f;
 
 constexpr const char* kTessControlShader = R"glsl(
 layout(vertices = 3) out;
 
 uniform mat4 uView;  // world -> view of the half (mirrored in planar reflections)
 uniform float uParaboloidCosWidest;
-uniform float uParaboloidTexelsPerRadian;
 uniform float uParaboloidTexelsPerUv;
 
 in vec3 vWorldPosition[];
@@ -103,17 +104,32 @@ vec2 paraboloidUv(vec3 p) {
   return p.xy / max(d - p.z, 1e-6 * d + 1e-30);
 }
 
+// Segments for the edge a-b, both ends within the bounded part of the projection.
+float segments(vec3 a, vec3 b) {
+  vec2 ua = paraboloidUv(a), ub = paraboloidUv(b);
+  float error = 0.0;
+  for (int i = 1; i <= 3; ++i) {
+    float q = 0.25 * float(i);
+    error = max(error, length(paraboloidUv(mix(a, b, q)) - mix(ua, ub, q)));
+  }
+  return ceil(sqrt(error * uParaboloidTexelsPerUv / TOLERANCE));
+}
+
+bool bounded(vec3 p) { return -p.z >= COS_FINITE * length(p); }
+
 // Segments for the edge a-b (view space, eye at the origin); the GL limit is at least 64.
 float edgeLevel(vec3 a, vec3 b) {
-  float la = length(a), lb = length(b);
-  if (la == 0.0 || lb == 0.0) return 1.0;
-  if (!outside(a) && !outside(b)) {
-    vec2 chord = 0.5 * (paraboloidUv(a) + paraboloidUv(b));
-    float error = length(paraboloidUv(0.5 * (a + b)) - chord) * uParaboloidTexelsPerUv;
-    return clamp(ceil(sqrt(error / TOLERANCE)), 1.0, 64.0);
+  if (outside(a) && outside(b)) return 1.0;  // clipped whole
+  bool boundedA = bounded(a), boundedB = bounded(b);
+  if (boundedA && boundedB) return clamp(segments(a, b), 1.0, 64.0);
+  vec3 near = boundedA ? a : b;  // not both unbounded: that is inside the clipped cone
+  vec3 far = boundedA ? b : a;
+  float t = 0.0, step = 0.5;  // the bounded fraction, from the near end
+  for (int i = 0; i < 12; ++i, step *= 0.5) {
+    if (bounded(mix(near, far, t + step))) t += step;
   }
-  float angle = acos(clamp(dot(a, b) / (la * lb), -1.0, 1.0));
-  return clamp(ceil(angle * uParaboloidTexelsPerRadian / TEXELS_PER_SEGMENT), 1.0, 64.0);
+  t = max(t, 1.0 / 64.0);
+  return clamp(ceil(max(segments(near, mix(near, far, t)), 1.0) / t), 1.0, 64.0);
 }
 
 void main() {
@@ -379,7 +395,6 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.paraboloidExtent = p.uniformLocation("uParaboloidExtent");
   loc.paraboloidNear = p.uniformLocation("uParaboloidNear");
   loc.paraboloidCosWidest = p.uniformLocation("uParaboloidCosWidest");
-  loc.paraboloidTexelsPerRadian = p.uniformLocation("uParaboloidTexelsPerRadian");
   loc.paraboloidTexelsPerUv = p.uniformLocation("uParaboloidTexelsPerUv");
   return loc;
 }
@@ -401,9 +416,9 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   pass.mPlainLoc = locationsOf(pass.mProgram);
   if (output == Output::Radiance) {  // the stencil method's composition never draws a paraboloid
     const std::string tessHeader = header + "#define PARABOLOID 1\n";
-    const std::string segment =
-        "#define TEXELS_PER_SEGMENT " + std::to_string(kParaboloidTexelsPerSegment) +
-        "\n#define TOLERANCE " + std::to_string(kParaboloidTolerance) + "\n";
+    const std::string segment = "#define TOLERANCE " + std::to_string(kParaboloidTolerance) +
+                                "\n#define COS_FINITE " + std::to_string(kParaboloidCosFinite) +
+                                "\n";
     const std::string pname = name + " paraboloid";
     const std::string pvertex = tessHeader + kVertexShader;
     const std::string control = tessHeader + segment + kTessControlShader;
@@ -448,7 +463,6 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
     p.set(mLoc.paraboloidExtent, view.paraboloid->extent);
     p.set(mLoc.paraboloidNear, view.paraboloid->znear);
     p.set(mLoc.paraboloidCosWidest, view.paraboloid->cosWidest);
-    p.set(mLoc.paraboloidTexelsPerRadian, view.paraboloid->texelsPerRadian);
     p.set(mLoc.paraboloidTexelsPerUv, view.paraboloid->texelsPerUv);
   }
   p.set(mLoc.clipPlane, view.clipPlane.value_or(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));

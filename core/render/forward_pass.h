@@ -106,8 +106,7 @@ class ForwardPass {
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
     int reflection, reflectionTexel;
-    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerRadian;
-    int paraboloidTexelsPerUv;
+    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
   };
   static Locations locationsOf(const gl::Program& p);
   Locations mPlainLoc{}, mParaboloidLoc{};

@@ -36,8 +36,6 @@ ParaboloidProjection paraboloidProjection(int size, float znear) {
   const float k = 1.25f * p.extent;
   p.cosWidest = (1.0f - k * k) / (1.0f + k * k);
   p.texelsPerUv = 0.5f * static_cast<float>(size) / p.extent;
-  // d|uv| / d(angle) = 1 / (2 cos^2(angle / 2)): 1 at the rim, (1 + k^2) / 2 at the widest.
-  p.texelsPerRadian = p.texelsPerUv * 0.5f * (1.0f + k * k);
   return p;
 }
 

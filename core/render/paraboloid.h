@@ -27,11 +27,8 @@ struct ParaboloidProjection {
   // cos of the widest angle from the half's axis that is still drawn (gl_ClipDistance[1]): a
   // little more than the oversized square's inscribed circle, never the other pole.
   float cosWidest = -0.1f;
-  // Tessellation (ForwardPass): texels per unit of uv, to measure an edge's error in texels,
-  // and texels per radian of direction at the widest drawn angle (the map's densest part), to
-  // split edges that reach into the clipped cone by their angle seen from the eye.
+  // Tessellation (ForwardPass): texels per unit of uv, to measure an edge's error in texels.
   float texelsPerUv = 64.0f;
-  float texelsPerRadian = 64.0f;
 };
 
 // s = size / (size - 2 * kParaboloidBorder): the rim lies kParaboloidBorder texels inside the

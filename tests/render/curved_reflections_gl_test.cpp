@@ -182,9 +182,32 @@ TEST_F(CurvedReflectionsGlTest, FarSphereReaches30dBWithParaboloidMaps) {
   EXPECT_EQ(stats.cubeFacesRendered, 2);  // two halves, not six faces
   EXPECT_EQ(stats.envMapsCompleted, 1);
   const Reference ref = reference(scene, view, 1);
-  // Measured 33.0 dB (cube maps 33.3 dB at 256^2 per face).
+  // Measured 33.9 dB (cube maps 33.2 dB at 256^2 per face).
   EXPECT_GE(reflectivePsnr(*image, ref, "curved_far_sphere_paraboloid", 30.0), 30.0);
   EXPECT_EQ(newGlErrors(), 0u);
+}
+
+TEST_F(CurvedReflectionsGlTest, FarSphereParaboloidsMatchCubesAtEqualTexelBudget) {
+  const Scene scene = farSphere();
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  const Reference ref = reference(scene, view, 1);
+  // Equal texels per map: 6 x 128^2 = 98,304 (cube) against 2 x 222^2 = 98,568 (paraboloid),
+  // and 6 x 32^2 = 6,144 against 2 x 55^2 = 6,050. Measured 33.7/33.9 and 34.0/33.8 dB: the
+  // environment is smooth, so resolution hardly matters here (cube 256: 33.2 dB).
+  const int sizes[2][2] = {{128, 222}, {32, 55}};
+  for (const auto& size : sizes) {
+    auto cube = (*renderer)->render(scene, view, cubeSettings(1, size[0]));
+    ASSERT_TRUE(cube.ok()) << cube.error().message;
+    const double cubePsnr =
+        reflectivePsnr(*cube, ref, "curved_far_sphere_cube" + std::to_string(size[0]), 0.0);
+    auto para = (*renderer)->render(scene, view, paraboloidSettings(1, size[1]));
+    ASSERT_TRUE(para.ok()) << para.error().message;
+    const double paraPsnr =
+        reflectivePsnr(*para, ref, "curved_far_sphere_paraboloid" + std::to_string(size[1]), 0.0);
+    EXPECT_GT(paraPsnr, cubePsnr - 1.0) << size[0];
+  }
 }
 
 TEST_F(CurvedReflectionsGlTest, PlanarMirrorIsTracedInsideParaboloidsAsInsideCubes) {
