@@ -155,6 +155,30 @@ TEST(CliRender, StatsJsonHasTheTreeAndIsNeverOverwrittenWithoutForce) {
   EXPECT_EQ(nlohmann::json::parse(again)["maxDepth"], 1);
 }
 
+TEST(CliRender, ParaboloidMapsTimeSlicedPrintHalvesPerFrame) {
+  const std::string dir = test::freshTestDir();
+  // paper_d has one curved reflector: one half per frame, so its map completes every 2 frames.
+  auto r = runSpecula({"render", sceneAsset("paper_d"), "--out", dir + "/p.png", "--size", "64x48",
+                       "--env", "paraboloid", "--env-size", "32", "--env-update", "time-sliced",
+                       "--env-slice", "1", "--frames", "2", "--stats"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("frame 0     paraboloid faces 1, 0 maps completed (generation 0)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("frame 1     paraboloid faces 1, 1 maps completed (generation 1)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("paraboloid maps (time-sliced)"), std::string::npos) << r.out;
+  // Too small for the paraboloid's border: a one-line error.
+  r = runSpecula({"render", sceneAsset("paper_d"), "--out", dir + "/q.png", "--size", "16x16",
+                  "--env", "paraboloid", "--env-size", "4"});
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("paraboloid map size 4 is too small: use at least 8 texels"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/q.png"));
+}
+
 TEST(CliRender, BadReflectionOptionsAreExitTwo) {
   const std::string dir = test::freshTestDir();
   const std::string scene = writeQuad(dir);
