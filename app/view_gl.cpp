@@ -62,8 +62,11 @@ void RendererTaps::update(const RenderSettings& settings, const FrameStats& stat
   if (settings.method == ReflectionMethod::ReflectionTracing && stats.planarReflectors > 0)
     expectedMaps = static_cast<std::size_t>(stats.maxDepth);
   if (settings.method == ReflectionMethod::Traditional) expectedMaps = static_cast<std::size_t>(stats.reflections);
+  // Paraboloid maps ("paraboloid map OBJECT/K", 2N x N) are not tapped (yet): only cubes.
   const std::size_t expectedCubes =
-      stats.curved == CurvedMethod::ViewIndependent ? static_cast<std::size_t>(std::max(stats.curvedReflectors, 0)) : 0;
+      stats.curved == CurvedMethod::ViewIndependent && stats.envMap == EnvMap::Cube
+          ? static_cast<std::size_t>(std::max(stats.curvedReflectors, 0))
+          : 0;
 
   bool ok = sceneLabel == mSceneLabel && expectedMaps == mExpectedMaps && expectedCubes == mExpectedCubes &&
             valid(mScene, mSceneLabel) && mScene.width == stats.width && mScene.height == stats.height &&
