@@ -60,8 +60,8 @@ void main() {
 // ---------------------------------------------------------------------------------------------
 // Paraboloid tessellation stages (core/render/paraboloid.h, core/SHADING.md "Paraboloid maps").
 // A paraboloid projection is not linear: a straight edge becomes a circular arc, so every
-// triangle is subdivided, each edge by its angle seen from the eye, before the evaluation
-// stage projects the vertices. Attributes are interpolated over the flat triangle in world
+// triangle is subdivided, each edge by how far its image strays from a straight one, before
+// the evaluation stage projects the vertices. Attributes are interpolated over the flat triangle in world
 // space, so the fragment stage gets the same inputs as from the plain vertex stage.
 
 // An edge is split into n segments so that the projections of its points at 1/4, 1/2 and 3/4

@@ -1,8 +1,9 @@
 // SceneRenderer: renders a Scene with the shading of core/SHADING.md and recursive planar
 // reflections by the method RenderSettings asks for (core/render/README.md): one sample per
 // pixel at the pixel centre into an RGBA32F target read back as a linear Image, with the
-// frame's reflection statistics. Curved reflectors use cube maps (CubeReflections) when
-// RenderSettings::curved asks for them with reflection tracing, else R = 0.
+// frame's reflection statistics. Curved reflectors use cube or dual-paraboloid maps
+// (CubeReflections, RenderSettings::envMap, envUpdate) when RenderSettings::curved asks for the
+// view-independent method with reflection tracing, else R = 0.
 // Depends on core/gl, core/scene and core/image; includes no GL header.
 #pragma once
 
