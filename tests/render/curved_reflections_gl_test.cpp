@@ -8,6 +8,7 @@
 // Sections: helpers · accuracy · convergence · update modes · memory · animated scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -15,6 +16,8 @@
 
 #include "core/metrics/metrics.h"
 #include "core/reference/reference_tracer.h"
+#include "core/render/cube_reflections.h"
+#include "core/render/paraboloid.h"
 #include "core/render/scene_renderer.h"
 #include "core/scene/gltf_loader.h"
 #include "tests/support/gl_test_context.h"
@@ -184,6 +187,68 @@ TEST_F(CurvedReflectionsGlTest, FarSphereReaches30dBWithParaboloidMaps) {
   const Reference ref = reference(scene, view, 1);
   // Measured 33.9 dB (cube maps 33.2 dB at 256^2 per face).
   EXPECT_GE(reflectivePsnr(*image, ref, "curved_far_sphere_paraboloid", 30.0), 30.0);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+// The halves as rendered (tessellation evaluation stage) against the lookup's mapping
+// (paraboloid.h, the same as the fragment shader's): unlit balls in known directions must be
+// in the paraboloid texture where the lookup samples those directions, on the rim from both
+// halves (the border beyond the rim is rendered too).
+TEST_F(CurvedReflectionsGlTest, ParaboloidHalvesHoldEachDirectionWhereTheLookupSamplesIt) {
+  Scene s;
+  s.ambient = glm::vec3(0.0f);
+  s.background = glm::vec3(0.0f);
+  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
+  test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 32, 64);
+  const glm::vec3 directions[] = {{0, 1, 0},  {0, -1, 0},        {1, 0, 0},        {0, 0, -1},
+                                  {1, 0.5f, 0.3f}, {-0.4f, -0.8f, 0.2f}, {-0.3f, 0.2f, 0.9f}};
+  const glm::vec3 colours[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0},
+                               {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
+  for (int i = 0; i < 7; ++i) {
+    const int m = test::addMaterial(s, colours[i], 0.0f, 1.0f, true);
+    test::addSphere(s, 10.0f * glm::normalize(directions[i]), 1.0f, m, 16, 32);
+  }
+  test::addCamera(s, {0, 0, 3}, {0, 0, 0});
+  test::finish(s);
+  auto gpu = GpuScene::create(s);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  (*gpu)->updateLights(s.placedLights());
+  auto forward = ForwardPass::create();
+  ASSERT_TRUE(forward.ok()) << forward.error().message;
+  GpuTimeline timeline;
+  timeline.beginFrame();
+  CubeReflections maps;
+  constexpr int kSize = 96;
+  CubeSettings settings;
+  settings.envSize = kSize;
+  settings.maxDepth = 1;
+  settings.map = EnvMap::Paraboloid;
+  ASSERT_TRUE(maps.update(s, **gpu, *forward, timeline, settings).ok());
+  EXPECT_EQ(maps.facesRendered(), 2);
+  const ReflectionInput& in = maps.inputs()[0];
+  ASSERT_EQ(in.lookup, ReflectionLookup::Paraboloid);
+  ASSERT_NE(in.map, nullptr);
+  ASSERT_EQ(in.map->width(), 2 * kSize);
+  ASSERT_EQ(in.map->height(), kSize);
+  std::vector<glm::vec4> texels(2 * kSize * kSize);
+  in.map->download(0, gl::PixelType::RGBA32F, texels.data(), texels.size() * sizeof(glm::vec4));
+  const auto at = [&](const glm::vec3& d) {
+    const glm::vec2 st = paraboloidTexcoord(d, kSize) * glm::vec2(2 * kSize, kSize);
+    const int x = std::clamp(static_cast<int>(st.x), 0, 2 * kSize - 1);
+    const int y = std::clamp(static_cast<int>(st.y), 0, kSize - 1);
+    return glm::vec3(texels[static_cast<std::size_t>(y * 2 * kSize + x)]);
+  };
+  for (int i = 0; i < 7; ++i) {
+    SCOPED_TRACE(i);
+    const glm::vec3 d = glm::normalize(directions[i]);
+    EXPECT_LT(glm::length(at(d) - colours[i]), 1e-3f);
+    if (d.y == 0.0f) {  // on the rim: also in the other half, just below it
+      EXPECT_LT(glm::length(at(glm::vec3(d.x, -1e-4f, d.z)) - colours[i]), 1e-3f);
+    }
+    // Beside the ball (10 degrees off): background.
+    const glm::vec3 side = glm::normalize(glm::cross(d, glm::vec3(0.3f, 0.4f, 0.5f)));
+    EXPECT_LT(glm::length(at(glm::normalize(d + 0.18f * side))), 1e-3f);
+  }
   EXPECT_EQ(newGlErrors(), 0u);
 }
 
