@@ -16,6 +16,7 @@
 #include "core/gl/texture.h"
 #include "core/render/gpu_scene.h"
 #include "core/render/render_settings.h"
+#include "core/render/paraboloid.h"
 #include "core/scene/scene.h"
 
 namespace specula {
@@ -31,6 +32,11 @@ struct PassView {
   // True when viewMatrix mirrors (negative determinant, as in a planar reflection view): the
   // winding of every triangle flips on screen, so the front face does too.
   bool mirrored = false;
+  // Set: a half of a dual-paraboloid map (core/render/paraboloid.h) instead of `projection`:
+  // the pass tessellates every triangle and projects it onto the paraboloid of viewMatrix's
+  // -Z axis, clipping the other hemisphere. clipPlane still applies (mirror views use it as
+  // their near plane: no oblique projection exists for a paraboloid).
+  std::optional<ParaboloidProjection> paraboloid;
 };
 
 // Where an object's R comes from (core/SHADING.md "Radiance").
@@ -40,6 +46,7 @@ enum class ReflectionLookup {
   Scaled,      // R = bilinear lookup at the pixel centre in normalised coordinates (smaller map)
   CubeMap,     // R = the cube map in the mirror direction reflect(-v, n), n the shading normal
   SphereMap,   // R = the map at the mirror direction projected by sphereViewProj (view-dependent)
+  Paraboloid,  // R = the dual-paraboloid map (`map`, 2N x N) in the mirror direction
 };
 
 // How a CubeMap lookup turns the mirror ray x + t r into a direction from the map's centre
@@ -55,8 +62,9 @@ struct EnvLookup {
 
 struct ReflectionInput {
   ReflectionLookup lookup = ReflectionLookup::None;
-  EnvLookup env;                     // CubeMap lookups
-  const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted
+  EnvLookup env;                     // CubeMap and Paraboloid lookups
+  const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted (also the
+                                     // Paraboloid lookup's map)
   const gl::CubeTexture* cube = nullptr;  // CubeMap lookups (instead of `map`)
   glm::ivec2 targetSize{1, 1};       // pixels of the bound target (Scaled lookups)
   // SphereMap lookups: the sphere-map view's projection * view; a direction d (w = 0) lands
@@ -83,7 +91,8 @@ class ForwardPass {
   // dual-source output, r * tint * A (for PassState::composeReflection).
   enum class Output { Radiance, Compose };
 
-  // Compiles and links the forward shader; fails with the driver's log.
+  // Compiles and links the forward shader and its paraboloid variant (the same vertex and
+  // fragment stages plus tessellation stages); fails with the driver's log.
   static Result<ForwardPass> create(Output output = Output::Radiance);
 
   // Draws every object of scene.objects (their current world matrices) with R = 0 into the
@@ -107,9 +116,10 @@ class ForwardPass {
   void setDistanceOutput(std::optional<EnvLookup> from) { mDistanceOutput = from; }
 
  private:
-  void setEnvLookup(const EnvLookup& env) const;  // the uEnv* uniforms of a CubeMap lookup
+  void setEnvLookup(const EnvLookup& env) const;  // the uEnv* uniforms of an environment lookup
 
-  gl::Program mProgram;
+  gl::Program mProgram;            // vertex + fragment
+  gl::Program mParaboloidProgram;  // the same with tessellation stages (PassView::paraboloid)
   gl::Sampler mMapSampler;
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
   Output mOutput = Output::Radiance;
@@ -121,9 +131,15 @@ class ForwardPass {
     int unlit, doubleSided, reflectivity, tint;
     int reflection, reflectionTexel, sphereViewProj;
     int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput;
-  } mLoc{};
+    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
+  };
+  static Locations locationsOf(const gl::Program& p);
+  Locations mPlainLoc{}, mParaboloidLoc{};
   std::optional<EnvLookup> mDistanceOutput;
-  // Between begin() and the next begin():
+  // Between begin() and the next begin(): the program of the pass and its uniforms.
+  const gl::Program* mActive = nullptr;
+  Locations mLoc{};
+  bool mParaboloid = false;
   gl::PipelineState mApplied;
   bool mMirrored = false;
   bool mBegun = false;
