@@ -59,14 +59,14 @@ void RendererTaps::update(const RenderSettings& settings, const FrameStats& stat
                                      ? "scene renderer (stencil) colour"
                                      : "scene renderer colour";
   std::size_t expectedMaps = 0;
-  if (settings.method == ReflectionMethod::ReflectionTracing && stats.planarReflectors > 0)
-    expectedMaps = static_cast<std::size_t>(stats.maxDepth);
+  if (settings.method == ReflectionMethod::ReflectionTracing)
+    expectedMaps = static_cast<std::size_t>(std::max(stats.mapLevels, 0));  // the plan's levels
   if (settings.method == ReflectionMethod::Traditional) expectedMaps = static_cast<std::size_t>(stats.reflections);
-  // Paraboloid maps ("paraboloid map OBJECT/K", 2N x N) are not tapped (yet): only cubes.
   const std::size_t expectedCubes =
-      stats.curved == CurvedMethod::ViewIndependent && stats.envMap == EnvMap::Cube
+      stats.curved == CurvedMethod::ViewIndependent
           ? static_cast<std::size_t>(std::max(stats.curvedReflectors, 0))
           : 0;
+  mEnvPrefix = stats.envMap == EnvMap::Paraboloid ? "paraboloid map " : "cube map ";
 
   bool ok = sceneLabel == mSceneLabel && expectedMaps == mExpectedMaps && expectedCubes == mExpectedCubes &&
             valid(mScene, mSceneLabel) && mScene.width == stats.width && mScene.height == stats.height &&
@@ -76,7 +76,7 @@ void RendererTaps::update(const RenderSettings& settings, const FrameStats& stat
     for (int k = 0; ok && k < 2; ++k) {
       const GLuint name = mCubes[i].buffers[k];
       ok = name == 0 || (glIsTexture(name) == GL_TRUE &&
-                         labelOf(name) == "cube map " + std::to_string(mCubes[i].object) + "/" + std::to_string(k));
+                         labelOf(name) == mEnvPrefix + std::to_string(mCubes[i].object) + "/" + std::to_string(k));
     }
   }
   ++mFramesSinceScan;
@@ -124,8 +124,8 @@ void RendererTaps::rescan(const RenderSettings& settings, const FrameStats& stat
     mMapLabels.push_back(wanted);
   }
   if (mExpectedCubes == 0) return;
-  // "cube map OBJECT/K", K = 0 or 1.
-  const std::string prefix = "cube map ";
+  // "cube map OBJECT/K" or "paraboloid map OBJECT/K", K = 0 or 1.
+  const std::string& prefix = mEnvPrefix;
   for (const auto& [name, label] : textures) {
     if (label.rfind(prefix, 0) != 0) continue;
     const std::string rest = label.substr(prefix.size());
@@ -137,7 +137,7 @@ void RendererTaps::rescan(const RenderSettings& settings, const FrameStats& stat
       if (k < 0 || k > 1) continue;
       auto it = std::find_if(mCubes.begin(), mCubes.end(), [&](const TappedCube& c) { return c.object == object; });
       if (it == mCubes.end()) {
-        mCubes.push_back({object, {0, 0}});
+        mCubes.push_back({object, {0, 0}, prefix == "paraboloid map "});
         it = mCubes.end() - 1;
       }
       it->buffers[k] = name;

@@ -23,15 +23,17 @@ struct TappedTexture {
   int height = 0;
 };
 
-// The environment (cube) maps of one curved reflector: double-buffered, so two.
+// The environment maps of one curved reflector: double-buffered, so two; cube maps, or 2D
+// textures holding both paraboloid halves side by side (2N x N).
 struct TappedCube {
   int object = -1;                 // Scene::objects index
-  std::uint32_t buffers[2] = {0, 0};  // GL cube map names; 0 = not found
+  std::uint32_t buffers[2] = {0, 0};  // GL texture names; 0 = not found
+  bool paraboloid = false;
 };
 
 // Read-only: it queries names, labels and sizes, and never binds or changes a texture. The
 // labels are those core/render gives its targets ("scene renderer colour", "reflection map N
-// colour", "traditional reflection N", "cube map OBJECT/K"); when they change the viewer falls back to reading the
+// colour", "traditional reflection N", "cube map OBJECT/K", "paraboloid map OBJECT/K"); when they change the viewer falls back to reading the
 // frame back (sceneColor() is then 0) and the maps panel says that no maps were found.
 class RendererTaps {
  public:
@@ -57,6 +59,7 @@ class RendererTaps {
   std::size_t mExpectedMaps = 0;
   std::vector<TappedCube> mCubes;
   std::size_t mExpectedCubes = 0;
+  std::string mEnvPrefix = "cube map ";  // the label prefix of this frame's environment maps
   int mFramesSinceScan = 1000;
   bool mComplete = false;  // the last scan found everything it looked for
 };

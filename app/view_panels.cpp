@@ -199,15 +199,21 @@ void Viewer::mapsPanel() {
       if (shown < maps.size()) mUi->textf("... and %zu more", maps.size() - shown);
       mUi->textf("texture memory %s", bytesText(static_cast<double>(mStats.textureBytes)).c_str());
     }
-    // The environment maps of the curved reflectors: both buffers, faces +X -X +Y -Y +Z -Z.
+    // The environment maps of the curved reflectors: both buffers, cube faces +X -X +Y -Y +Z
+    // -Z or the two paraboloid halves; with corrected lookups also the stored distances
+    // (alpha = radius / distance, bright = near).
     if (mFrameOk && mStats.curved == CurvedMethod::ViewIndependent) {
       mUi->separator();
       const auto& cubes = mTaps.cubes();
-      mUi->textf("cube maps %dx%d, %s", mStats.envSize, mStats.envSize,
+      const bool paraboloid = mStats.envMap == EnvMap::Paraboloid;
+      const bool distances = mStats.envCorrection != EnvCorrection::Off;
+      mUi->textf("%s maps %dx%d (%s), %s", paraboloid ? "paraboloid" : "cube", mStats.envSize,
+                 mStats.envSize, toString(mStats.envUpdate),
                  bytesText(static_cast<double>(mStats.cubeBytes)).c_str());
-      mUi->textf("%d faces rendered this frame", mStats.cubeFacesRendered);
-      if (cubes.empty()) mUi->text(mStats.curvedReflectors == 0 ? "no curved reflectors" : "cube maps not found");
-      if (mCubeTex.size() < cubes.size()) mCubeTex.resize(cubes.size());
+      mUi->textf("%d %s rendered this frame, lookup %s", mStats.cubeFacesRendered,
+                 paraboloid ? "halves" : "faces", toString(mStats.envCorrection));
+      if (cubes.empty()) mUi->text(mStats.curvedReflectors == 0 ? "no curved reflectors" : "maps not found");
+      if (mEnvTex.size() < cubes.size()) mEnvTex.resize(cubes.size());
       for (std::size_t i = 0; i < std::min<std::size_t>(cubes.size(), 6); ++i) {
         const TappedCube& cube = cubes[i];
         const int object = cube.object;
@@ -218,16 +224,35 @@ void Viewer::mapsPanel() {
         mUi->text(name.empty() ? "objects[" + std::to_string(object) + "]" : name);
         for (int k = 0; k < 2; ++k) {
           if (cube.buffers[k] == 0) continue;
-          ui::TextureId& slot = mCubeTex[i][static_cast<std::size_t>(k)];
-          if (!slot.valid()) {
-            slot = mUiRenderer->registerCubeMap(cube.buffers[k], ui::ImageOptions{.ignoreAlpha = true, .linearToSrgb = true});
-          } else {
-            mUiRenderer->updateTexture(slot, cube.buffers[k]);
+          EnvSlot& slot = mEnvTex[i][static_cast<std::size_t>(k)];
+          if (slot.paraboloid != cube.paraboloid) {  // another kind of texture: register anew
+            if (slot.colour.valid()) mUiRenderer->unregisterTexture(slot.colour);
+            if (slot.distance.valid()) mUiRenderer->unregisterTexture(slot.distance);
+            slot = EnvSlot{};
+            slot.paraboloid = cube.paraboloid;
           }
-          for (int face = 0; face < 6; ++face) {
-            if (face > 0) mUi->sameLine(2.0f);
-            mUi->image({slot, face}, {24.0f, 24.0f});
-          }
+          const auto show = [&](ui::TextureId& id, bool alpha) {
+            ui::ImageOptions options;
+            options.ignoreAlpha = true;
+            options.linearToSrgb = !alpha;
+            options.alphaAsGrey = alpha;
+            if (!id.valid()) {
+              id = cube.paraboloid ? mUiRenderer->registerTexture2D(cube.buffers[k], options)
+                                   : mUiRenderer->registerCubeMap(cube.buffers[k], options);
+            } else {
+              mUiRenderer->updateTexture(id, cube.buffers[k]);
+            }
+            if (cube.paraboloid) {
+              mUi->image({id, 0}, {96.0f, 48.0f}, {0, 1}, {1, 0});
+            } else {
+              for (int face = 0; face < 6; ++face) {
+                if (face > 0) mUi->sameLine(2.0f);
+                mUi->image({id, face}, {24.0f, 24.0f});
+              }
+            }
+          };
+          show(slot.colour, false);
+          if (distances) show(slot.distance, true);
         }
       }
     }

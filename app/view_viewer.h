@@ -123,7 +123,13 @@ class Viewer {
   // Textures known to the overlay.
   ui::TextureId mSceneTex, mFallbackTex, mRefRenderTex, mRefImageTex, mRefDiffTex;
   std::vector<ui::TextureId> mMapTex;
-  std::vector<std::array<ui::TextureId, 2>> mCubeTex;  // per tapped cube: both buffers
+  // Per tapped environment map, both buffers: the colour and (corrected lookups) the distances
+  // in alpha, registered as cube maps or 2D paraboloid textures.
+  struct EnvSlot {
+    ui::TextureId colour, distance;
+    bool paraboloid = false;
+  };
+  std::vector<std::array<EnvSlot, 2>> mEnvTex;
 
   // Settings and state.
   RenderSettings mSettings;

@@ -198,7 +198,7 @@ TEST_F(UiGlTest, ShowsCubeMapFacesAnd2DTextures) {
                                        rgba(0, 255, 0, 0)};
   texture->upload(0, 0, 0, 2, 2, gl::PixelType::RGBA8, texels.data());
   const TextureId opaqueId = renderer->registerTexture(*texture);
-  const TextureId alphaId = renderer->registerTexture(*texture, ImageOptions{false, false});
+  const TextureId alphaId = renderer->registerTexture(*texture, ImageOptions{false, false, false});
   EXPECT_NE(opaqueId, alphaId);
   // A red texel of alpha 128 shown as its alpha alone: mid grey.
   gl::TextureDesc halfDesc;

@@ -197,7 +197,7 @@ Result<std::unique_ptr<GlRenderer>> GlRenderer::create(FontAtlas& atlas) {
   r->ensureCapacity(1, 1);
 
   if (Status uploaded = r->uploadAtlas(atlas); !uploaded) return uploaded.error();
-  r->mAtlasId = r->add(Kind::Atlas, r->mAtlasTexture.id(), ImageOptions{false, false});
+  r->mAtlasId = r->add(Kind::Atlas, r->mAtlasTexture.id(), ImageOptions{false, false, false});
   atlas.textureId = r->mAtlasId;
   return r;
 }
