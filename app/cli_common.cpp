@@ -4,11 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "core/scene/gltf_loader.h"
 
 namespace specula::app {
+
+namespace fs = std::filesystem;
 
 void addViewOptions(CLI::App& command, ViewOptions& options) {
   command.add_option("scene", options.scene,
@@ -70,6 +77,34 @@ Result<std::vector<float>> parseFloats(const std::string& text, std::size_t coun
   }
   if (values.size() != count) return fail();
   return values;
+}
+
+Status writeTextFile(const std::string& path, const std::string& text, bool overwrite) {
+  std::error_code ec;
+  if (fs::exists(path, ec) && !overwrite)
+    return makeError(path + ": file exists; use --force to overwrite it");
+  if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
+  const fs::path target(path);
+  const fs::path temp = target.parent_path() /
+                        ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      return makeError(path + ": cannot write (" +
+                       std::error_code(errno, std::generic_category()).message() + ")");
+    out << text;
+    out.close();
+    if (!out) {
+      fs::remove(temp, ec);
+      return makeError(path + ": write failed");
+    }
+  }
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    return makeError(path + ": cannot move the written file into place: " + ec.message());
+  }
+  return Ok{};
 }
 
 Result<Scene> loadSceneFor(const ViewOptions& options) {

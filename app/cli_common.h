@@ -41,6 +41,11 @@ Result<Size> parseSize(const std::string& text);
 Result<std::vector<float>> parseFloats(const std::string& text, std::size_t count,
                                        const std::string& option);
 
+// Writes `text` through a temporary file beside `path` and a rename, like the images, so that
+// a failed write never damages a file the user already had. An existing file is an error
+// ("... exists; use --force to overwrite it") unless `overwrite`.
+Status writeTextFile(const std::string& path, const std::string& text, bool overwrite);
+
 // Loads the scene named in the options (or the default), applies --time and --background.
 Result<Scene> loadSceneFor(const ViewOptions& options);
 // The view the options ask for: --look-at, else --camera N, else the first glTF camera, else a

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   add(addReferenceCommand);
   add(addCompareCommand);
   add(addViewCommand);
+  add(addBenchCommand);
 
   try {
     app.parse(argc, argv);

@@ -2,17 +2,13 @@
 // method, depth, map size and culling chosen on the command line, the reflection statistics
 // (--stats, --stats-json) and a frame-time loop for benchmarks (--frames), which also lets the
 // curved reflectors' environment maps converge (--curved, --env, --env-size, ...).
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <optional>
-#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -55,36 +51,6 @@ std::string defaultOutput(const std::string& scenePath) {
   std::string candidate = stem + ".png";
   for (int n = 1; fs::exists(candidate); ++n) candidate = stem + "-" + std::to_string(n) + ".png";
   return candidate;
-}
-
-// Writes `text` through a temporary file beside `path` and a rename, like the images, so that
-// a failed write never damages a file the user already had.
-Status writeTextFile(const std::string& path, const std::string& text, bool overwrite) {
-  std::error_code ec;
-  if (fs::exists(path, ec) && !overwrite)
-    return makeError(path + ": file exists; use --force to overwrite it");
-  if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
-  const fs::path target(path);
-  const fs::path temp = target.parent_path() /
-                        ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      return makeError(path + ": cannot write (" +
-                       std::error_code(errno, std::generic_category()).message() + ")");
-    out << text;
-    out.close();
-    if (!out) {
-      fs::remove(temp, ec);
-      return makeError(path + ": write failed");
-    }
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return makeError(path + ": cannot move the written file into place: " + ec.message());
-  }
-  return Ok{};
 }
 
 double median(std::vector<double> values) {

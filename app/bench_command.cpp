@@ -1,0 +1,396 @@
+// `specula bench`: for each scene and each combination of swept settings, a warm-up and N timed
+// headless frames (CPU wall time and GPU timestamps per frame), the reflection statistics, and
+// the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
+// under the output folder (core/bench/reference_cache.h). Writes bench.csv, bench.json,
+// bench.md and one error-against-time chart per scene (core/bench/chart.h).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "app/progress_bar.h"
+#include "core/bench/chart.h"
+#include "core/bench/reference_cache.h"
+#include "core/bench/results.h"
+#include "core/bench/sweep.h"
+#include "core/gl/context.h"
+#include "core/image/image_io.h"
+#include "core/metrics/metrics.h"
+#include "core/reference/reference_tracer.h"
+#include "core/render/scene_renderer.h"
+
+namespace specula::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace specula::bench;
+
+struct BenchOptions {
+  std::vector<std::string> scenes;
+  std::vector<std::string> sweeps;
+  int frames = 10;
+  int warmup = 3;
+  std::string size = "320x240";
+  std::string outDir = "bench";
+  int glossSamples = 16;
+  bool baselines = true;
+  bool force = false;
+  std::string chartSize = "960x720";
+};
+
+// A reference image with its mask and the tracer's time, from the cache or freshly traced.
+struct Reference {
+  Image image;
+  Image mask;
+  double seconds = 0.0;
+  bool cached = false;
+};
+
+Result<Reference> readCachedReference(const fs::path& stem) {
+  Reference ref;
+  const fs::path meta = stem.string() + ".json";
+  std::ifstream in(meta);
+  if (!in) return makeError(meta.string() + ": cannot read");
+  try {
+    const auto json = nlohmann::json::parse(in);
+    ref.seconds = json.at("seconds").get<double>();
+  } catch (const std::exception& e) {
+    return makeError(meta.string() + ": " + e.what());
+  }
+  auto image = readImage(stem.string() + ".exr");
+  if (!image) return image.error();
+  auto mask = readImage(stem.string() + "-mask.exr");
+  if (!mask) return mask.error();
+  ref.image = std::move(image).value();
+  ref.mask = std::move(mask).value();
+  ref.cached = true;
+  return ref;
+}
+
+// Traces and stores the reference, then reads it back, so that a first run and a cached rerun
+// compare against the same (half-float) pixels.
+Result<Reference> traceReference(const ReferenceTracer& tracer, const View& view,
+                                 const ReferenceSettings& settings, const fs::path& stem,
+                                 const std::string& sceneName) {
+  ProgressBar bar("reference " + sceneName);
+  ReferenceSettings s = settings;
+  s.progress = [&bar](float f) { bar.update(f); };
+  auto result = tracer.render(view, s);
+  bar.finish();
+  if (!result) return result.error();
+  WriteOptions write;
+  write.overwrite = true;  // the cache's own files: a half-written earlier one is replaced
+  if (auto w = writeImage(stem.string() + ".exr", result->image, write); !w) return w.error();
+  if (auto w = writeImage(stem.string() + "-mask.exr", result->mask.toImage(), write); !w) return w.error();
+  const nlohmann::json meta = {{"seconds", result->seconds}, {"buildSeconds", result->buildSeconds},
+                               {"rays", result->rays}, {"width", settings.width},
+                               {"height", settings.height}, {"depth", settings.depth},
+                               {"glossSamples", settings.glossSamples}};
+  if (auto w = writeTextFile(stem.string() + ".json", meta.dump(2) + "\n", true); !w) return w.error();
+  auto ref = readCachedReference(stem);
+  if (!ref) return ref.error();
+  ref->cached = false;
+  return ref;
+}
+
+int fail(int code, const std::string& message) {
+  std::fprintf(stderr, "specula: %s\n", message.c_str());
+  return code;
+}
+
+bool isBaselineMethod(ReflectionMethod m) {
+  return m == ReflectionMethod::Traditional || m == ReflectionMethod::Stencil;
+}
+
+int runBench(const BenchOptions& options) {
+  // ---- Everything checked before any work.
+  auto axes = parseSweeps(options.sweeps);
+  if (!axes) return fail(kExitBadInput, axes.error().message);
+  auto baseSize = parseSizeText(options.size);
+  if (!baseSize) return fail(kExitBadInput, "--" + baseSize.error().message);
+  auto chartSize = parseSizeText(options.chartSize);
+  if (!chartSize || chartSize->first < 200 || chartSize->second < 150)
+    return fail(kExitBadInput, "--chart-size: expected WxH of at least 200x150, got '" + options.chartSize + "'");
+  if (options.frames < 1 || options.frames > 100000)
+    return fail(kExitBadInput, "--frames must be between 1 and 100000");
+  if (options.warmup < 0 || options.warmup > 1000)
+    return fail(kExitBadInput, "--warmup must be between 0 and 1000");
+  if (options.glossSamples < 1 || options.glossSamples > 4096)
+    return fail(kExitBadInput, "--gloss-samples must be between 1 and 4096");
+
+  std::vector<std::string> scenePaths = options.scenes;
+  if (scenePaths.empty()) {
+    const fs::path dir = fs::path(defaultScenePath()).parent_path();
+    for (const char* s : {"paper_a", "paper_b", "paper_c", "paper_d"})
+      scenePaths.push_back((dir / (std::string(s) + ".gltf")).string());
+  }
+  std::vector<std::string> names;
+  for (const std::string& path : scenePaths) {
+    const std::string stem = fs::path(path).stem().string();
+    if (std::find(names.begin(), names.end(), stem) != names.end())
+      return fail(kExitBadInput, path + ": a scene named '" + stem + "' is given twice");
+    names.push_back(stem);
+  }
+
+  std::vector<Combination> combinations = expandSweeps(*axes);
+  const bool methodSwept = std::any_of(axes->begin(), axes->end(),
+                                       [](const SweepAxis& a) { return a.key == "method"; });
+  if (options.baselines && !methodSwept) {
+    // The traditional and stencil baselines at the default settings, beside the sweep.
+    combinations.push_back({{"method", "traditional"}});
+    combinations.push_back({{"method", "stencil"}});
+  }
+
+  const fs::path outDir(options.outDir);
+  std::vector<fs::path> outputs = {outDir / "bench.csv", outDir / "bench.json", outDir / "bench.md"};
+  for (const std::string& name : names) outputs.push_back(outDir / ("chart-" + name + ".png"));
+  for (const fs::path& path : outputs)
+    if (fs::exists(path) && !options.force)
+      return fail(kExitBadInput, path.string() + ": file exists; use --force to overwrite it");
+  std::error_code ec;
+  fs::create_directories(outDir / "references", ec);
+  if (ec) return fail(kExitFailure, outDir.string() + ": cannot create the folder: " + ec.message());
+
+  // ---- Scenes, checked up front so that a bad one fails before minutes of rendering.
+  std::vector<Scene> scenes;
+  for (const std::string& path : scenePaths) {
+    ViewOptions viewOptions;
+    viewOptions.scene = path;
+    auto scene = loadSceneFor(viewOptions);
+    if (!scene) return fail(kExitBadInput, scene.error().message);
+    scenes.push_back(std::move(scene).value());
+  }
+
+  auto context = gl::Context::createHeadless();
+  if (!context) return fail(kExitFailure, context.error().message);
+  const std::string glRenderer = (*context)->renderer();
+  const bool softwareGl = glRenderer.find("llvmpipe") != std::string::npos ||
+                          glRenderer.find("softpipe") != std::string::npos;
+  const std::string note =
+      "cpu ms: wall time of one frame, draw() returning after the GPU finished; gpu ms: timer "
+      "queries" + std::string(softwareGl ? " (unreliable here: " + glRenderer +
+                                               " is a software rasteriser, its timestamps do not "
+                                               "measure the work; compare cpu ms)"
+                                         : "") +
+      "; psnr: reflective pixels against the reference ray tracer (200 = identical); reference "
+      "rows: the tracer's own time for the image.";
+  if (softwareGl)
+    std::printf("note        GPU times come from timer queries, unreliable on %s: compare CPU "
+                "times\n", glRenderer.c_str());
+
+  std::vector<BenchRow> rows;
+  std::vector<std::vector<PointStyle>> styles(scenes.size());
+  const long long totalFrames =
+      static_cast<long long>(scenes.size() * combinations.size()) * (options.warmup + options.frames);
+  long long framesDone = 0;
+  ProgressBar bar("bench");  // over every frame; finish()ed before each line printed
+
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    Scene& scene = scenes[si];
+    const std::string& name = names[si];
+    auto sceneHash = sceneContentHash(scene.sourcePath);
+    if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
+    auto renderer = SceneRenderer::create(scene);
+    if (!renderer) return fail(kExitFailure, renderer.error().message);
+    std::unique_ptr<ReferenceTracer> tracer;  // built on the first cache miss
+    std::map<std::string, Reference> references;
+
+    for (const Combination& combination : combinations) {
+      RenderSettings settings;
+      settings.width = baseSize->first;
+      settings.height = baseSize->second;
+      settings.curved = CurvedMethod::ViewIndependent;  // `specula render`'s default
+      if (auto applied = applyCombination(combination, settings); !applied)
+        return fail(kExitBadInput, applied.error().message);
+      const int depth = settings.effectiveDepth(scene.defaultDepth);
+
+      ViewOptions viewOptions;
+      viewOptions.scene = scene.sourcePath;
+      auto view = viewFor(scene, viewOptions, Size{settings.width, settings.height});
+      if (!view) return fail(kExitBadInput, view.error().message);
+
+      // The reference for this view, size and depth.
+      ReferenceKey key;
+      key.sceneHash = *sceneHash;
+      key.view = *view;
+      key.width = settings.width;
+      key.height = settings.height;
+      key.depth = depth;
+      key.glossSamples = options.glossSamples;
+      const std::string keyText = referenceCacheKey(key);
+      if (!references.count(keyText)) {
+        const fs::path stem = outDir / "references" / (name + "-" + keyText);
+        auto cached = readCachedReference(stem);
+        Result<Reference> ref = cached;
+        if (!cached) {
+          if (!tracer) {
+            auto made = ReferenceTracer::create(scene);
+            if (!made) return fail(kExitFailure, made.error().message);
+            tracer = std::move(made).value();
+          }
+          ReferenceSettings rs;
+          rs.width = settings.width;
+          rs.height = settings.height;
+          rs.depth = depth;
+          rs.glossSamples = options.glossSamples;
+          ref = traceReference(*tracer, *view, rs, stem, name);
+          if (!ref) return fail(kExitFailure, ref.error().message);
+        }
+        bar.finish();
+        std::printf("reference %s %s %dx%d depth %d: %s (%.1f ms to trace)\n",
+                    ref->cached ? "cached" : "traced", name.c_str(), settings.width,
+                    settings.height, depth, (stem.string() + ".exr").c_str(), ref->seconds * 1e3);
+        BenchRow row;
+        row.kind = RowKind::Reference;
+        row.scene = name;
+        row.config = "reference ray tracer " + std::to_string(settings.width) + "x" +
+                     std::to_string(settings.height) + " depth " + std::to_string(depth);
+        row.method = "reference";
+        row.curved = "exact";
+        row.width = settings.width;
+        row.height = settings.height;
+        row.depth = depth;
+        row.frames = 1;
+        row.cpuMs = spreadOf({ref->seconds * 1e3});
+        row.psnr = kMaxPsnr;
+        rows.push_back(row);
+        styles[si].push_back(PointStyle::Reference);
+        references.emplace(keyText, std::move(ref).value());
+      }
+      const Reference& reference = references.at(keyText);
+
+      // Warm-up (maps allocated, shaders compiled, environment maps converged), then timing.
+      std::vector<double> cpuMs, gpuMs;
+      for (int i = 0; i < options.warmup + options.frames; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (auto drawn = (*renderer)->draw(scene, *view, settings); !drawn)
+          return fail(kExitFailure, name + ": " + combinationLabel(combination) + ": " + drawn.error().message);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (i >= options.warmup) {
+          cpuMs.push_back(ms);
+          gpuMs.push_back((*renderer)->lastStats().gpuMs);
+        }
+        bar.update(static_cast<float>(++framesDone) / static_cast<float>(totalFrames));
+      }
+      bar.finish();
+      const FrameStats& stats = (*renderer)->lastStats();
+      Image image = (*renderer)->readColor();
+      auto comparison = compareImages(image, reference.image, &reference.mask);
+      if (!comparison) return fail(kExitFailure, comparison.error().message);
+
+      BenchRow row;
+      row.scene = name;
+      row.config = combinationLabel(combination);
+      row.combination = combination;
+      row.method = toString(settings.method);
+      row.curved = toString(settings.curved);
+      row.culling = settings.culling;
+      row.width = settings.width;
+      row.height = settings.height;
+      row.depth = depth;
+      row.frames = options.frames;
+      row.cpuMs = spreadOf(cpuMs);
+      row.gpuMs = spreadOf(gpuMs);
+      row.reflections = stats.reflections;
+      row.cubeFaces = stats.cubeFacesRendered;
+      row.texels = stats.texelsRendered;
+      row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
+      row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
+      row.psnr = comparison->masked ? comparison->masked->psnr : 0.0;
+      row.rmse = comparison->masked ? comparison->masked->rmse : 0.0;
+      row.reflectivePixels = comparison->masked ? static_cast<long long>(comparison->masked->pixels) : 0;
+      std::printf("%-11s %s: %.2f ms [%.2f, %.2f], gpu %.2f ms, %d reflections, %.2f MB, "
+                  "PSNR %.2f dB\n",
+                  name.c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
+                  row.cpuMs.max, row.gpuMs.median, row.reflections, row.textureBytes / 1048576.0,
+                  row.psnr);
+      std::fflush(stdout);
+      rows.push_back(row);
+      styles[si].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline
+                                                              : PointStyle::Renderer);
+    }
+  }
+  if ((*context)->glErrorCount() > 0)
+    return fail(kExitFailure, std::to_string((*context)->glErrorCount()) + " GL errors (see the log above)");
+
+  markPareto(rows);
+  const std::string md = "# specula bench\n\n" + note + "\n\nGL: " + glRenderer + "\n\n" +
+                         formatMarkdownRows(rows) +
+                         [&] {
+                           const std::string paper = formatPaperTable(rows);
+                           return paper.empty() ? std::string()
+                                                : "\n## Against the paper's Table 1\n\n" + paper;
+                         }();
+  for (const auto& [path, text] :
+       {std::pair{outputs[0], formatCsv(rows)}, std::pair{outputs[1], formatJson(rows, note)},
+        std::pair{outputs[2], md}}) {
+    if (auto w = writeTextFile(path.string(), text, options.force); !w) return fail(kExitFailure, w.error().message);
+  }
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    std::vector<ChartPoint> points;
+    std::size_t k = 0;
+    for (const BenchRow& row : rows) {
+      if (row.scene != names[si]) continue;
+      points.push_back({row.cpuMs.median, row.psnr, row.config, styles[si][k++], row.pareto});
+    }
+    // The reference sits above everything: 200 dB would squash the axis, so it is drawn at the
+    // best renderer's PSNR + 10 dB and labelled exact.
+    double best = 0.0;
+    for (const ChartPoint& p : points)
+      if (p.style != PointStyle::Reference) best = std::max(best, p.psnr);
+    for (ChartPoint& p : points)
+      if (p.style == PointStyle::Reference) {
+        p.psnr = best + 10.0;
+        p.label += " (exact, drawn at +10 dB)";
+      }
+    const Image chart = drawChart(points, names[si] + ": reflective-pixel PSNR against frame time",
+                                  chartSize->first, chartSize->second);
+    WriteOptions write;
+    write.overwrite = options.force;
+    const std::string path = (outDir / ("chart-" + names[si] + ".png")).string();
+    if (auto w = writeImage(path, chart, write); !w) return fail(kExitFailure, w.error().message);
+  }
+  for (const fs::path& path : outputs) std::printf("wrote       %s\n", path.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Time scenes over swept settings and measure their error against the reference");
+  cmd->add_option("scenes", options->scenes,
+                  "glTF scenes; default: assets/scenes/paper_{a,b,c,d}.gltf");
+  cmd->add_option("--sweep", options->sweeps,
+                  "KEY=V1,V2,...: render every combination of the swept values; KEY is size "
+                  "(WxH) or a setting's name (method, depth, map-size, culling, curved, env, "
+                  "env-size, distance-correction, gloss, gloss-filter, sphere-fov, ...)")
+      ->allow_extra_args(false);
+  cmd->add_option("--frames", options->frames, "Timed frames per configuration")->default_str("10");
+  cmd->add_option("--warmup", options->warmup, "Untimed frames before them")->default_str("3");
+  cmd->add_option("--size", options->size, "Image size WxH (unless swept)")->default_str("320x240");
+  cmd->add_option("--out-dir", options->outDir,
+                  "Folder for bench.csv, bench.json, bench.md, chart-SCENE.png and the cached "
+                  "references")
+      ->default_str("bench");
+  cmd->add_option("--gloss-samples", options->glossSamples, "Reference lobe samples per glossy hit")
+      ->default_str("16");
+  cmd->add_option("--chart-size", options->chartSize, "Chart image size WxH")->default_str("960x720");
+  cmd->add_flag("!--no-baselines", options->baselines,
+                "Without a method sweep, do not add the traditional and stencil baselines");
+  cmd->add_flag("--force", options->force, "Overwrite existing output files");
+  return [options] { return runBench(*options); };
+}
+
+}  // namespace specula::app

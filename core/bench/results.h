@@ -1,0 +1,90 @@
+// Benchmark results: one row per scene and configuration (and one per scene for the reference
+// ray tracer), the Pareto front of error against time, and the CSV, JSON and markdown forms
+// `specula bench` writes. No GL.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/bench/sweep.h"
+
+namespace specula::bench {
+
+struct Spread {
+  double median = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+  double q1 = 0.0;  // first and third quartiles (linear interpolation)
+  double q3 = 0.0;
+};
+
+// Median, min, max and quartiles; all zero for no samples.
+Spread spreadOf(std::vector<double> samples);
+
+enum class RowKind { Renderer, Reference };
+
+struct BenchRow {
+  RowKind kind = RowKind::Renderer;
+  std::string scene;   // the scene file's stem, e.g. "paper_a"
+  std::string config;  // combinationLabel(), or "reference ray tracer"
+  Combination combination;
+  // Effective settings (after the scene's defaults):
+  std::string method;  // reflection-tracing, stencil, traditional; "reference"
+  std::string curved;  // none, view-dependent, view-independent
+  bool culling = true;
+  int width = 0, height = 0;
+  int depth = 0;
+  int frames = 0;     // timed frames
+  Spread cpuMs;       // wall time per frame (draw() returns once the GPU finished)
+  Spread gpuMs;       // GPU timestamps (unreliable on software rasterisers)
+  int reflections = 0;        // planar reflections (and view-dependent sphere maps) rendered
+  int cubeFaces = 0;          // environment map faces rendered in the last timed frame
+  long long texels = 0;       // reflection-map texels rendered
+  double textureBytes = 0.0;  // reflection maps + environment maps + gloss intermediates
+  double traditionalBytes = 0.0;  // what the traditional method would allocate for this tree
+  double psnr = 0.0;          // reflective pixels against the reference, dB
+  double rmse = 0.0;
+  long long reflectivePixels = 0;
+  bool pareto = false;        // on the Pareto front of its scene (see markPareto)
+};
+
+// For each point (time, psnr): true when no other point is at least as fast and at least as
+// accurate and strictly better in one of them. Points with a non-finite coordinate are never on
+// the front and dominate nothing.
+std::vector<bool> paretoFront(const std::vector<double>& times, const std::vector<double>& psnrs);
+
+// Sets BenchRow::pareto per scene from cpuMs.median and psnr.
+void markPareto(std::vector<BenchRow>& rows);
+
+// One header line and one line per row; strings quoted where they contain a comma or quote.
+std::string formatCsv(const std::vector<BenchRow>& rows);
+// {"rows": [...], "note": ...}, pretty-printed.
+std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note);
+
+// The paper's Table 1 (Nielsen & Christensen 2002) for scene (a)..(d).
+struct PaperFigures {
+  const char* scene;  // "paper_a"
+  int depth;
+  int vdReflections;       // view-dependent: reflections generated
+  double vdFps;
+  double vdMemoryMB;
+  double vdTraditionalMB;  // the traditional method's memory beside it
+  int viPlanarDynamic;     // view-independent: planar reflections, dynamic (static)
+  int viPlanarStatic;
+  int viCurved;            // 6 * curved objects
+  double viFpsDynamic;
+  double viFpsStatic;
+  double viMemoryMB;
+  double viTraditionalMB;
+};
+const std::vector<PaperFigures>& paperTable1();
+
+// A markdown table: every row of a paper scene rendered at the paper's depth by reflection
+// tracing (view-dependent or view-independent) or the traditional method, beside the paper's
+// figures for that method. Empty when no row qualifies.
+std::string formatPaperTable(const std::vector<BenchRow>& rows);
+
+// Every row as a markdown table (scene, config, times, reflections, memory, PSNR).
+std::string formatMarkdownRows(const std::vector<BenchRow>& rows);
+
+}  // namespace specula::bench

@@ -1,0 +1,137 @@
+// Sweep parsing and expansion (see sweep.h).
+#include "core/bench/sweep.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include "core/render/settings_io.h"
+
+namespace specula::bench {
+namespace {
+
+std::vector<std::string> splitCommas(std::string_view text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    items.emplace_back(text.substr(start, comma == std::string_view::npos ? text.npos : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return items;
+}
+
+std::string acceptedKeys() {
+  std::string keys = "size";
+  for (const SettingField& field : settingFields()) {
+    if (std::string_view(field.name) == "width" || std::string_view(field.name) == "height") continue;
+    keys += ", ";
+    keys += field.name;
+  }
+  return keys;
+}
+
+// Applies one key=value; errors carry the table's text.
+Status applyOne(const std::string& key, const std::string& value, RenderSettings& settings) {
+  if (key == "size") {
+    auto size = parseSizeText(value);
+    if (!size) return size.error();
+    settings.width = size->first;
+    settings.height = size->second;
+    return Ok{};
+  }
+  const SettingField* field = findSettingField(key);
+  if (!field) return makeError("unknown key '" + key + "'");
+  return setSettingFromText(*field, settings, value);
+}
+
+}  // namespace
+
+Result<std::pair<int, int>> parseSizeText(std::string_view text) {
+  const auto fail = [&] {
+    return makeError("size: expected WxH with 1 <= W, H <= 16384, got '" + std::string(text) + "'");
+  };
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string_view::npos) return fail();
+  int w = 0, h = 0;
+  const std::string_view ws = text.substr(0, x), hs = text.substr(x + 1);
+  const auto a = std::from_chars(ws.data(), ws.data() + ws.size(), w);
+  const auto b = std::from_chars(hs.data(), hs.data() + hs.size(), h);
+  if (ws.empty() || hs.empty() || a.ec != std::errc() || a.ptr != ws.data() + ws.size() ||
+      b.ec != std::errc() || b.ptr != hs.data() + hs.size())
+    return fail();
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) return fail();
+  return std::pair{w, h};
+}
+
+Result<SweepAxis> parseSweep(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    return makeError("--sweep: expected KEY=V1,V2,..., got '" + std::string(text) + "'");
+  SweepAxis axis;
+  axis.key = std::string(text.substr(0, eq));
+  const SettingField* field = findSettingField(axis.key);
+  // Keys are the short names (the CLI's); "width"/"height" are covered by "size".
+  if (axis.key != "size" &&
+      (!field || field->name != axis.key || axis.key == "width" || axis.key == "height"))
+    return makeError("--sweep: unknown key '" + axis.key + "' (expected one of " + acceptedKeys() + ")");
+  for (std::string& value : splitCommas(text.substr(eq + 1))) {
+    if (value.empty()) return makeError("--sweep " + axis.key + ": empty value in '" + std::string(text) + "'");
+    RenderSettings scratch;
+    if (auto applied = applyOne(axis.key, value, scratch); !applied)
+      return makeError("--sweep " + applied.error().message);
+    if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
+      return makeError("--sweep " + axis.key + ": value '" + value + "' given twice");
+    axis.values.push_back(std::move(value));
+  }
+  return axis;
+}
+
+Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts) {
+  std::vector<SweepAxis> axes;
+  for (const std::string& text : texts) {
+    auto axis = parseSweep(text);
+    if (!axis) return axis.error();
+    for (const SweepAxis& earlier : axes)
+      if (earlier.key == axis->key) return makeError("--sweep " + axis->key + ": key swept twice");
+    axes.push_back(std::move(axis).value());
+  }
+  return axes;
+}
+
+std::vector<Combination> expandSweeps(const std::vector<SweepAxis>& axes) {
+  std::vector<Combination> combinations{{}};
+  for (const SweepAxis& axis : axes) {
+    std::vector<Combination> next;
+    next.reserve(combinations.size() * axis.values.size());
+    for (const Combination& partial : combinations) {
+      for (const std::string& value : axis.values) {
+        Combination c = partial;
+        c.emplace_back(axis.key, value);
+        next.push_back(std::move(c));
+      }
+    }
+    combinations = std::move(next);
+  }
+  return combinations;
+}
+
+Status applyCombination(const Combination& combination, RenderSettings& settings) {
+  for (const auto& [key, value] : combination) {
+    if (auto applied = applyOne(key, value, settings); !applied)
+      return makeError("--sweep " + applied.error().message);
+  }
+  return Ok{};
+}
+
+std::string combinationLabel(const Combination& combination) {
+  if (combination.empty()) return "default";
+  std::string label;
+  for (const auto& [key, value] : combination) {
+    if (!label.empty()) label += ' ';
+    label += key + "=" + value;
+  }
+  return label;
+}
+
+}  // namespace specula::bench

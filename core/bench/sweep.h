@@ -1,0 +1,44 @@
+// Benchmark sweeps: `--sweep KEY=V1,V2,...` parsed against the settings table
+// (core/render/settings_io.h) plus "size" (WxH), and the cartesian product of several sweeps as
+// the list of configurations `specula bench` renders. No GL.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/base/result.h"
+#include "core/render/render_settings.h"
+
+namespace specula::bench {
+
+struct SweepAxis {
+  std::string key;                  // a settings-table name ("depth", "culling", ...) or "size"
+  std::vector<std::string> values;  // as given, each checked
+};
+
+// One configuration: a value for each axis, in the order the axes were given.
+using Combination = std::vector<std::pair<std::string, std::string>>;
+
+// Parses "KEY=V1,V2,...". Errors (one line, prefixed "--sweep"): no '=', an unknown key (the
+// message lists the accepted ones), an empty value, a value the table rejects (its own text,
+// e.g. "--sweep depth: expected an integer from -1 to 64, got '99'"), a repeated value.
+Result<SweepAxis> parseSweep(std::string_view text);
+
+// Parses every sweep; a key given twice is an error.
+Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts);
+
+// The cartesian product, the first axis varying slowest. No axes: one empty combination.
+std::vector<Combination> expandSweeps(const std::vector<SweepAxis>& axes);
+
+// "WxH" with 1 <= W, H <= 16384.
+Result<std::pair<int, int>> parseSizeText(std::string_view text);
+
+// Applies a combination to `settings` (size sets width and height). Errors as parseSweep's.
+Status applyCombination(const Combination& combination, RenderSettings& settings);
+
+// "method=traditional culling=off", or "default" for the empty combination.
+std::string combinationLabel(const Combination& combination);
+
+}  // namespace specula::bench

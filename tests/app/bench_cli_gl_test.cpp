@@ -1,0 +1,93 @@
+// End-to-end checks of `specula bench`: a tiny sweep on a paper scene writes CSV/JSON rows with
+// finite PSNR and a chart of the asked size, a rerun reads the cached reference, existing
+// outputs are kept without --force, and bad sweeps exit 2 with the settings table's message.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/image/image_io.h"
+#include "tests/support/process.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runSpecula;
+
+const std::string kScene = std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/paper_c.gltf";
+
+std::vector<std::string> tinyBench(const std::string& out) {
+  return {"bench", kScene, "--sweep", "method=reflection-tracing,traditional", "--sweep",
+          "env-size=32", "--size", "48x36", "--frames", "2", "--warmup", "1", "--out-dir", out,
+          "--chart-size", "400x300"};
+}
+
+TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
+  const std::string out = test::freshTestDir() + "/bench";
+  const auto first = runSpecula(tinyBench(out));
+  ASSERT_EQ(first.exitCode, 0) << first.err << first.out;
+  EXPECT_NE(first.out.find("traced"), std::string::npos) << first.out;
+
+  std::ifstream in(out + "/bench.json");
+  const auto json = nlohmann::json::parse(in);
+  int renderers = 0, references = 0;
+  for (const auto& row : json["rows"]) {
+    if (row["kind"] == "reference") {
+      ++references;
+      continue;
+    }
+    ++renderers;
+    ASSERT_TRUE(row["psnr"].is_number()) << row.dump();
+    EXPECT_TRUE(std::isfinite(row["psnr"].get<double>()));
+    EXPECT_GT(row["psnr"].get<double>(), 10.0) << row.dump();
+    EXPECT_GT(row["reflectivePixels"].get<long long>(), 0);
+    EXPECT_EQ(row["frames"], 2);
+    EXPECT_GT(row["cpuMs"]["median"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(renderers, 2);
+  EXPECT_EQ(references, 1);  // one size and depth: one reference for both
+  std::ifstream csv(out + "/bench.csv");
+  std::stringstream csvText;
+  csvText << csv.rdbuf();
+  const std::string text = csvText.str();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 3);
+  EXPECT_NE(text.find("method=traditional env-size=32"), std::string::npos) << text;
+
+  auto chart = readImage(out + "/chart-paper_c.png");
+  ASSERT_TRUE(chart) << chart.error().message;
+  EXPECT_EQ(chart->width(), 400);
+  EXPECT_EQ(chart->height(), 300);
+  EXPECT_TRUE(fs::exists(out + "/bench.md"));
+
+  // Outputs exist: kept without --force, exit 2 before any work.
+  const auto again = runSpecula(tinyBench(out));
+  EXPECT_EQ(again.exitCode, 2);
+  EXPECT_NE(again.err.find("file exists"), std::string::npos) << again.err;
+
+  // With --force: the reference comes from the cache.
+  auto forced = tinyBench(out);
+  forced.push_back("--force");
+  const auto second = runSpecula(forced);
+  ASSERT_EQ(second.exitCode, 0) << second.err;
+  EXPECT_NE(second.out.find("reference cached"), std::string::npos) << second.out;
+  EXPECT_EQ(second.out.find("traced"), std::string::npos) << second.out;
+}
+
+TEST(CliBench, BadSweepExitsTwoWithOneLine) {
+  const std::string out = test::freshTestDir() + "/bench";
+  const auto unknown = runSpecula({"bench", kScene, "--sweep", "bogus=1", "--out-dir", out});
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_NE(unknown.err.find("--sweep: unknown key 'bogus'"), std::string::npos) << unknown.err;
+  EXPECT_EQ(std::count(unknown.err.begin(), unknown.err.end(), '\n'), 1) << unknown.err;
+  const auto value = runSpecula({"bench", kScene, "--sweep", "depth=2,99", "--out-dir", out});
+  EXPECT_EQ(value.exitCode, 2);
+  EXPECT_NE(value.err.find("--sweep depth: expected an integer"), std::string::npos) << value.err;
+  EXPECT_FALSE(fs::exists(out + "/bench.csv"));
+}
+
+}  // namespace
+}  // namespace specula

@@ -1,0 +1,123 @@
+// Benchmark results (core/bench/results.h) and reference cache keys (reference_cache.h).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/bench/reference_cache.h"
+#include "core/bench/results.h"
+#include "tests/support/process.h"
+
+namespace specula::bench {
+namespace {
+
+TEST(BenchPareto, KeepsOnlyUndominatedPoints) {
+  // (time, psnr): a fast/poor, b dominated by a (slower and worse), c slow/good, d equal to c
+  // in time but worse, e non-finite.
+  const std::vector<double> times = {1.0, 2.0, 5.0, 5.0, NAN, 10.0};
+  const std::vector<double> psnrs = {20.0, 19.0, 30.0, 29.0, 50.0, 40.0};
+  const std::vector<bool> front = paretoFront(times, psnrs);
+  EXPECT_EQ(front, (std::vector<bool>{true, false, true, false, false, true}));
+}
+
+TEST(BenchPareto, TiesAreBothOnTheFront) {
+  EXPECT_EQ(paretoFront({1.0, 1.0}, {20.0, 20.0}), (std::vector<bool>{true, true}));
+}
+
+TEST(BenchPareto, MarksPerScene) {
+  std::vector<BenchRow> rows(3);
+  rows[0].scene = "a", rows[0].cpuMs.median = 1.0, rows[0].psnr = 10.0;
+  rows[1].scene = "a", rows[1].cpuMs.median = 2.0, rows[1].psnr = 5.0;
+  rows[2].scene = "b", rows[2].cpuMs.median = 2.0, rows[2].psnr = 5.0;  // alone in its scene
+  markPareto(rows);
+  EXPECT_TRUE(rows[0].pareto);
+  EXPECT_FALSE(rows[1].pareto);
+  EXPECT_TRUE(rows[2].pareto);
+}
+
+TEST(BenchResults, SpreadMedianAndQuartiles) {
+  const Spread s = spreadOf({5.0, 1.0, 3.0, 2.0, 4.0});
+  EXPECT_DOUBLE_EQ(s.median, 3.0);
+  EXPECT_DOUBLE_EQ(s.min, 1.0);
+  EXPECT_DOUBLE_EQ(s.max, 5.0);
+  EXPECT_DOUBLE_EQ(s.q1, 2.0);
+  EXPECT_DOUBLE_EQ(s.q3, 4.0);
+  EXPECT_DOUBLE_EQ(spreadOf({1.0, 2.0}).median, 1.5);
+}
+
+TEST(BenchResults, CsvAndJsonHaveEveryRow) {
+  std::vector<BenchRow> rows(2);
+  rows[0].scene = "s";
+  rows[0].config = "method=stencil culling=off";
+  rows[0].combination = {{"method", "stencil"}, {"culling", "off"}};
+  rows[0].psnr = 31.5;
+  rows[1].scene = "s";
+  rows[1].config = "a,b";  // quoted in CSV
+  rows[1].kind = RowKind::Reference;
+  const std::string csv = formatCsv(rows);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(csv.find("\"a,b\""), std::string::npos);
+  EXPECT_NE(csv.find(",31.5,"), std::string::npos);
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  ASSERT_EQ(json["rows"].size(), 2u);
+  EXPECT_EQ(json["rows"][0]["sweep"]["method"], "stencil");
+  EXPECT_DOUBLE_EQ(json["rows"][0]["psnr"].get<double>(), 31.5);
+  EXPECT_EQ(json["rows"][1]["kind"], "reference");
+}
+
+TEST(BenchResults, PaperTableMatchesPaperScenesAtTheirDepth) {
+  BenchRow vd;
+  vd.scene = "paper_d";
+  vd.depth = 3;
+  vd.method = "reflection-tracing";
+  vd.curved = "view-dependent";
+  vd.reflections = 40;
+  vd.cpuMs.median = 50.0;
+  BenchRow shallow = vd;
+  shallow.depth = 1;  // not the paper's depth: left out
+  const std::string table = formatPaperTable({vd, shallow});
+  EXPECT_NE(table.find("| paper_d | view-dependent | on | 40 (46) | 20.0 (13) |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
+  EXPECT_TRUE(formatPaperTable({shallow}).empty());
+}
+
+TEST(BenchReferenceCache, KeyChangesWithEveryInput) {
+  ReferenceKey base;
+  base.sceneHash = 42;
+  base.width = 48;
+  base.height = 36;
+  base.depth = 2;
+  const std::string key = referenceCacheKey(base);
+  EXPECT_EQ(key.size(), 16u);
+  EXPECT_EQ(key, referenceCacheKey(base));  // deterministic
+  std::vector<ReferenceKey> changed(7, base);
+  changed[0].sceneHash = 43;
+  changed[1].view.eye.x = 1e-6f;
+  changed[2].view.viewMatrix[3][2] = -1.0f;
+  changed[3].width = 49;
+  changed[4].depth = 3;
+  changed[5].glossSamples = 8;
+  changed[6].view.camera.yfov = 0.7f;
+  for (const ReferenceKey& k : changed) EXPECT_NE(referenceCacheKey(k), key);
+}
+
+TEST(BenchReferenceCache, SceneHashFollowsContentAndExternalFiles) {
+  namespace fs = std::filesystem;
+  const std::string dir = test::freshTestDir();
+  const auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  write(fs::path(dir) / "a.bin", "1234");
+  write(fs::path(dir) / "s.gltf", R"({"buffers": [{"uri": "a.bin"}, {"uri": "data:,x"}]})");
+  auto h1 = sceneContentHash(dir + "/s.gltf");
+  ASSERT_TRUE(h1) << h1.error().message;
+  EXPECT_EQ(*h1, *sceneContentHash(dir + "/s.gltf"));
+  write(fs::path(dir) / "a.bin", "1235");  // the buffer changed, the .gltf did not
+  EXPECT_NE(*h1, *sceneContentHash(dir + "/s.gltf"));
+  fs::remove(fs::path(dir) / "a.bin");
+  EXPECT_FALSE(sceneContentHash(dir + "/s.gltf"));
+  EXPECT_FALSE(sceneContentHash(dir + "/missing.gltf"));
+}
+
+}  // namespace
+}  // namespace specula::bench

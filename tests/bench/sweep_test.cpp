@@ -1,0 +1,75 @@
+// Sweep parsing and expansion (core/bench/sweep.h): the cartesian product and its errors.
+#include <gtest/gtest.h>
+
+#include "core/bench/sweep.h"
+
+namespace specula::bench {
+namespace {
+
+TEST(BenchSweep, ParsesKeyAndValues) {
+  auto axis = parseSweep("depth=1,2,3");
+  ASSERT_TRUE(axis) << axis.error().message;
+  EXPECT_EQ(axis->key, "depth");
+  EXPECT_EQ(axis->values, (std::vector<std::string>{"1", "2", "3"}));
+}
+
+TEST(BenchSweep, CartesianProductFirstAxisSlowest) {
+  auto axes = parseSweeps({"method=reflection-tracing,traditional", "culling=on,off", "size=48x36"});
+  ASSERT_TRUE(axes) << axes.error().message;
+  const std::vector<Combination> all = expandSweeps(*axes);
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(combinationLabel(all[0]), "method=reflection-tracing culling=on size=48x36");
+  EXPECT_EQ(combinationLabel(all[1]), "method=reflection-tracing culling=off size=48x36");
+  EXPECT_EQ(combinationLabel(all[2]), "method=traditional culling=on size=48x36");
+  EXPECT_EQ(combinationLabel(all[3]), "method=traditional culling=off size=48x36");
+}
+
+TEST(BenchSweep, NoAxesIsOneDefaultCombination) {
+  const std::vector<Combination> all = expandSweeps({});
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_TRUE(all[0].empty());
+  EXPECT_EQ(combinationLabel(all[0]), "default");
+}
+
+TEST(BenchSweep, AppliesValuesToSettings) {
+  RenderSettings s;
+  ASSERT_TRUE(applyCombination({{"method", "stencil"}, {"culling", "off"}, {"size", "64x48"},
+                                {"curved", "view-dependent"}, {"sphere-fov", "120"}},
+                               s));
+  EXPECT_EQ(s.method, ReflectionMethod::Stencil);
+  EXPECT_FALSE(s.culling);
+  EXPECT_EQ(s.width, 64);
+  EXPECT_EQ(s.height, 48);
+  EXPECT_EQ(s.curved, CurvedMethod::ViewDependent);
+  EXPECT_FLOAT_EQ(s.sphereFov, 120.0f);
+}
+
+TEST(BenchSweep, Errors) {
+  auto unknown = parseSweep("bogus=1,2");
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message.find("--sweep: unknown key 'bogus'"), std::string::npos)
+      << unknown.error().message;
+  EXPECT_NE(unknown.error().message.find("distance-correction"), std::string::npos);
+  // Values are checked by the settings table and its message is kept.
+  auto range = parseSweep("depth=1,99");
+  ASSERT_FALSE(range);
+  EXPECT_EQ(range.error().message.rfind("--sweep depth: expected", 0), 0u) << range.error().message;
+  EXPECT_NE(range.error().message.find("got '99'"), std::string::npos) << range.error().message;
+  auto choice = parseSweep("method=raytrace");
+  ASSERT_FALSE(choice);
+  EXPECT_NE(choice.error().message.find("traditional"), std::string::npos) << choice.error().message;
+  EXPECT_FALSE(parseSweep("depth"));
+  EXPECT_FALSE(parseSweep("=1"));
+  EXPECT_FALSE(parseSweep("depth=1,,2"));
+  EXPECT_FALSE(parseSweep("depth=1,1"));
+  EXPECT_FALSE(parseSweep("size=48"));
+  EXPECT_FALSE(parseSweep("size=0x10"));
+  EXPECT_FALSE(parseSweep("width=10"));  // sizes are swept as size=WxH
+  EXPECT_FALSE(parseSweep("maxDepth=1"));  // the short names only, as on the command line
+  auto twice = parseSweeps({"depth=1", "depth=2"});
+  ASSERT_FALSE(twice);
+  EXPECT_NE(twice.error().message.find("swept twice"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace specula::bench
