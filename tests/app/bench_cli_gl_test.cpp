@@ -22,7 +22,7 @@ const std::string kScene = std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/pap
 
 std::vector<std::string> tinyBench(const std::string& out) {
   return {"bench", kScene, "--sweep", "method=reflection-tracing,traditional", "--sweep",
-          "env-size=32", "--size", "48x36", "--frames", "2", "--warmup", "1", "--out-dir", out,
+          "curved=view-dependent", "--size", "48x36", "--frames", "2", "--warmup", "1", "--out-dir", out,
           "--chart-size", "400x300"};
 }
 
@@ -55,7 +55,7 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   csvText << csv.rdbuf();
   const std::string text = csvText.str();
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 3);
-  EXPECT_NE(text.find("method=traditional env-size=32"), std::string::npos) << text;
+  EXPECT_NE(text.find("method=traditional curved=view-dependent"), std::string::npos) << text;
 
   auto chart = readImage(out + "/chart-paper_c.png");
   ASSERT_TRUE(chart) << chart.error().message;
