@@ -293,7 +293,7 @@ int runBench(const BenchOptions& options) {
       row.config = combinationLabel(combination);
       row.combination = combination;
       row.method = toString(settings.method);
-      row.curved = toString(settings.curved);
+      row.curved = toString(stats.curved);  // what was rendered: none where the method has no curved path
       row.culling = settings.culling;
       row.width = settings.width;
       row.height = settings.height;
@@ -341,7 +341,8 @@ int runBench(const BenchOptions& options) {
     std::size_t k = 0;
     for (const BenchRow& row : rows) {
       if (row.scene != names[si]) continue;
-      points.push_back({row.cpuMs.median, row.psnr, row.config, styles[si][k++], row.pareto});
+      const std::string label = row.kind == RowKind::Reference ? "reference ray tracer" : shortLabel(row.combination);
+      points.push_back({row.cpuMs.median, row.psnr, label, styles[si][k++], row.pareto});
     }
     // The reference sits above everything: 200 dB would squash the axis, so it is drawn at the
     // best renderer's PSNR + 10 dB and labelled exact.
@@ -351,7 +352,7 @@ int runBench(const BenchOptions& options) {
     for (ChartPoint& p : points)
       if (p.style == PointStyle::Reference) {
         p.psnr = best + 10.0;
-        p.label += " (exact, drawn at +10 dB)";
+        p.label += " (exact, at +10 dB)";
       }
     const Image chart = drawChart(points, names[si] + ": reflective-pixel PSNR against frame time",
                                   chartSize->first, chartSize->second);

@@ -134,4 +134,15 @@ std::string combinationLabel(const Combination& combination) {
   return label;
 }
 
+std::string shortLabel(const Combination& combination) {
+  if (combination.empty()) return "default";
+  std::string label;
+  for (const auto& [key, value] : combination) {
+    if (!label.empty()) label += ' ';
+    const SettingField* field = findSettingField(key);
+    label += field && field->kind == SettingKind::Enum ? value : key + "=" + value;
+  }
+  return label;
+}
+
 }  // namespace specula::bench

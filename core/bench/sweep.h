@@ -41,4 +41,7 @@ Status applyCombination(const Combination& combination, RenderSettings& settings
 // "method=traditional culling=off", or "default" for the empty combination.
 std::string combinationLabel(const Combination& combination);
 
+// Shorter, for legends: enum values alone ("traditional view-dependent culling=off").
+std::string shortLabel(const Combination& combination);
+
 }  // namespace specula::bench

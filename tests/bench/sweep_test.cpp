@@ -22,6 +22,7 @@ TEST(BenchSweep, CartesianProductFirstAxisSlowest) {
   EXPECT_EQ(combinationLabel(all[1]), "method=reflection-tracing culling=off size=48x36");
   EXPECT_EQ(combinationLabel(all[2]), "method=traditional culling=on size=48x36");
   EXPECT_EQ(combinationLabel(all[3]), "method=traditional culling=off size=48x36");
+  EXPECT_EQ(shortLabel(all[3]), "traditional culling=off size=48x36");
 }
 
 TEST(BenchSweep, NoAxesIsOneDefaultCombination) {
