@@ -156,9 +156,6 @@ int runBench(const BenchOptions& options) {
   for (const fs::path& path : outputs)
     if (fs::exists(path) && !options.force)
       return fail(kExitBadInput, path.string() + ": file exists; use --force to overwrite it");
-  std::error_code ec;
-  fs::create_directories(outDir / "references", ec);
-  if (ec) return fail(kExitFailure, outDir.string() + ": cannot create the folder: " + ec.message());
 
   // ---- Scenes, checked up front so that a bad one fails before minutes of rendering.
   std::vector<Scene> scenes;
@@ -169,6 +166,10 @@ int runBench(const BenchOptions& options) {
     if (!scene) return fail(kExitBadInput, scene.error().message);
     scenes.push_back(std::move(scene).value());
   }
+
+  std::error_code ec;  // only once the input is known good: bad input leaves no folder behind
+  fs::create_directories(outDir / "references", ec);
+  if (ec) return fail(kExitFailure, outDir.string() + ": cannot create the folder: " + ec.message());
 
   auto context = gl::Context::createHeadless();
   if (!context) return fail(kExitFailure, context.error().message);

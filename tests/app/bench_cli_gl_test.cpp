@@ -86,7 +86,10 @@ TEST(CliBench, BadSweepExitsTwoWithOneLine) {
   const auto value = runSpecula({"bench", kScene, "--sweep", "depth=2,99", "--out-dir", out});
   EXPECT_EQ(value.exitCode, 2);
   EXPECT_NE(value.err.find("--sweep depth: expected an integer"), std::string::npos) << value.err;
-  EXPECT_FALSE(fs::exists(out + "/bench.csv"));
+  const auto scene = runSpecula({"bench", "/nonexistent/scene.gltf", "--out-dir", out});
+  EXPECT_EQ(scene.exitCode, 2);
+  EXPECT_NE(scene.err.find("/nonexistent/scene.gltf"), std::string::npos) << scene.err;
+  EXPECT_FALSE(fs::exists(out));  // bad input leaves no folder behind
 }
 
 }  // namespace
