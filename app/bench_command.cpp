@@ -321,8 +321,11 @@ int runBench(const BenchOptions& options) {
                                                               : PointStyle::Renderer);
     }
   }
+  // As `specula render`: GL errors are reported (and logged above as they happened), the
+  // measurements still written.
   if ((*context)->glErrorCount() > 0)
-    return fail(kExitFailure, std::to_string((*context)->glErrorCount()) + " GL errors (see the log above)");
+    std::printf("gl errors   %llu (see the log above)\n",
+                static_cast<unsigned long long>((*context)->glErrorCount()));
 
   markPareto(rows);
   const std::string md = "# specula bench\n\n" + note + "\n\nGL: " + glRenderer + "\n\n" +
