@@ -16,5 +16,6 @@ Command addReferenceCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addSoakCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
 
 }  // namespace specula::app

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   add(addCompareCommand);
   add(addViewCommand);
   add(addSoakCommand);
+  add(addBenchCommand);
 
   try {
     app.parse(argc, argv);
