@@ -6,6 +6,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "core/render/render_plan.h"
 
 namespace specula::app {
 namespace {
@@ -14,7 +15,29 @@ struct InfoOptions {
   std::string scene;
   bool json = false;
   float time = 0.0f;
+  std::string size = "512x512";
+  std::string method = "reflection-tracing";
+  std::string curved = "view-independent";
 };
+
+// The render plan for `specula render`'s defaults (or the given size, method, curved method).
+nlohmann::json planJson(const RenderPlan& plan) {
+  return {{"depth", plan.depth},
+          {"reachableDepth", plan.reachableDepth},
+          {"planarReflectors", plan.planarReflectors},
+          {"curvedReflectors", plan.curvedReflectors},
+          {"glossyReflectors", plan.glossyReflectors},
+          {"mapLevels", plan.mapLevels},
+          {"mapWidth", plan.mapWidth},
+          {"mapHeight", plan.mapHeight},
+          {"envMaps", plan.envMaps},
+          {"glossFilter", plan.glossFilter},
+          {"animated", plan.animated},
+          {"mapBytes", plan.mapBytes},
+          {"envBytes", plan.envBytes},
+          {"glossBytes", plan.glossBytes},
+          {"totalBytes", plan.totalBytes()}};
+}
 
 nlohmann::json vec(const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
@@ -160,11 +183,29 @@ int runInfo(const InfoOptions& options) {
     std::fprintf(stderr, "specula: %s\n", scene.error().message.c_str());
     return kExitBadInput;
   }
-  const nlohmann::json j = describe(*scene);
+  nlohmann::json j = describe(*scene);
+  const auto size = parseSize(options.size);
+  const auto method = parseReflectionMethod(options.method);
+  const auto curved = parseCurvedMethod(options.curved);
+  if (!size || !method || !curved) {
+    std::fprintf(stderr, "specula: %s\n",
+                 !size     ? size.error().message.c_str()
+                 : !method ? "--method: expected reflection-tracing, stencil or traditional"
+                           : "--curved: expected none, view-dependent or view-independent");
+    return kExitBadInput;
+  }
+  RenderSettings settings;
+  settings.width = size->width;
+  settings.height = size->height;
+  settings.method = *method;
+  settings.curved = *curved;
+  const RenderPlan plan = planRender(*scene, settings);
+  j["plan"] = planJson(plan);
   if (options.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     printText(j);
+    std::printf("%s", formatPlanText(plan).c_str());
   }
   return kExitOk;
 }
@@ -178,6 +219,11 @@ Command addInfoCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene, "glTF scene (.gltf or .glb); default: the default scene");
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_option("--time", options->time, "Animation time in seconds (moves the planes)");
+  cmd->add_option("--size", options->size, "The render plan's output size")->default_str("512x512");
+  cmd->add_option("--method", options->method, "The render plan's method")
+      ->default_str("reflection-tracing");
+  cmd->add_option("--curved", options->curved, "The render plan's curved method")
+      ->default_str("view-independent");
   return [options] { return runInfo(*options); };
 }
 

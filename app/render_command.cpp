@@ -261,9 +261,8 @@ int runRender(const RenderOptions& given) {
                 firstStats.envFacesPerMap, firstStats.envSize, firstStats.envSize,
                 firstStats.cubeFacesRendered, firstStats.cubeBytes);
   } else if (curved > 0 && settings.curved != CurvedMethod::None) {
-    std::printf("curved      R = 0 (%s needs --method reflection-tracing%s)\n",
-                toString(settings.curved),
-                settings.curved == CurvedMethod::ViewDependent ? " or traditional" : "");
+    std::printf("curved      R = 0 (%s needs --method reflection-tracing or traditional)\n",
+                toString(settings.curved));
   }
   if (options.frames > 0) {
     std::printf("frames      %d: median %.3f ms (min %.3f), gpu median %.3f ms\n", options.frames,
@@ -315,7 +314,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--curved", options->curved,
                   "Curved reflectors: view-independent (an environment map per reflector, see "
                   "--env), view-dependent (a sphere map per view that sees it) or none (R = 0); "
-                  "with reflection-tracing only")
+                  "not with stencil")
       ->default_str("view-independent");
   cmd->add_option("--env-size", options->envSize,
                   "Environment map face (or paraboloid) size in texels")

@@ -50,7 +50,7 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
   const bool stencil = settings.method == ReflectionMethod::Stencil;
   const bool tracing = settings.method == ReflectionMethod::ReflectionTracing;
   const bool viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
-  const bool viewIndependent = settings.curved == CurvedMethod::ViewIndependent && tracing;
+  const bool viewIndependent = settings.curved == CurvedMethod::ViewIndependent && !stencil;
 
   std::vector<int> chain;  // reflectors that take part in the recursion
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {

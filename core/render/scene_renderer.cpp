@@ -155,8 +155,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   }
   const int frameMark = mTimeline.mark();
   // Curved reflectors' cube maps, before the main view (paper Fig. 6).
-  const bool cubes = settings.curved == CurvedMethod::ViewIndependent &&
-                     settings.method == ReflectionMethod::ReflectionTracing;
+  const bool cubes = settings.curved == CurvedMethod::ViewIndependent && !stencil;
   int cubeStart = -1, cubeEnd = -1;
   if (cubes) {
     cubeStart = mTimeline.mark();

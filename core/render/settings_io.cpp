@@ -73,7 +73,7 @@ const std::vector<SettingField>& fieldTable() {
        .intMember = &RenderSettings::maxReflections},
       {.key = "curved", .name = "curved", .label = "Curved method",
        .help = "curved reflectors: none (R = 0), view-dependent (a sphere map per view) or "
-               "view-independent (an environment map each); reflection tracing only",
+               "view-independent (an environment map each); not with the stencil method",
        .kind = SettingKind::Enum,
        .choices = choicesOf({CurvedMethod::None, CurvedMethod::ViewDependent,
                              CurvedMethod::ViewIndependent}),

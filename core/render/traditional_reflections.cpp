@@ -35,7 +35,8 @@ Status TraditionalReflections::render(FrameContext& ctx, RenderTarget& screen) {
     if (!depth) return depth.error();
     mDepth = std::move(depth).value();
   }
-  if (!mFramebuffer.valid()) mFramebuffer = gl::Framebuffer::create("traditional reflections");
+  if (count > 0 && !mFramebuffer.valid())  // nothing at all for a frame without reflections
+    mFramebuffer = gl::Framebuffer::create("traditional reflections");
 
   mTextureOf.assign(ctx.tree.nodes.size(), -1);
   int next = 0;
@@ -91,8 +92,13 @@ void TraditionalReflections::drawView(FrameContext& ctx, int nodeIndex, int targ
   const ReflectionNode& node = ctx.tree.nodes[static_cast<std::size_t>(nodeIndex)];
   const TreeView& view = ctx.tree.viewOf(nodeIndex);
   ctx.forward.begin(ctx.gpu, ctx.scene, view.pass);
-  for (int object : view.plain)
-    ctx.forward.drawObject(ctx.gpu, ctx.scene, static_cast<std::size_t>(object));
+  // Curved reflectors show their environment maps in views that may still reflect.
+  const bool curvedHere = ctx.curved != nullptr && node.level < ctx.tree.settings.maxDepth;
+  const ReflectionInput none;
+  for (int object : view.plain) {
+    const std::size_t index = static_cast<std::size_t>(object);
+    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
+  }
   for (int childIndex : node.children) {
     const ReflectionNode& child = ctx.tree.nodes[static_cast<std::size_t>(childIndex)];
     if (child.status != NodeStatus::Rendered) continue;
