@@ -9,25 +9,33 @@
 
 namespace specula::gl {
 
-Result<CubeTexture> CubeTexture::create(int size, TextureFormat format, const std::string& label) {
+Result<CubeTexture> CubeTexture::create(int size, TextureFormat format, const std::string& label,
+                                        int levels) {
   const int maxSize = maxTextureSize();
   if (size < 1 || size > maxSize) {
     return makeError("cube map '" + label + "': size " + std::to_string(size) + " is outside 1.." +
                      std::to_string(maxSize));
   }
+  int maxLevels = 1;
+  while ((size >> maxLevels) > 0) ++maxLevels;
+  if (levels < 1 || levels > maxLevels) {
+    return makeError("cube map '" + label + "': " + std::to_string(levels) +
+                     " mipmap levels is outside 1.." + std::to_string(maxLevels));
+  }
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   GLuint id = 0;
   glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &id);
-  glTextureStorage2D(id, 1, toGL(format), size, size);
-  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureStorage2D(id, levels, toGL(format), size, size);
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
   glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(id, GL_TEXTURE_MAX_LEVEL, 0);
+  glTextureParameteri(id, GL_TEXTURE_MAX_LEVEL, levels - 1);
   glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTextureParameteri(id, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
   if (!label.empty()) glObjectLabel(GL_TEXTURE, id, static_cast<GLsizei>(label.size()), label.data());
   CubeTexture texture;
   texture.mSize = size;
+  texture.mLevels = levels;
   texture.mFormat = format;
   texture.mName = detail::UniqueName<ObjectKind::CubeTexture, detail::deleteTexture>(
       id, static_cast<std::int64_t>(texture.bytes()));
@@ -40,6 +48,11 @@ void CubeTexture::copyFace(int face, const Texture& source) {
   // A cube map's faces are the layers 0..5 of its image (GL 4.3 glCopyImageSubData).
   glCopyImageSubData(source.id(), GL_TEXTURE_2D, 0, 0, 0, 0, id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0,
                      face, mSize, mSize, 1);
+}
+
+void CubeTexture::generateMipmaps() {
+  SPECULA_CHECK(valid());
+  if (mLevels > 1) glGenerateTextureMipmap(id());
 }
 
 void CubeTexture::clear(const float rgba[4]) {

@@ -11,6 +11,7 @@
 #include "core/base/check.h"
 #include "core/gl/pipeline.h"
 #include "core/render/frame_context.h"
+#include "core/render/gloss_blur.h"
 #include "core/render/paraboloid.h"
 #include "core/render/reflection_tree.h"
 
@@ -106,6 +107,13 @@ struct Hasher {
 
 }  // namespace
 
+float envGlossLod(float sigma, float texelAngle) {
+  // A box-filtered level L averages 2^L base texels: its blur is about half that width, so the
+  // lobe's sigma matches the level where 2^L texels span 2 sigma.
+  if (!(sigma > 0.0f) || !(texelAngle > 0.0f)) return 0.0f;
+  return std::max(0.0f, std::log2(2.0f * sigma / texelAngle));
+}
+
 View cubeFaceView(const glm::vec3& centre, int face, float znear) {
   SPECULA_CHECK(face >= 0 && face < gl::kCubeFaces);
   // GL's cube map conventions (spec table "selection of cube map images"): each face's s axis
@@ -134,6 +142,7 @@ std::uint64_t sceneStateHash(const Scene& scene) {
     h.value(o.reflector);
     h.value(o.reflectivity);
     h.value(o.tint);
+    h.value(o.roughness);
   }
   h.value(scene.materials.size());
   for (const Material& m : scene.materials) {
@@ -280,6 +289,7 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
                                GpuTimeline& timeline, const CubeSettings& settings) {
   mFacesRendered = 0;
   mMapsCompleted = 0;
+  mMipsGenerated = 0;
   std::vector<int> curved;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (usesCubeMap(scene, scene.objects[i])) curved.push_back(static_cast<int>(i));
@@ -305,12 +315,21 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
 
   // The set of curved reflectors, the parameterization or the size changed: new maps, nothing
   // complete yet.
+  // Glossy curved reflectors need prefiltered maps (a mipmap chain); perfect mirrors do not.
+  bool mipmapped = false;
+  if (settings.gloss) {
+    for (int object : curved)
+      mipmapped |= scene.objects[static_cast<std::size_t>(object)].roughness > 0.0f;
+  }
+  int levels = 1;
+  while (mipmapped && (settings.envSize >> levels) > 0) ++levels;
   bool same = curved.size() == mEntries.size() && settings.envSize == mEnvSize &&
-              settings.map == mMap;
+              settings.map == mMap && mipmapped == mMipmapped;
   for (std::size_t i = 0; same && i < curved.size(); ++i) same = mEntries[i].object == curved[i];
   if (!same) {
     mEntries.clear();
     mMap = settings.map;
+    mMipmapped = mipmapped;
     for (int object : curved) {
       Entry e;
       e.object = object;
@@ -321,13 +340,14 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
           desc.width = 2 * settings.envSize;
           desc.height = settings.envSize;
           desc.format = gl::TextureFormat::RGBA16F;
+          desc.levels = mipmapped ? levels + 1 : 1;  // 2N x N: one level more than N x N
           desc.label = "paraboloid map " + label;
           Result<gl::Texture> map = gl::Texture::create2D(desc);
           if (!map) return map.error();
           e.paraboloids[static_cast<std::size_t>(k)] = std::move(map).value();
         } else {
           Result<gl::CubeTexture> map = gl::CubeTexture::create(
-              settings.envSize, gl::TextureFormat::RGBA16F, "cube map " + label);
+              settings.envSize, gl::TextureFormat::RGBA16F, "cube map " + label, levels);
           if (!map) return map.error();
           e.maps[static_cast<std::size_t>(k)] = std::move(map).value();
         }
@@ -344,6 +364,14 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
     const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
     boundingSphere(scene, reflector, e.env.centre, e.env.radius);
     e.env.correction = settings.correction;
+    e.env.lod = 0.0f;
+    if (mMipmapped) {
+      // Radians per texel at the base level: a cube face spans pi/2 over N texels; a paraboloid
+      // half about 3/N (2/N at the rim, 4/N at the pole).
+      const float n = static_cast<float>(std::max(mEnvSize, 1));
+      const float texelAngle = mMap == EnvMap::Paraboloid ? 3.0f / n : 1.5707963f / n;
+      e.env.lod = envGlossLod(glossLobeSigma(reflector.roughness), texelAngle);
+    }
     if (settings.correction == EnvCorrection::Box) {
       if (reflector.proxyBox) {
         e.env.box = *reflector.proxyBox;
@@ -404,6 +432,14 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
     --budget;
     if (++it->nextFace == perMap) {  // this map is complete: the frame's views see it now
       it->complete = it->source == 0 ? 1 : 0;
+      if (mMipmapped) {  // prefilter the completed map for the glossy lookups
+        if (mMap == EnvMap::Paraboloid) {
+          it->paraboloids[static_cast<std::size_t>(it->complete)].generateMipmaps();
+        } else {
+          it->maps[static_cast<std::size_t>(it->complete)].generateMipmaps();
+        }
+        ++mMipsGenerated;
+      }
       ++mMapsCompleted;
     }
     if (std::all_of(mEntries.begin(), mEntries.end(),

@@ -45,7 +45,15 @@ struct CubeSettings {
   EnvMap map = EnvMap::Cube;
   EnvUpdate update = EnvUpdate::OnChange;
   int slice = 2;  // faces per frame when time-sliced, >= 1
+  // Glossy curved reflectors (roughness > 0): maps get a mipmap chain, regenerated each time a
+  // map completes, and the lookup reads the level whose texels match the lobe. Perfect
+  // mirrors: one level, no mipmaps.
+  bool gloss = true;
 };
+
+// The mipmap level of a prefiltered environment map whose base level spans `texelAngle`
+// radians per texel, for a lobe of `sigma` radians (0 for sigma <= 0).
+float envGlossLod(float sigma, float texelAngle);
 
 class CubeReflections {
  public:
@@ -68,7 +76,8 @@ class CubeReflections {
 
   int reflectors() const { return static_cast<int>(mEntries.size()); }
   int boxReflectors() const { return mBoxReflectors; }  // looked up through their proxy box
-  int facesRendered() const { return mFacesRendered; }  // by the last update()
+  int facesRendered() const { return mFacesRendered; }
+  int mipsGenerated() const { return mMipsGenerated; }  // maps prefiltered by the last update()  // by the last update()
   int mapsCompleted() const { return mMapsCompleted; }  // maps swapped by the last update()
   int generations() const { return mGenerations; }      // completed since the last change
   // Faces per map of the current parameterization: 6 (cube) or 2 (paraboloid halves).
@@ -98,6 +107,8 @@ class CubeReflections {
 
   std::vector<Entry> mEntries;
   EnvMap mMap = EnvMap::Cube;
+  bool mMipmapped = false;  // maps hold mipmap chains (a glossy curved reflector)
+  std::vector<float> mLods;  // per entry: the lookup's mip level (0 = sharp)
   PlanarTracer mFaceTracer;
   RenderTarget mFace{"cube face", gl::TextureFormat::RGBA16F, gl::TextureFormat::Depth32F};
   std::vector<ReflectionInput> mInputs;
@@ -108,6 +119,7 @@ class CubeReflections {
   int mFacesRendered = 0;
   int mBoxReflectors = 0;
   int mMapsCompleted = 0;
+  int mMipsGenerated = 0;
 };
 
 // The view of cube face `face` (GL order +X, -X, +Y, -Y, +Z, -Z) from `centre`: 90 degrees,

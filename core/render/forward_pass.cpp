@@ -321,10 +321,14 @@ float outputAlpha(vec3 x) {
 
 // The map's texel for a direction from its centre: rgb radiance, a = radius / distance. The
 // map is the cube map (uReflection 3) or the dual-paraboloid map (4).
-vec4 paraboloidFetch(vec3 dirFromCentre);
-vec4 envFetch(vec3 dirFromCentre) {
-  return uReflection == 4 ? paraboloidFetch(dirFromCentre) : texture(uReflectionCube, dirFromCentre);
+// lod > 0: a coarser level of a prefiltered map (glossy reflectors, core/SHADING.md).
+vec4 paraboloidFetchLod(vec3 dirFromCentre, float lod);
+uniform float uEnvLod;
+vec4 envFetchLod(vec3 dirFromCentre, float lod) {
+  return uReflection == 4 ? paraboloidFetchLod(dirFromCentre, lod)
+                          : textureLod(uReflectionCube, dirFromCentre, lod);
 }
+vec4 envFetch(vec3 dirFromCentre) { return envFetchLod(dirFromCentre, 0.0); }
 
 // Distance impostors (Szirmay-Kalos et al. 2005). The mirror ray is p(t) = xr + t r, xr the
 // shaded point relative to the centre in units of the radius. Its points are parametrised by
@@ -422,14 +426,14 @@ vec3 envDirection(vec3 x, vec3 r) {
 // centre, any length): the half by the sign of y, uv = (x, z) / (1 + y) or (x, -z) / (1 - y),
 // scaled into the half's oversized square (the rim lies PARABOLOID_BORDER texels inside its
 // edge, so bilinear filtering at the rim never reads the other half).
-vec4 paraboloidFetch(vec3 dirFromCentre) {
+vec4 paraboloidFetchLod(vec3 dirFromCentre, float lod) {
   vec3 d = normalize(dirFromCentre);
   float size = float(textureSize(uReflectionParaboloid, 0).y);
   float inner = 1.0 - 2.0 * PARABOLOID_BORDER / size;  // 1 / s
   bool up = d.y >= 0.0;
   vec2 uv = up ? vec2(d.x, d.z) / (1.0 + d.y) : vec2(d.x, -d.z) / (1.0 - d.y);
   vec2 st = 0.5 + 0.5 * inner * uv;
-  return texture(uReflectionParaboloid, vec2((st.x + (up ? 0.0 : 1.0)) * 0.5, st.y));
+  return textureLod(uReflectionParaboloid, vec2((st.x + (up ? 0.0 : 1.0)) * 0.5, st.y), lod);
 }
 
 // R: radiance arriving along the mirror direction, from the reflection map of this recursion
@@ -447,7 +451,7 @@ vec3 sphereMapRadiance(vec3 direction) {
 vec3 reflectedRadiance(vec3 x, vec3 n) {
   if (uReflection == 5) return sphereMapRadiance(reflect(normalize(x - uEye), n));
   if (uReflection == 3 || uReflection == 4)
-    return envFetch(envDirection(x, reflect(normalize(x - uEye), n))).rgb;
+    return envFetchLod(envDirection(x, reflect(normalize(x - uEye), n)), uEnvLod).rgb;
   if (uReflection == 1) return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
   if (uReflection == 2) return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel).rgb;
   return vec3(0.0);
@@ -527,6 +531,7 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.envBoxMin = p.uniformLocation("uEnvBoxMin");
   loc.envBoxMax = p.uniformLocation("uEnvBoxMax");
   loc.distanceOutput = p.uniformLocation("uDistanceOutput");
+  loc.envLod = p.uniformLocation("uEnvLod");
   loc.view = p.uniformLocation("uView");
   loc.paraboloidExtent = p.uniformLocation("uParaboloidExtent");
   loc.paraboloidNear = p.uniformLocation("uParaboloidNear");
@@ -572,6 +577,9 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   mapSampler.wrapS = gl::WrapMode::ClampToEdge;
   mapSampler.wrapT = gl::WrapMode::ClampToEdge;
   pass.mMapSampler = gl::Sampler::create(mapSampler, "reflection map sampler");
+  gl::SamplerDesc mipSampler = mapSampler;
+  mipSampler.mipmap = gl::MipmapMode::Linear;
+  pass.mMipSampler = gl::Sampler::create(mipSampler, "prefiltered map sampler");
   Result<gl::CubeTexture> black = gl::CubeTexture::create(1, gl::TextureFormat::RGBA16F, "black cube");
   if (!black) return black.error();
   pass.mBlackCube = std::move(black).value();
@@ -643,6 +651,7 @@ void ForwardPass::setEnvLookup(const EnvLookup& env) const {
   p.set(mLoc.envCentre, glm::vec4(env.centre, env.radius));
   p.set(mLoc.envBoxMin, env.box.min);
   p.set(mLoc.envBoxMax, env.box.max);
+  p.set(mLoc.envLod, env.lod);
 }
 
 bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_t index,
@@ -706,6 +715,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
     if (reflection.map != nullptr) {
       lookup = 4;
       gl::bindTexture(kParaboloidUnit, *reflection.map);
+      gl::bindSampler(kParaboloidUnit, reflection.map->levels() > 1 ? mMipSampler : mMapSampler);
       setEnvLookup(reflection.env);
     }
   } else if (reflection.map != nullptr && reflection.lookup != ReflectionLookup::None) {

@@ -58,6 +58,8 @@ struct EnvLookup {
   glm::vec3 centre{0.0f};  // world position the map was rendered from
   float radius = 1.0f;     // the reflector's bounding radius: the unit of the stored distances
   Aabb box;                // world space, for Box
+  // Glossy reflectors: the mipmap level of the final fetch (prefiltered maps); 0 = sharp.
+  float lod = 0.0f;
 };
 
 struct ReflectionInput {
@@ -121,6 +123,7 @@ class ForwardPass {
   gl::Program mProgram;            // vertex + fragment
   gl::Program mParaboloidProgram;  // the same with tessellation stages (PassView::paraboloid)
   gl::Sampler mMapSampler;
+  gl::Sampler mMipSampler;  // trilinear: prefiltered paraboloid maps of glossy reflectors
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
   Output mOutput = Output::Radiance;
   struct Locations {
@@ -130,7 +133,7 @@ class ForwardPass {
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
     int reflection, reflectionTexel, sphereViewProj;
-    int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput;
+    int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
     int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
   };
   static Locations locationsOf(const gl::Program& p);

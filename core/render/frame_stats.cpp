@@ -266,6 +266,7 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["cubeGenerations"] = stats.cubeGenerations;
   j["cubeBytes"] = stats.cubeBytes;
   j["cubeGpuMs"] = stats.cubeGpuMs;
+  j["envMipsGenerated"] = stats.envMipsGenerated;
   j["gloss"] = stats.gloss;
   j["glossFilter"] = toString(stats.glossFilter);
   j["glossMaps"] = stats.glossMaps;

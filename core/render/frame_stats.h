@@ -70,6 +70,8 @@ struct FrameStats {
   // 2N x N), the face target and the planar maps used inside faces; not part of textureBytes.
   std::size_t cubeBytes = 0;
   double cubeGpuMs = 0.0;                  // GPU time generating faces this frame
+  // Environment maps prefiltered (mipmaps regenerated) this frame for glossy curved reflectors.
+  int envMipsGenerated = 0;
   // Glossy reflections (core/render/gloss_blur.h): whether a map was filtered this frame, by
   // which filter, how many maps, texels written (both passes) and the intermediate's bytes.
   bool gloss = false;

@@ -162,7 +162,8 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     status = mCubes.update(scene, *mGpu, mForward, mTimeline,
                            CubeSettings{settings.envSize, depth, settings.culling,
                                         settings.maxReflections, settings.envCorrection,
-                                        settings.envMap, settings.envUpdate, settings.envSlice});
+                                        settings.envMap, settings.envUpdate, settings.envSlice,
+                                        settings.gloss});
     if (!status) return status;
     cubeEnd = mTimeline.mark();
     ctx.curved = &mCubes.inputs();
@@ -204,6 +205,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     stats.cubeGenerations = mCubes.generations();
     stats.cubeBytes = mCubes.bytes();
     stats.cubeGpuMs = mTimeline.milliseconds(cubeStart, cubeEnd);
+    stats.envMipsGenerated = mCubes.mipsGenerated();
     stats.envCorrection = settings.envCorrection;
     stats.proxyBoxReflectors = mCubes.boxReflectors();
   }

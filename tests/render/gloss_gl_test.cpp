@@ -279,5 +279,44 @@ TEST_F(GlossGlTest, GlossyFloorSeenInAMirrorIsFilteredAtLevelTwo) {
   EXPECT_EQ(newGlErrors(), 0u);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Curved reflectors
+
+TEST_F(GlossGlTest, GlossyCurvedReflectorsReadPrefilteredEnvironmentMaps) {
+  // A rough metal ball in the smooth far environment: its cube or paraboloid map gets a mipmap
+  // chain and the lookup reads the level matching the lobe; sharp lookups are noisy next to
+  // the reference's average over the lobe.
+  Scene scene;
+  test::addFarEnvironment(scene);
+  const int rough = test::addMaterial(scene, glm::vec3(0.95f), 1.0f, 0.35f);
+  test::addSphere(scene, {0, 0, 0}, 0.5f, rough, 64, 128);
+  test::addCamera(scene, {0.3f, 0.4f, 2.2f}, {0, 0, 0}, 0.6f, 0.01f);
+  test::finish(scene);
+  const int ball = findObject(scene, ReflectorClass::Curved);
+  ASSERT_GE(ball, 0);
+  const View view = scene.cameraView(0);
+  const ObjectReference ref = referenceOf(scene, view, 1, 512, ball);
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok());
+  for (EnvMap map : {EnvMap::Cube, EnvMap::Paraboloid}) {
+    SCOPED_TRACE(toString(map));
+    RenderSettings settings = glossSettings(1);
+    settings.curved = CurvedMethod::ViewIndependent;
+    settings.envMap = map;
+    settings.envSize = 128;
+    settings.gloss = false;
+    auto sharp = (*renderer)->render(scene, view, settings);
+    ASSERT_TRUE(sharp.ok()) << sharp.error().message;
+    EXPECT_EQ((*renderer)->lastStats().envMipsGenerated, 0);
+    settings.gloss = true;
+    auto glossy = (*renderer)->render(scene, view, settings);
+    ASSERT_TRUE(glossy.ok()) << glossy.error().message;
+    EXPECT_EQ((*renderer)->lastStats().envMipsGenerated, 1);  // the new map, prefiltered
+    const std::string stem = std::string("gloss_curved_") + toString(map);
+    EXPECT_GT(maskedPsnr(*glossy, ref, stem + "_on"), maskedPsnr(*sharp, ref, stem + "_off") + 1.0);
+  }
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
 }  // namespace
 }  // namespace specula
