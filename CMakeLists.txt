@@ -14,6 +14,7 @@ endif()
 option(SPECULA_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SPECULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPECULA_BUILD_TESTS "Build the test executables" ON)
+option(SPECULA_FUZZ "Build only the libFuzzer targets in tests/fuzz (clang; see README Reliability)" OFF)
 
 # ccache, when installed, makes rebuilds in several checkouts cheap; nothing depends on it.
 find_program(SPECULA_CCACHE ccache)
@@ -25,6 +26,11 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SpeculaDependencies)
 include(SpeculaWarnings)
+
+if(SPECULA_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(ui)
