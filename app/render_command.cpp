@@ -64,6 +64,9 @@ Status writeTextFile(const std::string& path, const std::string& text, bool over
   if (fs::exists(path, ec) && !overwrite)
     return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
+  // The rename would replace a device or FIFO (for root, /dev/full itself): refuse it.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    return makeError(path + ": not a regular file; refusing to replace it");
   const fs::path target(path);
   const fs::path temp = target.parent_path() /
                         ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));

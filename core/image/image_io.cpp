@@ -46,6 +46,10 @@ Status writeImage(const std::string& path, const Image& image, const WriteOption
   if (fs::exists(path, ec) && !options.overwrite)
     return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
+  // A device, FIFO or socket (say /dev/full, or a link to it) would be replaced by the rename
+  // below, and for root that deletes the device node: refuse it.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    return makeError(path + ": not a regular file; refusing to replace it");
 
   const bool png = lowerExtension(path) == ".png";
   const int w = image.width(), h = image.height();

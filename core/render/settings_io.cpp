@@ -540,6 +540,9 @@ Status writeSettingsFile(const std::string& path, const SettingsFile& file, bool
   std::error_code ec;
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
   if (fs::exists(path, ec) && !overwrite) return makeError(path + ": file exists; not overwriting it");
+  // The rename would replace a device or FIFO (for root, /dev/full itself): refuse it.
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    return makeError(path + ": not a regular file; refusing to replace it");
   const fs::path target(path);
   const fs::path temp =
       target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
