@@ -1,8 +1,10 @@
 // End-to-end checks of `specula render`: output files, overwrite protection, pixels, exit codes,
 // and the planar reflection options (--method, --depth, --map-size, --no-culling, --stats,
 // --stats-json, --frames) and --distance-correction.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -92,6 +94,30 @@ TEST(CliRender, UnwritableOutputIsExitOneAndLeavesNoTemporaryFile) {
   const auto r = runSpecula({"render", scene, "--out", dir + "/no/such/dir/x.png"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("x.png"), std::string::npos) << r.err;
+}
+
+// A full disk while saving (RLIMIT_FSIZE 0 through the shell's ulimit, with SIGXFSZ ignored so
+// writes fail with EFBIG as they would with ENOSPC): exit 1, one line, the user's existing image
+// untouched byte for byte, no temporary file left beside it.
+TEST(CliRender, FullDiskKeepsTheExistingImageAndLeavesNoTemporary) {
+  const std::string dir = test::freshTestDir();
+  const std::string scene = writeQuad(dir);
+  const std::string out = dir + "/x.png";
+  ASSERT_EQ(runSpecula({"render", scene, "--out", out, "--size", "16x16"}).exitCode, 0);
+  const auto bytesOf = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string before = bytesOf(out);
+  const auto r = test::runProcess(
+      "/bin/sh", {"-c", "trap '' XFSZ; ulimit -f 0; exec \"$0\" \"$@\"", SPECULA_BINARY,
+                  "render", scene, "--size", "32x32", "--force", "--out", out});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("specula: " + out + ": write failed", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(bytesOf(out), before);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
 }
 
 TEST(CliRender, RendersTheDefaultSceneWithNoArguments) {

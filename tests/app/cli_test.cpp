@@ -1,4 +1,5 @@
 // End-to-end checks of the command line that need no GL: help, option errors, `specula info`.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -107,6 +108,10 @@ TEST(Cli, BadOptionValuesAreExitTwo) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"render", path, "--size", "0x10", "--out", dir + "/a.png"},
         {"render", path, "--size", "big", "--out", dir + "/a.png"},
+        // Beyond the GL texture limit (16384 here): refused before any context or allocation.
+        {"render", path, "--size", "100000x10", "--out", dir + "/a.png"},
+        {"render", path, "--env-size", "100000", "--out", dir + "/a.png"},
+        {"render", path, "--map-size", "65536", "--out", dir + "/a.png"},
         {"render", path, "--camera", "3", "--out", dir + "/a.png"},
         {"render", path, "--look-at", "1,2,3", "--out", dir + "/a.png"},
         {"render", path, "--background", "1,nan,0", "--out", dir + "/a.png"},
@@ -115,6 +120,24 @@ TEST(Cli, BadOptionValuesAreExitTwo) {
     EXPECT_EQ(r.exitCode, 2) << args[2] << ": " << r.err;
     EXPECT_FALSE(r.err.empty());
     EXPECT_FALSE(std::filesystem::exists(dir + "/a.png"));
+  }
+}
+
+// A GL context that cannot be had (no EGL vendor library at all, or a platform that does not
+// exist) is exit 1 with one line, and no output file appears.
+TEST(Cli, UnobtainableContextIsOneLineAndExitOne) {
+  const std::string dir = test::freshTestDir();
+  test::TestScene scene;
+  scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
+  const std::string path = test::writeTestGltf(dir + "/quad.gltf", scene);
+  for (const char* env : {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json",
+                          "SPECULA_EGL_PLATFORM=wayland"}) {
+    const auto r = test::runProcess(
+        "/usr/bin/env", {env, SPECULA_BINARY, "render", path, "--out", dir + "/a.png", "--size", "8x8"});
+    EXPECT_EQ(r.exitCode, 1) << env << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("specula: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/a.png")) << env;
   }
 }
 
@@ -131,6 +154,24 @@ TEST(Cli, GeneratedScenesLoadWithoutWarnings) {
         {"info", std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + name + ".gltf"});
     EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
     EXPECT_EQ(r.err.find("warning"), std::string::npos) << name << ": " << r.err;
+  }
+}
+
+// A GL context that cannot be had (no EGL vendor library at all, or a platform that does not
+// exist) is exit 1 with one line, and no output file appears.
+TEST(Cli, UnobtainableContextIsOneLineAndExitOne) {
+  const std::string dir = test::freshTestDir();
+  test::TestScene scene;
+  scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
+  const std::string path = test::writeTestGltf(dir + "/quad.gltf", scene);
+  for (const char* env : {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json",
+                          "SPECULA_EGL_PLATFORM=wayland"}) {
+    const auto r = test::runProcess(
+        "/usr/bin/env", {env, SPECULA_BINARY, "render", path, "--out", dir + "/a.png", "--size", "8x8"});
+    EXPECT_EQ(r.exitCode, 1) << env << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("specula: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/a.png")) << env;
   }
 }
 
