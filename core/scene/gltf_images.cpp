@@ -16,12 +16,45 @@ ImageFormat sniffImageFormat(const std::uint8_t* bytes, std::size_t size) {
   return ImageFormat::Other;
 }
 
+Status checkJpegHuffmanTables(const std::uint8_t* bytes, std::size_t size) {
+  // stb_image 2.27 (Debian 12's libstb) builds each Huffman table into a 257-entry size list
+  // without checking that the 16 code counts add up to at most 256: a table claiming up to
+  // 16 * 255 codes writes past the list into the rest of its decoder state (found by the
+  // fuzzer, tests/fuzz/regressions/jpeg-huffman-overflow-60b606c0.glb; stb 2.28 checks it).
+  // stb finds markers by scanning for 0xFF bytes between segments, so every "FF C4" anywhere
+  // is read here as stb would read a DHT segment: a superset of the tables stb can build.
+  auto byteAt = [&](std::size_t i) -> unsigned { return i < size ? bytes[i] : 0u; };  // stb: 0 past the end
+  for (std::size_t at = 0; at + 1 < size; ++at) {
+    if (bytes[at] != 0xFF || bytes[at + 1] != 0xC4) continue;
+    std::size_t pos = at + 2;
+    long remaining = static_cast<long>((byteAt(pos) << 8) | byteAt(pos + 1)) - 2;
+    pos += 2;
+    while (remaining > 0 && pos < size) {
+      const unsigned q = byteAt(pos++);
+      if ((q >> 4) > 1 || (q & 15) > 3) break;  // stb rejects the segment here
+      unsigned codes = 0;
+      for (int i = 0; i < 16; ++i) codes += byteAt(pos++);
+      if (codes > 256) {
+        return makeError("corrupt JPEG data (a Huffman table with " + std::to_string(codes) +
+                         " codes; at most 256)");
+      }
+      pos += codes;
+      remaining -= 17 + static_cast<long>(codes);
+    }
+  }
+  return Ok{};
+}
+
 Result<ImageData> decodeImage(const std::uint8_t* bytes, std::size_t size,
                               const ImageLimits& limits) {
   const ImageFormat format = sniffImageFormat(bytes, size);
   const char* kind = format == ImageFormat::Png ? "PNG" : "JPEG";
   if (format == ImageFormat::Other) return makeError("not a PNG or JPEG image");
   if (size > static_cast<std::size_t>(INT_MAX)) return makeError("image data over 2 GiB");
+  // Even stbi_info reads the Huffman tables of a JPEG, so they are checked first.
+  if (format == ImageFormat::Jpeg) {
+    if (Status s = checkJpegHuffmanTables(bytes, size); !s) return s.error();
+  }
   const int length = static_cast<int>(size);
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, length, &width, &height, &channels)) {

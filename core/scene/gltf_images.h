@@ -20,6 +20,10 @@ struct ImageLimits {
   std::uint64_t maxPixels = 64ull << 20;
 };
 
+// Rejects a JPEG whose Huffman tables stb_image 2.27 would overflow (more than 256 codes in
+// one table). decodeImage calls it; exposed for its test.
+Status checkJpegHuffmanTables(const std::uint8_t* bytes, std::size_t size);
+
 // Decodes to 8-bit RGBA, rows top to bottom. Precondition: the format is Png or Jpeg. The
 // error is a bare reason ("corrupt PNG: ...", "20000x100 exceeds the 16384-pixel dimension
 // limit").
