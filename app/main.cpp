@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
   try {
     for (auto& [command, run] : commands)
       if (command->parsed()) return run();
+  } catch (const std::bad_alloc&) {
+    // Host memory (image read-back, scene arrays): as clear as the GL out-of-memory errors.
+    std::fprintf(stderr, "specula: out of memory\n");
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "specula: internal error: %s\n", e.what());
     return kExitFailure;

@@ -5,6 +5,7 @@
 
 #include "core/base/check.h"
 #include "core/gl/gl_enums.h"
+#include "core/gl/out_of_memory.h"
 #include "core/gl/pipeline.h"
 
 namespace specula::gl {
@@ -19,6 +20,11 @@ Result<CubeTexture> CubeTexture::create(int size, TextureFormat format, const st
   GLuint id = 0;
   glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &id);
   glTextureStorage2D(id, 1, toGL(format), size, size);
+  if (takeOutOfMemory()) {
+    glDeleteTextures(1, &id);
+    return makeError("cube map '" + label + "': out of GPU memory for 6 faces of " +
+                     std::to_string(size) + "x" + std::to_string(size) + " texels");
+  }
   glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTextureParameteri(id, GL_TEXTURE_MAX_LEVEL, 0);

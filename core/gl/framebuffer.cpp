@@ -7,6 +7,7 @@
 
 #include "core/base/check.h"
 #include "core/gl/gl_enums.h"
+#include "core/gl/out_of_memory.h"
 #include "core/gl/pipeline.h"
 #include "core/gl/texture.h"
 
@@ -26,6 +27,11 @@ Result<Renderbuffer> Renderbuffer::create(TextureFormat format, int width, int h
   GLuint id = 0;
   glCreateRenderbuffers(1, &id);
   glNamedRenderbufferStorage(id, toGL(format), width, height);
+  if (takeOutOfMemory()) {
+    glDeleteRenderbuffers(1, &id);
+    return makeError("renderbuffer '" + std::string(label) + "': out of GPU memory for " +
+                     std::to_string(width) + "x" + std::to_string(height) + " texels");
+  }
   if (!label.empty()) {
     glObjectLabel(GL_RENDERBUFFER, id, static_cast<GLsizei>(label.size()), label.data());
   }

@@ -7,6 +7,7 @@
 
 #include "core/base/check.h"
 #include "core/gl/gl_enums.h"
+#include "core/gl/out_of_memory.h"
 #include "core/gl/pipeline.h"
 
 namespace specula::gl {
@@ -38,6 +39,11 @@ Result<Texture> Texture::create2D(const TextureDesc& desc) {
   GLuint id = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &id);
   glTextureStorage2D(id, desc.levels, toGL(desc.format), desc.width, desc.height);
+  if (takeOutOfMemory()) {
+    glDeleteTextures(1, &id);
+    return makeError(name + ": out of GPU memory for " + std::to_string(desc.width) + "x" +
+                     std::to_string(desc.height) + " texels");
+  }
   // Complete on its own, whatever sampler (if any) is bound with it.
   glTextureParameteri(id, GL_TEXTURE_MIN_FILTER,
                       desc.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);

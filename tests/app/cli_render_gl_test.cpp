@@ -120,6 +120,27 @@ TEST(CliRender, FullDiskKeepsTheExistingImageAndLeavesNoTemporary) {
     EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
 }
 
+// Out of memory: an address-space limit (the shell's ulimit -v) below what a 16384x16384 render
+// needs makes the driver's texture allocation (GL_OUT_OF_MEMORY) or the read-back fail. Either
+// way: exit 1, a message saying so, no crash, no output file. ASan reserves terabytes of address
+// space for its shadow memory, so the limit cannot be used in a sanitizer build.
+TEST(CliRender, OutOfMemoryIsExitOneWithAMessage) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "address-space limits do not work under AddressSanitizer";
+#else
+  const std::string dir = test::freshTestDir();
+  const std::string scene = writeQuad(dir);
+  const auto r = test::runProcess(
+      "/bin/sh", {"-c", "ulimit -v 1500000; exec \"$0\" \"$@\"", SPECULA_BINARY, "render",
+                  scene, "--size", "16384x16384", "--out", dir + "/big.png"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  const std::size_t last = r.err.rfind("specula: ");
+  ASSERT_NE(last, std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("out of", last), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/big.png"));
+#endif
+}
+
 TEST(CliRender, RendersTheDefaultSceneWithNoArguments) {
   const std::string dir = test::freshTestDir();
   const auto r = runSpecula({"render", "--size", "64x64"}, dir);
