@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds Specula with AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -DSPECULA_SANITIZE=ON)
+# in ./build-asan (or $SPECULA_ASAN_BUILD_DIR) and runs the whole test suite there through ctest.
+# Leaks are reported (LeakSanitizer) except those in tests/sanitizers/lsan.supp, which are the GL
+# driver's own (see the reasons in that file). Any UBSan report stops the test (halt_on_error).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${SPECULA_ASAN_BUILD_DIR:-$root/build-asan}"
+generator=()
+if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  # -g1: line tables only, so reports name file:line at little compile-time cost.
+  cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+    -DSPECULA_WERROR="${SPECULA_WERROR:-OFF}" -DSPECULA_SANITIZE=ON \
+    -DCMAKE_CXX_FLAGS=-g1 -DCMAKE_C_FLAGS=-g1 "$@"
+fi
+cmake --build "$build" -j "$(nproc)"
+
+supp="$root/tests/sanitizers"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200
