@@ -31,6 +31,22 @@ std::string oiioError(const std::string& fallback) {
   return message.empty() ? fallback : message;
 }
 
+// True when `path` opens as a w x h image and every pixel decodes.
+bool readsBack(const std::string& path, int w, int h) {
+  auto in = OIIO::ImageInput::open(path);
+  bool ok = in && in->spec().width == w && in->spec().height == h;
+  if (ok) {
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    ok = in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, pixels.data());
+  }
+  // Take (and drop) the reader's own message before it is destroyed: an ImageInput destroyed
+  // with an unretrieved error prints it and leaks it (OpenImageIO 2.4, seen under LSan).
+  if (in && !ok) (void)in->geterror();
+  if (in) in->close();
+  if (!ok) (void)OIIO::geterror();  // the caller words its own message
+  return ok;
+}
+
 }  // namespace
 
 bool isWritableImagePath(const std::string& path) {
@@ -87,6 +103,13 @@ Status writeImage(const std::string& path, const Image& image, const WriteOption
     const std::string why = oiioError(std::strerror(errno));
     fs::remove(temp, ec);
     return makeError(path + ": write failed: " + why);
+  }
+  // OpenImageIO's PNG writer reports success when the disk fills up under it (measured: a
+  // truncated file and true from write_image and close), so the temporary file must read back
+  // whole before it may replace anything.
+  if (!readsBack(temp.string(), w, h)) {
+    fs::remove(temp, ec);
+    return makeError(path + ": write failed: the written file does not read back (disk full?)");
   }
   fs::rename(temp, target, ec);
   if (ec) {

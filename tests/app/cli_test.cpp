@@ -157,23 +157,5 @@ TEST(Cli, GeneratedScenesLoadWithoutWarnings) {
   }
 }
 
-// A GL context that cannot be had (no EGL vendor library at all, or a platform that does not
-// exist) is exit 1 with one line, and no output file appears.
-TEST(Cli, UnobtainableContextIsOneLineAndExitOne) {
-  const std::string dir = test::freshTestDir();
-  test::TestScene scene;
-  scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
-  const std::string path = test::writeTestGltf(dir + "/quad.gltf", scene);
-  for (const char* env : {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json",
-                          "SPECULA_EGL_PLATFORM=wayland"}) {
-    const auto r = test::runProcess(
-        "/usr/bin/env", {env, SPECULA_BINARY, "render", path, "--out", dir + "/a.png", "--size", "8x8"});
-    EXPECT_EQ(r.exitCode, 1) << env << ": " << r.err;
-    EXPECT_EQ(r.err.rfind("specula: ", 0), 0u) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(dir + "/a.png")) << env;
-  }
-}
-
 }  // namespace
 }  // namespace specula

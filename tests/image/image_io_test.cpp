@@ -40,7 +40,7 @@ Image noise(int size) {
   Image image(size, size);
   unsigned state = 12345u;
   for (std::size_t i = 0; i < image.pixelCount(); ++i) {
-    auto next = [&] { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0f; };
+    auto next = [&] { state = state * 1664525u + 1013904223u; return static_cast<float>(state >> 8) / 16777216.0f; };
     image.data()[i] = glm::vec4(next(), next(), next(), 1.0f);
   }
   return image;
