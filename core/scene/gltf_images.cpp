@@ -5,8 +5,24 @@
 
 #include <climits>
 #include <cstring>
+#include <string>
 
 namespace specula::gltf {
+namespace {
+
+// stb_image's reason, printable: for an unknown PNG chunk stb copies the chunk's four type bytes
+// from the file into the message, so a newline or escape sequence there would break the one-line
+// error (found by the fuzzer, tests/fuzz/regressions/png-chunk-newline-8387950d.glb).
+std::string stbReason() {
+  std::string reason = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
+  for (char& c : reason) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7F) c = '?';
+  }
+  return reason;
+}
+
+}  // namespace
 
 ImageFormat sniffImageFormat(const std::uint8_t* bytes, std::size_t size) {
   static constexpr std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
@@ -58,7 +74,7 @@ Result<ImageData> decodeImage(const std::uint8_t* bytes, std::size_t size,
   const int length = static_cast<int>(size);
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, length, &width, &height, &channels)) {
-    return makeError(std::string("corrupt ") + kind + " header (" + stbi_failure_reason() + ")");
+    return makeError(std::string("corrupt ") + kind + " header (" + stbReason() + ")");
   }
   if (width <= 0 || height <= 0) return makeError(std::string(kind) + " has no pixels");
   if (width > limits.maxDimension || height > limits.maxDimension) {
@@ -74,7 +90,7 @@ Result<ImageData> decodeImage(const std::uint8_t* bytes, std::size_t size,
   int w = 0, h = 0, n = 0;
   stbi_uc* decoded = stbi_load_from_memory(bytes, length, &w, &h, &n, 4);
   if (!decoded) {
-    return makeError(std::string("corrupt ") + kind + " data (" + stbi_failure_reason() + ")");
+    return makeError(std::string("corrupt ") + kind + " data (" + stbReason() + ")");
   }
   if (w != width || h != height) {
     stbi_image_free(decoded);
