@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds Specula with AddressSanitizer + UndefinedBehaviorSanitizer (GCC, -DSPECULA_SANITIZE=ON)
 # in ./build-asan (or $SPECULA_ASAN_BUILD_DIR) and runs the whole test suite there through ctest.
-# Leaks are reported (LeakSanitizer) except those in tests/sanitizers/lsan.supp, which are the GL
-# driver's own (see the reasons in that file). Any UBSan report stops the test (halt_on_error).
+# Leaks are reported (LeakSanitizer) in the unit tests, except those in tests/sanitizers/lsan.supp
+# (reasons in that file); the GL tests run without the leak check (see below). Any UBSan report
+# stops the test (halt_on_error).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${SPECULA_ASAN_BUILD_DIR:-$root/build-asan}"
@@ -20,4 +21,12 @@ supp="$root/tests/sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" --timeout 1200
+ctest --test-dir "$build" -L unit --output-on-failure -j "$(nproc)" --timeout 1200
+# GL tests: ASan and UBSan as above, but no leak check. Every process that creates an EGL context
+# on Mesa llvmpipe leaks 112 bytes in 2 callocs from a module the driver has already dlclose()d
+# when LeakSanitizer runs at exit: the stacks cannot be symbolized (LSan names a stale module),
+# so no suppression can match them narrowly, and slow unwinding (fast_unwind_on_malloc=0) takes
+# minutes per process. Until that is solved (README "Reliability"), leaks are checked in the unit
+# label only; memory errors and undefined behaviour are still fatal in every GL test.
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
+  ctest --test-dir "$build" -L gl --output-on-failure -j "$(nproc)" --timeout 1200
