@@ -407,8 +407,14 @@ TEST_F(PlanarReflectionsGlTest, EveryStiffSceneRendersCleanlyWithMemoryAsPredict
       EXPECT_EQ(r.stats.textureBytes, r.stats.predictedTextureBytes);
       const std::size_t texels = static_cast<std::size_t>(r.stats.mapWidth) * r.stats.mapHeight;
       if (method == ReflectionMethod::ReflectionTracing) {
-        const std::size_t maps =
-            r.stats.planarReflectors > 0 ? static_cast<std::size_t>(r.stats.maxDepth) : 0;
+        // The render plan's levels: the longest chain of mirrors that see one another, at
+        // most the depth (one mirror: one level), none without planar reflectors.
+        const auto maps = static_cast<std::size_t>(r.stats.mapLevels);
+        EXPECT_EQ(r.stats.mapLevels, r.stats.plannedLevels);
+        EXPECT_LE(r.stats.mapLevels, r.stats.maxDepth);
+        if (r.stats.planarReflectors == 0) {
+          EXPECT_EQ(maps, 0u);
+        }
         EXPECT_EQ(r.stats.textureBytes, maps * texels * 12u);
       } else if (method == ReflectionMethod::Traditional) {
         const auto n = static_cast<std::size_t>(r.stats.reflections);

@@ -16,10 +16,15 @@ std::vector<std::uint8_t> jpegWithTable(const std::vector<std::uint8_t>& counts)
   unsigned total = 0;
   for (std::uint8_t c : counts) total += c;
   const unsigned length = 2 + 17 + total;
-  std::vector<std::uint8_t> bytes = {0xFF, 0xD8, 0xFF, 0xC4, static_cast<std::uint8_t>(length >> 8),
-                                     static_cast<std::uint8_t>(length & 0xFF), 0x10};
-  bytes.insert(bytes.end(), counts.begin(), counts.end());
-  bytes.insert(bytes.end(), total, 0x01);
+  // Built by push_back: GCC 12's -Warray-bounds misreads insert() after an initializer list.
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(7 + counts.size() + total);
+  for (std::uint8_t b : {std::uint8_t{0xFF}, std::uint8_t{0xD8}, std::uint8_t{0xFF},
+                         std::uint8_t{0xC4}, static_cast<std::uint8_t>(length >> 8),
+                         static_cast<std::uint8_t>(length & 0xFF), std::uint8_t{0x10}})
+    bytes.push_back(b);
+  for (std::uint8_t c : counts) bytes.push_back(c);
+  for (std::size_t i = 0; i < total; ++i) bytes.push_back(0x01);
   return bytes;
 }
 
