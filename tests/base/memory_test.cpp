@@ -30,6 +30,10 @@ TEST(Memory, ResidentBytesFollowTouchedMemory) {
 }
 
 TEST(Memory, HeapInUseFollowsSmallAllocationsAndFrees) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer replaces malloc: glibc's mallinfo2 then sees none of the allocations.
+  GTEST_SKIP() << "glibc heap statistics are not kept under AddressSanitizer";
+#endif
   const auto before = heapInUseBytes();
   ASSERT_TRUE(before.has_value());
   EXPECT_GT(*before, 0);
