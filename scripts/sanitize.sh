@@ -28,5 +28,8 @@ ctest --test-dir "$build" -L unit --output-on-failure -j "$(nproc)" --timeout 12
 # so no suppression can match them narrowly, and slow unwinding (fast_unwind_on_malloc=0) takes
 # minutes per process. Until that is solved (README "Reliability"), leaks are checked in the unit
 # label only; memory errors and undefined behaviour are still fatal in every GL test.
+# The soak tests (SoakGlTest, SoakOptionsGlTest, CliSoak) are left to the normal stage: they
+# assert that resident memory and glibc's heap stay flat, and under ASan the quarantine of freed
+# blocks makes RSS grow by design while malloc is ASan's own (mallinfo2 reports 0).
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
-  ctest --test-dir "$build" -L gl --output-on-failure -j "$(nproc)" --timeout 1200
+  ctest --test-dir "$build" -L gl -E 'Soak' --output-on-failure -j "$(nproc)" --timeout 1200
