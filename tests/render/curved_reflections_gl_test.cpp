@@ -20,6 +20,7 @@
 #include "core/render/paraboloid.h"
 #include "core/render/scene_renderer.h"
 #include "core/scene/gltf_loader.h"
+#include "tests/support/curved_scenes.h"
 #include "tests/support/gl_test_context.h"
 #include "tests/support/gl_test_images.h"
 #include "tests/support/scene_builder.h"
@@ -49,86 +50,18 @@ RenderSettings paraboloidSettings(int depth, int envSize = 256) {
   return s;
 }
 
-struct Reference {
-  Image image;
-  Image mask;
-};
+using test::Reference;
+using test::reflectivePsnr;
 
 Reference reference(const Scene& scene, const View& view, int depth) {
-  auto tracer = ReferenceTracer::create(scene);
-  EXPECT_TRUE(tracer.ok()) << tracer.error().message;
-  if (!tracer.ok()) return {};
-  ReferenceSettings rs;
-  rs.width = kWidth;
-  rs.height = kHeight;
-  rs.depth = depth;
-  auto out = (*tracer)->render(view, rs);
-  EXPECT_TRUE(out.ok()) << out.error().message;
-  if (!out.ok()) return {};
-  return {out->image, out->mask.toImage()};
-}
-
-// PSNR on the reference's reflective pixels; writes both images when below `floor`.
-double reflectivePsnr(const Image& raster, const Reference& ref, const std::string& name,
-                      double floor) {
-  auto c = compareImages(raster, ref.image, &ref.mask);
-  EXPECT_TRUE(c.ok());
-  if (!c.ok() || !c->masked) return 0.0;
-  EXPECT_EQ(c->nonFinite, 0u) << name;
-  EXPECT_GT(c->masked->pixels, 0u) << name << ": no reflective pixel";
-  std::printf("[ psnr     ] %-36s %6.2f dB on %zu reflective pixels (all %.2f dB)\n", name.c_str(),
-              c->masked->psnr, c->masked->pixels, c->all.psnr);
-  if (c->masked->psnr < floor) {
-    test::writeTestImage(raster, name + "_raster");
-    test::writeTestImage(ref.image, name + "_reference");
-  }
-  return c->masked->psnr;
-}
-
-// An environment of smooth, distant radiance around the origin: a large inward sphere lit by
-// two coloured lights, and three big coloured balls far away. Nothing is closer than ~8 m to the
-// origin, so a cube map from the centre of a small reflector sees almost what its surface does.
-void addFarEnvironment(Scene& s) {
-  s.ambient = glm::vec3(0.05f);
-  s.background = glm::vec3(0.2f, 0.3f, 0.45f);
-  const int sky = test::addMaterial(s, glm::vec3(0.7f, 0.7f, 0.75f));
-  const int red = test::addMaterial(s, glm::vec3(0.9f, 0.25f, 0.1f));
-  const int green = test::addMaterial(s, glm::vec3(0.2f, 0.8f, 0.3f));
-  const int blue = test::addMaterial(s, glm::vec3(0.2f, 0.3f, 0.9f));
-  test::addSphere(s, {0, 0, 0}, 40.0f, sky, 48, 96, true);
-  test::addSphere(s, {12.0f, 2.0f, -10.0f}, 5.0f, red);
-  test::addSphere(s, {-14.0f, -3.0f, -6.0f}, 6.0f, green);
-  test::addSphere(s, {2.0f, 9.0f, 12.0f}, 5.0f, blue);
-  test::addDirectionalLight(s, {-0.3f, -1.0f, -0.4f}, 2.0f, glm::vec3(1.0f, 0.9f, 0.8f));
-  test::addDirectionalLight(s, {0.6f, 0.4f, 0.5f}, 1.0f, glm::vec3(0.5f, 0.6f, 1.0f));
-}
-
-Scene farSphere() {
-  Scene s;
-  addFarEnvironment(s);
-  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
-  test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 64, 128);
-  test::addCamera(s, {0.3f, 0.4f, 2.2f}, {0, 0, 0}, 0.6f, 0.01f);
-  test::finish(s);
-  return s;
-}
-
-Scene twoSpheres() {
-  Scene s;
-  addFarEnvironment(s);
-  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
-  test::addSphere(s, {-0.6f, 0, 0}, 0.5f, mirror, 64, 128);
-  test::addSphere(s, {0.6f, 0, 0}, 0.5f, mirror, 64, 128);
-  test::addCamera(s, {0.0f, 0.5f, 2.6f}, {0, 0, 0}, 0.7f, 0.01f);
-  test::finish(s);
-  return s;
+  return test::renderReference(scene, view, kWidth, kHeight, depth);
 }
 
 // The far sphere with a planar mirror 1.6 m behind it (facing it and the camera): the maps
 // trace the mirror inside their faces (or paraboloid halves).
 Scene sphereBeforeMirror() {
   Scene s;
-  addFarEnvironment(s);
+  test::addFarEnvironment(s);
   const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
   test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 64, 128);
   test::addQuad(s, 1.2f, 1.2f, mirror, test::facing({0.2f, 0.0f, -1.6f}, {0, 0, 1}));
@@ -137,20 +70,14 @@ Scene sphereBeforeMirror() {
   return s;
 }
 
-int curvedCount(const Scene& s) {
-  int n = 0;
-  for (const Object& o : s.objects) n += o.reflector == ReflectorClass::Curved;
-  return n;
-}
-
 class CurvedReflectionsGlTest : public test::GlTest {};
 
 // ---------------------------------------------------------------------------------------------
 // Accuracy
 
 TEST_F(CurvedReflectionsGlTest, FarSphereReaches32dBWithCubeMaps) {
-  const Scene scene = farSphere();
-  ASSERT_EQ(curvedCount(scene), 1);
+  const Scene scene = test::farSphereScene();
+  ASSERT_EQ(test::curvedReflectorCount(scene), 1);
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const View view = scene.cameraView(0);
@@ -172,7 +99,7 @@ TEST_F(CurvedReflectionsGlTest, FarSphereReaches32dBWithCubeMaps) {
 }
 
 TEST_F(CurvedReflectionsGlTest, FarSphereReaches30dBWithParaboloidMaps) {
-  const Scene scene = farSphere();
+  const Scene scene = test::farSphereScene();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const View view = scene.cameraView(0);
@@ -253,7 +180,7 @@ TEST_F(CurvedReflectionsGlTest, ParaboloidHalvesHoldEachDirectionWhereTheLookupS
 }
 
 TEST_F(CurvedReflectionsGlTest, FarSphereParaboloidsMatchCubesAtEqualTexelBudget) {
-  const Scene scene = farSphere();
+  const Scene scene = test::farSphereScene();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const View view = scene.cameraView(0);
@@ -277,7 +204,7 @@ TEST_F(CurvedReflectionsGlTest, FarSphereParaboloidsMatchCubesAtEqualTexelBudget
 
 TEST_F(CurvedReflectionsGlTest, PlanarMirrorIsTracedInsideParaboloidsAsInsideCubes) {
   const Scene scene = sphereBeforeMirror();
-  ASSERT_EQ(curvedCount(scene), 1);
+  ASSERT_EQ(test::curvedReflectorCount(scene), 1);
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const View view = scene.cameraView(0);
@@ -311,8 +238,8 @@ TEST_F(CurvedReflectionsGlTest, PlanarMirrorIsTracedInsideParaboloidsAsInsideCub
 // Convergence
 
 TEST_F(CurvedReflectionsGlTest, InterreflectionsConvergeThenNoFacesAreRendered) {
-  const Scene scene = twoSpheres();
-  ASSERT_EQ(curvedCount(scene), 2);
+  const Scene scene = test::twoSpheresScene();
+  ASSERT_EQ(test::curvedReflectorCount(scene), 2);
   constexpr int kDepth = 3;
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
@@ -358,7 +285,7 @@ TEST_F(CurvedReflectionsGlTest, InterreflectionsConvergeThenNoFacesAreRendered) 
 }
 
 TEST_F(CurvedReflectionsGlTest, ParaboloidInterreflectionsConvergeThenNothingIsRendered) {
-  const Scene scene = twoSpheres();
+  const Scene scene = test::twoSpheresScene();
   constexpr int kDepth = 3;
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
@@ -386,7 +313,7 @@ TEST_F(CurvedReflectionsGlTest, ParaboloidInterreflectionsConvergeThenNothingIsR
 // Update modes
 
 TEST_F(CurvedReflectionsGlTest, TimeSlicedMapsCompleteEveryThreeFramesAndConvergeToOnChange) {
-  const Scene scene = twoSpheres();
+  const Scene scene = test::twoSpheresScene();
   constexpr int kDepth = 3;
   constexpr int kEnv = 64;
   auto renderer = SceneRenderer::create(scene);
@@ -437,7 +364,7 @@ TEST_F(CurvedReflectionsGlTest, TimeSlicedMapsCompleteEveryThreeFramesAndConverg
 }
 
 TEST_F(CurvedReflectionsGlTest, TimeSlicedParaboloidHalvesAndEveryFrameUpdates) {
-  const Scene scene = twoSpheres();
+  const Scene scene = test::twoSpheresScene();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const View view = scene.cameraView(0);
@@ -466,7 +393,7 @@ TEST_F(CurvedReflectionsGlTest, TimeSlicedParaboloidHalvesAndEveryFrameUpdates) 
 }
 
 TEST_F(CurvedReflectionsGlTest, TooSmallParaboloidsAreAnError) {
-  const Scene scene = farSphere();
+  const Scene scene = test::farSphereScene();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok());
   auto image = (*renderer)->render(scene, scene.cameraView(0), paraboloidSettings(1, 4));
@@ -478,7 +405,7 @@ TEST_F(CurvedReflectionsGlTest, TooSmallParaboloidsAreAnError) {
 // Memory
 
 TEST_F(CurvedReflectionsGlTest, CubeMemoryIsTwoMapsPerReflectorPlusTheFaceTarget) {
-  const Scene scene = twoSpheres();
+  const Scene scene = test::twoSpheresScene();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok());
   constexpr int kEnv = 64;
