@@ -51,6 +51,21 @@ inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
   ctx.gloss->apply(color, depth, view.scissor, gloss, sigma);
 }
 
+// Draws the objects of node `node`'s view other than its traced children (TreeView::plain)
+// with the pass already begun for that view. Curved reflectors show their environment maps
+// (ctx.curved) in views that may still reflect (core/render/README.md, "Curved reflectors");
+// at the depth limit R = 0 like a planar reflector's.
+inline void drawPlainObjects(FrameContext& ctx, int node) {
+  const bool curvedHere = ctx.curved != nullptr &&
+                          ctx.tree.nodes[static_cast<std::size_t>(node)].level <
+                              ctx.tree.settings.maxDepth;
+  const ReflectionInput none;
+  for (int object : ctx.tree.viewOf(node).plain) {
+    const std::size_t index = static_cast<std::size_t>(object);
+    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
+  }
+}
+
 // How a view draws tree node `child`'s reflector with the map its view was rendered into
 // (mapWidth x mapHeight): texel for pixel when the map shares the target's grid, scaled when it
 // is smaller, by direction for a curved reflector's sphere map.

@@ -61,14 +61,7 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
   state.scissor = true;  // only what the parent's reflector can show
   setScissor(view.scissor);
   ctx.forward.begin(ctx.gpu, ctx.scene, view.pass, state);
-  // Curved reflectors show their cube maps in views that may still reflect (core/render/
-  // README.md, "Curved reflectors"); at the depth limit R = 0 like a planar reflector's.
-  const bool curvedHere = ctx.curved != nullptr && node.level < ctx.tree.settings.maxDepth;
-  const ReflectionInput none;
-  for (int object : view.plain) {
-    const std::size_t index = static_cast<std::size_t>(object);
-    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
-  }
+  drawPlainObjects(ctx, nodeIndex);
 
   for (int childIndex : node.children) {
     const ReflectionNode& child = ctx.tree.nodes[static_cast<std::size_t>(childIndex)];

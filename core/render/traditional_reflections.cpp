@@ -92,13 +92,7 @@ void TraditionalReflections::drawView(FrameContext& ctx, int nodeIndex, int targ
   const ReflectionNode& node = ctx.tree.nodes[static_cast<std::size_t>(nodeIndex)];
   const TreeView& view = ctx.tree.viewOf(nodeIndex);
   ctx.forward.begin(ctx.gpu, ctx.scene, view.pass);
-  // Curved reflectors show their environment maps in views that may still reflect.
-  const bool curvedHere = ctx.curved != nullptr && node.level < ctx.tree.settings.maxDepth;
-  const ReflectionInput none;
-  for (int object : view.plain) {
-    const std::size_t index = static_cast<std::size_t>(object);
-    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
-  }
+  drawPlainObjects(ctx, nodeIndex);
   for (int childIndex : node.children) {
     const ReflectionNode& child = ctx.tree.nodes[static_cast<std::size_t>(childIndex)];
     if (child.status != NodeStatus::Rendered) continue;
