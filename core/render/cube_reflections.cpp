@@ -18,18 +18,6 @@
 namespace specula {
 namespace {
 
-bool degenerate(const Object& o) {
-  const float det = glm::determinant(glm::mat3(o.world));
-  return det == 0.0f || !std::isfinite(det);
-}
-
-// A curved reflector that reflects something (lit, r > 0, drawable).
-bool usesCubeMap(const Scene& scene, const Object& o) {
-  if (o.reflector != ReflectorClass::Curved || !(o.reflectivity > 0.0f) || degenerate(o))
-    return false;
-  return !scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]).unlit;
-}
-
 // World bounding sphere of an object (the centre the cube map is rendered from).
 void boundingSphere(const Scene& scene, const Object& o, glm::vec3& centre, float& radius) {
   const Mesh& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)];
@@ -292,7 +280,7 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
   mMipsGenerated = 0;
   std::vector<int> curved;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    if (usesCubeMap(scene, scene.objects[i])) curved.push_back(static_cast<int>(i));
+    if (traceableCurved(scene, scene.objects[i])) curved.push_back(static_cast<int>(i));
   if (settings.maxDepth <= 0 || curved.empty()) {
     release();
     mInputs.assign(scene.objects.size(), ReflectionInput{});

@@ -72,28 +72,30 @@ PixelRect convertRect(const PixelRect& r, int fromWidth, int fromHeight, int toW
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-namespace {
-
-bool degenerate(const Object& o) {
+bool degenerateTransform(const Object& o) {
   const float det = glm::determinant(glm::mat3(o.world));
   return det == 0.0f || !std::isfinite(det);
 }
 
-// Can the object be traced: a lit planar reflector that reflects something.
-bool traceable(const Scene& scene, const Object& o) {
-  if (o.reflector != ReflectorClass::Planar || !(o.reflectivity > 0.0f) || degenerate(o))
-    return false;
-  const Material& m = scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]);
-  return !m.unlit;
+namespace {
+
+// A lit reflector of class `kind` that reflects something and can be drawn.
+bool traceableAs(const Scene& scene, const Object& o, ReflectorClass kind) {
+  if (o.reflector != kind || !(o.reflectivity > 0.0f) || degenerateTransform(o)) return false;
+  return !scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]).unlit;
 }
 
-// Can the object get a sphere map (view-dependent method): a lit curved reflector.
-bool traceableCurved(const Scene& scene, const Object& o) {
-  if (o.reflector != ReflectorClass::Curved || !(o.reflectivity > 0.0f) || degenerate(o))
-    return false;
-  const Material& m = scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]);
-  return !m.unlit;
+}  // namespace
+
+bool traceablePlanar(const Scene& scene, const Object& o) {
+  return traceableAs(scene, o, ReflectorClass::Planar);
 }
+
+bool traceableCurved(const Scene& scene, const Object& o) {
+  return traceableAs(scene, o, ReflectorClass::Curved);
+}
+
+namespace {
 
 struct Sphere {
   glm::vec3 centre{0.0f};
@@ -279,7 +281,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
   for (const Object& o : scene.objects) spheres.push_back(boundingSphere(scene, o));
   std::vector<std::vector<glm::vec3>> triangles(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    if (traceable(scene, scene.objects[i])) {
+    if (traceablePlanar(scene, scene.objects[i])) {
       tree.planarReflectors.push_back(static_cast<int>(i));
     } else if (settings.viewDependent && traceableCurved(scene, scene.objects[i])) {
       tree.curvedReflectors.push_back(static_cast<int>(i));
@@ -401,7 +403,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
     here.drawnObjects = static_cast<int>(tracedHere.size());
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const int object = static_cast<int>(i);
-      if (object == self || degenerate(scene.objects[i])) continue;
+      if (object == self || degenerateTransform(scene.objects[i])) continue;
       if (std::find(tracedHere.begin(), tracedHere.end(), object) != tracedHere.end()) continue;
       if (settings.culling && !sphereInside(spheres[i].centre, spheres[i].radius, here.frustum))
         continue;

@@ -103,6 +103,13 @@ struct ReflectionTree {
   int renderedReflections() const;  // rendered nodes except the root
 };
 
+// An object whose world matrix is singular or not finite: never drawn, never traced.
+bool degenerateTransform(const Object& object);
+// Lit reflectors of the class with r > 0 and a drawable transform: what the renderer traces
+// (planar: mirrored views; curved: sphere maps or environment maps).
+bool traceablePlanar(const Scene& scene, const Object& object);
+bool traceableCurved(const Scene& scene, const Object& object);
+
 // Builds the tree of `scene` (at its current time) seen from `view`, breadth first (so the
 // budget goes to the shallowest reflections). Preconditions: sizes >= 1, maxDepth >= 0.
 ReflectionTree buildReflectionTree(const Scene& scene, const View& view,

@@ -6,19 +6,11 @@
 #include <cstdio>
 
 #include "core/render/frame_stats.h"
+#include "core/render/reflection_tree.h"
 #include "core/render/scene_renderer.h"
 
 namespace specula {
 namespace {
-
-bool degenerate(const Object& o) {
-  const float det = glm::determinant(glm::mat3(o.world));
-  return det == 0.0f || !std::isfinite(det);
-}
-
-bool lit(const Scene& scene, const Object& o) {
-  return !scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]).unlit;
-}
 
 // Does any vertex of `o` lie in front of the plane n . x = d, beyond a rounding margin?
 bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, float d) {
@@ -32,16 +24,6 @@ bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, flo
 }
 
 }  // namespace
-
-bool traceablePlanar(const Scene& scene, const Object& o) {
-  return o.reflector == ReflectorClass::Planar && o.reflectivity > 0.0f && !degenerate(o) &&
-         lit(scene, o);
-}
-
-bool traceableCurved(const Scene& scene, const Object& o) {
-  return o.reflector == ReflectorClass::Curved && o.reflectivity > 0.0f && !degenerate(o) &&
-         lit(scene, o);
-}
 
 RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
   RenderPlan plan;

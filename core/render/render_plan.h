@@ -42,10 +42,6 @@ struct RenderPlan {
   std::size_t totalBytes() const { return mapBytes + envBytes + glossBytes; }
 };
 
-// Lit reflectors with r > 0 and a non-degenerate transform that the renderer traces.
-bool traceablePlanar(const Scene& scene, const Object& object);
-bool traceableCurved(const Scene& scene, const Object& object);
-
 // The plan for `scene` at its current time with `settings` (width, height, method, depth,
 // curved method, env map, gloss). The scene's default depth applies when settings.maxDepth < 0.
 RenderPlan planRender(const Scene& scene, const RenderSettings& settings);
