@@ -2,9 +2,8 @@
 #include "core/render/fullscreen_pass.h"
 
 namespace specula {
-namespace {
 
-constexpr const char* kVertexShader = R"glsl(
+const char* const kFullscreenVertexShader = R"glsl(
 #version 450 core
 void main() {
   // One triangle whose clipped part is the whole viewport; z = 0 is depth 0, the far plane.
@@ -12,6 +11,8 @@ void main() {
   gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);
 }
 )glsl";
+
+namespace {
 
 constexpr const char* kFragmentShader = R"glsl(
 #version 450 core
@@ -24,7 +25,7 @@ void main() { outColor = uColor; }
 
 Result<FullscreenPass> FullscreenPass::create() {
   Result<gl::Program> program = gl::Program::build(
-      "fullscreen", {{gl::ShaderStage::Vertex, kVertexShader, "fullscreen.vert"},
+      "fullscreen", {{gl::ShaderStage::Vertex, kFullscreenVertexShader, "fullscreen.vert"},
                      {gl::ShaderStage::Fragment, kFragmentShader, "fullscreen.frag"}});
   if (!program) return program.error();
   FullscreenPass pass;

@@ -6,17 +6,10 @@
 
 #include "core/base/check.h"
 #include "core/gl/pipeline.h"
+#include "core/render/fullscreen_pass.h"
 
 namespace specula {
 namespace {
-
-constexpr const char* kVertexShader = R"glsl(
-#version 450 core
-void main() {
-  const vec2 corners[3] = vec2[](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
-  gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);
-}
-)glsl";
 
 // One pass of the separable Gaussian along uDirection. The width at a texel comes from the
 // map's depth there: the reflected point P in the map view's space, the distance along the ray
@@ -87,7 +80,7 @@ float glossLobeSigma(float roughness) {
 
 Result<GlossBlur> GlossBlur::create() {
   Result<gl::Program> program = gl::Program::build(
-      "gloss filter", {{gl::ShaderStage::Vertex, kVertexShader, "gloss.vert"},
+      "gloss filter", {{gl::ShaderStage::Vertex, kFullscreenVertexShader, "gloss.vert"},
                        {gl::ShaderStage::Fragment, kFragmentShader, "gloss.frag"}});
   if (!program) return program.error();
   GlossBlur f;
