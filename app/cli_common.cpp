@@ -5,12 +5,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
 
-#include <unistd.h>
-
+#include "core/base/text_file.h"
 #include "core/scene/gltf_loader.h"
 
 namespace specula::app {
@@ -84,30 +82,7 @@ Status writeTextFile(const std::string& path, const std::string& text, bool over
   if (fs::exists(path, ec) && !overwrite)
     return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
-  // The rename would replace a device or FIFO (for root, /dev/full itself): refuse it.
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    return makeError(path + ": not a regular file; refusing to replace it");
-  const fs::path target(path);
-  const fs::path temp = target.parent_path() /
-                        ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      return makeError(path + ": cannot write (" +
-                       std::error_code(errno, std::generic_category()).message() + ")");
-    out << text;
-    out.close();
-    if (!out) {
-      fs::remove(temp, ec);
-      return makeError(path + ": write failed");
-    }
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return makeError(path + ": cannot move the written file into place: " + ec.message());
-  }
-  return Ok{};
+  return writeFileAtomically(path, text);
 }
 
 Result<Scene> loadSceneFor(const ViewOptions& options) {

@@ -3,6 +3,8 @@
 // Sections: the field table · text values · JSON writing · JSON reading · files.
 #include "core/render/settings_io.h"
 
+#include "core/base/text_file.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -13,7 +15,6 @@
 #include <sstream>
 #include <system_error>
 
-#include <unistd.h>
 
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -540,29 +541,7 @@ Status writeSettingsFile(const std::string& path, const SettingsFile& file, bool
   std::error_code ec;
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
   if (fs::exists(path, ec) && !overwrite) return makeError(path + ": file exists; not overwriting it");
-  // The rename would replace a device or FIFO (for root, /dev/full itself): refuse it.
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
-    return makeError(path + ": not a regular file; refusing to replace it");
-  const fs::path target(path);
-  const fs::path temp =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      return makeError(path + ": cannot write (" + std::error_code(errno, std::generic_category()).message() + ")");
-    out << formatSettingsJson(file);
-    out.close();
-    if (!out) {
-      fs::remove(temp, ec);
-      return makeError(path + ": write failed");
-    }
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return makeError(path + ": cannot move the written file into place: " + ec.message());
-  }
-  return Ok{};
+  return writeFileAtomically(path, formatSettingsJson(file));
 }
 
 }  // namespace specula
