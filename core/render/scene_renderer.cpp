@@ -97,7 +97,15 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   treeSettings.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
   treeSettings.sphereFov = settings.sphereFov;
   const auto treeStart = std::chrono::steady_clock::now();
-  const RenderPlan plan = planRender(scene, settings);
+  // The plan depends on the scene's state and the settings only: recomputed when either changed
+  // (it tests every reflector's vertices against every planar reflector's plane).
+  const std::uint64_t planKey = sceneStateHash(scene);
+  if (!mPlan || planKey != mPlanKey || settings != mPlanSettings) {
+    mPlan = planRender(scene, settings);
+    mPlanKey = planKey;
+    mPlanSettings = settings;
+  }
+  const RenderPlan& plan = *mPlan;
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   const double treeMs = millisecondsSince(treeStart);
 

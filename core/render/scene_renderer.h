@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <cstdint>
 #include <optional>
 
 #include "core/base/result.h"
@@ -19,6 +20,7 @@
 #include "core/render/gloss_blur.h"
 #include "core/render/gpu_timeline.h"
 #include "core/render/planar_tracer.h"
+#include "core/render/render_plan.h"
 #include "core/render/projection.h"
 #include "core/render/render_settings.h"
 #include "core/render/render_target.h"
@@ -50,6 +52,8 @@ class SceneRenderer {
 
   // The statistics of the last successful draw() or render().
   const FrameStats& lastStats() const { return mStats; }
+  // The render plan (core/render/render_plan.h) the last draw() allocated by; empty before one.
+  const std::optional<RenderPlan>& lastPlan() const { return mPlan; }
 
   // The reflection map size for a screen and RenderSettings::mapSize: the screen's when
   // mapSize is 0 or at least the larger screen dimension, else scaled so that the larger
@@ -73,6 +77,9 @@ class SceneRenderer {
                               gl::TextureFormat::Depth32FStencil8};
   const RenderTarget* mLastTarget = nullptr;
   FrameStats mStats;
+  std::optional<RenderPlan> mPlan;  // cached on the scene's state hash and the settings
+  std::uint64_t mPlanKey = 0;
+  RenderSettings mPlanSettings;
 };
 
 }  // namespace specula
