@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "app/view_viewer.h"
 #include "core/gl/pipeline.h"
@@ -71,6 +72,7 @@ void Viewer::drawPanels() {
     treePanel();
     graphsPanel();
   }
+  benchPanel();
   referencePanel();  // small, and what side by side is about: stays when the others are hidden
   if (mShowHelp) helpPanel();
   messagesPanel();
@@ -88,6 +90,16 @@ void Viewer::settingsPanel() {
                  mStats.planarReflectors);
     } else if (!mRenderError.empty()) {
       mUi->textColored(ui::rgba(255, 120, 110), mRenderError);
+    }
+    // What the renderer decided this scene needs (core/render/render_plan.h) beside what it
+    // holds after the frame.
+    if (mFrameOk && mRenderer->lastPlan() && mUi->collapsingHeader("Render plan")) {
+      std::istringstream lines(formatPlanText(*mRenderer->lastPlan()));
+      for (std::string line; std::getline(lines, line);) mUi->text(line);
+      mUi->textColored(mUi->style().textDisabled,
+                       "held: " + std::to_string(mStats.mapLevels) + " map levels, " +
+                           bytesText(static_cast<double>(mStats.textureBytes)) + " maps, " + bytesText(static_cast<double>(mStats.cubeBytes)) +
+                           " environment maps");
     }
     mUi->separator();
     // Every render setting from the one table, so a new RenderSettings field shows up here.
@@ -436,6 +448,35 @@ void Viewer::referencePanel() {
       int view = static_cast<int>(mReferenceView);
       if (mUi->combo("Show", &view, {"render", "side by side", "difference"}))
         mReferenceView = static_cast<ReferenceView>(view);
+    }
+  }
+  mUi->endPanel();
+}
+
+void Viewer::benchPanel() {
+  if (!mBenchPending && !mBench.started()) return;
+  ui::PanelDesc desc;
+  desc.position = {330.0f, 150.0f};
+  if (mUi->beginPanel("Bench", desc)) {
+    if (mBenchPending) {
+      mUi->text("waiting for the reference of this view...");
+    } else {
+      mUi->textf("%zu of %zu configurations%s", mBench.done(), mBench.total(),
+                 mBench.running() ? " (one per frame)" : "");
+      if (mReferenceResult)
+        mUi->textColored(mUi->style().textDisabled,
+                         "PSNR: reflective pixels against the ray tracer at depth " +
+                             std::to_string(mReferenceResult->depth));
+      if (mBenchChartTex.valid()) mUi->image({mBenchChartTex, 0}, {480.0f, 360.0f});
+      for (const bench::BenchRow& row : mBench.rows()) {
+        if (std::isfinite(row.psnr)) {
+          mUi->textf("%s %-28s %8.2f ms %6.1f dB", row.pareto ? "*" : " ", row.config.c_str(),
+                     row.cpuMs.median, row.psnr);
+        } else {
+          mUi->textColored(ui::rgba(255, 120, 110), row.config + ": failed");
+        }
+      }
+      mUi->textColored(mUi->style().textDisabled, "* Pareto front; B: bench again");
     }
   }
   mUi->endPanel();

@@ -53,6 +53,10 @@ void ReferenceJob::start(const Scene& scene, const View& view, int depth, Image 
           outcome.comparison = *comparison;
           outcome.difference = std::move(difference).value();
           outcome.reference = std::move(traced->image);
+          outcome.mask = mask;
+          outcome.view = view;
+          outcome.depth = depth;
+          outcome.time = copy.time;
           outcome.render = std::move(render);
         }
       }

@@ -21,6 +21,10 @@ struct ReferenceOutcome {
   Image render;       // the rasterized frame the job started from
   Image reference;    // the ray tracer's image of the same view
   Image difference;   // false-colour difference (core/metrics differenceImage)
+  Image mask;         // the reference's reflective pixels (ReferenceMask::toImage)
+  View view;          // what was traced: the view, the depth and the scene's time
+  int depth = 0;
+  float time = 0.0f;
   Comparison comparison;  // masked = the reference's reflective pixels
   double seconds = 0.0;
   std::string error;  // set when tracing failed (or was cancelled); the images are then empty

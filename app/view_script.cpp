@@ -46,8 +46,8 @@ bool isNumber(const std::string& text, bool integer) {
 }
 
 std::string verbList() {
-  return "set, wait, wait-reference, camera, orbit, key, mouse, open, reference, screenshot, "
-         "screenshot-window, quit";
+  return "set, wait, wait-reference, camera, orbit, key, mouse, open, reference, bench, "
+         "wait-bench, screenshot, screenshot-window, quit";
 }
 
 // Checks one command; returns "" or what is wrong.
@@ -104,7 +104,8 @@ std::string check(const ScriptCommand& c) {
   if (c.verb == "open") return count(1, 1, "open FILE");
   if (c.verb == "screenshot") return count(0, 1, "screenshot [FILE]");
   if (c.verb == "screenshot-window") return count(1, 1, "screenshot-window FILE");
-  if (c.verb == "reference" || c.verb == "wait-reference" || c.verb == "quit")
+  if (c.verb == "bench") return count(0, 1, "bench [FILE.csv]");
+  if (c.verb == "reference" || c.verb == "wait-reference" || c.verb == "wait-bench" || c.verb == "quit")
     return count(0, 0, c.verb.c_str());
   return "unknown command '" + c.verb + "' (known: " + verbList() + ")";
 }
@@ -131,7 +132,8 @@ Result<Script> parseScript(const std::string& text, const std::string& path) {
     std::istringstream words(line.substr(first));
     words >> command.verb;
     // File arguments keep their spaces: the rest of the line, trimmed.
-    if (command.verb == "open" || command.verb == "screenshot" || command.verb == "screenshot-window") {
+    if (command.verb == "open" || command.verb == "screenshot" || command.verb == "screenshot-window" ||
+        command.verb == "bench") {
       std::string rest;
       std::getline(words, rest);
       const auto b = rest.find_first_not_of(" \t");

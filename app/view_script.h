@@ -15,6 +15,9 @@
 //   mouse X Y                    moves the mouse to logical pixel (X, Y) (hover a tree node)
 //   open FILE                    opens a scene as a drop would
 //   reference                    starts the ray-traced reference of the current view
+//   bench [FILE.csv]             the live bench of the current view (tracing its reference
+//                                first when there is none for it); FILE gets its rows as CSV
+//   wait-bench                   until the bench is done
 //   screenshot [FILE]            the rendered image (PNG, or EXR by extension) and FILE.json
 //                                beside it; no FILE: a timestamped name
 //   screenshot-window FILE       the whole window with its panels, as a PNG

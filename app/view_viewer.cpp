@@ -16,6 +16,7 @@
 #include "app/cli_common.h"
 #include "app/view_screenshot.h"
 #include "core/base/log.h"
+#include "core/base/text_file.h"
 #include "core/image/image_io.h"
 #include "core/scene/gltf_loader.h"
 
@@ -319,6 +320,7 @@ void Viewer::frame() {
   pollReference();
   if (mReferenceRequested) startReference();
   mReferenceRequested = false;
+  stepBench();
   recordHistory();
 
   drawPanels();
@@ -387,6 +389,10 @@ void Viewer::runScriptStep(WindowInput& input) {
     if (mReference.running()) return;
     mScriptWaitReference = false;
   }
+  if (mScriptWaitBench) {
+    if (mBenchPending || mBench.running()) return;
+    mScriptWaitBench = false;
+  }
   if (mScriptWait > 0) {
     --mScriptWait;
     return;
@@ -453,6 +459,14 @@ Status Viewer::runCommand(const ScriptCommand& c, WindowInput& input) {
     mReferenceRequested = true;
     return Ok{};
   }
+  if (c.verb == "bench") {
+    requestBench(a.empty() ? "" : a[0], c.line);
+    return Ok{};
+  }
+  if (c.verb == "wait-bench") {
+    mScriptWaitBench = true;
+    return Ok{};
+  }
   if (c.verb == "screenshot") {
     mScreenshotRequests.push_back({a.empty() ? "" : a[0], c.line});
     return Ok{};
@@ -489,6 +503,7 @@ const std::vector<std::pair<std::string, std::string>>& viewerKeyHelp() {
       {"M", "next reflection method"},
       {"K", "culling on/off"},
       {"R", "ray-traced reference of this view"},
+      {"B", "live bench: this view and its neighbours, error against time"},
       {"V", "show: render / side by side / difference"},
       {"P", "screenshot (PNG + JSON)"},
       {"X", "screenshots also in EXR"},
@@ -526,6 +541,7 @@ void Viewer::handleKey(const KeyEvent& k) {
       }
       break;
     case GLFW_KEY_R: mReferenceRequested = true; break;
+    case GLFW_KEY_B: requestBench("", 0); break;
     case GLFW_KEY_P: mScreenshotRequests.push_back({"", 0}); break;
     case GLFW_KEY_X:
       mExr = !mExr;
@@ -624,15 +640,16 @@ void Viewer::takeWindowShot() {
 // ---------------------------------------------------------------------------------------------
 // Reference
 
-void Viewer::startReference() {
+void Viewer::startReference(int depth) {
   if (!mFrameOk) {
     message("No frame to compare with: the reference needs a rendered frame", true);
     return;
   }
-  mReference.start(*mScene, mView, mStats.maxDepth, mRenderer->readColor());
+  if (depth < 0) depth = mStats.maxDepth;
+  mReference.start(*mScene, mView, depth, mRenderer->readColor());
   mReferenceResult.reset();
   message("Tracing the reference of this view (" + std::to_string(mStats.width) + "x" +
-          std::to_string(mStats.height) + ", depth " + std::to_string(mStats.maxDepth) + ")");
+          std::to_string(mStats.height) + ", depth " + std::to_string(depth) + ")");
 }
 
 void Viewer::pollReference() {
@@ -727,6 +744,103 @@ void Viewer::present() {
   }
   mUiRenderer->render(mBackground);
   mUiRenderer->render(mUi->endFrame());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Live bench
+
+fs::path Viewer::benchCsvPath() const {
+  return mOutDir.empty() || fs::path(mBenchCsv).is_absolute() ? fs::path(mBenchCsv)
+                                                               : fs::path(mOutDir) / mBenchCsv;
+}
+
+void Viewer::requestBench(const std::string& csvPath, int scriptLine) {
+  mBench.cancel();
+  mBenchCsv = csvPath;
+  mBenchScriptLine = scriptLine;
+  // Refused before minutes of measuring, and again when writing (the file may appear meanwhile).
+  if (!mBenchCsv.empty() && fs::exists(benchCsvPath())) {
+    benchFailed(benchCsvPath().string() + ": file exists; the bench does not overwrite");
+    return;
+  }
+  mPlaying = false;  // every configuration is measured at the same moment of the animation
+  if (referenceMatchesView(benchReferenceDepth())) {
+    startBench();
+    return;
+  }
+  mBenchPending = true;
+  startReference(benchReferenceDepth());
+  message("Bench: tracing the reference of this view first");
+}
+
+void Viewer::benchFailed(const std::string& what) {
+  if (mBenchScriptLine > 0) {
+    scriptFailed(mBenchScriptLine, what);
+  } else {
+    message("Bench: " + what, true);
+  }
+}
+
+int Viewer::benchReferenceDepth() const {
+  // One bounce deeper than the current depth: the neighbour with one more level is then
+  // measured against light it can capture, and every configuration against a closer truth.
+  return std::min(mStats.maxDepth + 1, kMaxReflectionDepth);
+}
+
+bool Viewer::referenceMatchesView(int depth) const {
+  if (!mReferenceResult || !mReferenceResult->error.empty() || !mFrameOk) return false;
+  const ReferenceOutcome& r = *mReferenceResult;
+  const Camera& a = r.view.camera;
+  const Camera& b = mView.camera;
+  return r.reference.width() == mStats.width && r.reference.height() == mStats.height &&
+         r.depth == depth && r.time == mScene->time && r.view.eye == mView.eye &&
+         r.view.viewMatrix == mView.viewMatrix && a.perspective == b.perspective && a.yfov == b.yfov &&
+         a.aspectRatio == b.aspectRatio && a.xmag == b.xmag && a.ymag == b.ymag && a.znear == b.znear &&
+         a.zfar == b.zfar;
+}
+
+void Viewer::startBench() {
+  mBenchPending = false;
+  Status started = mReferenceResult ? mBench.start(*mScene, mReferenceResult->view, mSettings,
+                                                   mReferenceResult->reference, mReferenceResult->mask)
+                                    : Status(makeError("bench: no reference"));
+  if (!started) {
+    benchFailed(started.error().message);
+    return;
+  }
+  message("Bench: " + std::to_string(mBench.total()) + " configurations, one per frame");
+}
+
+void Viewer::stepBench() {
+  if (mBenchPending && !mReference.running()) {
+    // The reference came back or failed: its outcome is stored before running() turns false.
+    pollReference();
+    if (referenceMatchesView(benchReferenceDepth())) {
+      startBench();
+    } else {
+      mBenchPending = false;
+      const std::string why = "bench: no reference of this view (it failed, or the view changed)";
+      benchFailed(why);
+    }
+    return;
+  }
+  if (!mBench.running() || !mBench.step(*mScene)) return;
+  if (Status set = mBenchChart.set(mBench.chart(480, 360), "bench chart"); set)
+    bindTexture(mBenchChartTex, mBenchChart.texture().id());
+  if (mBench.running()) return;
+
+  for (const std::string& e : mBench.errors()) message("Bench: " + e, true);
+  message("Bench done: " + std::to_string(mBench.rows().size()) + " configurations");
+  if (mBenchCsv.empty()) return;
+  const fs::path path = benchCsvPath();
+  Status written = fs::exists(path) ? Status(makeError(path.string() + ": file exists; the bench does not overwrite"))
+                                    : writeFileAtomically(path.string(), bench::formatCsv(mBench.rows()));
+  if (!written) {
+    benchFailed(written.error().message);
+    return;
+  }
+  std::printf("wrote       %s\n", path.string().c_str());
+  std::fflush(stdout);
 }
 
 }  // namespace specula::app

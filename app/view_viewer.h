@@ -7,11 +7,13 @@
 #include <array>
 #include <chrono>
 #include <deque>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/view_bench.h"
 #include "app/view_camera.h"
 #include "app/view_gl.h"
 #include "app/view_reference.h"
@@ -84,10 +86,19 @@ class Viewer {
   void takeScreenshot(const ShotRequest& request);
   void takeWindowShot();
   void scriptFailed(int line, const std::string& what);
-  void startReference();
+  void startReference(int depth = -1);  // -1: the frame's depth
   void pollReference();
   void present();
   void recordHistory();
+  // The live bench (app/view_bench.h): started once the reference of this view exists.
+  void requestBench(const std::string& csvPath, int scriptLine);
+  // The reference the bench compares with: of this view and size, `depth` bounces.
+  bool referenceMatchesView(int depth) const;
+  int benchReferenceDepth() const;
+  std::filesystem::path benchCsvPath() const;  // mBenchCsv under mOutDir
+  void benchFailed(const std::string& what);   // a script failure or a message
+  void startBench();
+  void stepBench();
 
   // ---- Panels (view_panels.cpp) --------------------------------------------------------------
   void drawPanels();
@@ -97,6 +108,7 @@ class Viewer {
   void treePanel();
   void graphsPanel();
   void referencePanel();
+  void benchPanel();
   void messagesPanel();
   // Draws the tree into mTreeTexture (size: logical pixels of the image item).
   void drawTreeDiagram(const TreeLayout& layout, glm::vec2 size, int hovered);
@@ -176,8 +188,17 @@ class Viewer {
   std::deque<float> mFrameMs, mGpuMs, mTexels, mTextureMb;
   std::vector<std::deque<float>> mPerLevel;
 
+  // Live bench.
+  LiveBench mBench;
+  bool mBenchPending = false;  // asked for; waits for the reference of this view
+  std::string mBenchCsv;       // where its rows go when it ends ("" = nowhere)
+  int mBenchScriptLine = 0;    // > 0: asked by the script, whose failure ends the viewer
+  ImageTexture mBenchChart;
+  ui::TextureId mBenchChartTex;
+
   // Script.
   std::optional<Script> mScript;
+  bool mScriptWaitBench = false;
   std::size_t mScriptNext = 0;
   long long mScriptWait = 0;
   bool mScriptWaitReference = false;

@@ -3,6 +3,7 @@
 // JSON holds the settings and camera, and rendering that JSON headless gives the same image.
 // Also: a failed open keeps the scene, timestamped names never overwrite, the reference runs in
 // the background, --settings restores a view. Needs xvfb-run (scripts/install-deps.sh).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -212,6 +213,39 @@ TEST_F(ViewGl, ReferenceRunsInTheBackgroundAndReportsPsnr) {
   EXPECT_NE(r.err.find("Reference done in"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("reflective pixels"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir + "/difference.png"));
+}
+
+TEST_F(ViewGl, LiveBenchMeasuresTheViewAndItsNeighboursAgainstItsReference) {
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set depth 2\n"
+                                       "bench rows.csv\n"
+                                       "wait-bench\n"
+                                       "screenshot-window bench.png\n"
+                                       "bench rows.csv\n"
+                                       "wait-bench\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "96x72", "--script", script, "--out-dir", dir});
+  // The second bench finds rows.csv from the first and refuses to overwrite it.
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("script.txt:5: " + dir + "/rows.csv: file exists"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Bench done"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir + "/bench.png"));
+
+  std::ifstream in(dir + "/rows.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  // Header, the current settings, depth 1 and 3, culling off, half the map, two baselines.
+  ASSERT_GE(lines.size(), 8u);
+  EXPECT_NE(lines[1].find("current"), std::string::npos) << lines[1];
+  auto has = [&](const std::string& what) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("depth=1"));
+  EXPECT_TRUE(has("depth=3"));
+  EXPECT_TRUE(has("culling=off"));
+  EXPECT_TRUE(has("method=stencil"));
+  EXPECT_TRUE(has("method=traditional"));
+  EXPECT_FALSE(has("nan")) << "every configuration measured";
 }
 
 TEST_F(ViewGl, SettingsFileRestoresTheView) {
