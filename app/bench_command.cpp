@@ -19,6 +19,7 @@
 #include "app/commands.h"
 #include "app/progress_bar.h"
 #include "core/bench/chart.h"
+#include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
 #include "core/bench/sweep.h"
@@ -46,61 +47,6 @@ struct BenchOptions {
   bool force = false;
   std::string chartSize = "960x720";
 };
-
-// A reference image with its mask and the tracer's time, from the cache or freshly traced.
-struct Reference {
-  Image image;
-  Image mask;
-  double seconds = 0.0;
-  bool cached = false;
-};
-
-Result<Reference> readCachedReference(const fs::path& stem) {
-  Reference ref;
-  const fs::path meta = stem.string() + ".json";
-  std::ifstream in(meta);
-  if (!in) return makeError(meta.string() + ": cannot read");
-  try {
-    const auto json = nlohmann::json::parse(in);
-    ref.seconds = json.at("seconds").get<double>();
-  } catch (const std::exception& e) {
-    return makeError(meta.string() + ": " + e.what());
-  }
-  auto image = readImage(stem.string() + ".exr");
-  if (!image) return image.error();
-  auto mask = readImage(stem.string() + "-mask.exr");
-  if (!mask) return mask.error();
-  ref.image = std::move(image).value();
-  ref.mask = std::move(mask).value();
-  ref.cached = true;
-  return ref;
-}
-
-// Traces and stores the reference, then reads it back, so that a first run and a cached rerun
-// compare against the same (half-float) pixels.
-Result<Reference> traceReference(const ReferenceTracer& tracer, const View& view,
-                                 const ReferenceSettings& settings, const fs::path& stem,
-                                 const std::string& sceneName) {
-  ProgressBar bar("reference " + sceneName);
-  ReferenceSettings s = settings;
-  s.progress = [&bar](float f) { bar.update(f); };
-  auto result = tracer.render(view, s);
-  bar.finish();
-  if (!result) return result.error();
-  WriteOptions write;
-  write.overwrite = true;  // the cache's own files: a half-written earlier one is replaced
-  if (auto w = writeImage(stem.string() + ".exr", result->image, write); !w) return w.error();
-  if (auto w = writeImage(stem.string() + "-mask.exr", result->mask.toImage(), write); !w) return w.error();
-  const nlohmann::json meta = {{"seconds", result->seconds}, {"buildSeconds", result->buildSeconds},
-                               {"rays", result->rays}, {"width", settings.width},
-                               {"height", settings.height}, {"depth", settings.depth},
-                               {"glossSamples", settings.glossSamples}};
-  if (auto w = writeTextFile(stem.string() + ".json", meta.dump(2) + "\n", true); !w) return w.error();
-  auto ref = readCachedReference(stem);
-  if (!ref) return ref.error();
-  ref->cached = false;
-  return ref;
-}
 
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "specula: %s\n", message.c_str());
@@ -202,8 +148,7 @@ int runBench(const BenchOptions& options) {
     if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
     auto renderer = SceneRenderer::create(scene);
     if (!renderer) return fail(kExitFailure, renderer.error().message);
-    std::unique_ptr<ReferenceTracer> tracer;  // built on the first cache miss
-    std::map<std::string, Reference> references;
+    SceneReferences references(scene, name, *sceneHash, outDir / "references");
 
     for (const Combination& combination : combinations) {
       RenderSettings settings;
@@ -220,36 +165,18 @@ int runBench(const BenchOptions& options) {
       if (!view) return fail(kExitBadInput, view.error().message);
 
       // The reference for this view, size and depth.
-      ReferenceKey key;
-      key.sceneHash = *sceneHash;
-      key.view = *view;
-      key.width = settings.width;
-      key.height = settings.height;
-      key.depth = depth;
-      key.glossSamples = options.glossSamples;
-      const std::string keyText = referenceCacheKey(key);
-      if (!references.count(keyText)) {
-        const fs::path stem = outDir / "references" / (name + "-" + keyText);
-        auto cached = readCachedReference(stem);
-        Result<Reference> ref = cached;
-        if (!cached) {
-          if (!tracer) {
-            auto made = ReferenceTracer::create(scene);
-            if (!made) return fail(kExitFailure, made.error().message);
-            tracer = std::move(made).value();
-          }
-          ReferenceSettings rs;
-          rs.width = settings.width;
-          rs.height = settings.height;
-          rs.depth = depth;
-          rs.glossSamples = options.glossSamples;
-          ref = traceReference(*tracer, *view, rs, stem, name);
-          if (!ref) return fail(kExitFailure, ref.error().message);
-        }
+      ProgressBar referenceBar("reference " + name);  // shown only while tracing
+      auto lookup = references.get(*view, settings.width, settings.height, depth,
+                                   options.glossSamples,
+                                   [&referenceBar](float f) { referenceBar.update(f); });
+      referenceBar.finish();
+      if (!lookup) return fail(kExitFailure, lookup.error().message);
+      const CachedReference& reference = *lookup->reference;
+      if (lookup->first) {
         bar.finish();
         std::printf("reference %s %s %dx%d depth %d: %s (%.1f ms to trace)\n",
-                    ref->cached ? "cached" : "traced", name.c_str(), settings.width,
-                    settings.height, depth, (stem.string() + ".exr").c_str(), ref->seconds * 1e3);
+                    reference.cached ? "cached" : "traced", name.c_str(), settings.width,
+                    settings.height, depth, lookup->file.string().c_str(), reference.seconds * 1e3);
         BenchRow row;
         row.kind = RowKind::Reference;
         row.scene = name;
@@ -261,33 +188,24 @@ int runBench(const BenchOptions& options) {
         row.height = settings.height;
         row.depth = depth;
         row.frames = 1;
-        row.cpuMs = spreadOf({ref->seconds * 1e3});
+        row.cpuMs = spreadOf({reference.seconds * 1e3});
         row.psnr = kMaxPsnr;
         rows.push_back(row);
         styles[si].push_back(PointStyle::Reference);
-        references.emplace(keyText, std::move(ref).value());
       }
-      const Reference& reference = references.at(keyText);
 
       // Warm-up (maps allocated, shaders compiled, environment maps converged), then timing.
-      std::vector<double> cpuMs, gpuMs;
-      for (int i = 0; i < options.warmup + options.frames; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (auto drawn = (*renderer)->draw(scene, *view, settings); !drawn)
-          return fail(kExitFailure, name + ": " + combinationLabel(combination) + ": " + drawn.error().message);
-        const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        if (i >= options.warmup) {
-          cpuMs.push_back(ms);
-          gpuMs.push_back((*renderer)->lastStats().gpuMs);
-        }
+      MeasureOptions measureOptions;
+      measureOptions.warmup = options.warmup;
+      measureOptions.frames = options.frames;
+      measureOptions.onFrame = [&] {
         bar.update(static_cast<float>(++framesDone) / static_cast<float>(totalFrames));
-      }
+      };
+      auto measured = measureConfiguration(**renderer, scene, *view, settings, &reference, measureOptions);
       bar.finish();
-      const FrameStats& stats = (*renderer)->lastStats();
-      Image image = (*renderer)->readColor();
-      auto comparison = compareImages(image, reference.image, &reference.mask);
-      if (!comparison) return fail(kExitFailure, comparison.error().message);
+      if (!measured) return fail(kExitFailure, name + ": " + combinationLabel(combination) + ": " + measured.error().message);
+      const FrameStats& stats = measured->stats;
+      const Comparison& comparison = *measured->comparison;
 
       BenchRow row;
       row.scene = name;
@@ -300,16 +218,16 @@ int runBench(const BenchOptions& options) {
       row.height = settings.height;
       row.depth = depth;
       row.frames = options.frames;
-      row.cpuMs = spreadOf(cpuMs);
-      row.gpuMs = spreadOf(gpuMs);
+      row.cpuMs = spreadOf(measured->cpuMs);
+      row.gpuMs = spreadOf(measured->gpuMs);
       row.reflections = stats.reflections;
       row.cubeFaces = stats.cubeFacesRendered;
       row.texels = stats.texelsRendered;
       row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
       row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
-      row.psnr = comparison->masked ? comparison->masked->psnr : 0.0;
-      row.rmse = comparison->masked ? comparison->masked->rmse : 0.0;
-      row.reflectivePixels = comparison->masked ? static_cast<long long>(comparison->masked->pixels) : 0;
+      row.psnr = comparison.masked ? comparison.masked->psnr : 0.0;
+      row.rmse = comparison.masked ? comparison.masked->rmse : 0.0;
+      row.reflectivePixels = comparison.masked ? static_cast<long long>(comparison.masked->pixels) : 0;
       std::printf("%-11s %s: %.2f ms [%.2f, %.2f], gpu %.2f ms, %d reflections, %.2f MB, "
                   "PSNR %.2f dB\n",
                   name.c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,

@@ -8,6 +8,11 @@
 #include <iterator>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "core/base/text_file.h"
+#include "core/image/image_io.h"
+
 namespace specula::bench {
 namespace {
 
@@ -74,6 +79,90 @@ std::string referenceCacheKey(const ReferenceKey& key) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(bytes)));
   return hex;
+}
+
+Result<CachedReference> readCachedReference(const fs::path& stem) {
+  CachedReference ref;
+  const fs::path meta = stem.string() + ".json";
+  std::ifstream in(meta);
+  if (!in) return makeError(meta.string() + ": cannot read");
+  try {
+    const auto json = nlohmann::json::parse(in);
+    ref.seconds = json.at("seconds").get<double>();
+  } catch (const std::exception& e) {
+    return makeError(meta.string() + ": " + e.what());
+  }
+  auto image = readImage(stem.string() + ".exr");
+  if (!image) return image.error();
+  auto mask = readImage(stem.string() + "-mask.exr");
+  if (!mask) return mask.error();
+  ref.image = std::move(image).value();
+  ref.mask = std::move(mask).value();
+  ref.cached = true;
+  return ref;
+}
+
+Result<CachedReference> traceAndCacheReference(const ReferenceTracer& tracer, const View& view,
+                                               const ReferenceSettings& settings,
+                                               const fs::path& stem) {
+  auto result = tracer.render(view, settings);
+  if (!result) return result.error();
+  WriteOptions write;
+  write.overwrite = true;  // the cache's own files: a half-written earlier one is replaced
+  if (auto w = writeImage(stem.string() + ".exr", result->image, write); !w) return w.error();
+  if (auto w = writeImage(stem.string() + "-mask.exr", result->mask.toImage(), write); !w) return w.error();
+  const nlohmann::json meta = {{"seconds", result->seconds}, {"buildSeconds", result->buildSeconds},
+                               {"rays", result->rays}, {"width", settings.width},
+                               {"height", settings.height}, {"depth", settings.depth},
+                               {"glossSamples", settings.glossSamples}};
+  if (auto w = writeFileAtomically(stem.string() + ".json", meta.dump(2) + "\n"); !w) return w.error();
+  auto ref = readCachedReference(stem);
+  if (!ref) return ref.error();
+  ref->cached = false;
+  return ref;
+}
+
+SceneReferences::SceneReferences(const Scene& scene, std::string name, std::uint64_t sceneHash,
+                                 fs::path folder)
+    : mScene(&scene), mName(std::move(name)), mSceneHash(sceneHash), mFolder(std::move(folder)) {}
+
+Result<SceneReferences::Lookup> SceneReferences::get(const View& view, int width, int height,
+                                                     int depth, int glossSamples,
+                                                     const std::function<void(float)>& progress) {
+  ReferenceKey key;
+  key.sceneHash = mSceneHash;
+  key.view = view;
+  key.width = width;
+  key.height = height;
+  key.depth = depth;
+  key.glossSamples = glossSamples;
+  const std::string keyText = referenceCacheKey(key);
+  const fs::path stem = mFolder / (mName + "-" + keyText);
+  Lookup lookup;
+  lookup.file = stem.string() + ".exr";
+  if (auto known = mReferences.find(keyText); known != mReferences.end()) {
+    lookup.reference = &known->second;
+    return lookup;
+  }
+  auto ref = readCachedReference(stem);
+  if (!ref) {
+    if (!mTracer) {
+      auto made = ReferenceTracer::create(*mScene);
+      if (!made) return made.error();
+      mTracer = std::move(made).value();
+    }
+    ReferenceSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.depth = depth;
+    settings.glossSamples = glossSamples;
+    settings.progress = progress;
+    ref = traceAndCacheReference(*mTracer, view, settings, stem);
+    if (!ref) return ref.error();
+  }
+  lookup.reference = &mReferences.emplace(keyText, std::move(ref).value()).first->second;
+  lookup.first = true;
+  return lookup;
 }
 
 }  // namespace specula::bench

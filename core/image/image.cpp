@@ -22,6 +22,17 @@ void Image::flipVertically() {
   }
 }
 
+std::int64_t countNonFinitePixels(const Image& image) {
+  std::int64_t count = 0;
+  const glm::vec4* p = image.data();
+  for (std::size_t i = 0; i < image.pixelCount(); ++i) {
+    if (!std::isfinite(p[i].r) || !std::isfinite(p[i].g) || !std::isfinite(p[i].b) ||
+        !std::isfinite(p[i].a))
+      ++count;
+  }
+  return count;
+}
+
 float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }

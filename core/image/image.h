@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,6 +39,9 @@ class Image {
   int mHeight = 0;
   std::vector<glm::vec4> mPixels;
 };
+
+// Pixels with at least one NaN or Inf channel (alpha included): what a frame must never hold.
+std::int64_t countNonFinitePixels(const Image& image);
 
 // sRGB transfer functions (IEC 61966-2-1), per channel, for values in [0, 1].
 float srgbToLinear(float encoded);

@@ -69,17 +69,6 @@ int soakTimeSamples(const SoakOptions& options, int configurations, float durati
   return configurations * options.framesPerConfiguration + 1;
 }
 
-std::int64_t countNonFinitePixels(const Image& image) {
-  std::int64_t count = 0;
-  const glm::vec4* p = image.data();
-  for (std::size_t i = 0; i < image.pixelCount(); ++i) {
-    if (!std::isfinite(p[i].r) || !std::isfinite(p[i].g) || !std::isfinite(p[i].b) ||
-        !std::isfinite(p[i].a))
-      ++count;
-  }
-  return count;
-}
-
 View soakDefaultView(const Scene& scene, float aspect) {
   return scene.cameras.empty() ? frameBounds(scene, aspect) : scene.cameraView(0);
 }

@@ -151,9 +151,6 @@ int soakPeriod(int configurations, int framesPerConfiguration, int timeSamples);
 // SoakOptions::timeSamples resolved (0 -> cycle + 1; 1 for a static scene).
 int soakTimeSamples(const SoakOptions& options, int configurations, float duration);
 
-// Non-finite channels in an image: pixels with at least one NaN or Inf.
-std::int64_t countNonFinitePixels(const Image& image);
-
 // The table `specula soak` prints: per configuration frames, read-backs, NaN frames, GL errors,
 // failed frames and live objects; then live objects and RSS at start, after warm-up, at the end
 // and after release; then PASS or the failures.
