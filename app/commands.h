@@ -17,5 +17,6 @@ Command addCompareCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addSoakCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addStabilityCommand(CLI::App& app);
 
 }  // namespace specula::app

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add(addViewCommand);
   add(addSoakCommand);
   add(addBenchCommand);
+  add(addStabilityCommand);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,314 @@
+// `specula stability`: the stability report of issue #10. Renders every stiff and extreme scene
+// (assets/scenes/stiff_*.gltf by default) with every method (core/bench/stability.h) at each
+// depth of --depths, a few frames each, and prints one row per scene, method and depth: NaN or
+// Inf pixels, GL errors, reflective-pixel PSNR against the reference ray tracer (cached as
+// `specula bench` caches it), texture memory against the render plan, frame time and a status.
+// Exit 1 when a row failed (NaN/Inf, a GL error, a failed frame: bugs); memory off the plan and
+// PSNR under --psnr-floor are warnings and exit 0. The tables are written before exiting.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "app/progress_bar.h"
+#include "core/bench/measure.h"
+#include "core/bench/reference_cache.h"
+#include "core/bench/results.h"
+#include "core/bench/stability.h"
+#include "core/bench/sweep.h"
+#include "core/gl/context.h"
+#include "core/render/scene_renderer.h"
+
+namespace specula::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace specula::bench;
+
+struct StabilityOptions {
+  std::vector<std::string> scenes;
+  std::string depths = "1,2,4,8";
+  std::string methods;  // "" = all
+  std::string size = "128x96";
+  int frames = 3;
+  int warmup = -1;
+  int envSize = 64;
+  int glossSamples = 16;
+  double psnrFloor = 30.0;
+  std::string cache = "stability-cache";
+  std::string csv, json, markdown;
+  bool force = false;
+};
+
+int fail(int code, const std::string& message) {
+  std::fprintf(stderr, "specula: %s\n", message.c_str());
+  return code;
+}
+
+// "1,2,4,8" -> {1, 2, 4, 8}; each 0..kMaxReflectionDepth, none repeated.
+Result<std::vector<int>> parseDepthList(const std::string& text) {
+  const auto bad = [&] {
+    return makeError("--depths: expected comma-separated depths 0.." +
+                     std::to_string(kMaxReflectionDepth) + ", got '" + text + "'");
+  };
+  std::vector<int> depths;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    try {
+      std::size_t used = 0;
+      const int depth = std::stoi(item, &used);
+      if (used != item.size() || depth < 0 || depth > kMaxReflectionDepth ||
+          std::find(depths.begin(), depths.end(), depth) != depths.end())
+        return bad();
+      depths.push_back(depth);
+    } catch (const std::exception&) {
+      return bad();
+    }
+  }
+  if (depths.empty()) return bad();
+  return depths;
+}
+
+Result<std::vector<StabilityMethod>> parseMethodList(const std::string& text) {
+  if (text.empty()) return stabilityMethods();
+  std::vector<StabilityMethod> list;
+  std::stringstream stream(text);
+  for (std::string item; std::getline(stream, item, ',');) {
+    const auto& all = stabilityMethods();
+    const auto it = std::find_if(all.begin(), all.end(),
+                                 [&](const StabilityMethod& m) { return m.name == item; });
+    if (it == all.end()) {
+      std::string names;
+      for (const StabilityMethod& m : all) names += (names.empty() ? "" : ", ") + m.name;
+      return makeError("--methods: unknown method '" + item + "' (expected " + names + ")");
+    }
+    list.push_back(*it);
+  }
+  if (list.empty()) return makeError("--methods: expected at least one method");
+  return list;
+}
+
+// assets/scenes/stiff_*.gltf, sorted.
+std::vector<std::string> defaultStiffScenes() {
+  std::vector<std::string> paths;
+  const fs::path dir = fs::path(defaultScenePath()).parent_path();
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("stiff_", 0) == 0 && entry.path().extension() == ".gltf")
+      paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+// Untimed frames: --warmup, or by default one, and for view-independent maps one generation per
+// depth level so that interreflections have settled (CubeReflections: a chain of k bounces
+// needs k generations, one per frame under on-change updates).
+int warmupFor(const StabilityOptions& options, const StabilityMethod& method, int depth) {
+  if (options.warmup >= 0) return options.warmup;
+  return method.curved == CurvedMethod::ViewIndependent ? std::max(1, depth) : 1;
+}
+
+int runStability(const StabilityOptions& options) {
+  // ---- Everything checked before any work.
+  auto depths = parseDepthList(options.depths);
+  if (!depths) return fail(kExitBadInput, depths.error().message);
+  auto methods = parseMethodList(options.methods);
+  if (!methods) return fail(kExitBadInput, methods.error().message);
+  auto size = parseSizeText(options.size);
+  if (!size) return fail(kExitBadInput, "--" + size.error().message);
+  if (options.frames < 1 || options.frames > 10000)
+    return fail(kExitBadInput, "--frames must be between 1 and 10000");
+  if (options.warmup < -1 || options.warmup > 1000)
+    return fail(kExitBadInput, "--warmup must be between 0 and 1000 (or -1: automatic)");
+  if (options.envSize < 1 || options.envSize > 4096)
+    return fail(kExitBadInput, "--env-size must be between 1 and 4096");
+  if (options.glossSamples < 1 || options.glossSamples > 4096)
+    return fail(kExitBadInput, "--gloss-samples must be between 1 and 4096");
+  if (!std::isfinite(options.psnrFloor))
+    return fail(kExitBadInput, "--psnr-floor must be a finite number of dB");
+  for (const std::string& path : {options.csv, options.json, options.markdown})
+    if (!path.empty() && fs::exists(path) && !options.force)
+      return fail(kExitBadInput, path + ": file exists; use --force to overwrite it");
+
+  std::vector<std::string> scenePaths = options.scenes.empty() ? defaultStiffScenes() : options.scenes;
+  if (scenePaths.empty()) return fail(kExitBadInput, "no scenes: assets/scenes has no stiff_*.gltf");
+  std::vector<std::string> names;
+  std::vector<Scene> scenes;
+  for (const std::string& path : scenePaths) {
+    const std::string stem = fs::path(path).stem().string();
+    if (std::find(names.begin(), names.end(), stem) != names.end())
+      return fail(kExitBadInput, path + ": a scene named '" + stem + "' is given twice");
+    ViewOptions viewOptions;
+    viewOptions.scene = path;
+    auto scene = loadSceneFor(viewOptions);
+    if (!scene) return fail(kExitBadInput, scene.error().message);
+    names.push_back(stem);
+    scenes.push_back(std::move(scene).value());
+  }
+
+  std::error_code ec;
+  fs::create_directories(options.cache, ec);
+  if (ec) return fail(kExitFailure, options.cache + ": cannot create the folder: " + ec.message());
+
+  auto context = gl::Context::createHeadless();
+  if (!context) return fail(kExitFailure, context.error().message);
+  const std::string glRenderer = (*context)->renderer();
+  char sizeText[64];
+  std::snprintf(sizeText, sizeof sizeText, "%dx%d", size->first, size->second);
+  const std::string note =
+      std::string("specula stability at ") + sizeText + ", " + std::to_string(options.frames) +
+      " timed frames after " +
+      (options.warmup >= 0 ? std::to_string(options.warmup) + " warm-up frames"
+                           : std::string("1 warm-up frame (view-independent: depth)")) +
+      ", env maps " + std::to_string(options.envSize) + ", GL " + glRenderer +
+      ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
+      "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
+      "ray tracer at the same depth (a 'p' suffix: planar reflectors' pixels only, for methods "
+      "that leave curved reflectors without reflection; n/a: no such pixel); maps: planar "
+      "reflection-map KiB allocated/planned (env: environment maps against the plan's estimate, "
+      "which leaves out the face target); ms: median wall time per frame.";
+
+  long long totalFrames = 0;
+  for (std::size_t si = 0; si < scenes.size(); ++si)
+    for (int depth : *depths)
+      for (const StabilityMethod& m : *methods) totalFrames += warmupFor(options, m, depth) + options.frames;
+  long long framesDone = 0;
+  ProgressBar bar("stability");
+
+  std::vector<StabilityRow> rows;
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    Scene& scene = scenes[si];
+    auto sceneHash = sceneContentHash(scene.sourcePath);
+    if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
+    auto renderer = SceneRenderer::create(scene);
+    if (!renderer) return fail(kExitFailure, names[si] + ": " + renderer.error().message);
+    SceneReferences references(scene, names[si], *sceneHash, options.cache);
+    ViewOptions viewOptions;
+    viewOptions.scene = scene.sourcePath;
+    auto view = viewFor(scene, viewOptions, Size{size->first, size->second});
+    if (!view) return fail(kExitBadInput, view.error().message);
+
+    for (int depth : *depths) {
+      bar.finish();
+      ProgressBar referenceBar("reference " + names[si] + " depth " + std::to_string(depth));
+      auto lookup = references.get(*view, size->first, size->second, depth, options.glossSamples,
+                                   [&referenceBar](float f) { referenceBar.update(f); });
+      referenceBar.finish();
+      if (!lookup) return fail(kExitFailure, lookup.error().message);
+      const CachedReference& reference = *lookup->reference;
+      CachedReference planarReference;  // the same image, the planar reflectors' pixels only
+      planarReference.image = reference.image;
+      planarReference.mask = planarOnlyMask(reference.mask, scene);
+
+      for (const StabilityMethod& method : *methods) {
+        RenderSettings settings;
+        settings.width = size->first;
+        settings.height = size->second;
+        settings.method = method.method;
+        settings.curved = method.curved;
+        settings.envMap = method.envMap;
+        settings.envSize = options.envSize;
+        settings.maxDepth = depth;
+
+        StabilityRow row;
+        row.scene = names[si];
+        row.method = method.name;
+        row.depth = depth;
+        row.width = settings.width;
+        row.height = settings.height;
+        row.planarPixelsOnly = !method.rendersCurved();
+
+        MeasureOptions measure;
+        measure.warmup = warmupFor(options, method, depth);
+        measure.frames = options.frames;
+        measure.checkEveryFrame = true;
+        measure.context = context->get();
+        measure.onFrame = [&] {
+          bar.update(static_cast<float>(++framesDone) / static_cast<float>(totalFrames));
+        };
+        row.frames = measure.warmup + measure.frames;
+        const std::uint64_t errorsBefore = (*context)->glErrorCount();
+        auto measured = measureConfiguration(**renderer, scene, *view, settings,
+                                             row.planarPixelsOnly ? &planarReference : &reference,
+                                             measure);
+        if (!measured) {
+          row.error = measured.error().message;
+          row.glErrors = (*context)->glErrorCount() - errorsBefore;
+          rows.push_back(row);
+          continue;
+        }
+        const FrameStats& stats = measured->stats;
+        row.nonFinitePixels = measured->nonFinitePixels;
+        row.nonFiniteFrames = measured->nonFiniteFrames;
+        row.glErrors = measured->glErrors;
+        if (measured->comparison && measured->comparison->masked &&
+            measured->comparison->masked->pixels > 0) {
+          row.psnr = measured->comparison->masked->psnr;
+          row.reflectivePixels = static_cast<long long>(measured->comparison->masked->pixels);
+        }
+        row.reflections = stats.reflections;
+        row.mapBytes = stats.textureBytes;
+        row.mapPlanBytes = stats.predictedTextureBytes;
+        row.envBytes = stats.cubeBytes;
+        row.envPlanBytes = measured->plan.envBytes;
+        row.glossBytes = stats.glossBytes;
+        row.glossPlanBytes = measured->plan.glossBytes;
+        row.medianMs = spreadOf(measured->cpuMs).median;
+        rows.push_back(row);
+      }
+    }
+  }
+  bar.finish();
+
+  std::printf("%s\n\n%s", note.c_str(), formatStabilityText(rows, options.psnrFloor).c_str());
+  const std::string md = "# specula stability\n\n" + note + "\n\n" +
+                         formatStabilityMarkdown(rows, options.psnrFloor);
+  for (const auto& [path, text] :
+       {std::pair{options.csv, formatStabilityCsv(rows, options.psnrFloor)},
+        std::pair{options.json, formatStabilityJson(rows, options.psnrFloor, note)},
+        std::pair{options.markdown, md}}) {
+    if (path.empty()) continue;
+    if (auto w = writeTextFile(path, text, options.force); !w) return fail(kExitFailure, w.error().message);
+    std::printf("wrote       %s\n", path.c_str());
+  }
+  return anyFailure(rows, options.psnrFloor) ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+Command addStabilityCommand(CLI::App& app) {
+  auto options = std::make_shared<StabilityOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "stability",
+      "Render the stiff and extreme scenes with every method and depth; report NaN/Inf pixels, "
+      "GL errors, PSNR against the reference, memory against the plan and frame time");
+  cmd->add_option("scenes", options->scenes, "glTF scenes; default: assets/scenes/stiff_*.gltf");
+  cmd->add_option("--depths", options->depths, "Comma-separated recursion depths")->default_str("1,2,4,8");
+  cmd->add_option("--methods", options->methods,
+                  "Comma-separated subset of reflection-tracing, stencil, traditional, "
+                  "view-dependent, view-independent-cube, view-independent-paraboloid; default: all");
+  cmd->add_option("--size", options->size, "Image size WxH")->default_str("128x96");
+  cmd->add_option("--frames", options->frames, "Timed frames per row")->default_str("3");
+  cmd->add_option("--warmup", options->warmup,
+                  "Untimed frames before them; default: 1, view-independent: the depth (maps settle)");
+  cmd->add_option("--env-size", options->envSize, "Environment map face size")->default_str("64");
+  cmd->add_option("--gloss-samples", options->glossSamples, "Reference lobe samples per glossy hit")
+      ->default_str("16");
+  cmd->add_option("--psnr-floor", options->psnrFloor,
+                  "Reflective-pixel PSNR under this is a warning (not a failure)")->default_str("30");
+  cmd->add_option("--cache", options->cache, "Folder of the cached reference images")
+      ->default_str("stability-cache");
+  cmd->add_option("--csv", options->csv, "Also write the rows as CSV to this file");
+  cmd->add_option("--json", options->json, "Also write the rows as JSON to this file");
+  cmd->add_option("--markdown", options->markdown, "Also write the table as markdown to this file");
+  cmd->add_flag("--force", options->force, "Overwrite existing output files");
+  return [options] { return runStability(*options); };
+}
+
+}  // namespace specula::app

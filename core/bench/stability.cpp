@@ -1,0 +1,236 @@
+// Stability rows: methods, verdicts and the table forms (see stability.h).
+#include "core/bench/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+namespace specula::bench {
+namespace {
+
+std::string format(const char* fmt, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, fmt, value);
+  return buffer;
+}
+
+std::string kib(std::size_t bytes) {
+  return format("%.0f", static_cast<double>(bytes) / 1024.0);
+}
+
+std::string psnrText(const StabilityRow& row) {
+  if (!row.error.empty()) return "-";
+  if (!row.psnr) return "n/a";
+  return format("%.2f", *row.psnr) + (row.planarPixelsOnly ? "p" : "");
+}
+
+// "maps 96/96 env 0/0 gloss 0/0" in KiB, allocated/planned.
+std::string memoryText(const StabilityRow& row) {
+  if (!row.error.empty()) return "-";
+  std::string text = kib(row.mapBytes) + "/" + kib(row.mapPlanBytes);
+  if (row.envBytes > 0 || row.envPlanBytes > 0)
+    text += " env " + kib(row.envBytes) + "/" + kib(row.envPlanBytes);
+  if (row.glossBytes > 0 || row.glossPlanBytes > 0)
+    text += " gloss " + kib(row.glossBytes) + "/" + kib(row.glossPlanBytes);
+  return text;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string padded(std::string text, std::size_t width) {
+  if (text.size() < width) text.append(width - text.size(), ' ');
+  return text;
+}
+
+}  // namespace
+
+bool StabilityMethod::rendersCurved() const {
+  return method == ReflectionMethod::ReflectionTracing && curved != CurvedMethod::None;
+}
+
+const std::vector<StabilityMethod>& stabilityMethods() {
+  using R = ReflectionMethod;
+  using C = CurvedMethod;
+  static const std::vector<StabilityMethod> methods = {
+      {"reflection-tracing", R::ReflectionTracing, C::None, EnvMap::Cube},
+      {"stencil", R::Stencil, C::None, EnvMap::Cube},
+      {"traditional", R::Traditional, C::None, EnvMap::Cube},
+      {"view-dependent", R::ReflectionTracing, C::ViewDependent, EnvMap::Cube},
+      {"view-independent-cube", R::ReflectionTracing, C::ViewIndependent, EnvMap::Cube},
+      {"view-independent-paraboloid", R::ReflectionTracing, C::ViewIndependent, EnvMap::Paraboloid},
+  };
+  return methods;
+}
+
+Image planarOnlyMask(const Image& mask, const Scene& scene) {
+  Image out = mask;
+  for (std::size_t i = 0; i < out.pixelCount(); ++i) {
+    glm::vec4& p = out.data()[i];
+    if (!(p.b > 0.5f)) continue;
+    const long index = std::lround(p.r) - 1;
+    const bool planar = index >= 0 && static_cast<std::size_t>(index) < scene.objects.size() &&
+                        scene.objects[static_cast<std::size_t>(index)].reflector == ReflectorClass::Planar;
+    if (!planar) p.b = 0.0f;
+  }
+  return out;
+}
+
+const char* toString(RowStatus status) {
+  switch (status) {
+    case RowStatus::Clean: return "clean";
+    case RowStatus::Warning: return "warning";
+    case RowStatus::Failure: return "FAIL";
+  }
+  return "?";
+}
+
+std::string RowVerdict::text() const {
+  if (reasons.empty()) return "clean";
+  std::string out;
+  for (const std::string& r : reasons) out += (out.empty() ? "" : "; ") + r;
+  return out;
+}
+
+RowVerdict judgeRow(const StabilityRow& row, double psnrFloor) {
+  RowVerdict v;
+  const auto fail = [&](std::string reason) {
+    v.status = RowStatus::Failure;
+    v.reasons.push_back(std::move(reason));
+  };
+  const auto warn = [&](std::string reason) {
+    if (v.status == RowStatus::Clean) v.status = RowStatus::Warning;
+    v.reasons.push_back(std::move(reason));
+  };
+  if (!row.error.empty()) fail("draw failed: " + row.error);
+  if (row.nonFinitePixels > 0) fail(std::to_string(row.nonFinitePixels) + " NaN/Inf pixels");
+  else if (row.nonFiniteFrames > 0) fail(std::to_string(row.nonFiniteFrames) + " frames with NaN/Inf");
+  if (row.glErrors > 0) fail(std::to_string(row.glErrors) + " GL errors");
+  if (!row.error.empty()) return v;
+  if (row.mapBytes != row.mapPlanBytes)
+    warn("maps " + kib(row.mapBytes) + " KiB, planned " + kib(row.mapPlanBytes) + " KiB");
+  if (row.envBytes < row.envPlanBytes || (row.envPlanBytes == 0 && row.envBytes > 0))
+    warn("env maps " + kib(row.envBytes) + " KiB, planned " + kib(row.envPlanBytes) + " KiB");
+  if (row.glossBytes > row.glossPlanBytes)
+    warn("gloss " + kib(row.glossBytes) + " KiB, planned " + kib(row.glossPlanBytes) + " KiB");
+  if (row.psnr && !(*row.psnr >= psnrFloor))
+    warn("PSNR " + format("%.1f", *row.psnr) + " < " + format("%.0f", psnrFloor) + " dB");
+  return v;
+}
+
+bool anyFailure(const std::vector<StabilityRow>& rows, double psnrFloor) {
+  return std::any_of(rows.begin(), rows.end(), [&](const StabilityRow& r) {
+    return judgeRow(r, psnrFloor).status == RowStatus::Failure;
+  });
+}
+
+std::string formatStabilityText(const std::vector<StabilityRow>& rows, double psnrFloor) {
+  std::vector<std::vector<std::string>> cells = {
+      {"scene", "method", "depth", "nan/inf", "gl err", "psnr dB", "maps KiB alloc/plan", "ms",
+       "status"}};
+  int counts[3] = {0, 0, 0};
+  for (const StabilityRow& r : rows) {
+    const RowVerdict v = judgeRow(r, psnrFloor);
+    ++counts[static_cast<int>(v.status)];
+    cells.push_back({r.scene, r.method, std::to_string(r.depth),
+                     std::to_string(r.nonFinitePixels), std::to_string(r.glErrors), psnrText(r),
+                     memoryText(r), r.error.empty() ? format("%.2f", r.medianMs) : "-", v.text()});
+  }
+  std::vector<std::size_t> widths(cells[0].size(), 0);
+  for (const auto& line : cells)
+    for (std::size_t c = 0; c < line.size(); ++c) widths[c] = std::max(widths[c], line[c].size());
+  std::string out;
+  for (const auto& line : cells) {
+    std::string text;
+    for (std::size_t c = 0; c < line.size(); ++c)
+      text += c + 1 < line.size() ? padded(line[c], widths[c] + 2) : line[c];
+    out += text + "\n";
+  }
+  out += std::to_string(rows.size()) + " rows: " + std::to_string(counts[0]) + " clean, " +
+         std::to_string(counts[1]) + " warnings, " + std::to_string(counts[2]) + " failures\n";
+  return out;
+}
+
+std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psnrFloor) {
+  std::string out =
+      "scene,method,depth,width,height,frames,nonFinitePixels,nonFiniteFrames,glErrors,psnr,"
+      "reflectivePixels,planarPixelsOnly,reflections,mapBytes,mapPlanBytes,envBytes,envPlanBytes,"
+      "glossBytes,glossPlanBytes,medianMs,status,reasons,error\n";
+  for (const StabilityRow& r : rows) {
+    const RowVerdict v = judgeRow(r, psnrFloor);
+    const std::string psnr = r.psnr ? format("%.4f", *r.psnr) : "";
+    out += csvField(r.scene) + "," + csvField(r.method) + "," + std::to_string(r.depth) + "," +
+           std::to_string(r.width) + "," + std::to_string(r.height) + "," +
+           std::to_string(r.frames) + "," + std::to_string(r.nonFinitePixels) + "," +
+           std::to_string(r.nonFiniteFrames) + "," + std::to_string(r.glErrors) + "," + psnr +
+           "," + std::to_string(r.reflectivePixels) + "," + (r.planarPixelsOnly ? "1" : "0") +
+           "," + std::to_string(r.reflections) + "," + std::to_string(r.mapBytes) + "," +
+           std::to_string(r.mapPlanBytes) + "," + std::to_string(r.envBytes) + "," +
+           std::to_string(r.envPlanBytes) + "," + std::to_string(r.glossBytes) + "," +
+           std::to_string(r.glossPlanBytes) + "," + format("%.3f", r.medianMs) + "," +
+           toString(v.status) + "," + csvField(v.reasons.empty() ? "" : v.text()) + "," +
+           csvField(r.error) + "\n";
+  }
+  return out;
+}
+
+std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double psnrFloor,
+                                const std::string& note) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const StabilityRow& r : rows) {
+    const RowVerdict v = judgeRow(r, psnrFloor);
+    list.push_back({{"scene", r.scene},
+                    {"method", r.method},
+                    {"depth", r.depth},
+                    {"width", r.width},
+                    {"height", r.height},
+                    {"frames", r.frames},
+                    {"error", r.error},
+                    {"nonFinitePixels", r.nonFinitePixels},
+                    {"nonFiniteFrames", r.nonFiniteFrames},
+                    {"glErrors", r.glErrors},
+                    {"psnr", r.psnr ? nlohmann::json(*r.psnr) : nlohmann::json(nullptr)},
+                    {"reflectivePixels", r.reflectivePixels},
+                    {"planarPixelsOnly", r.planarPixelsOnly},
+                    {"reflections", r.reflections},
+                    {"mapBytes", r.mapBytes},
+                    {"mapPlanBytes", r.mapPlanBytes},
+                    {"envBytes", r.envBytes},
+                    {"envPlanBytes", r.envPlanBytes},
+                    {"glossBytes", r.glossBytes},
+                    {"glossPlanBytes", r.glossPlanBytes},
+                    {"medianMs", r.medianMs},
+                    {"status", toString(v.status)},
+                    {"reasons", v.reasons}});
+  }
+  const nlohmann::json doc = {{"note", note}, {"psnrFloor", psnrFloor}, {"rows", list}};
+  return doc.dump(2) + "\n";
+}
+
+std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor) {
+  std::string out =
+      "| scene | method | depth | NaN/Inf px | GL errors | PSNR dB | maps KiB alloc/plan | "
+      "frame ms | status |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const StabilityRow& r : rows) {
+    const RowVerdict v = judgeRow(r, psnrFloor);
+    out += "| " + r.scene + " | " + r.method + " | " + std::to_string(r.depth) + " | " +
+           std::to_string(r.nonFinitePixels) + " | " + std::to_string(r.glErrors) + " | " +
+           psnrText(r) + " | " + memoryText(r) + " | " +
+           (r.error.empty() ? format("%.2f", r.medianMs) : "-") + " | " +
+           (v.status == RowStatus::Clean ? std::string("clean")
+                                         : std::string(toString(v.status)) + ": " + v.text()) +
+           " |\n";
+  }
+  return out;
+}
+
+}  // namespace specula::bench

@@ -1,0 +1,100 @@
+// The stability report (`specula stability`, issue #10): every stiff and extreme scene rendered
+// with every method at several depths, one row each with what must never happen (NaN or Inf
+// pixels, GL errors, a failed frame), what should hold (texture memory as the render plan
+// predicts, reflective-pixel PSNR against the reference above a floor) and the frame time.
+// This file holds the rows, their status and the text, CSV, JSON and markdown forms. No GL.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/image/image.h"
+#include "core/render/render_settings.h"
+#include "core/scene/scene.h"
+
+namespace specula::bench {
+
+// A method of the report: a planar method with, for reflection tracing, a curved method.
+struct StabilityMethod {
+  // "reflection-tracing", "stencil", "traditional", "view-dependent", "view-independent-cube",
+  // "view-independent-paraboloid" (also the spelling of `specula stability --methods`)
+  std::string name;
+  ReflectionMethod method = ReflectionMethod::ReflectionTracing;
+  CurvedMethod curved = CurvedMethod::None;
+  EnvMap envMap = EnvMap::Cube;
+  // Whether the method gives curved reflectors their reflection (R): the baselines and
+  // reflection tracing with curved none do not, so their PSNR is measured on the planar
+  // reflectors' pixels only.
+  bool rendersCurved() const;
+};
+
+// Every method, in the table's order (the six above).
+const std::vector<StabilityMethod>& stabilityMethods();
+
+// The reference mask (ReferenceMask::toImage: R = object index + 1, B > 0.5 = reflective)
+// restricted to the planar reflectors' pixels: B cleared where R names a curved reflector or
+// an index outside the scene. Same size as `mask`.
+Image planarOnlyMask(const Image& mask, const Scene& scene);
+
+struct StabilityRow {
+  std::string scene;   // file stem
+  std::string method;  // StabilityMethod::name
+  int depth = 0;
+  int width = 0, height = 0;
+  int frames = 0;  // frames drawn (warm-up + timed)
+  std::string error;  // a failed draw's message; the measurements below are then unset
+  std::int64_t nonFinitePixels = 0;  // in the last frame
+  int nonFiniteFrames = 0;           // frames (of all drawn) with a NaN or Inf pixel
+  std::uint64_t glErrors = 0;        // KHR_debug errors while drawing its frames
+  // Reflective-pixel PSNR against the reference at the same depth; unset when the reference
+  // has no reflective pixel the method renders (planar only for methods without curved R).
+  std::optional<double> psnr;
+  long long reflectivePixels = 0;
+  bool planarPixelsOnly = false;  // PSNR over the planar reflectors' pixels only
+  int reflections = 0;            // planar reflections (and sphere maps) in the last frame
+  // Texture memory after the last frame against the render plan's prediction:
+  // planar maps (FrameStats::textureBytes against predictedTextureBytes: the plan's levels for
+  // reflection tracing, one texture per rendered reflection for traditional, none for stencil),
+  // environment maps (FrameStats::cubeBytes against RenderPlan::envBytes, which leaves out the
+  // face render target and the planar maps used inside faces) and the gloss intermediate.
+  std::size_t mapBytes = 0, mapPlanBytes = 0;
+  std::size_t envBytes = 0, envPlanBytes = 0;
+  std::size_t glossBytes = 0, glossPlanBytes = 0;
+  double medianMs = 0.0;  // wall time per timed frame, median
+};
+
+enum class RowStatus {
+  Clean,
+  Warning,  // memory off the plan, PSNR under the floor: to explain, not a failure
+  Failure,  // NaN/Inf, GL errors, a failed frame: bugs
+};
+const char* toString(RowStatus status);  // "clean", "warning", "FAIL"
+
+struct RowVerdict {
+  RowStatus status = RowStatus::Clean;
+  std::vector<std::string> reasons;  // one short phrase each, failures first
+  std::string text() const;          // "clean", or the reasons joined with "; "
+};
+
+// The checks, in order: a failed frame, NaN/Inf pixels, GL errors (failures); planar maps not
+// equal to the plan, environment maps allocated below the plan's estimate or where it plans
+// none, a gloss intermediate larger than planned (warnings); PSNR under `psnrFloor` (warning).
+RowVerdict judgeRow(const StabilityRow& row, double psnrFloor);
+
+// The exit status the command derives: true when some row is a failure.
+bool anyFailure(const std::vector<StabilityRow>& rows, double psnrFloor);
+
+// Aligned text table for stdout (one line per row, then a count of clean, warning and failed
+// rows).
+std::string formatStabilityText(const std::vector<StabilityRow>& rows, double psnrFloor);
+std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psnrFloor);
+// {"note": ..., "psnrFloor": ..., "rows": [...]}, pretty-printed.
+std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double psnrFloor,
+                                const std::string& note);
+// One markdown table (scene, method, depth, NaN/Inf, GL errors, PSNR, memory, ms, status).
+std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
+
+}  // namespace specula::bench

@@ -1,0 +1,182 @@
+// The stability report's logic (core/bench/stability.h): verdicts (failures, warnings, clean),
+// the exit decision, the planar-only mask, the table forms, and the NaN/Inf pixel counter.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/bench/stability.h"
+#include "core/image/image.h"
+
+namespace specula::bench {
+namespace {
+
+StabilityRow cleanRow() {
+  StabilityRow r;
+  r.scene = "stiff_corridor";
+  r.method = "reflection-tracing";
+  r.depth = 2;
+  r.width = 16;
+  r.height = 12;
+  r.frames = 4;
+  r.psnr = 45.0;
+  r.reflectivePixels = 50;
+  r.mapBytes = r.mapPlanBytes = 4096;
+  r.medianMs = 1.5;
+  return r;
+}
+
+TEST(StabilityVerdict, CleanRow) {
+  const RowVerdict v = judgeRow(cleanRow(), 30.0);
+  EXPECT_EQ(v.status, RowStatus::Clean);
+  EXPECT_TRUE(v.reasons.empty());
+  EXPECT_EQ(v.text(), "clean");
+}
+
+TEST(StabilityVerdict, NanGlErrorsAndFailedFramesAreFailures) {
+  StabilityRow nan = cleanRow();
+  nan.nonFinitePixels = 7;
+  nan.nonFiniteFrames = 1;
+  EXPECT_EQ(judgeRow(nan, 30.0).status, RowStatus::Failure);
+  EXPECT_EQ(judgeRow(nan, 30.0).text(), "7 NaN/Inf pixels");
+
+  StabilityRow earlier = cleanRow();  // a warm-up frame had NaN, the last one not
+  earlier.nonFiniteFrames = 2;
+  EXPECT_EQ(judgeRow(earlier, 30.0).status, RowStatus::Failure);
+  EXPECT_EQ(judgeRow(earlier, 30.0).text(), "2 frames with NaN/Inf");
+
+  StabilityRow gl = cleanRow();
+  gl.glErrors = 3;
+  gl.psnr = 10.0;  // the warning comes after the failure
+  const RowVerdict v = judgeRow(gl, 30.0);
+  EXPECT_EQ(v.status, RowStatus::Failure);
+  ASSERT_EQ(v.reasons.size(), 2u);
+  EXPECT_EQ(v.reasons[0], "3 GL errors");
+  EXPECT_EQ(v.reasons[1], "PSNR 10.0 < 30 dB");
+
+  StabilityRow failed = cleanRow();
+  failed.error = "map too large";
+  EXPECT_EQ(judgeRow(failed, 30.0).text(), "draw failed: map too large");
+
+  EXPECT_FALSE(anyFailure({cleanRow(), cleanRow()}, 30.0));
+  EXPECT_TRUE(anyFailure({cleanRow(), gl}, 30.0));
+}
+
+TEST(StabilityVerdict, LowPsnrAndMemoryOffThePlanAreWarnings) {
+  StabilityRow low = cleanRow();
+  low.psnr = 29.9;
+  EXPECT_EQ(judgeRow(low, 30.0).status, RowStatus::Warning);
+  EXPECT_EQ(judgeRow(low, 25.0).status, RowStatus::Clean);  // the floor is a parameter
+  StabilityRow none = cleanRow();
+  none.psnr.reset();  // no reflective pixel: nothing to judge
+  EXPECT_EQ(judgeRow(none, 30.0).status, RowStatus::Clean);
+  StabilityRow nanPsnr = cleanRow();
+  nanPsnr.psnr = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(judgeRow(nanPsnr, 30.0).status, RowStatus::Warning);
+
+  StabilityRow maps = cleanRow();
+  maps.mapBytes = 8192;
+  EXPECT_EQ(judgeRow(maps, 30.0).text(), "maps 8 KiB, planned 4 KiB");
+  EXPECT_FALSE(anyFailure({maps, low}, 30.0));
+
+  // Environment maps: the plan's estimate leaves out the face target, so more is fine; less,
+  // or any where none is planned, is not.
+  StabilityRow env = cleanRow();
+  env.envBytes = 3 * 1024;
+  env.envPlanBytes = 2 * 1024;
+  EXPECT_EQ(judgeRow(env, 30.0).status, RowStatus::Clean);
+  env.envBytes = 1024;
+  EXPECT_EQ(judgeRow(env, 30.0).text(), "env maps 1 KiB, planned 2 KiB");
+  env.envPlanBytes = 0;
+  EXPECT_EQ(judgeRow(env, 30.0).status, RowStatus::Warning);
+  StabilityRow gloss = cleanRow();
+  gloss.glossBytes = 2048;
+  gloss.glossPlanBytes = 1024;
+  EXPECT_EQ(judgeRow(gloss, 30.0).status, RowStatus::Warning);
+}
+
+TEST(StabilityMethods, EveryMethodOnceAndWhichRenderCurved) {
+  const auto& methods = stabilityMethods();
+  ASSERT_EQ(methods.size(), 6u);
+  int curved = 0;
+  for (const StabilityMethod& m : methods) curved += m.rendersCurved();
+  EXPECT_EQ(curved, 3);  // view-dependent and the two view-independent maps
+  EXPECT_EQ(methods[4].name, "view-independent-cube");
+  EXPECT_EQ(methods[5].envMap, EnvMap::Paraboloid);
+  EXPECT_FALSE(methods[1].rendersCurved());  // stencil
+}
+
+TEST(StabilityMask, KeepsOnlyPlanarReflectorPixels) {
+  Scene scene;
+  scene.objects.resize(3);
+  scene.objects[0].reflector = ReflectorClass::Planar;
+  scene.objects[1].reflector = ReflectorClass::Curved;
+  Image mask(4, 1);
+  mask.at(0, 0) = {1.0f, 1.0f, 1.0f, 1.0f};  // object 0: planar, kept
+  mask.at(1, 0) = {2.0f, 1.0f, 1.0f, 1.0f};  // object 1: curved, dropped
+  mask.at(2, 0) = {9.0f, 1.0f, 1.0f, 1.0f};  // outside the scene, dropped
+  mask.at(3, 0) = {0.0f, 0.0f, 0.0f, 1.0f};  // not reflective
+  const Image planar = planarOnlyMask(mask, scene);
+  EXPECT_EQ(planar.at(0, 0).b, 1.0f);
+  EXPECT_EQ(planar.at(1, 0).b, 0.0f);
+  EXPECT_EQ(planar.at(2, 0).b, 0.0f);
+  EXPECT_EQ(planar.at(3, 0).b, 0.0f);
+  EXPECT_EQ(planar.at(1, 0).r, 2.0f);  // the rest untouched
+}
+
+TEST(StabilityTables, TextCsvJsonAndMarkdownCarryEveryRow) {
+  StabilityRow bad = cleanRow();
+  bad.method = "stencil";
+  bad.nonFinitePixels = 2;
+  bad.nonFiniteFrames = 1;
+  bad.planarPixelsOnly = true;
+  StabilityRow failed = cleanRow();
+  failed.method = "traditional";
+  failed.error = "out of memory, textures";
+  failed.psnr.reset();
+  const std::vector<StabilityRow> rows = {cleanRow(), bad, failed};
+
+  const std::string text = formatStabilityText(rows, 30.0);
+  EXPECT_NE(text.find("45.00 "), std::string::npos) << text;
+  EXPECT_NE(text.find("45.00p"), std::string::npos) << text;  // planar pixels only
+  EXPECT_NE(text.find("3 rows: 1 clean, 0 warnings, 2 failures"), std::string::npos) << text;
+  // Aligned: every line of the table has the status column at the same offset.
+  const std::size_t header = text.find("status");
+  const std::size_t secondLine = text.find('\n') + 1;
+  EXPECT_EQ(text.substr(secondLine + header, 5), "clean") << text;
+
+  const std::string csv = formatStabilityCsv(rows, 30.0);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  EXPECT_NE(csv.find(",FAIL,2 NaN/Inf pixels,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"draw failed: out of memory, textures\""), std::string::npos) << csv;
+
+  const auto json = nlohmann::json::parse(formatStabilityJson(rows, 30.0, "a note"));
+  EXPECT_EQ(json["note"], "a note");
+  EXPECT_EQ(json["psnrFloor"], 30.0);
+  ASSERT_EQ(json["rows"].size(), 3u);
+  EXPECT_EQ(json["rows"][0]["status"], "clean");
+  EXPECT_EQ(json["rows"][1]["reasons"][0], "2 NaN/Inf pixels");
+  EXPECT_TRUE(json["rows"][2]["psnr"].is_null());
+  EXPECT_EQ(json["rows"][2]["error"], "out of memory, textures");
+
+  const std::string md = formatStabilityMarkdown(rows, 30.0);
+  EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 5);
+  EXPECT_NE(md.find("| FAIL: 2 NaN/Inf pixels |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4/4 | 1.50 | clean |"), std::string::npos) << md;
+}
+
+TEST(StabilityNonFinite, CountsNanAndInfPixelsOnce) {
+  Image image(4, 3, glm::vec4(0.5f));
+  EXPECT_EQ(countNonFinitePixels(image), 0);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  image.at(0, 0).r = nan;
+  image.at(1, 0) = glm::vec4(nan);  // every channel: still one pixel
+  image.at(2, 1).g = -inf;
+  image.at(3, 2).a = inf;           // alpha counts too
+  EXPECT_EQ(countNonFinitePixels(image), 4);
+}
+
+}  // namespace
+}  // namespace specula::bench
