@@ -34,7 +34,7 @@ struct StabilityOptions {
   std::string depths = "1,2,4,8";
   std::string methods;  // "" = all
   std::string size = "128x96";
-  int frames = 3;
+  int frames = 5;
   int warmup = -1;
   int envSize = 64;
   int glossSamples = 16;
@@ -267,8 +267,9 @@ int runStability(const StabilityOptions& options) {
   bar.finish();
 
   std::printf("%s\n\n%s", note.c_str(), formatStabilityText(rows, options.psnrFloor).c_str());
-  const std::string md = "# specula stability\n\n" + note + "\n\n" +
-                         formatStabilityMarkdown(rows, options.psnrFloor);
+  const std::string md = "# specula stability\n\n" + note + "\n\n## By scene and method\n\n" +
+                         formatStabilitySummaryMarkdown(rows, options.psnrFloor) +
+                         "\n## Every row\n\n" + formatStabilityMarkdown(rows, options.psnrFloor);
   for (const auto& [path, text] :
        {std::pair{options.csv, formatStabilityCsv(rows, options.psnrFloor)},
         std::pair{options.json, formatStabilityJson(rows, options.psnrFloor, note)},
@@ -294,7 +295,7 @@ Command addStabilityCommand(CLI::App& app) {
                   "Comma-separated subset of reflection-tracing, stencil, traditional, "
                   "view-dependent, view-independent-cube, view-independent-paraboloid; default: all");
   cmd->add_option("--size", options->size, "Image size WxH")->default_str("128x96");
-  cmd->add_option("--frames", options->frames, "Timed frames per row")->default_str("3");
+  cmd->add_option("--frames", options->frames, "Timed frames per row")->default_str("5");
   cmd->add_option("--warmup", options->warmup,
                   "Untimed frames before them; default: 1, view-independent: the depth (maps settle)");
   cmd->add_option("--env-size", options->envSize, "Environment map face size")->default_str("64");

@@ -233,4 +233,60 @@ std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, doubl
   return out;
 }
 
+std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor) {
+  struct Group {
+    std::string scene, method;
+    std::string depths, psnr, ms;
+    long long nonFinite = 0;
+    unsigned long long glErrors = 0;
+    bool memoryAsPlanned = true;
+    RowStatus status = RowStatus::Clean;
+    std::vector<std::string> reasons;
+  };
+  std::vector<Group> groups;
+  for (const StabilityRow& r : rows) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return g.scene == r.scene && g.method == r.method;
+    });
+    if (it == groups.end()) {
+      groups.push_back({r.scene, r.method, "", "", "", 0, 0, true, RowStatus::Clean, {}});
+      it = groups.end() - 1;
+    }
+    const RowVerdict v = judgeRow(r, psnrFloor);
+    const auto add = [](std::string& list, const std::string& item) {
+      list += (list.empty() ? "" : " / ") + item;
+    };
+    add(it->depths, std::to_string(r.depth));
+    add(it->psnr, psnrText(r));
+    add(it->ms, r.error.empty() ? format("%.1f", r.medianMs) : "-");
+    it->nonFinite += r.nonFinitePixels + (r.nonFinitePixels == 0 && r.nonFiniteFrames > 0 ? 1 : 0);
+    it->glErrors += r.glErrors;
+    for (const std::string& reason : v.reasons)
+      if (reason.rfind("maps ", 0) == 0 || reason.rfind("env maps ", 0) == 0 ||
+          reason.rfind("gloss ", 0) == 0)
+        it->memoryAsPlanned = false;
+    it->status = std::max(it->status, v.status);
+    for (std::string reason : v.reasons) {
+      // PSNR reasons differ per depth; one "PSNR < floor" per group is enough.
+      if (reason.rfind("PSNR ", 0) == 0) reason = "PSNR < " + format("%.0f", psnrFloor) + " dB";
+      if (std::find(it->reasons.begin(), it->reasons.end(), reason) == it->reasons.end())
+        it->reasons.push_back(reason);
+    }
+  }
+  std::string out =
+      "| scene | method | depths | NaN/Inf px | GL errors | PSNR dB | memory as planned | "
+      "frame ms | status |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const Group& g : groups) {
+    std::string status = toString(g.status);
+    if (!g.reasons.empty()) {
+      status += ":";
+      for (std::size_t i = 0; i < g.reasons.size(); ++i) status += (i ? "; " : " ") + g.reasons[i];
+    }
+    out += "| " + g.scene + " | " + g.method + " | " + g.depths + " | " +
+           std::to_string(g.nonFinite) + " | " + std::to_string(g.glErrors) + " | " + g.psnr +
+           " | " + (g.memoryAsPlanned ? "yes" : "no") + " | " + g.ms + " | " + status + " |\n";
+  }
+  return out;
+}
+
 }  // namespace specula::bench

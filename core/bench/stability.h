@@ -96,5 +96,9 @@ std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double ps
                                 const std::string& note);
 // One markdown table (scene, method, depth, NaN/Inf, GL errors, PSNR, memory, ms, status).
 std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
+// The same folded to one line per scene and method (in the order they first appear): NaN/Inf
+// pixels and GL errors summed over the depths, PSNR and frame time per depth ("a / b / ..."),
+// whether memory matched the plan at every depth, the worst status and the distinct reasons.
+std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
 
 }  // namespace specula::bench

@@ -166,6 +166,30 @@ TEST(StabilityTables, TextCsvJsonAndMarkdownCarryEveryRow) {
   EXPECT_NE(md.find("| 4/4 | 1.50 | clean |"), std::string::npos) << md;
 }
 
+TEST(StabilityTables, SummaryFoldsTheDepthsOfASceneAndMethod) {
+  StabilityRow d1 = cleanRow();
+  d1.depth = 1;
+  StabilityRow d2 = cleanRow();
+  d2.psnr = 20.0;
+  d2.medianMs = 2.25;
+  StabilityRow d4 = cleanRow();
+  d4.depth = 4;
+  d4.psnr = 21.0;
+  d4.mapBytes = 8192;
+  StabilityRow other = cleanRow();
+  other.method = "stencil";
+  const std::string md = formatStabilitySummaryMarkdown({d1, d2, other, d4}, 30.0);
+  EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4) << md;  // header, rule, two groups
+  EXPECT_NE(md.find("| stiff_corridor | reflection-tracing | 1 / 2 / 4 | 0 | 0 | "
+                    "45.00 / 20.00 / 21.00 | no | 1.5 / 2.2 / 1.5 | warning: PSNR < 30 dB; "
+                    "maps 8 KiB, planned 4 KiB |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| stiff_corridor | stencil | 2 | 0 | 0 | 45.00 | yes | 1.5 | clean |"),
+            std::string::npos)
+      << md;
+}
+
 TEST(StabilityNonFinite, CountsNanAndInfPixelsOnce) {
   Image image(4, 3, glm::vec4(0.5f));
   EXPECT_EQ(countNonFinitePixels(image), 0);

@@ -1,0 +1,70 @@
+// End-to-end check of `specula stability` on two stiff scenes at one depth and a tiny size: it
+// exits 0, prints and writes one row per scene and method, the rows are free of NaN/Inf and GL
+// errors with a PSNR against the reference, and existing outputs are kept without --force.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/process.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runSpecula;
+
+const std::string kScenes = std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/";
+
+TEST(CliStability, TwoStiffScenesOneDepthGiveCleanRows) {
+  const std::string dir = test::freshTestDir();
+  const std::vector<std::string> args = {
+      "stability", kScenes + "stiff_corridor.gltf", kScenes + "stiff_camera_on_mirror.gltf",
+      "--depths", "2", "--size", "48x36", "--frames", "1",
+      "--methods", "reflection-tracing,traditional,view-independent-cube",
+      "--cache", dir + "/cache", "--json", dir + "/stability.json", "--markdown", dir + "/stability.md"};
+  const auto run = runSpecula(args);
+  ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+  EXPECT_NE(run.out.find("6 rows: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("0 failures"), std::string::npos) << run.out;
+
+  std::ifstream in(dir + "/stability.json");
+  const auto json = nlohmann::json::parse(in);
+  ASSERT_EQ(json["rows"].size(), 6u);
+  for (const auto& row : json["rows"]) {
+    EXPECT_EQ(row["depth"], 2);
+    EXPECT_EQ(row["nonFinitePixels"], 0) << row.dump();
+    EXPECT_EQ(row["nonFiniteFrames"], 0) << row.dump();
+    EXPECT_EQ(row["glErrors"], 0) << row.dump();
+    EXPECT_EQ(row["error"], "") << row.dump();
+    EXPECT_NE(row["status"], "FAIL") << row.dump();
+    if (row["scene"] == "stiff_corridor") {
+      // Two facing mirrors fill most of the view: a PSNR on their pixels, the maps as planned.
+      ASSERT_TRUE(row["psnr"].is_number()) << row.dump();
+      EXPECT_GT(row["psnr"].get<double>(), 25.0) << row.dump();
+      EXPECT_GT(row["reflections"].get<int>(), 0) << row.dump();
+      EXPECT_EQ(row["mapBytes"], row["mapPlanBytes"]) << row.dump();
+    } else {
+      // The eye in the mirror plane: the mirror covers no pixel, nothing is reflected.
+      EXPECT_EQ(row["scene"], "stiff_camera_on_mirror");
+      EXPECT_TRUE(row["psnr"].is_null()) << row.dump();
+      EXPECT_EQ(row["reflections"], 0) << row.dump();
+    }
+  }
+  EXPECT_TRUE(fs::exists(dir + "/stability.md"));
+
+  // The outputs exist: exit 2 before any work without --force; bad depths exit 2 too.
+  const auto again = runSpecula(args);
+  EXPECT_EQ(again.exitCode, 2);
+  EXPECT_NE(again.err.find("file exists; use --force"), std::string::npos) << again.err;
+  const auto depths = runSpecula({"stability", "--depths", "2,x"});
+  EXPECT_EQ(depths.exitCode, 2);
+  EXPECT_NE(depths.err.find("--depths: expected"), std::string::npos) << depths.err;
+  const auto method = runSpecula({"stability", "--methods", "bogus"});
+  EXPECT_EQ(method.exitCode, 2);
+  EXPECT_NE(method.err.find("--methods: unknown method 'bogus'"), std::string::npos) << method.err;
+}
+
+}  // namespace
+}  // namespace specula
