@@ -169,8 +169,9 @@ int runStability(const StabilityOptions& options) {
       ", env maps " + std::to_string(options.envSize) + ", GL " + glRenderer +
       ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
       "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
-      "ray tracer at the same depth (a 'p' suffix: planar reflectors' pixels only, for methods "
-      "that leave curved reflectors without reflection; n/a: no such pixel); maps: planar "
+      "ray tracer at the same depth (a 'p' suffix: methods that leave curved reflectors without "
+      "reflection, against the reference of the scene with R = 0 on them; n/a: no reflective "
+      "pixel); maps: planar "
       "reflection-map KiB allocated/planned (env: environment maps against the plan's estimate, "
       "which leaves out the face target); ms: median wall time per frame.";
 
@@ -189,22 +190,40 @@ int runStability(const StabilityOptions& options) {
     auto renderer = SceneRenderer::create(scene);
     if (!renderer) return fail(kExitFailure, names[si] + ": " + renderer.error().message);
     SceneReferences references(scene, names[si], *sceneHash, options.cache);
+    // The methods without a curved path: against the scene with R = 0 on curved reflectors.
+    const Scene withoutCurved = withoutCurvedReflections(scene);
+    SceneReferences referencesWithoutCurved(withoutCurved, names[si] + "-curved-r0",
+                                            fnv1a("curved reflectors R = 0", *sceneHash),
+                                            options.cache);
+    const bool hasCurved = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
+      return o.reflector == ReflectorClass::Curved;
+    });
     ViewOptions viewOptions;
     viewOptions.scene = scene.sourcePath;
     auto view = viewFor(scene, viewOptions, Size{size->first, size->second});
     if (!view) return fail(kExitBadInput, view.error().message);
 
     for (int depth : *depths) {
-      bar.finish();
-      ProgressBar referenceBar("reference " + names[si] + " depth " + std::to_string(depth));
-      auto lookup = references.get(*view, size->first, size->second, depth, options.glossSamples,
-                                   [&referenceBar](float f) { referenceBar.update(f); });
-      referenceBar.finish();
-      if (!lookup) return fail(kExitFailure, lookup.error().message);
-      const CachedReference& reference = *lookup->reference;
-      CachedReference planarReference;  // the same image, the planar reflectors' pixels only
-      planarReference.image = reference.image;
-      planarReference.mask = planarOnlyMask(reference.mask, scene);
+      // References at this depth: the scene's, and where it has curved reflectors the one
+      // without their reflections (traced only when a method needs it).
+      const auto lookup = [&](SceneReferences& refs) -> Result<const CachedReference*> {
+        bar.finish();
+        ProgressBar referenceBar("reference " + names[si] + " depth " + std::to_string(depth));
+        auto found = refs.get(*view, size->first, size->second, depth, options.glossSamples,
+                              [&referenceBar](float f) { referenceBar.update(f); });
+        referenceBar.finish();
+        if (!found) return found.error();
+        return found->reference;
+      };
+      auto reference = lookup(references);
+      if (!reference) return fail(kExitFailure, reference.error().message);
+      const CachedReference* referenceWithoutCurved = *reference;
+      if (hasCurved && std::any_of(methods->begin(), methods->end(),
+                                   [](const StabilityMethod& m) { return !m.rendersCurved(); })) {
+        auto found = lookup(referencesWithoutCurved);
+        if (!found) return fail(kExitFailure, found.error().message);
+        referenceWithoutCurved = *found;
+      }
 
       for (const StabilityMethod& method : *methods) {
         RenderSettings settings;
@@ -222,7 +241,7 @@ int runStability(const StabilityOptions& options) {
         row.depth = depth;
         row.width = settings.width;
         row.height = settings.height;
-        row.planarPixelsOnly = !method.rendersCurved();
+        row.curvedWithoutR = hasCurved && !method.rendersCurved();
 
         MeasureOptions measure;
         measure.warmup = warmupFor(options, method, depth);
@@ -235,7 +254,7 @@ int runStability(const StabilityOptions& options) {
         row.frames = measure.warmup + measure.frames;
         const std::uint64_t errorsBefore = (*context)->glErrorCount();
         auto measured = measureConfiguration(**renderer, scene, *view, settings,
-                                             row.planarPixelsOnly ? &planarReference : &reference,
+                                             row.curvedWithoutR ? referenceWithoutCurved : *reference,
                                              measure);
         if (!measured) {
           row.error = measured.error().message;

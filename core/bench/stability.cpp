@@ -23,7 +23,7 @@ std::string kib(std::size_t bytes) {
 std::string psnrText(const StabilityRow& row) {
   if (!row.error.empty()) return "-";
   if (!row.psnr) return "n/a";
-  return format("%.2f", *row.psnr) + (row.planarPixelsOnly ? "p" : "");
+  return format("%.2f", *row.psnr) + (row.curvedWithoutR ? "p" : "");
 }
 
 // "maps 96/96 env 0/0 gloss 0/0" in KiB, allocated/planned.
@@ -72,17 +72,11 @@ const std::vector<StabilityMethod>& stabilityMethods() {
   return methods;
 }
 
-Image planarOnlyMask(const Image& mask, const Scene& scene) {
-  Image out = mask;
-  for (std::size_t i = 0; i < out.pixelCount(); ++i) {
-    glm::vec4& p = out.data()[i];
-    if (!(p.b > 0.5f)) continue;
-    const long index = std::lround(p.r) - 1;
-    const bool planar = index >= 0 && static_cast<std::size_t>(index) < scene.objects.size() &&
-                        scene.objects[static_cast<std::size_t>(index)].reflector == ReflectorClass::Planar;
-    if (!planar) p.b = 0.0f;
-  }
-  return out;
+Scene withoutCurvedReflections(const Scene& scene) {
+  Scene copy = scene;
+  for (Object& o : copy.objects)
+    if (o.reflector == ReflectorClass::Curved) o.tint = glm::vec3(0.0f);
+  return copy;
 }
 
 const char* toString(RowStatus status) {
@@ -163,7 +157,7 @@ std::string formatStabilityText(const std::vector<StabilityRow>& rows, double ps
 std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psnrFloor) {
   std::string out =
       "scene,method,depth,width,height,frames,nonFinitePixels,nonFiniteFrames,glErrors,psnr,"
-      "reflectivePixels,planarPixelsOnly,reflections,mapBytes,mapPlanBytes,envBytes,envPlanBytes,"
+      "reflectivePixels,curvedWithoutR,reflections,mapBytes,mapPlanBytes,envBytes,envPlanBytes,"
       "glossBytes,glossPlanBytes,medianMs,status,reasons,error\n";
   for (const StabilityRow& r : rows) {
     const RowVerdict v = judgeRow(r, psnrFloor);
@@ -172,7 +166,7 @@ std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psn
            std::to_string(r.width) + "," + std::to_string(r.height) + "," +
            std::to_string(r.frames) + "," + std::to_string(r.nonFinitePixels) + "," +
            std::to_string(r.nonFiniteFrames) + "," + std::to_string(r.glErrors) + "," + psnr +
-           "," + std::to_string(r.reflectivePixels) + "," + (r.planarPixelsOnly ? "1" : "0") +
+           "," + std::to_string(r.reflectivePixels) + "," + (r.curvedWithoutR ? "1" : "0") +
            "," + std::to_string(r.reflections) + "," + std::to_string(r.mapBytes) + "," +
            std::to_string(r.mapPlanBytes) + "," + std::to_string(r.envBytes) + "," +
            std::to_string(r.envPlanBytes) + "," + std::to_string(r.glossBytes) + "," +
@@ -200,7 +194,7 @@ std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double ps
                     {"glErrors", r.glErrors},
                     {"psnr", r.psnr ? nlohmann::json(*r.psnr) : nlohmann::json(nullptr)},
                     {"reflectivePixels", r.reflectivePixels},
-                    {"planarPixelsOnly", r.planarPixelsOnly},
+                    {"curvedWithoutR", r.curvedWithoutR},
                     {"reflections", r.reflections},
                     {"mapBytes", r.mapBytes},
                     {"mapPlanBytes", r.mapPlanBytes},

@@ -26,18 +26,19 @@ struct StabilityMethod {
   CurvedMethod curved = CurvedMethod::None;
   EnvMap envMap = EnvMap::Cube;
   // Whether the method gives curved reflectors their reflection (R): the baselines and
-  // reflection tracing with curved none do not, so their PSNR is measured on the planar
-  // reflectors' pixels only.
+  // reflection tracing with curved none do not, so they are compared with the reference of
+  // withoutCurvedReflections().
   bool rendersCurved() const;
 };
 
 // Every method, in the table's order (the six above).
 const std::vector<StabilityMethod>& stabilityMethods();
 
-// The reference mask (ReferenceMask::toImage: R = object index + 1, B > 0.5 = reflective)
-// restricted to the planar reflectors' pixels: B cleared where R names a curved reflector or
-// an index outside the scene. Same size as `mask`.
-Image planarOnlyMask(const Image& mask, const Scene& scene);
+// The scene as the methods without a curved path render it: a copy whose curved reflectors
+// have tint 0, so that the reference ray tracer gives them R = 0 too (their base shading,
+// core/SHADING.md: emission + (1 - reflectivity) * diffuse) while they stay reflectors in its
+// mask. Those methods are compared with this scene's reference.
+Scene withoutCurvedReflections(const Scene& scene);
 
 struct StabilityRow {
   std::string scene;   // file stem
@@ -50,10 +51,10 @@ struct StabilityRow {
   int nonFiniteFrames = 0;           // frames (of all drawn) with a NaN or Inf pixel
   std::uint64_t glErrors = 0;        // KHR_debug errors while drawing its frames
   // Reflective-pixel PSNR against the reference at the same depth; unset when the reference
-  // has no reflective pixel the method renders (planar only for methods without curved R).
+  // has no reflective pixel.
   std::optional<double> psnr;
   long long reflectivePixels = 0;
-  bool planarPixelsOnly = false;  // PSNR over the planar reflectors' pixels only
+  bool curvedWithoutR = false;  // against withoutCurvedReflections()'s reference
   int reflections = 0;            // planar reflections (and sphere maps) in the last frame
   // Texture memory after the last frame against the render plan's prediction:
   // planar maps (FrameStats::textureBytes against predictedTextureBytes: the plan's levels for

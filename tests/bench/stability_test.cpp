@@ -1,5 +1,5 @@
 // The stability report's logic (core/bench/stability.h): verdicts (failures, warnings, clean),
-// the exit decision, the planar-only mask, the table forms, and the NaN/Inf pixel counter.
+// the exit decision, the scene without curved reflections, the table forms, and the NaN/Inf pixel counter.
 #include <cmath>
 #include <limits>
 
@@ -107,22 +107,22 @@ TEST(StabilityMethods, EveryMethodOnceAndWhichRenderCurved) {
   EXPECT_FALSE(methods[1].rendersCurved());  // stencil
 }
 
-TEST(StabilityMask, KeepsOnlyPlanarReflectorPixels) {
+TEST(StabilityScene, WithoutCurvedReflectionsZeroesOnlyCurvedTints) {
   Scene scene;
   scene.objects.resize(3);
   scene.objects[0].reflector = ReflectorClass::Planar;
+  scene.objects[0].tint = glm::vec3(0.9f);
   scene.objects[1].reflector = ReflectorClass::Curved;
-  Image mask(4, 1);
-  mask.at(0, 0) = {1.0f, 1.0f, 1.0f, 1.0f};  // object 0: planar, kept
-  mask.at(1, 0) = {2.0f, 1.0f, 1.0f, 1.0f};  // object 1: curved, dropped
-  mask.at(2, 0) = {9.0f, 1.0f, 1.0f, 1.0f};  // outside the scene, dropped
-  mask.at(3, 0) = {0.0f, 0.0f, 0.0f, 1.0f};  // not reflective
-  const Image planar = planarOnlyMask(mask, scene);
-  EXPECT_EQ(planar.at(0, 0).b, 1.0f);
-  EXPECT_EQ(planar.at(1, 0).b, 0.0f);
-  EXPECT_EQ(planar.at(2, 0).b, 0.0f);
-  EXPECT_EQ(planar.at(3, 0).b, 0.0f);
-  EXPECT_EQ(planar.at(1, 0).r, 2.0f);  // the rest untouched
+  scene.objects[1].tint = glm::vec3(0.5f, 0.6f, 0.7f);
+  scene.objects[1].reflectivity = 0.8f;
+  const Scene copy = withoutCurvedReflections(scene);
+  ASSERT_EQ(copy.objects.size(), 3u);
+  EXPECT_EQ(copy.objects[0].tint, glm::vec3(0.9f));
+  EXPECT_EQ(copy.objects[1].tint, glm::vec3(0.0f));
+  EXPECT_EQ(copy.objects[1].reflector, ReflectorClass::Curved);  // still in the mask
+  EXPECT_EQ(copy.objects[1].reflectivity, 0.8f);  // base shading unchanged
+  EXPECT_EQ(copy.objects[2].tint, glm::vec3(1.0f));
+  EXPECT_EQ(scene.objects[1].tint, glm::vec3(0.5f, 0.6f, 0.7f));  // the original untouched
 }
 
 TEST(StabilityTables, TextCsvJsonAndMarkdownCarryEveryRow) {
@@ -130,7 +130,7 @@ TEST(StabilityTables, TextCsvJsonAndMarkdownCarryEveryRow) {
   bad.method = "stencil";
   bad.nonFinitePixels = 2;
   bad.nonFiniteFrames = 1;
-  bad.planarPixelsOnly = true;
+  bad.curvedWithoutR = true;
   StabilityRow failed = cleanRow();
   failed.method = "traditional";
   failed.error = "out of memory, textures";
@@ -139,7 +139,7 @@ TEST(StabilityTables, TextCsvJsonAndMarkdownCarryEveryRow) {
 
   const std::string text = formatStabilityText(rows, 30.0);
   EXPECT_NE(text.find("45.00 "), std::string::npos) << text;
-  EXPECT_NE(text.find("45.00p"), std::string::npos) << text;  // planar pixels only
+  EXPECT_NE(text.find("45.00p"), std::string::npos) << text;  // against the reference without curved R
   EXPECT_NE(text.find("3 rows: 1 clean, 0 warnings, 2 failures"), std::string::npos) << text;
   // Aligned: every line of the table has the status column at the same offset.
   const std::size_t header = text.find("status");
