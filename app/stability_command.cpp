@@ -312,7 +312,10 @@ Command addStabilityCommand(CLI::App& app) {
   cmd->add_option("--depths", options->depths, "Comma-separated recursion depths")->default_str("1,2,4,8");
   cmd->add_option("--methods", options->methods,
                   "Comma-separated subset of reflection-tracing, stencil, traditional, "
-                  "view-dependent, view-independent-cube, view-independent-paraboloid; default: all");
+                  "view-dependent, view-independent-cube, view-independent-paraboloid (reflection "
+                  "tracing with that curved method), traditional-view-dependent, "
+                  "traditional-view-independent-cube, traditional-view-independent-paraboloid; "
+                  "default: all");
   cmd->add_option("--size", options->size, "Image size WxH")->default_str("128x96");
   cmd->add_option("--frames", options->frames, "Timed frames per row")->default_str("5");
   cmd->add_option("--warmup", options->warmup,

@@ -55,7 +55,7 @@ std::string padded(std::string text, std::size_t width) {
 }  // namespace
 
 bool StabilityMethod::rendersCurved() const {
-  return method == ReflectionMethod::ReflectionTracing && curved != CurvedMethod::None;
+  return method != ReflectionMethod::Stencil && curved != CurvedMethod::None;
 }
 
 const std::vector<StabilityMethod>& stabilityMethods() {
@@ -68,6 +68,11 @@ const std::vector<StabilityMethod>& stabilityMethods() {
       {"view-dependent", R::ReflectionTracing, C::ViewDependent, EnvMap::Cube},
       {"view-independent-cube", R::ReflectionTracing, C::ViewIndependent, EnvMap::Cube},
       {"view-independent-paraboloid", R::ReflectionTracing, C::ViewIndependent, EnvMap::Paraboloid},
+      // The traditional method traces curved reflectors too (the stencil method cannot).
+      {"traditional-view-dependent", R::Traditional, C::ViewDependent, EnvMap::Cube},
+      {"traditional-view-independent-cube", R::Traditional, C::ViewIndependent, EnvMap::Cube},
+      {"traditional-view-independent-paraboloid", R::Traditional, C::ViewIndependent,
+       EnvMap::Paraboloid},
   };
   return methods;
 }

@@ -17,21 +17,23 @@
 
 namespace specula::bench {
 
-// A method of the report: a planar method with, for reflection tracing, a curved method.
+// A method of the report: a planar method with a curved method (none for stencil).
 struct StabilityMethod {
   // "reflection-tracing", "stencil", "traditional", "view-dependent", "view-independent-cube",
-  // "view-independent-paraboloid" (also the spelling of `specula stability --methods`)
+  // "view-independent-paraboloid" (reflection tracing with that curved method), and
+  // "traditional-view-dependent", ... (the traditional method with it); also the spelling of
+  // `specula stability --methods`
   std::string name;
   ReflectionMethod method = ReflectionMethod::ReflectionTracing;
   CurvedMethod curved = CurvedMethod::None;
   EnvMap envMap = EnvMap::Cube;
-  // Whether the method gives curved reflectors their reflection (R): the baselines and
-  // reflection tracing with curved none do not, so they are compared with the reference of
+  // Whether the method gives curved reflectors their reflection (R): stencil and the methods
+  // with curved none do not, so they are compared with the reference of
   // withoutCurvedReflections().
   bool rendersCurved() const;
 };
 
-// Every method, in the table's order (the six above).
+// Every method, in the table's order (the nine above).
 const std::vector<StabilityMethod>& stabilityMethods();
 
 // The scene as the methods without a curved path render it: a copy whose curved reflectors

@@ -98,13 +98,16 @@ TEST(StabilityVerdict, LowPsnrAndMemoryOffThePlanAreWarnings) {
 
 TEST(StabilityMethods, EveryMethodOnceAndWhichRenderCurved) {
   const auto& methods = stabilityMethods();
-  ASSERT_EQ(methods.size(), 6u);
+  ASSERT_EQ(methods.size(), 9u);
   int curved = 0;
   for (const StabilityMethod& m : methods) curved += m.rendersCurved();
-  EXPECT_EQ(curved, 3);  // view-dependent and the two view-independent maps
+  EXPECT_EQ(curved, 6);  // view-dependent and the two view-independent maps, twice
   EXPECT_EQ(methods[4].name, "view-independent-cube");
   EXPECT_EQ(methods[5].envMap, EnvMap::Paraboloid);
   EXPECT_FALSE(methods[1].rendersCurved());  // stencil
+  EXPECT_FALSE(methods[2].rendersCurved());  // traditional with curved none
+  EXPECT_EQ(methods[8].method, ReflectionMethod::Traditional);
+  EXPECT_TRUE(methods[8].rendersCurved());
 }
 
 TEST(StabilityScene, WithoutCurvedReflectionsZeroesOnlyCurvedTints) {
