@@ -286,7 +286,9 @@ int runStability(const StabilityOptions& options) {
   bar.finish();
 
   std::printf("%s\n\n%s", note.c_str(), formatStabilityText(rows, options.psnrFloor).c_str());
-  const std::string md = "# specula stability\n\n" + note + "\n\n## By scene and method\n\n" +
+  const std::string md = "# specula stability\n\n" + note + "\n\n## By scene\n\n" +
+                         formatStabilitySceneMarkdown(rows, options.psnrFloor) +
+                         "\n## By scene and method\n\n" +
                          formatStabilitySummaryMarkdown(rows, options.psnrFloor) +
                          "\n## Every row\n\n" + formatStabilityMarkdown(rows, options.psnrFloor);
   for (const auto& [path, text] :
@@ -309,6 +311,8 @@ Command addStabilityCommand(CLI::App& app) {
       "Render the stiff and extreme scenes with every method and depth; report NaN/Inf pixels, "
       "GL errors, PSNR against the reference, memory against the plan and frame time");
   cmd->add_option("scenes", options->scenes, "glTF scenes; default: assets/scenes/stiff_*.gltf");
+  cmd->footer("Exit 1 when a row has NaN/Inf pixels, a GL error or a failed frame (the tables are "
+              "still written); memory off the plan and PSNR under --psnr-floor are warnings.");
   cmd->add_option("--depths", options->depths, "Comma-separated recursion depths")->default_str("1,2,4,8");
   cmd->add_option("--methods", options->methods,
                   "Comma-separated subset of reflection-tracing, stencil, traditional, "
