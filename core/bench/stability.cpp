@@ -288,4 +288,62 @@ std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows
   return out;
 }
 
+std::string formatStabilitySceneMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor) {
+  struct Range {
+    double lo = 0.0, hi = 0.0;
+    bool any = false;
+    void add(double v) {
+      lo = any ? std::min(lo, v) : v;
+      hi = any ? std::max(hi, v) : v;
+      any = true;
+    }
+    std::string text() const {
+      if (!any) return "n/a";
+      return lo == hi ? format("%.2f", lo) : format("%.2f", lo) + " - " + format("%.2f", hi);
+    }
+  };
+  struct Group {
+    std::string scene;
+    int rows = 0;
+    long long nonFinite = 0;
+    unsigned long long glErrors = 0;
+    Range withoutCurved, withCurved;
+    bool memoryAsPlanned = true;
+    double slowest = 0.0;
+    int counts[3] = {0, 0, 0};
+  };
+  std::vector<Group> groups;
+  for (const StabilityRow& r : rows) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.scene == r.scene; });
+    if (it == groups.end()) {
+      groups.push_back({});
+      it = groups.end() - 1;
+      it->scene = r.scene;
+    }
+    const RowVerdict v = judgeRow(r, psnrFloor);
+    ++it->rows;
+    ++it->counts[static_cast<int>(v.status)];
+    it->nonFinite += r.nonFinitePixels;
+    it->glErrors += r.glErrors;
+    if (r.psnr) (r.curvedWithoutR ? it->withoutCurved : it->withCurved).add(*r.psnr);
+    for (const std::string& reason : v.reasons)
+      if (reason.rfind("maps ", 0) == 0 || reason.rfind("env maps ", 0) == 0 ||
+          reason.rfind("gloss ", 0) == 0)
+        it->memoryAsPlanned = false;
+    it->slowest = std::max(it->slowest, r.medianMs);
+  }
+  std::string out =
+      "| scene | rows | NaN/Inf px | GL errors | PSNR dB, curved R = 0 (p) | PSNR dB, the others | "
+      "memory as planned | slowest frame ms | clean / warning / FAIL |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const Group& g : groups) {
+    out += "| " + g.scene + " | " + std::to_string(g.rows) + " | " + std::to_string(g.nonFinite) +
+           " | " + std::to_string(g.glErrors) + " | " + g.withoutCurved.text() + " | " +
+           g.withCurved.text() + " | " + (g.memoryAsPlanned ? "yes" : "no") + " | " +
+           format("%.1f", g.slowest) + " | " + std::to_string(g.counts[0]) + " / " +
+           std::to_string(g.counts[1]) + " / " + std::to_string(g.counts[2]) + " |\n";
+  }
+  return out;
+}
+
 }  // namespace specula::bench

@@ -103,5 +103,9 @@ std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, doubl
 // pixels and GL errors summed over the depths, PSNR and frame time per depth ("a / b / ..."),
 // whether memory matched the plan at every depth, the worst status and the distinct reasons.
 std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
+// Folded further to one line per scene: rows, NaN/Inf pixels and GL errors summed, the PSNR
+// range of the methods without curved R ("p" rows) and of those with it, whether memory matched
+// the plan everywhere, the slowest median frame, and clean/warning/failed row counts.
+std::string formatStabilitySceneMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
 
 }  // namespace specula::bench

@@ -193,6 +193,29 @@ TEST(StabilityTables, SummaryFoldsTheDepthsOfASceneAndMethod) {
       << md;
 }
 
+TEST(StabilityTables, SceneTableFoldsEveryMethodAndDepth) {
+  StabilityRow planar = cleanRow();
+  planar.curvedWithoutR = true;
+  planar.psnr = 60.0;
+  StabilityRow curved1 = cleanRow();
+  curved1.psnr = 20.0;
+  curved1.medianMs = 4.0;
+  StabilityRow curved2 = cleanRow();
+  curved2.psnr = 25.5;
+  curved2.glErrors = 2;
+  StabilityRow other = cleanRow();
+  other.scene = "stiff_grazing";
+  other.psnr.reset();
+  const std::string md = formatStabilitySceneMarkdown({planar, curved1, other, curved2}, 30.0);
+  EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4) << md;
+  EXPECT_NE(md.find("| stiff_corridor | 3 | 0 | 2 | 60.00 | 20.00 - 25.50 | yes | 4.0 | 1 / 1 / 1 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| stiff_grazing | 1 | 0 | 0 | n/a | n/a | yes | 1.5 | 1 / 0 / 0 |"),
+            std::string::npos)
+      << md;
+}
+
 TEST(StabilityNonFinite, CountsNanAndInfPixelsOnce) {
   Image image(4, 3, glm::vec4(0.5f));
   EXPECT_EQ(countNonFinitePixels(image), 0);
