@@ -28,6 +28,32 @@ void boundingSphere(const Scene& scene, const Object& o, glm::vec3& centre, floa
   radius = 0.5f * glm::length(mesh.boundsMax - mesh.boundsMin) * scale;
 }
 
+// Whether the reflector encloses its map's centre like the inside of a mirror sphere: the
+// centre lies in front of (on the normal side of) at least 90% of its triangles by area. Such a
+// concave reflector sees itself from the centre, so its own map must show it (with the
+// previous generation's map on it); a convex one cannot see itself and stays hidden, as in the
+// paper. Reflectors that see only parts of themselves (a torus from its hole, a bent sheet)
+// stay hidden too: from the centre their self-reflections land at the wrong parallax, which
+// measured worse than leaving them out (README.md, "Stability").
+bool enclosesCentre(const Scene& scene, const Object& o, const glm::vec3& centre) {
+  const Mesh& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)];
+  const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.world)));
+  double front = 0.0, total = 0.0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    glm::vec3 p[3], n(0.0f);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t i = mesh.indices[t + static_cast<std::size_t>(k)];
+      p[k] = glm::vec3(o.world * glm::vec4(mesh.positions[i], 1.0f));
+      if (i < mesh.normals.size()) n += normalMatrix * mesh.normals[i];
+    }
+    const double area = 0.5 * static_cast<double>(glm::length(glm::cross(p[1] - p[0], p[2] - p[0])));
+    if (!(area > 0.0) || !std::isfinite(area)) continue;  // degenerate triangles say nothing
+    total += area;
+    if (glm::dot(n, centre - (p[0] + p[1] + p[2]) / 3.0f) > 0.0f) front += area;
+  }
+  return total > 0.0 && front >= 0.9 * total;
+}
+
 // The pixels of view `v` of a paraboloid half that the sphere can cover: its image in the
 // half within the view's scissor; empty when it lies wholly in the clipped cone around the
 // back axis or (mirror views) behind the mirror.
@@ -216,7 +242,8 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
   glm::vec3 centre;
   float radius = 0.0f;
   boundingSphere(scene, reflector, centre, radius);
-  // Inside the bounding sphere only the reflector itself could be seen (hidden anyway).
+  // Inside the bounding sphere only the reflector itself could be seen (hidden, or around the
+  // centre when it encloses it).
   const float znear = std::max(0.01f * radius, 1e-30f);
   const bool paraboloid = mMap == EnvMap::Paraboloid;
   TreeSettings tree;
@@ -243,9 +270,12 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
     }
     if (settings.culling) cullOutsideHalf(scene, faceTree, settings.envSize, projection.cosWidest);
   }
-  // The reflector is hidden in its own map (its mirror views may see it again, deeper).
-  std::vector<int>& plain = faceTree.views[0].plain;
-  plain.erase(std::remove(plain.begin(), plain.end(), e.object), plain.end());
+  // The reflector is hidden in its own map (its mirror views may see it again, deeper), unless
+  // it encloses the map's centre (enclosesCentre).
+  if (!e.enclosing) {
+    std::vector<int>& plain = faceTree.views[0].plain;
+    plain.erase(std::remove(plain.begin(), plain.end(), e.object), plain.end());
+  }
   Status status = mFaceTracer.prepare(faceTree.planarReflectors.empty() ? 0 : tree.maxDepth,
                                       settings.envSize, settings.envSize);
   if (!status) return status;
@@ -351,6 +381,7 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
   for (Entry& e : mEntries) {
     const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
     boundingSphere(scene, reflector, e.env.centre, e.env.radius);
+    e.enclosing = enclosesCentre(scene, reflector, e.env.centre);
     e.env.correction = settings.correction;
     e.env.lod = 0.0f;
     if (mMipmapped) {

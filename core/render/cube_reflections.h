@@ -96,6 +96,7 @@ class CubeReflections {
     int source = -1;    // the complete map when the current generation began (faces see it)
     int nextFace = 0;   // faces of the current generation done
     EnvLookup env;      // centre, radius and correction of its lookups
+    bool enclosing = false;  // the reflector encloses the map's centre: drawn in its own map
   };
   // Renders face `face` of `e` into its building map, from the `previous` maps.
   Status renderFace(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,

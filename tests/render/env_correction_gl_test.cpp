@@ -298,8 +298,9 @@ TEST_F(EnvCorrectionGlTest, NoNanWithRaysInwardsGrazingOrStartingBehindTheStored
 
 // The camera inside the inward mirror sphere: the mirror rays point inwards, many pass near
 // the map's centre. The lookup stays finite and sees the props' reflections at least as well
-// as the plain one. (Both stay near 5 dB: the sphere is hidden in its own map, so its
-// reflections of itself, which the reference traces, are the background here.)
+// as the plain one. The sphere encloses its map's centre, so its own map shows it (with the
+// previous generation's map on it): hidden there, as convex reflectors are, its reflections
+// of itself were the background and the plain lookup stayed near 5 dB.
 TEST_F(EnvCorrectionGlTest, InsideASphereTheDistanceLookupIsFiniteAndNoWorse) {
   const Scene scene = loadAsset("stiff_inside_sphere");
   auto renderer = SceneRenderer::create(scene);
@@ -312,6 +313,7 @@ TEST_F(EnvCorrectionGlTest, InsideASphereTheDistanceLookupIsFiniteAndNoWorse) {
   const double pOff = test::reflectivePsnr(off, ref, "inside_sphere_off", 0.0);
   const double pDistance = test::reflectivePsnr(distance, ref, "inside_sphere_distance", 0.0);
   EXPECT_GE(pDistance, pOff);
+  EXPECT_GT(pOff, 12.0);
 }
 
 }  // namespace
