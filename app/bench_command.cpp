@@ -2,18 +2,11 @@
 // headless frames (CPU wall time and GPU timestamps per frame), the reflection statistics, and
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
 // under the output folder (core/bench/reference_cache.h). Writes bench.csv, bench.json,
-// bench.md and one error-against-time chart per scene (core/bench/chart.h).
+// bench.md and one error-against-time chart per scene (core/bench/chart.h). The loop over
+// frames is core/bench/measure.h, shared with `specula stability`.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <memory>
-#include <set>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -26,7 +19,6 @@
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
-#include "core/reference/reference_tracer.h"
 #include "core/render/scene_renderer.h"
 
 namespace specula::app {
