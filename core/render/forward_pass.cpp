@@ -236,9 +236,11 @@ uniform bool uUnlit;
 uniform bool uDoubleSided;
 // R: 0 = none (R = 0); 1 = texelFetch of the map at this fragment's pixel (the map shares the
 // target's pixel grid: texel for pixel); 2 = bilinear lookup at the pixel centre, normalised by
-// uReflectionTexel = 1 / target size (a map smaller than the target).
+// uv = gl_FragCoord.xy * uReflectionTexel + uReflectionOffset (a map smaller than the target,
+// or an area-scaled reflection's part of its map).
 uniform int uReflection;
 uniform vec2 uReflectionTexel;
+uniform vec2 uReflectionOffset;
 layout(binding = 2) uniform sampler2D uReflectionMap;
 // 3 = the curved reflector's cube map in the mirror direction (core/SHADING.md: curved
 // reflectors mirror about the shading normal).
@@ -453,7 +455,8 @@ vec3 reflectedRadiance(vec3 x, vec3 n) {
   if (uReflection == 3 || uReflection == 4)
     return envFetchLod(envDirection(x, reflect(normalize(x - uEye), n)), uEnvLod).rgb;
   if (uReflection == 1) return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
-  if (uReflection == 2) return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel).rgb;
+  if (uReflection == 2)
+    return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel + uReflectionOffset).rgb;
   return vec3(0.0);
 }
 
@@ -525,6 +528,7 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.tint = p.uniformLocation("uTint");
   loc.reflection = p.uniformLocation("uReflection");
   loc.reflectionTexel = p.uniformLocation("uReflectionTexel");
+  loc.reflectionOffset = p.uniformLocation("uReflectionOffset");
   loc.sphereViewProj = p.uniformLocation("uSphereViewProj");
   loc.envCorrection = p.uniformLocation("uEnvCorrection");
   loc.envCentre = p.uniformLocation("uEnvCentre");
@@ -721,8 +725,11 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   } else if (reflection.map != nullptr && reflection.lookup != ReflectionLookup::None) {
     lookup = reflection.lookup == ReflectionLookup::TexelFetch ? 1 : 2;
     gl::bindTexture(kReflectionUnit, *reflection.map);
-    p.set(mLoc.reflectionTexel, glm::vec2(1.0f / static_cast<float>(std::max(1, reflection.targetSize.x)),
-                                          1.0f / static_cast<float>(std::max(1, reflection.targetSize.y))));
+    p.set(mLoc.reflectionTexel,
+          reflection.mapScale /
+              glm::vec2(static_cast<float>(std::max(1, reflection.targetSize.x)),
+                        static_cast<float>(std::max(1, reflection.targetSize.y))));
+    p.set(mLoc.reflectionOffset, reflection.mapOffset);
   }
   p.set(mLoc.reflection, lookup);
 

@@ -68,7 +68,12 @@ struct ReflectionInput {
   const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted (also the
                                      // Paraboloid lookup's map)
   const gl::CubeTexture* cube = nullptr;  // CubeMap lookups (instead of `map`)
-  glm::ivec2 targetSize{1, 1};       // pixels of the bound target (Scaled lookups)
+  glm::ivec2 targetSize{1, 1};       // pixels of the bound target's grid (Scaled lookups)
+  // Scaled lookups: uv = fragment position * mapScale / targetSize + mapOffset (area-scaled
+  // maps: the reflection's grid against the map and where its part sits; frame_context.h
+  // mapInput). 1 and 0: the map spans the target.
+  glm::vec2 mapScale{1.0f};
+  glm::vec2 mapOffset{0.0f};
   // SphereMap lookups: the sphere-map view's projection * view; a direction d (w = 0) lands
   // at its clip position, directions outside the map clamp to its border.
   glm::mat4 sphereViewProj{1.0f};
@@ -132,7 +137,7 @@ class ForwardPass {
     int baseColorFactor, hasBaseColorTexture, baseColorTexCoord, baseColorUvTransform;
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
-    int reflection, reflectionTexel, sphereViewProj;
+    int reflection, reflectionTexel, reflectionOffset, sphereViewProj;
     int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
     int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
   };

@@ -3,6 +3,7 @@
 // Depends on core/render only; includes no GL header.
 #pragma once
 
+#include <algorithm>
 #include <glm/glm.hpp>
 #include <utility>
 #include <vector>
@@ -67,21 +68,37 @@ inline void drawPlainObjects(FrameContext& ctx, int node) {
 }
 
 // How a view draws tree node `child`'s reflector with the map its view was rendered into
-// (mapWidth x mapHeight): texel for pixel when the map shares the target's grid, scaled when it
-// is smaller, by direction for a curved reflector's sphere map.
+// (mapWidth x mapHeight texels), into a target whose grid is the parent view's
+// (targetWidth x targetHeight = TreeView::gridWidth x gridHeight): texel for pixel when the
+// child's grid is the target's and both sit at the origin, else a bilinear lookup through the
+// child's grid and map offset (area-scaled maps), or by direction for a curved reflector's
+// sphere map.
 inline ReflectionInput mapInput(const ReflectionTree& tree, int child, const gl::Texture& map,
                                 int mapWidth, int mapHeight, int targetWidth, int targetHeight) {
   ReflectionInput input;
   input.map = &map;
   input.targetSize = glm::ivec2(targetWidth, targetHeight);
-  if (tree.nodes[static_cast<std::size_t>(child)].curved) {
+  const ReflectionNode& node = tree.nodes[static_cast<std::size_t>(child)];
+  if (node.curved) {
     const TreeView& view = tree.viewOf(child);
     input.lookup = ReflectionLookup::SphereMap;
     input.sphereViewProj = view.pass.projection * view.pass.viewMatrix;
-  } else {
-    const bool samePixels = mapWidth == targetWidth && mapHeight == targetHeight;
-    input.lookup = samePixels ? ReflectionLookup::TexelFetch : ReflectionLookup::Scaled;
+    return input;
   }
+  // Window position w of the target -> the parent's grid (w + parent offset) -> the child's
+  // grid (times childGrid / parentGrid) -> the map's texels (minus the child's offset).
+  const TreeView& c = tree.viewOf(child);
+  const TreeView& parent = tree.viewOf(node.parent);
+  const glm::vec2 mapSize(static_cast<float>(mapWidth), static_cast<float>(mapHeight));
+  const glm::vec2 ratio(static_cast<float>(c.gridWidth) / static_cast<float>(targetWidth),
+                        static_cast<float>(c.gridHeight) / static_cast<float>(targetHeight));
+  input.mapScale = glm::vec2(static_cast<float>(c.gridWidth), static_cast<float>(c.gridHeight)) /
+                   mapSize;
+  input.mapOffset = (glm::vec2(parent.mapOffset) * ratio - glm::vec2(c.mapOffset)) / mapSize;
+  const bool samePixels = c.gridWidth == targetWidth && c.gridHeight == targetHeight &&
+                          c.gridWidth == mapWidth && c.gridHeight == mapHeight &&
+                          c.mapOffset == glm::ivec2(0) && parent.mapOffset == glm::ivec2(0);
+  input.lookup = samePixels ? ReflectionLookup::TexelFetch : ReflectionLookup::Scaled;
   return input;
 }
 

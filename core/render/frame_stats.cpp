@@ -134,6 +134,8 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
     n.status = node.status;
     n.reason = node.reason;
     n.bounds = node.bounds;
+    n.contribution = node.contribution();
+    n.scaleStep = node.scaleStep;
     if (node.view >= 0) {
       const TreeView& view = tree.views[static_cast<std::size_t>(node.view)];
       // The traditional method renders whole textures, whatever the scissor.
@@ -289,6 +291,8 @@ std::string formatStatsJson(const FrameStats& stats) {
     node["parent"] = n.parent;
     node["status"] = n.status == NodeStatus::Rendered ? "rendered" : "culled";
     node["reason"] = n.status == NodeStatus::Rendered ? "" : toString(n.reason);
+    node["contribution"] = n.contribution;
+    node["scaleStep"] = n.scaleStep;
     node["bounds"] = {n.bounds.x0, n.bounds.y0, n.bounds.x1, n.bounds.y1};
     node["texels"] = n.texels;
     node["oblique"] = n.oblique;

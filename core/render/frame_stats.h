@@ -31,6 +31,9 @@ struct NodeStats {
   // GPU milliseconds of the node and its subtree (map clear, view, the reflector drawn with
   // it). The root: the whole frame.
   double gpuMs = 0.0;
+  // The contribution cut-off's measure and the area-scale step (reflection_tree.h).
+  float contribution = 0.0f;
+  int scaleStep = -1;
 };
 
 struct FrameStats {

@@ -12,6 +12,20 @@ namespace {
 
 void setScissor(const PixelRect& r) { gl::setScissor(r.x0, r.y0, r.width(), r.height()); }
 
+// The view's scissor in its target's texels (an area-scaled view's part sits at the map's
+// origin: TreeView::mapOffset).
+PixelRect scissorInTarget(const TreeView& view) {
+  const PixelRect& r = view.scissor;
+  return PixelRect{r.x0 - view.mapOffset.x, r.y0 - view.mapOffset.y, r.x1 - view.mapOffset.x,
+                   r.y1 - view.mapOffset.y};
+}
+
+// The view's grid and scissor on the bound target.
+void setViewAndScissor(const TreeView& view) {
+  gl::setViewport(-view.mapOffset.x, -view.mapOffset.y, view.gridWidth, view.gridHeight);
+  setScissor(scissorInTarget(view));
+}
+
 // Clears colour and depth inside `rect` only: the rest of the map is never read.
 void clearInside(RenderTarget& target, const PixelRect& rect, const glm::vec4& color) {
   target.bind();
@@ -59,7 +73,8 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
   const TreeView& view = ctx.tree.viewOf(nodeIndex);
   PassState state;
   state.scissor = true;  // only what the parent's reflector can show
-  setScissor(view.scissor);
+  // The view's grid: the whole target, or an area-scaled grid placed by its offset.
+  setViewAndScissor(view);
   ctx.forward.begin(ctx.gpu, ctx.scene, view.pass, state);
   drawPlainObjects(ctx, nodeIndex);
 
@@ -71,17 +86,18 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
     const int start = ctx.timeline.mark();
     // The mirrored view into this level's map; the deeper levels use the deeper maps, so the
     // target's colour and depth stay intact meanwhile.
-    clearInside(map, ctx.tree.viewOf(childIndex).scissor, ctx.background);
+    clearInside(map, scissorInTarget(ctx.tree.viewOf(childIndex)), ctx.background);
     drawView(ctx, childIndex, map);
     filterGlossy(ctx, childIndex, map.color(), map.depth());
     // Then the reflector itself, reading its reflection texel for pixel (or scaled when the
-    // maps are smaller than the screen), or by direction from a curved reflector's sphere map.
+    // maps or the child's part of its map are smaller than this view's grid), or by direction
+    // from a curved reflector's sphere map.
     target.bind();
-    setScissor(view.scissor);
+    setViewAndScissor(view);
     ctx.forward.begin(ctx.gpu, ctx.scene, view.pass, state);
     const ReflectionInput input =
-        mapInput(ctx.tree, childIndex, map.color(), map.width(), map.height(), target.width(),
-                 target.height());
+        mapInput(ctx.tree, childIndex, map.color(), map.width(), map.height(), view.gridWidth,
+                 view.gridHeight);
     ctx.forward.drawObject(ctx.gpu, ctx.scene, static_cast<std::size_t>(child.reflector), input);
     ctx.nodeMarks[static_cast<std::size_t>(childIndex)] = {start, ctx.timeline.mark()};
   }

@@ -22,6 +22,7 @@ const char* toString(CullReason reason) {
     case CullReason::OutsideFrustum: return "outside frustum";
     case CullReason::DepthLimit: return "depth limit";
     case CullReason::Budget: return "budget";
+    case CullReason::Contribution: return "below cut-off";
   }
   return "unknown";
 }
@@ -39,6 +40,33 @@ int ReflectionTree::renderedReflections() const {
   int count = 0;
   for (const ReflectionNode& n : nodes) count += n.status == NodeStatus::Rendered && n.level > 0;
   return count;
+}
+
+NodePath ReflectionTree::pathOf(int node) const {
+  NodePath path;
+  for (int n = node; n > 0; n = nodes[static_cast<std::size_t>(n)].parent)
+    path.push_back(nodes[static_cast<std::size_t>(n)].reflector);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+ScaleHistory scaleHistoryOf(const ReflectionTree& tree) {
+  ScaleHistory history;
+  for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
+    if (tree.nodes[i].status == NodeStatus::Rendered)
+      history[tree.pathOf(static_cast<int>(i))] = tree.nodes[i].scaleStep;
+  }
+  return history;
+}
+
+double scaleOfStep(int step) {
+  return std::exp2(-static_cast<double>(std::clamp(step, 0, kMaxScaleStep)) / kScaleStepsPerOctave);
+}
+
+int chooseScaleStep(int finest, int previous) {
+  if (finest < 0) return -1;
+  if (previous >= finest && previous <= finest + 1) return previous;
+  return finest;
 }
 
 long long fullTreeReflections(long long planar, int depth) {
@@ -139,27 +167,59 @@ bool facesView(const TreeView& view, const glm::vec3& n, float d) {
 }
 
 // The reflector's visible part in `view`: its triangles clipped to the frustum, in pixels of a
-// gridWidth x gridHeight grid, within the view's scissor. Empty when nothing is left.
+// gridWidth x gridHeight grid: the bounds within the view's scissor (empty when nothing is
+// left) and the clipped polygons' projected area (their sum: an upper bound of their union),
+// at most the bounds' area.
 // In a mirrored view the mirror plane is moved forward by a margin far above float rounding
 // at the reflector's coordinates (`sphere`), so that a reflector merely touching the mirror
 // (sharing an edge, or coplanar) clips to nothing rather than to a sliver of rounding error.
-PixelRect clippedBounds(const std::vector<glm::vec3>& triangles, const Sphere& sphere,
-                        const TreeView& view, int gridWidth, int gridHeight) {
+struct ClippedShape {
+  PixelRect bounds;
+  double area = 0.0;
+};
+
+ClippedShape clippedShape(const std::vector<glm::vec3>& triangles, const Sphere& sphere,
+                          const TreeView& view, int gridWidth, int gridHeight) {
   std::vector<glm::vec4> planes = view.frustum;
   if (view.mirror) {
     glm::vec4 plane = view.mirrorPlane;
     plane.w -= 1e-5f * (glm::length(sphere.centre) + sphere.radius);
     planes.push_back(plane);
   }
+  const glm::mat4 viewProj = view.pass.projection * view.pass.viewMatrix;
   std::vector<glm::vec3> points;
+  double area = 0.0;
+  bool areaKnown = true;
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
     std::vector<glm::vec3> clipped =
         clipPolygon({triangles[t], triangles[t + 1], triangles[t + 2]}, planes);
+    // Shoelace formula over the projected polygon, in grid pixels.
+    double twice = 0.0;
+    glm::dvec2 previous(0.0);
+    for (std::size_t k = 0; k <= clipped.size() && !clipped.empty(); ++k) {
+      const glm::vec4 c = viewProj * glm::vec4(clipped[k % clipped.size()], 1.0f);
+      if (!(c.w > 1e-30f)) areaKnown = false;  // on the eye plane: bounded by the rectangle
+      const glm::dvec2 p((c.x / c.w * 0.5 + 0.5) * gridWidth, (c.y / c.w * 0.5 + 0.5) * gridHeight);
+      if (k > 0) twice += previous.x * p.y - p.x * previous.y;
+      previous = p;
+    }
+    area += 0.5 * std::abs(twice);
     points.insert(points.end(), clipped.begin(), clipped.end());
   }
   if (points.empty()) return {};
-  const glm::mat4 viewProj = view.pass.projection * view.pass.viewMatrix;
-  return screenBounds(points, viewProj, gridWidth, gridHeight).intersect(view.scissor);
+  ClippedShape shape;
+  shape.bounds = screenBounds(points, viewProj, gridWidth, gridHeight).intersect(view.scissor);
+  const double rectArea = static_cast<double>(shape.bounds.area());
+  shape.area = areaKnown && std::isfinite(area) ? std::min(area, rectArea) : rectArea;
+  return shape;
+}
+
+// r * max(tint) * max(base colour factor): the most of R the reflector's shading passes on
+// (r * tint * A, core/SHADING.md "Radiance"; A's texture and vertex colours are at most 1).
+float reflectanceOf(const Scene& scene, const Object& o) {
+  const glm::vec4 base = scene.materialOf(scene.meshes[static_cast<std::size_t>(o.mesh)]).baseColorFactor;
+  return o.reflectivity * std::max({o.tint.r, o.tint.g, o.tint.b, 0.0f}) *
+         std::max({base.r, base.g, base.b, 0.0f});
 }
 
 }  // namespace
@@ -269,6 +329,85 @@ TreeView sphereMapView(const glm::vec3& centre, float radius, const glm::vec3& e
 // ---------------------------------------------------------------------------------------------
 // The tree
 
+namespace {
+
+// ReflectionNode::reflectance, screenArea and screenRect of `child` (see reflection_tree.h),
+// seen in `parent`'s view whose grid is gridWidth x gridHeight. A sphere map's grid is not the
+// screen's: what is seen in it is bounded by the curved reflector's own screen area.
+void measureContribution(const ReflectionNode& parent, const TreeView& parentView,
+                         const ClippedShape& shape, float reflectance, int gridWidth,
+                         int gridHeight, const TreeSettings& settings, ReflectionNode& child) {
+  child.reflectance = parent.reflectance * reflectance;
+  if (shape.bounds.empty()) return;
+  if (parentView.sphereMap) {
+    child.screenRect = parent.screenRect;
+    child.screenArea = parent.screenArea;
+    return;
+  }
+  child.screenRect = convertRect(shape.bounds, gridWidth, gridHeight, settings.width,
+                                 settings.height)
+                         .intersect(parent.screenRect);
+  const double toScreen = static_cast<double>(settings.width) * settings.height /
+                          (static_cast<double>(gridWidth) * gridHeight);
+  child.screenArea = static_cast<float>(
+      std::min({shape.area * toScreen, static_cast<double>(child.screenRect.area()),
+                static_cast<double>(parent.screenArea)}));
+}
+
+// The grid of area-scale step `step` (a fraction of the screen) and `bounds` (in a grid of
+// gridWidth x gridHeight) converted to it: the scissor it would need.
+PixelRect scissorAtStep(const PixelRect& bounds, int gridWidth, int gridHeight, int step,
+                        const TreeSettings& settings, int& stepWidth, int& stepHeight) {
+  const double scale = scaleOfStep(step);
+  stepWidth = std::max(1, static_cast<int>(std::lround(scale * settings.width)));
+  stepHeight = std::max(1, static_cast<int>(std::lround(scale * settings.height)));
+  return convertRect(bounds, gridWidth, gridHeight, stepWidth, stepHeight);
+}
+
+bool fitsInMap(const PixelRect& scissor, const TreeSettings& settings) {
+  return scissor.width() <= settings.mapWidth && scissor.height() <= settings.mapHeight;
+}
+
+// Area-scaled maps: the step of planar node `child` (reflector j, seen in node `parent`'s view
+// whose grid is gridWidth x gridHeight): the finest step finer than the map's own grid whose
+// scissor fits in the map, with the previous frame's step kept as chooseScaleStep says.
+// Glossy reflectors keep the map's grid: their blur widths are in map texels.
+int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
+                 const ReflectionNode& child, int gridWidth, int gridHeight,
+                 const TreeSettings& settings) {
+  if (!settings.areaScaling || !settings.culling || o.roughness > 0.0f) return -1;
+  // The map's own scale against the screen's: only finer steps are worth a different grid.
+  const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
+                              static_cast<double>(settings.mapHeight) / settings.height);
+  int finest = -1;
+  for (int step = 0; step <= kMaxScaleStep && scaleOfStep(step) > own * 1.0001; ++step) {
+    int w = 0, h = 0;
+    if (fitsInMap(scissorAtStep(child.bounds, gridWidth, gridHeight, step, settings, w, h),
+                  settings)) {
+      finest = step;
+      break;
+    }
+  }
+  int previous = -1;
+  if (settings.scaleHistory != nullptr) {
+    NodePath path = tree.pathOf(parent);
+    path.push_back(j);
+    const auto found = settings.scaleHistory->find(path);
+    if (found != settings.scaleHistory->end()) previous = found->second;
+  }
+  int chosen = chooseScaleStep(finest, previous);
+  if (chosen >= 0 && chosen != finest) {  // the kept step must still be finer and fit
+    int w = 0, h = 0;
+    if (!(scaleOfStep(chosen) > own * 1.0001) ||
+        !fitsInMap(scissorAtStep(child.bounds, gridWidth, gridHeight, chosen, settings, w, h),
+                   settings))
+      chosen = finest;
+  }
+  return chosen;
+}
+
+}  // namespace
+
 ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                    const TreeSettings& settings) {
   ReflectionTree tree;
@@ -305,6 +444,8 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
   root.aspect = aspect;
   root.perspective = view.camera.perspective;
   root.forward = glm::normalize(glm::vec3(glm::inverse(view.viewMatrix) * glm::vec4(0, 0, -1, 0)));
+  root.gridWidth = settings.width;
+  root.gridHeight = settings.height;
   root.scissor = PixelRect{0, 0, settings.width, settings.height};
   const bool finiteFar = !view.camera.perspective || view.camera.zfar > view.camera.znear;
   root.frustum = frustumPlanes(root.pass.projection * root.pass.viewMatrix, glm::vec2(-1.0f),
@@ -313,6 +454,8 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
   ReflectionNode rootNode;
   rootNode.bounds = PixelRect{0, 0, settings.width, settings.height};
   rootNode.view = 0;
+  rootNode.screenRect = rootNode.bounds;
+  rootNode.screenArea = static_cast<float>(rootNode.bounds.area());
   tree.nodes.push_back(rootNode);
 
   int traced = 0;
@@ -323,8 +466,8 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
     const int level = tree.nodes[static_cast<std::size_t>(index)].level;
     const int self = tree.nodes[static_cast<std::size_t>(index)].reflector;
     const int viewIndex = tree.nodes[static_cast<std::size_t>(index)].view;
-    const int gridWidth = level == 0 ? settings.width : settings.mapWidth;
-    const int gridHeight = level == 0 ? settings.height : settings.mapHeight;
+    const int gridWidth = tree.views[static_cast<std::size_t>(viewIndex)].gridWidth;
+    const int gridHeight = tree.views[static_cast<std::size_t>(viewIndex)].gridHeight;
     std::vector<int> tracedHere;
 
     for (int j : reflectors) {
@@ -344,14 +487,24 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
       } else if (!curved && !facesView(parentView, o.planeNormal, o.planeDistance)) {
         child.reason = CullReason::BackFacing;
       } else {
-        child.bounds = settings.culling ? clippedBounds(triangles[static_cast<std::size_t>(j)],
-                                                        spheres[static_cast<std::size_t>(j)],
-                                                        parentView, gridWidth, gridHeight)
-                                        : PixelRect{0, 0, gridWidth, gridHeight};
+        ClippedShape shape;
+        if (settings.culling) {
+          shape = clippedShape(triangles[static_cast<std::size_t>(j)],
+                               spheres[static_cast<std::size_t>(j)], parentView, gridWidth,
+                               gridHeight);
+        } else {
+          shape.bounds = PixelRect{0, 0, gridWidth, gridHeight};
+          shape.area = static_cast<double>(shape.bounds.area());
+        }
+        child.bounds = shape.bounds;
+        measureContribution(tree.nodes[static_cast<std::size_t>(index)], parentView, shape,
+                            reflectanceOf(scene, o), gridWidth, gridHeight, settings, child);
         if (child.bounds.empty()) {
           child.reason = CullReason::OutsideFrustum;
         } else if (level >= settings.maxDepth) {
           child.reason = CullReason::DepthLimit;
+        } else if (settings.cutoff > 0.0f && child.contribution() < settings.cutoff) {
+          child.reason = CullReason::Contribution;
         } else if (traced >= settings.maxReflections) {
           child.reason = CullReason::Budget;
         } else if (curved) {
@@ -362,6 +515,8 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                        settings.sphereFov,
                                        static_cast<float>(settings.mapWidth) /
                                            static_cast<float>(settings.mapHeight));
+          map.gridWidth = settings.mapWidth;
+          map.gridHeight = settings.mapHeight;
           map.scissor = PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
           map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
                                       glm::vec2(1.0f), false);
@@ -372,12 +527,22 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
           tracedHere.push_back(j);
         } else {
           TreeView mirrored = mirrorView(parentView, o.planeNormal, o.planeDistance, lo, hi);
-          mirrored.scissor = settings.culling
-                                 ? convertRect(child.bounds, gridWidth, gridHeight,
-                                               settings.mapWidth, settings.mapHeight)
-                                 : PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
+          child.scaleStep = scaleStepFor(tree, index, j, o, child, gridWidth, gridHeight, settings);
+          if (child.scaleStep >= 0) {
+            mirrored.scissor = scissorAtStep(child.bounds, gridWidth, gridHeight,
+                                             child.scaleStep, settings, mirrored.gridWidth,
+                                             mirrored.gridHeight);
+            mirrored.mapOffset = glm::ivec2(mirrored.scissor.x0, mirrored.scissor.y0);
+          } else {
+            mirrored.gridWidth = settings.mapWidth;
+            mirrored.gridHeight = settings.mapHeight;
+            mirrored.scissor = settings.culling
+                                   ? convertRect(child.bounds, gridWidth, gridHeight,
+                                                 settings.mapWidth, settings.mapHeight)
+                                   : PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
+          }
           glm::vec2 ndcMin, ndcMax;
-          rectToNdc(mirrored.scissor, settings.mapWidth, settings.mapHeight, ndcMin, ndcMax);
+          rectToNdc(mirrored.scissor, mirrored.gridWidth, mirrored.gridHeight, ndcMin, ndcMax);
           mirrored.frustum =
               frustumPlanes(mirrored.pass.projection * mirrored.pass.viewMatrix, ndcMin, ndcMax);
           mirrored.mirror = true;

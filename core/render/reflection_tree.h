@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <glm/glm.hpp>
+#include <map>
 #include <vector>
 
 #include "core/render/forward_pass.h"
@@ -33,8 +34,29 @@ enum class CullReason {
   OutsideFrustum,  // its polygon clipped to the view's (narrowed) frustum is empty
   DepthLimit,      // visible, but the view is already at the maximum depth (R = 0 there)
   Budget,          // visible, but RenderSettings::maxReflections were already traced
+  Contribution,    // visible, but ReflectionNode::contribution() < TreeSettings::cutoff
 };
-const char* toString(CullReason reason);  // "self", "back-facing", "outside frustum", ...
+// "self", "back-facing", "outside frustum", "depth limit", "budget", "below cut-off".
+const char* toString(CullReason reason);
+
+// Area-scaled maps (RenderSettings::areaScaling; core/render/README.md, "Area-scaled maps"):
+// with maps smaller than the screen, a planar reflection may draw at a finer grid than the
+// map's own, 2^(-step / kScaleStepsPerOctave) of the screen's size each way, as long as its
+// scissor still fits in the map (it is placed at the map's origin, TreeView::mapOffset): a
+// small reflection then gets up to one texel per screen pixel. Step -1 = the map's own grid.
+inline constexpr int kScaleStepsPerOctave = 4;
+inline constexpr int kMaxScaleStep = 16;  // a sixteenth of the screen each way
+double scaleOfStep(int step);  // step >= 0
+// The step of a node whose finest fitting step this frame is `finest` (-1: none finer than the
+// map's own grid), given the step it had in the previous frame (-1: none or the map's own).
+// Hysteresis: the previous step is kept while it is at most one step coarser than the finest,
+// so that a camera moving across a boundary does not flip the size every frame; else the
+// finest. (A finer step than the finest does not fit; the caller never passes one.)
+int chooseScaleStep(int finest, int previous);
+// A node's identity across frames: the reflector indices on its path from the main view.
+using NodePath = std::vector<int>;
+// The steps of the previous frame's rendered reflections, by path.
+using ScaleHistory = std::map<NodePath, int>;
 
 struct TreeSettings {
   int width = 1;  // the screen (the main view's grid)
@@ -49,6 +71,14 @@ struct TreeSettings {
   // dimension.
   bool viewDependent = false;
   float sphereFov = 150.0f;
+  // The contribution cut-off (RenderSettings::cutoff): a reflection whose
+  // ReflectionNode::contribution() is below this many pixels is culled with its subtree
+  // (CullReason::Contribution); 0 = off (the tree is exactly the one without a cut-off).
+  float cutoff = 0.0f;
+  // Area-scaled maps (needs culling: the scale follows the clipped bounds). scaleHistory: the
+  // previous frame's steps (scaleHistoryOf), may be null.
+  bool areaScaling = false;
+  const ScaleHistory* scaleHistory = nullptr;
 };
 
 // A view of the tree: the main view (node 0) or a mirrored view (a rendered reflection).
@@ -58,6 +88,14 @@ struct TreeView {
   // view's camera, or a sphere map's wide lens.
   Camera lens;
   float aspect = 1.0f;  // of the grid it draws into
+  // The grid it draws into, in texels: the screen for the main view; for a mirrored view its
+  // grid: the map's, or with area scaling a finer one (its scissor part stored in the map,
+  // mapOffset), with the same NDC extent. scissor is in this grid.
+  int gridWidth = 1;
+  int gridHeight = 1;
+  // Grid coordinates minus map texel coordinates: area-scaled views sit at the map's origin
+  // (their scissor's corner), others at (0, 0).
+  glm::ivec2 mapOffset{0};
   glm::vec3 forward{0, 0, -1};  // world direction of the view's -Z (orthographic facing test)
   bool perspective = true;
   bool oblique = false;            // near plane = the mirror's plane; else pass.clipPlane is set
@@ -86,6 +124,22 @@ struct ReflectionNode {
   PixelRect bounds;
   int view = -1;              // index into ReflectionTree::views; rendered nodes only
   std::vector<int> children;  // node indices in drawing order, rendered and culled
+  // The contribution cut-off's measure (the paper's "accumulated specular contribution"):
+  // reflectance = the product of r * max(tint) * max(base colour factor) of every reflector on
+  // the path from the main view to this node, this one included (the factor r * tint * A the
+  // shading applies to R, core/SHADING.md "Radiance"; A's texture and vertex colours, at most
+  // 1, are left out so that the bound stays honest). screenArea = an upper bound of the screen pixels that show this
+  // reflection: its clipped polygon's area in the parent's grid, converted to screen pixels, and
+  // never more than its parent's (a reflection is only seen through its ancestors) nor than its
+  // bounds converted to the screen and intersected with the ancestors'. Without culling the
+  // polygon is not clipped: the area is the parent's. Root: 1 and the whole screen. Both 0 for
+  // nodes culled before their bounds were known (self, back-facing).
+  float reflectance = 1.0f;
+  float screenArea = 0.0f;
+  PixelRect screenRect;  // the bounds in screen pixels, intersected with the ancestors'
+  float contribution() const { return reflectance * screenArea; }
+  // Area-scaled maps: the step of this node's grid (TreeView::gridWidth); -1 = the map's own.
+  int scaleStep = -1;
 };
 
 struct ReflectionTree {
@@ -101,7 +155,11 @@ struct ReflectionTree {
   // Rendered reflections per level: [L - 1] for level L = 1..maxDepth.
   std::vector<int> reflectionsPerLevel() const;
   int renderedReflections() const;  // rendered nodes except the root
+  NodePath pathOf(int node) const;  // the reflectors from the main view to `node`
 };
+
+// The steps of `tree`'s rendered reflections, for the next frame's TreeSettings::scaleHistory.
+ScaleHistory scaleHistoryOf(const ReflectionTree& tree);
 
 // An object whose world matrix is singular or not finite: never drawn, never traced.
 bool degenerateTransform(const Object& object);

@@ -122,6 +122,19 @@ struct RenderSettings {
   // reflector is a perfect mirror). Perfect mirrors are never filtered.
   bool gloss = true;
   GlossFilter glossFilter = GlossFilter::Gaussian;
+  // Contribution cut-off (the paper's suggestion; core/render/README.md, "Contribution
+  // cut-off"): a reflection branch ends when its accumulated reflectance (the product of
+  // r * max(tint) * max(base colour) along its path) times an upper bound of its screen area in pixels is below
+  // this. 0 = off, the default: a frame is then exactly the one without a cut-off, so images
+  // only lose accuracy when asked to; 1 (a branch that can change at most about one pixel's
+  // worth of radiance) is the suggested value when speed matters. Planar and view-dependent
+  // curved nodes obey it; the view-independent environment maps' inner trees do not.
+  float cutoff = 0.0f;
+  // Area-scaled maps (core/render/README.md, "Area-scaled maps"): each planar reflection of
+  // the reflection tracer draws into a part of its level's map scaled to the screen pixels
+  // that can show it (with hysteresis across frames), never larger than mapSize. Needs
+  // culling; glossy reflectors, sphere maps and the traditional method keep the whole map.
+  bool areaScaling = false;
 
   static constexpr int kDefaultDepth = 2;
 

@@ -33,6 +33,10 @@ Status checkSettings(const RenderSettings& settings, int depth) {
     return makeError("sphere map field of view " + std::to_string(settings.sphereFov) +
                      " is invalid: it must be 1..170 degrees");
   }
+  if (!(settings.cutoff >= 0.0f && std::isfinite(settings.cutoff))) {
+    return makeError("contribution cut-off " + std::to_string(settings.cutoff) +
+                     " is invalid: use 0 (off) or a positive number of pixels");
+  }
   if (settings.envSize < 1) {
     return makeError("cube map size " + std::to_string(settings.envSize) +
                      " is invalid: use a positive number of texels");
@@ -96,9 +100,15 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   // (the stencil method has no maps; its curved reflectors keep R = 0).
   treeSettings.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
   treeSettings.sphereFov = settings.sphereFov;
+  treeSettings.cutoff = settings.cutoff;
+  // The traditional method keeps whole textures; the stencil method has no maps.
+  treeSettings.areaScaling =
+      settings.areaScaling && settings.method == ReflectionMethod::ReflectionTracing;
+  treeSettings.scaleHistory = &mScaleHistory;
   const auto treeStart = std::chrono::steady_clock::now();
   const RenderPlan plan = planRender(scene, settings);
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
+  mScaleHistory = treeSettings.areaScaling ? scaleHistoryOf(tree) : ScaleHistory{};
   const double treeMs = millisecondsSince(treeStart);
 
   if (settings.method != ReflectionMethod::ReflectionTracing) {

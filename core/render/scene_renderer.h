@@ -73,6 +73,8 @@ class SceneRenderer {
                               gl::TextureFormat::Depth32FStencil8};
   const RenderTarget* mLastTarget = nullptr;
   FrameStats mStats;
+  // Area-scaled maps: the last frame's scale steps, for the hysteresis (reflection_tree.h).
+  ScaleHistory mScaleHistory;
 };
 
 }  // namespace specula

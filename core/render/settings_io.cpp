@@ -118,6 +118,13 @@ const std::vector<SettingField>& fieldTable() {
       {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
        .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
        .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},
+      {.key = "cutoff", .name = "cutoff", .label = "Cut-off",
+       .help = "end a reflection branch when reflectance times screen area is below this many "
+               "pixels; 0 = off",
+       .kind = SettingKind::Float, .min = 0, .max = 1e6, .floatMember = &RenderSettings::cutoff},
+      {.key = "areaScaling", .name = "area-scaling", .label = "Area scaling",
+       .help = "scale each reflection's part of its map to the screen pixels that can show it",
+       .kind = SettingKind::Bool, .boolMember = &RenderSettings::areaScaling},
   };
   return kFields;
 }

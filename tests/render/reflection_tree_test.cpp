@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "core/render/frame_stats.h"
 #include "core/render/projection.h"
@@ -322,6 +324,281 @@ TEST(ReflectionTree, SceneFilesBehaveAsTheirReadmeSays) {
       }
     }
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The contribution cut-off
+
+// The reflector indices from the main view to `node`: a node's identity across trees.
+std::vector<int> pathOf(const ReflectionTree& tree, int node) {
+  std::vector<int> path;
+  for (int n = node; n > 0; n = tree.nodes[static_cast<std::size_t>(n)].parent)
+    path.push_back(tree.nodes[static_cast<std::size_t>(n)].reflector);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Four mirror walls of different reflectance and tint around two balls, and a tilted mirror
+// on the floor: many paths, contributions spread over orders of magnitude.
+Scene mirrorRoom() {
+  Scene s;
+  const int floor = test::addMaterial(s, glm::vec3(0.6f));
+  const int grey = test::addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  const int red = test::addMaterial(s, glm::vec3(0.9f, 0.3f, 0.2f), 0.6f, 0.0f);
+  const int dark = test::addMaterial(s, glm::vec3(0.3f), 0.3f, 0.0f);
+  test::addQuad(s, 3.0f, 3.0f, floor, test::facing({0, -1, 0}, {0, 1, 0}));
+  test::addQuad(s, 2.0f, 1.0f, grey, test::facing({0, 0, -2}, {0, 0, 1}));
+  test::addQuad(s, 2.0f, 1.0f, red, test::facing({0, 0, 2}, {0, 0, -1}));
+  test::addQuad(s, 2.0f, 1.0f, dark, test::facing({-2, 0, 0}, {1, 0, 0}));
+  test::addQuad(s, 2.0f, 1.0f, grey, test::facing({2, 0, 0}, {-1, 0, 0}));
+  test::addQuad(s, 0.5f, 0.5f, red, test::facing({0.5f, -0.9f, 0.5f}, glm::normalize(glm::vec3(0.2f, 1, 0.1f))));
+  test::addSphere(s, {0.6f, -0.5f, -0.4f}, 0.3f, floor, 8, 16);
+  test::addSphere(s, {-0.7f, -0.6f, 0.5f}, 0.25f, floor, 8, 16);
+  test::addDirectionalLight(s, {0, -1, 0}, 1.0f);
+  test::addCamera(s, {0.0f, 0.0f, 1.0f}, {0.3f, -0.1f, -1.5f}, 0.9f, 0.05f);
+  test::finish(s);
+  return s;
+}
+
+TEST(ReflectionTree, ContributionIsReflectanceTimesAnAreaThatOnlyShrinks) {
+  const Scene scene = facingMirrors();
+  const ReflectionTree tree = buildReflectionTree(scene, scene.cameraView(0), treeSettings(4));
+  EXPECT_FLOAT_EQ(tree.nodes[0].contribution(), 160.0f * 120.0f);
+  for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
+    const ReflectionNode& n = tree.nodes[i];
+    if (n.status != NodeStatus::Rendered) continue;
+    const ReflectionNode& parent = tree.nodes[static_cast<std::size_t>(n.parent)];
+    // The mirrors: r = 1, base colour 0.9.
+    EXPECT_NEAR(n.reflectance, std::pow(0.9f, static_cast<float>(n.level)), 1e-5f);
+    EXPECT_GT(n.screenArea, 0.0f);
+    EXPECT_LE(n.screenArea, parent.screenArea);
+    EXPECT_LE(n.screenArea, static_cast<float>(n.screenRect.area()));
+  }
+  // The first mirror (2 x 1.5 m, 2 m ahead, nearly frontal) covers its projected rectangle:
+  // the polygon's area, not the bounding rectangle's (which has a texel of slack each side).
+  int first = -1;
+  for (int c : tree.nodes[0].children)
+    if (tree.nodes[static_cast<std::size_t>(c)].status == NodeStatus::Rendered) first = c;
+  ASSERT_GE(first, 0);
+  const ReflectionNode& n = tree.nodes[static_cast<std::size_t>(first)];
+  EXPECT_LT(n.screenArea, static_cast<float>(n.bounds.area()));
+  EXPECT_GT(n.screenArea, 0.8f * static_cast<float>(n.bounds.area()));
+}
+
+TEST(ReflectionTree, CutoffZeroLeavesTheTreeAsItWas) {
+  const Scene scene = mirrorRoom();
+  TreeSettings off = treeSettings(3);
+  TreeSettings tiny = off;
+  tiny.cutoff = 1e-30f;  // on, but below every visible reflection's contribution
+  const ReflectionTree a = buildReflectionTree(scene, scene.cameraView(0), off);
+  const ReflectionTree b = buildReflectionTree(scene, scene.cameraView(0), tiny);
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  ASSERT_EQ(a.views.size(), b.views.size());
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+    EXPECT_EQ(a.nodes[i].reflector, b.nodes[i].reflector);
+    EXPECT_EQ(a.nodes[i].status, b.nodes[i].status);
+    EXPECT_EQ(a.nodes[i].reason, b.nodes[i].reason);
+    EXPECT_EQ(a.nodes[i].bounds, b.nodes[i].bounds);
+    EXPECT_EQ(a.nodes[i].children, b.nodes[i].children);
+    EXPECT_NE(a.nodes[i].reason, CullReason::Contribution);
+  }
+  for (std::size_t i = 0; i < a.views.size(); ++i) {
+    EXPECT_EQ(a.views[i].scissor, b.views[i].scissor);
+    EXPECT_EQ(a.views[i].plain, b.views[i].plain);
+  }
+  EXPECT_GT(a.renderedReflections(), 10);
+}
+
+// The cut-off never removes a branch above the threshold: over many random views and several
+// thresholds, every node culled by it is below it, every rendered reflection is at or above
+// it, and every node of the uncut tree whose path stays at or above it is still rendered.
+TEST(ReflectionTree, CutoffRemovesOnlyBranchesBelowTheThreshold) {
+  const Scene scene = mirrorRoom();
+  std::mt19937 random(9);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  int culledByCutoff = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const glm::vec3 eye(1.6f * unit(random), 0.6f * unit(random), 1.6f * unit(random));
+    const glm::vec3 target(2.0f * unit(random), 0.5f * unit(random), 2.0f * unit(random));
+    if (glm::length(target - eye) < 0.1f) continue;
+    const View view = lookAt(eye, target, scene.cameraView(0).camera);
+    const ReflectionTree full = buildReflectionTree(scene, view, treeSettings(3));
+    for (float cutoff : {0.5f, 20.0f, 300.0f}) {
+      TreeSettings s = treeSettings(3);
+      s.cutoff = cutoff;
+      const ReflectionTree cut = buildReflectionTree(scene, view, s);
+      std::vector<std::vector<int>> renderedPaths;
+      for (std::size_t i = 1; i < cut.nodes.size(); ++i) {
+        const ReflectionNode& n = cut.nodes[i];
+        if (n.reason == CullReason::Contribution) {
+          EXPECT_LT(n.contribution(), cutoff);
+          ++culledByCutoff;
+        }
+        if (n.status == NodeStatus::Rendered) {
+          EXPECT_GE(n.contribution(), cutoff);
+          renderedPaths.push_back(pathOf(cut, static_cast<int>(i)));
+        }
+      }
+      for (std::size_t i = 1; i < full.nodes.size(); ++i) {
+        if (full.nodes[i].status != NodeStatus::Rendered) continue;
+        bool above = true;
+        for (int n = static_cast<int>(i); n > 0; n = full.nodes[static_cast<std::size_t>(n)].parent)
+          above &= full.nodes[static_cast<std::size_t>(n)].contribution() >= cutoff;
+        if (!above) continue;
+        const std::vector<int> path = pathOf(full, static_cast<int>(i));
+        EXPECT_NE(std::find(renderedPaths.begin(), renderedPaths.end(), path), renderedPaths.end())
+            << "trial " << trial << " cut-off " << cutoff << " level " << full.nodes[i].level;
+      }
+    }
+  }
+  EXPECT_GT(culledByCutoff, 40);  // the thresholds did cut
+}
+
+TEST(ReflectionTree, CutoffEndsTheCorridorWhereItGrowsDimAndSmall) {
+  auto loaded =
+      loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/stiff_corridor.gltf");
+  ASSERT_TRUE(loaded.ok());
+  const Scene& scene = *loaded;
+  TreeSettings s = treeSettings(10);
+  const ReflectionTree full = buildReflectionTree(scene, scene.cameraView(0), s);
+  s.cutoff = 500.0f;
+  const ReflectionTree cut = buildReflectionTree(scene, scene.cameraView(0), s);
+  const auto deepest = [](const ReflectionTree& tree) {
+    const std::vector<int> levels = tree.reflectionsPerLevel();
+    int last = 0;
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (levels[k] > 0) last = static_cast<int>(k) + 1;
+    return last;
+  };
+  // At 160x120 the images recede out of the side of the view after 5 levels.
+  EXPECT_GE(deepest(full), 5);
+  EXPECT_GE(deepest(cut), 2);               // the near, bright images stay
+  EXPECT_LT(deepest(cut), deepest(full));   // the far, dim, small ones go
+  EXPECT_EQ(cut.reflectionsPerLevel()[0], full.reflectionsPerLevel()[0]);
+  int reasons = 0;
+  for (const ReflectionNode& n : cut.nodes) reasons += n.reason == CullReason::Contribution;
+  EXPECT_GT(reasons, 0);
+  // The statistics list them under their reason.
+  const std::string text = formatStatsText(statsFromTree(scene, cut, ReflectionMethod::ReflectionTracing));
+  EXPECT_NE(text.find("culled, below cut-off: "), std::string::npos) << text;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Area-scaled maps
+
+TEST(ReflectionTree, ScaleStepsHaveHysteresis) {
+  EXPECT_DOUBLE_EQ(scaleOfStep(0), 1.0);
+  EXPECT_DOUBLE_EQ(scaleOfStep(4), 0.5);
+  EXPECT_DOUBLE_EQ(scaleOfStep(8), 0.25);
+  EXPECT_EQ(chooseScaleStep(-1, 3), -1);  // nothing finer than the map's own grid fits
+  EXPECT_EQ(chooseScaleStep(2, -1), 2);   // no previous frame: the finest that fits
+  // The finest fitting step wavering between 2 and 3 keeps the coarser one (3) once it was
+  // chosen; it only changes when the previous one no longer fits or is two steps off.
+  EXPECT_EQ(chooseScaleStep(2, 3), 3);
+  EXPECT_EQ(chooseScaleStep(3, 3), 3);
+  EXPECT_EQ(chooseScaleStep(2, 2), 2);
+  EXPECT_EQ(chooseScaleStep(3, 2), 3);  // 2 no longer fits
+  EXPECT_EQ(chooseScaleStep(2, 4), 2);  // two steps coarser than it could be: follows
+}
+
+// A mirror seen at a grazing angle: its polygon fills little of its bounding rectangle, so
+// its map (and the deeper ones) can be coarser.
+Scene grazingMirrors() {
+  Scene s;
+  const int floor = test::addMaterial(s, glm::vec3(0.6f));
+  const int mirror = test::addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  test::addQuad(s, 3.0f, 3.0f, floor, test::facing({0, -1, 0}, {0, 1, 0}));
+  test::addQuad(s, 1.5f, 1.0f, mirror,
+                test::facing({0, 0, -1.5f}, glm::normalize(glm::vec3(0.5f, 0.3f, 1))));
+  test::addQuad(s, 1.5f, 1.0f, mirror,
+                test::facing({0, 0, 1.5f}, glm::normalize(glm::vec3(0.3f, -0.2f, -1))));
+  test::addSphere(s, {0.5f, -0.5f, 0.0f}, 0.3f, floor, 8, 16);
+  test::addDirectionalLight(s, {0, -1, 0}, 1.0f);
+  test::addCamera(s, {-0.8f, 0.4f, 0.5f}, {0.2f, -0.2f, -1.5f}, 0.9f, 0.05f);
+  test::finish(s);
+  return s;
+}
+
+// With maps of half the screen's size, small reflections draw at up to one texel per screen
+// pixel, placed at the map's origin: finer than the map's own grid, never outside the map.
+TEST(ReflectionTree, AreaScalingRefinesSmallReflectionsWithinTheMap) {
+  const Scene scene = grazingMirrors();
+  TreeSettings s = treeSettings(4);
+  s.mapWidth = 80;
+  s.mapHeight = 60;
+  const ReflectionTree uniform = buildReflectionTree(scene, scene.cameraView(0), s);
+  s.areaScaling = true;
+  const ReflectionTree scaled = buildReflectionTree(scene, scene.cameraView(0), s);
+  const ReflectionTree screen =
+      buildReflectionTree(scene, scene.cameraView(0), treeSettings(4));
+  ASSERT_EQ(uniform.nodes.size(), scaled.nodes.size());  // the same reflections
+  long long uniformTexels = 0, scaledTexels = 0, screenTexels = 0;
+  int finer = 0;
+  for (std::size_t i = 1; i < scaled.nodes.size(); ++i) {
+    const ReflectionNode& n = scaled.nodes[i];
+    EXPECT_EQ(n.status, uniform.nodes[i].status);
+    if (n.status != NodeStatus::Rendered) continue;
+    const TreeView& v = scaled.viewOf(static_cast<int>(i));
+    if (n.scaleStep >= 0) {
+      ++finer;
+      EXPECT_GT(scaleOfStep(n.scaleStep), 0.5);
+      EXPECT_NEAR(v.gridWidth, scaleOfStep(n.scaleStep) * 160, 0.5);
+      EXPECT_EQ(v.mapOffset, glm::ivec2(v.scissor.x0, v.scissor.y0));
+    } else {
+      EXPECT_EQ(v.gridWidth, 80);
+      EXPECT_EQ(v.mapOffset, glm::ivec2(0));
+    }
+    // Its part of the map lies inside the map.
+    EXPECT_LE(v.scissor.width(), 80);
+    EXPECT_LE(v.scissor.height(), 60);
+    EXPECT_GE(v.scissor.x0 - v.mapOffset.x, 0);
+    EXPECT_LE(v.scissor.x1 - v.mapOffset.x, 80);
+    uniformTexels += uniform.viewOf(static_cast<int>(i)).scissor.area();
+    scaledTexels += v.scissor.area();
+    screenTexels += screen.viewOf(static_cast<int>(i)).scissor.area();
+  }
+  EXPECT_GT(finer, 0);
+  EXPECT_GT(scaledTexels, uniformTexels);  // more detail than the small maps alone
+  EXPECT_LE(scaledTexels, screenTexels + 4 * static_cast<long long>(scaled.nodes.size()) * 80);
+  // At map size = screen size there is nothing finer: the tree is the one without scaling.
+  TreeSettings full = treeSettings(4);
+  full.areaScaling = true;
+  const ReflectionTree same = buildReflectionTree(scene, scene.cameraView(0), full);
+  for (std::size_t i = 0; i < same.views.size(); ++i)
+    EXPECT_EQ(same.views[i].scissor, screen.views[i].scissor);
+}
+
+// A camera dollying slowly back and forth over many frames, with the previous frame's steps as
+// SceneRenderer keeps them: the sizes change far less often than when each frame chooses
+// afresh (which flips them at every crossing of a step boundary); a small motion changes none.
+TEST(ReflectionTree, AreaScalingDoesNotFlickerWhileTheCameraMoves) {
+  const Scene scene = grazingMirrors();
+  TreeSettings s = treeSettings(3);
+  s.mapWidth = 64;
+  s.mapHeight = 48;
+  s.areaScaling = true;
+  const View base = scene.cameraView(0);
+  const auto countChanges = [&](float amplitude, bool withHistory) {
+    ScaleHistory history;
+    std::map<NodePath, std::vector<int>> steps;
+    for (int frame = 0; frame < 60; ++frame) {
+      const float t = 1.5f + amplitude * std::sin(0.3f * static_cast<float>(frame));
+      // A dolly: the reflections grow and shrink.
+      const glm::vec3 target = base.eye + glm::vec3(1.0f, -0.6f, -2.0f);
+      const View view = lookAt(base.eye + t * glm::normalize(base.eye - target), target, base.camera);
+      s.scaleHistory = withHistory ? &history : nullptr;
+      history = scaleHistoryOf(buildReflectionTree(scene, view, s));
+      for (const auto& [path, step] : history) steps[path].push_back(step);
+    }
+    int changes = 0;
+    for (const auto& [path, list] : steps)
+      for (std::size_t k = 1; k < list.size(); ++k) changes += list[k] != list[k - 1];
+    return changes;
+  };
+  const int without = countChanges(0.4f, false);
+  EXPECT_GT(without, 10);  // the motion does cross step boundaries, back and forth
+  EXPECT_LE(3 * countChanges(0.4f, true), without);
+  EXPECT_EQ(countChanges(0.1f, true), 0);
 }
 
 }  // namespace
