@@ -310,11 +310,13 @@ int runBench(const BenchOptions& options) {
       row.psnr = comparison->masked ? comparison->masked->psnr : 0.0;
       row.rmse = comparison->masked ? comparison->masked->rmse : 0.0;
       row.reflectivePixels = comparison->masked ? static_cast<long long>(comparison->masked->pixels) : 0;
+      row.reflectedSamples = reflectedSamples(reference.mask);
+      row.texelEfficiency = texelEfficiency(row.texels, row.reflectedSamples);
       std::printf("%-11s %s: %.2f ms [%.2f, %.2f], gpu %.2f ms, %d reflections, %.2f MB, "
-                  "PSNR %.2f dB\n",
+                  "PSNR %.2f dB, texel efficiency %.2f\n",
                   name.c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
                   row.cpuMs.max, row.gpuMs.median, row.reflections, row.textureBytes / 1048576.0,
-                  row.psnr);
+                  row.psnr, row.texelEfficiency);
       std::fflush(stdout);
       rows.push_back(row);
       styles[si].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline

@@ -89,7 +89,8 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       "kind,scene,config,method,curved,culling,width,height,depth,frames,"
       "cpu_ms_median,cpu_ms_min,cpu_ms_max,cpu_ms_q1,cpu_ms_q3,"
       "gpu_ms_median,gpu_ms_min,gpu_ms_max,reflections,cube_faces,texels,texture_bytes,"
-      "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto\n";
+      "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto,reflected_samples,"
+      "texel_efficiency\n";
   for (const BenchRow& r : rows) {
     const std::vector<std::string> fields = {
         kindName(r.kind), r.scene, r.config, r.method, r.curved, r.culling ? "on" : "off",
@@ -99,7 +100,8 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
         number(r.gpuMs.min), number(r.gpuMs.max), std::to_string(r.reflections),
         std::to_string(r.cubeFaces), std::to_string(r.texels), number(r.textureBytes, "%.0f"),
         number(r.traditionalBytes, "%.0f"), number(r.psnr), number(r.rmse, "%.5g"),
-        std::to_string(r.reflectivePixels), r.pareto ? "1" : "0"};
+        std::to_string(r.reflectivePixels), r.pareto ? "1" : "0",
+        std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f")};
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv += ',';
       csv += csvField(fields[i]);
@@ -130,7 +132,8 @@ std::string formatJson(const std::vector<BenchRow>& rows, const std::string& not
                     {"textureBytes", num(r.textureBytes)},
                     {"traditionalBytes", num(r.traditionalBytes)}, {"psnr", num(r.psnr)},
                     {"rmse", num(r.rmse)}, {"reflectivePixels", r.reflectivePixels},
-                    {"pareto", r.pareto}});
+                    {"pareto", r.pareto}, {"reflectedSamples", r.reflectedSamples},
+                    {"texelEfficiency", num(r.texelEfficiency)}});
   }
   return json{{"format", "specula-bench"}, {"version", 1}, {"note", note}, {"rows", list}}.dump(2) + "\n";
 }
@@ -191,7 +194,8 @@ std::string formatPaperTable(const std::vector<BenchRow>& rows) {
 std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
   std::string table =
       "| scene | config | frame ms median [min, max] | gpu ms | reflections | texels | "
-      "memory MB | PSNR dB | RMSE | Pareto |\n|---|---|---|---|---|---|---|---|---|---|\n";
+      "memory MB | PSNR dB | RMSE | Pareto | texel efficiency |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchRow& r : rows) {
     table += "| " + r.scene + " | " + r.config + " | " + number(r.cpuMs.median, "%.2f") + " [" +
              number(r.cpuMs.min, "%.2f") + ", " + number(r.cpuMs.max, "%.2f") + "] | " +
@@ -199,7 +203,9 @@ std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
              " | " + std::to_string(r.reflections) + " | " + std::to_string(r.texels) + " | " +
              number(megabytes(r.textureBytes), "%.2f") + " | " +
              (r.kind == RowKind::Reference ? std::string("(exact)") : number(r.psnr, "%.2f")) +
-             " | " + number(r.rmse, "%.4f") + " | " + (r.pareto ? "yes" : "") + " |\n";
+             " | " + number(r.rmse, "%.4f") + " | " + (r.pareto ? "yes" : "") + " | " +
+             (r.kind == RowKind::Reference ? std::string("-") : number(r.texelEfficiency, "%.2f")) +
+             " |\n";
   }
   return table;
 }

@@ -46,6 +46,11 @@ struct BenchRow {
   double rmse = 0.0;
   long long reflectivePixels = 0;
   bool pareto = false;        // on the Pareto front of its scene (see markPareto)
+  // The reflected rays the reference needs for one sample per pixel (reflectedSamples() of
+  // its mask) and texels / that (core/render/README.md, "Area-scaled maps"); 0 for the
+  // reference's own row.
+  long long reflectedSamples = 0;
+  double texelEfficiency = 0.0;
 };
 
 // For each point (time, psnr): true when no other point is at least as fast and at least as

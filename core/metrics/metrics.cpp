@@ -102,4 +102,26 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale) {
   return out;
 }
 
+long long reflectedSamples(const Image& mask) {
+  long long total = 0;
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x)
+      total += std::max(0L, std::lround(mask.at(x, y).g));
+  return total;
+}
+
+std::vector<long long> reflectedSamplesPerLevel(const Image& mask, int depth) {
+  std::vector<long long> counts(static_cast<std::size_t>(std::max(depth, 0)), 0);
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x) {
+      const long reached = std::min<long>(std::lround(mask.at(x, y).g), depth);
+      for (long level = 1; level <= reached; ++level) ++counts[static_cast<std::size_t>(level - 1)];
+    }
+  return counts;
+}
+
+double texelEfficiency(long long texels, long long samples) {
+  return samples > 0 ? static_cast<double>(texels) / static_cast<double>(samples) : 0.0;
+}
+
 }  // namespace specula

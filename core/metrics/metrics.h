@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "core/base/result.h"
 #include "core/image/image.h"
@@ -39,5 +40,15 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale = 0.1f
 
 // PSNR of an RMSE as defined above.
 double psnrFromRmse(double rmse);
+
+// The reflected rays a ray tracer needs for one sample per pixel, from a reference mask
+// (ReferenceMask::toImage(): G = the reflected rays on the pixel's path, each bounce one ray
+// whether it hits or not): the sum of G, and per level L = 1..depth the pixels whose path
+// reaches level L ([L - 1]). The denominator of the texel efficiency (texels rendered into
+// reflection maps / reflected samples; core/render/README.md, "Area-scaled maps").
+long long reflectedSamples(const Image& mask);
+std::vector<long long> reflectedSamplesPerLevel(const Image& mask, int depth);
+// texels / samples; 0 when there are no samples.
+double texelEfficiency(long long texels, long long samples);
 
 }  // namespace specula

@@ -67,6 +67,21 @@ TEST(BenchResults, CsvAndJsonHaveEveryRow) {
   EXPECT_EQ(json["rows"][1]["kind"], "reference");
 }
 
+TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
+  std::vector<BenchRow> rows(1);
+  rows[0].scene = "s";
+  rows[0].texels = 3000;
+  rows[0].reflectedSamples = 2000;
+  rows[0].texelEfficiency = 1.5;
+  const std::string csv = formatCsv(rows);
+  EXPECT_NE(csv.find("reflected_samples,texel_efficiency\n"), std::string::npos);
+  EXPECT_NE(csv.find(",2000,1.500\n"), std::string::npos);
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  EXPECT_EQ(json["rows"][0]["reflectedSamples"], 2000);
+  EXPECT_DOUBLE_EQ(json["rows"][0]["texelEfficiency"].get<double>(), 1.5);
+  EXPECT_NE(formatMarkdownRows(rows).find("| 1.50 |"), std::string::npos);
+}
+
 TEST(BenchResults, PaperTableMatchesPaperScenesAtTheirDepth) {
   BenchRow vd;
   vd.scene = "paper_d";

@@ -73,5 +73,17 @@ TEST(Metrics, DifferenceImageIsDarkWhereEqualAndBrightWhereNot) {
   EXPECT_GT(differ.r + differ.g + differ.b, 1.0f);
 }
 
+TEST(Metrics, ReflectedSamplesCountEveryBounceOfTheMask) {
+  // G = the reflected rays on each pixel's path (ReferenceMask::toImage()).
+  Image mask(3, 2, glm::vec4(0, 0, 0, 1));
+  mask.at(0, 0).g = 1.0f;
+  mask.at(1, 0).g = 2.0f;
+  mask.at(2, 1).g = 3.0f;
+  EXPECT_EQ(reflectedSamples(mask), 6);
+  EXPECT_EQ(reflectedSamplesPerLevel(mask, 2), (std::vector<long long>{3, 2}));
+  EXPECT_DOUBLE_EQ(texelEfficiency(9, 6), 1.5);
+  EXPECT_DOUBLE_EQ(texelEfficiency(9, 0), 0.0);
+}
+
 }  // namespace
 }  // namespace specula
