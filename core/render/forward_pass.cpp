@@ -440,13 +440,16 @@ vec4 paraboloidFetchLod(vec3 dirFromCentre, float lod) {
 
 // R: radiance arriving along the mirror direction, from the reflection map of this recursion
 // level. At the recursion limit it is 0, so a perfect mirror shows black there.
+uniform vec4 uSphereWindow;
 vec3 sphereMapRadiance(vec3 direction) {
   vec4 clip = uSphereViewProj * vec4(direction, 0.0);
   float extent = max(abs(clip.x), abs(clip.y));
   // In front of the map's eye: the perspective divide; beside or behind it: the border texel
   // in the direction's image-plane direction.
   vec2 ndc = clip.w > 1e-6 * extent ? clip.xy / clip.w : clip.xy / max(extent, 1e-30);
-  vec2 uv = clamp(0.5 * ndc + 0.5, 0.0, 1.0);
+  // uSphereWindow: the part of the map the sphere map was drawn into (xy, area-scaled maps)
+  // and half a texel of it (zw): lookups stay inside that part.
+  vec2 uv = clamp(0.5 * ndc + 0.5, uSphereWindow.zw, 1.0 - uSphereWindow.zw) * uSphereWindow.xy;
   return texture(uReflectionMap, uv).rgb;
 }
 
@@ -529,6 +532,7 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.reflection = p.uniformLocation("uReflection");
   loc.reflectionTexel = p.uniformLocation("uReflectionTexel");
   loc.reflectionOffset = p.uniformLocation("uReflectionOffset");
+  loc.sphereWindow = p.uniformLocation("uSphereWindow");
   loc.sphereViewProj = p.uniformLocation("uSphereViewProj");
   loc.envCorrection = p.uniformLocation("uEnvCorrection");
   loc.envCentre = p.uniformLocation("uEnvCentre");
@@ -714,6 +718,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
       lookup = 5;
       gl::bindTexture(kReflectionUnit, *reflection.map);
       p.set(mLoc.sphereViewProj, reflection.sphereViewProj);
+      p.set(mLoc.sphereWindow, reflection.sphereWindow);
     }
   } else if (reflection.lookup == ReflectionLookup::Paraboloid) {
     if (reflection.map != nullptr) {

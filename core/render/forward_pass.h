@@ -77,6 +77,9 @@ struct ReflectionInput {
   // SphereMap lookups: the sphere-map view's projection * view; a direction d (w = 0) lands
   // at its clip position, directions outside the map clamp to its border.
   glm::mat4 sphereViewProj{1.0f};
+  // SphereMap lookups: the used part of `map` (xy, 1 = all of it; area-scaled maps) and half a
+  // texel of that part in uv (zw): the lookup is clamped inside it.
+  glm::vec4 sphereWindow{1.0f, 1.0f, 0.0f, 0.0f};
 };
 
 // Fixed-function choices of one pass beyond the defaults (reversed-Z Greater depth test and
@@ -137,7 +140,7 @@ class ForwardPass {
     int baseColorFactor, hasBaseColorTexture, baseColorTexCoord, baseColorUvTransform;
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
-    int reflection, reflectionTexel, reflectionOffset, sphereViewProj;
+    int reflection, reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
     int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
     int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
   };

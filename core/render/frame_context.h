@@ -83,6 +83,10 @@ inline ReflectionInput mapInput(const ReflectionTree& tree, int child, const gl:
     const TreeView& view = tree.viewOf(child);
     input.lookup = ReflectionLookup::SphereMap;
     input.sphereViewProj = view.pass.projection * view.pass.viewMatrix;
+    input.sphereWindow = glm::vec4(
+        static_cast<float>(view.gridWidth) / static_cast<float>(mapWidth),
+        static_cast<float>(view.gridHeight) / static_cast<float>(mapHeight),
+        0.5f / static_cast<float>(view.gridWidth), 0.5f / static_cast<float>(view.gridHeight));
     return input;
   }
   // Window position w of the target -> the parent's grid (w + parent offset) -> the child's

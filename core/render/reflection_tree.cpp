@@ -406,6 +406,33 @@ int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
   return chosen;
 }
 
+// Area-scaled maps, a curved reflector's sphere map (looked up by direction, not texel for
+// pixel): a fraction 2^(-step / kScaleStepsPerOctave) of the map each way, the coarsest step
+// that still gives kSphereTexelsPerPixel texels per screen pixel the reflector can cover
+// (ReflectionNode::screenArea). Hysteresis: the previous step is kept while it is that step or
+// one finer. -1: the whole map (area scaling off, or a glossy reflector).
+constexpr double kSphereTexelsPerPixel = 2.0;
+
+int sphereStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
+                  const ReflectionNode& child, const TreeSettings& settings) {
+  if (!settings.areaScaling || !settings.culling || o.roughness > 0.0f) return -1;
+  const double needed = kSphereTexelsPerPixel * static_cast<double>(child.screenArea);
+  const double whole = static_cast<double>(settings.mapWidth) * settings.mapHeight;
+  const double scale = std::sqrt(std::min(1.0, needed / whole));
+  const int coarsest = std::clamp(
+      static_cast<int>(std::floor(-std::log2(std::max(scale, 1e-30)) * kScaleStepsPerOctave)), 0,
+      kMaxScaleStep);
+  if (settings.scaleHistory != nullptr) {
+    NodePath path = tree.pathOf(parent);
+    path.push_back(j);
+    const auto found = settings.scaleHistory->find(path);
+    if (found != settings.scaleHistory->end() && found->second >= coarsest - 1 &&
+        found->second <= coarsest)
+      return found->second;
+  }
+  return coarsest;
+}
+
 }  // namespace
 
 ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
@@ -515,9 +542,11 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                        settings.sphereFov,
                                        static_cast<float>(settings.mapWidth) /
                                            static_cast<float>(settings.mapHeight));
-          map.gridWidth = settings.mapWidth;
-          map.gridHeight = settings.mapHeight;
-          map.scissor = PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
+          child.scaleStep = sphereStepFor(tree, index, j, o, child, settings);
+          const double scale = child.scaleStep >= 0 ? scaleOfStep(child.scaleStep) : 1.0;
+          map.gridWidth = std::max(1, static_cast<int>(std::lround(scale * settings.mapWidth)));
+          map.gridHeight = std::max(1, static_cast<int>(std::lround(scale * settings.mapHeight)));
+          map.scissor = PixelRect{0, 0, map.gridWidth, map.gridHeight};
           map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
                                       glm::vec2(1.0f), false);
           child.status = NodeStatus::Rendered;

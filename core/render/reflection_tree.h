@@ -139,6 +139,7 @@ struct ReflectionNode {
   PixelRect screenRect;  // the bounds in screen pixels, intersected with the ancestors'
   float contribution() const { return reflectance * screenArea; }
   // Area-scaled maps: the step of this node's grid (TreeView::gridWidth); -1 = the map's own.
+  // Planar nodes: a fraction of the screen's size; sphere maps: of the map's.
   int scaleStep = -1;
 };
 

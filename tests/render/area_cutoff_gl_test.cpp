@@ -1,6 +1,7 @@
 // Area-scaled maps and the contribution cut-off in the renderer (issue 9): a cut-off of 0 gives
-// the very image of a frame without it, and area scaling renders fewer texels at no more than
-// 0.5 dB of reflective-pixel PSNR against the reference.
+// the very image of a frame without it, and area scaling renders fewer texels than screen-size
+// maps (small planar maps refined, view-dependent sphere maps sized to their ball) at no more
+// than 0.5 dB of reflective-pixel PSNR against the reference.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -75,6 +76,20 @@ TEST_F(AreaCutoffGlTest, CutoffZeroIsBitIdenticalAndAreaScalingCostsLittle) {
   const double psnrScaled = test::reflectivePsnr(*scaled, ref, "area_scaled", 15.0);
   EXPECT_GE(psnrScaled, psnrFull - 0.5) << psnrFull;
   EXPECT_GT(psnrScaled, psnrSmall) << psnrSmall;
+
+  // View-dependent sphere maps sized to their ball: far fewer texels, no more than 0.5 dB lost.
+  settings.mapSize = 0;
+  settings.curved = CurvedMethod::ViewDependent;
+  settings.areaScaling = false;
+  auto sphereWhole = (*renderer)->render(scene, view, settings);
+  ASSERT_TRUE(sphereWhole.ok());
+  const long long wholeTexels = (*renderer)->lastStats().texelsRendered;
+  settings.areaScaling = true;
+  auto sphereScaled = (*renderer)->render(scene, view, settings);
+  ASSERT_TRUE(sphereScaled.ok());
+  EXPECT_LT(2 * (*renderer)->lastStats().texelsRendered, wholeTexels);
+  EXPECT_GE(test::reflectivePsnr(*sphereScaled, ref, "area_sphere_scaled", 15.0),
+            test::reflectivePsnr(*sphereWhole, ref, "area_sphere_whole", 15.0) - 0.5);
   EXPECT_EQ(newGlErrors(), 0u);
 }
 

@@ -601,5 +601,50 @@ TEST(ReflectionTree, AreaScalingDoesNotFlickerWhileTheCameraMoves) {
   EXPECT_EQ(countChanges(0.1f, true), 0);
 }
 
+// A view-dependent sphere map is looked up by direction: with area scaling it gets about two
+// texels per screen pixel its ball can cover instead of the whole map, and keeps its step
+// while the ball's size wavers.
+TEST(ReflectionTree, AreaScalingSizesSphereMapsToTheirBall) {
+  Scene s;
+  const int floor = test::addMaterial(s, glm::vec3(0.6f));
+  const int chrome = test::addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  test::addQuad(s, 3.0f, 3.0f, floor, test::facing({0, -1, 0}, {0, 1, 0}));
+  test::addSphere(s, {0.0f, -0.6f, -2.0f}, 0.3f, chrome, 12, 24);
+  test::addDirectionalLight(s, {0, -1, 0}, 1.0f);
+  test::addCamera(s, {0.0f, 0.0f, 1.0f}, {0.0f, -0.5f, -2.0f}, 0.9f, 0.05f);
+  test::finish(s);
+  s.objects[1].reflector = ReflectorClass::Curved;
+  TreeSettings settings = treeSettings(2);
+  settings.viewDependent = true;
+  const ReflectionTree whole = buildReflectionTree(s, s.cameraView(0), settings);
+  settings.areaScaling = true;
+  const ReflectionTree scaled = buildReflectionTree(s, s.cameraView(0), settings);
+  ASSERT_EQ(whole.curvedReflectors.size(), 1u);
+  int spheres = 0;
+  for (std::size_t i = 1; i < scaled.nodes.size(); ++i) {
+    const ReflectionNode& n = scaled.nodes[i];
+    if (!n.curved || n.status != NodeStatus::Rendered) continue;
+    ++spheres;
+    const TreeView& v = scaled.viewOf(static_cast<int>(i));
+    EXPECT_EQ(whole.viewOf(static_cast<int>(i)).scissor.area(), 160 * 120);
+    EXPECT_GT(n.scaleStep, 0);
+    EXPECT_EQ(v.scissor, (PixelRect{0, 0, v.gridWidth, v.gridHeight}));
+    EXPECT_GE(static_cast<double>(v.scissor.area()), 2.0 * n.screenArea);  // enough texels
+    EXPECT_LT(v.scissor.area(), 160 * 120);
+    // One step finer is kept; coarser than needed is not.
+    ScaleHistory history = scaleHistoryOf(scaled);
+    const NodePath path = scaled.pathOf(static_cast<int>(i));
+    history[path] = n.scaleStep - 1;
+    settings.scaleHistory = &history;
+    const ReflectionTree kept = buildReflectionTree(s, s.cameraView(0), settings);
+    EXPECT_EQ(kept.nodes[i].scaleStep, n.scaleStep - 1);
+    history[path] = n.scaleStep + 1;
+    const ReflectionTree refused = buildReflectionTree(s, s.cameraView(0), settings);
+    EXPECT_EQ(refused.nodes[i].scaleStep, n.scaleStep);
+    settings.scaleHistory = nullptr;
+  }
+  EXPECT_EQ(spheres, 1);
+}
+
 }  // namespace
 }  // namespace specula
