@@ -130,10 +130,12 @@ struct RenderSettings {
   // worth of radiance) is the suggested value when speed matters. Planar and view-dependent
   // curved nodes obey it; the view-independent environment maps' inner trees do not.
   float cutoff = 0.0f;
-  // Area-scaled maps (core/render/README.md, "Area-scaled maps"): each planar reflection of
-  // the reflection tracer draws into a part of its level's map scaled to the screen pixels
-  // that can show it (with hysteresis across frames), never larger than mapSize. Needs
-  // culling; glossy reflectors, sphere maps and the traditional method keep the whole map.
+  // Area-scaled maps (core/render/README.md, "Area-scaled maps"), reflection tracing only, with
+  // hysteresis across frames: view-dependent sphere maps use the part of the map their ball's
+  // screen area needs (about 2 texels per pixel); with maps smaller than the screen, planar
+  // reflections draw at up to screen density where their part fits the map. Memory stays one
+  // map per level at mapSize. Needs culling; glossy reflectors and the traditional method keep
+  // the whole map.
   bool areaScaling = false;
 
   static constexpr int kDefaultDepth = 2;
