@@ -236,9 +236,11 @@ uniform bool uUnlit;
 uniform bool uDoubleSided;
 // R: 0 = none (R = 0); 1 = texelFetch of the map at this fragment's pixel (the map shares the
 // target's pixel grid: texel for pixel); 2 = bilinear lookup at the pixel centre, normalised by
-// uReflectionTexel = 1 / target size (a map smaller than the target).
+// uv = gl_FragCoord.xy * uReflectionTexel + uReflectionOffset (a map smaller than the target,
+// or an area-scaled reflection's part of its map).
 uniform int uReflection;
 uniform vec2 uReflectionTexel;
+uniform vec2 uReflectionOffset;
 layout(binding = 2) uniform sampler2D uReflectionMap;
 // 3 = the curved reflector's cube map in the mirror direction (core/SHADING.md: curved
 // reflectors mirror about the shading normal).
@@ -438,13 +440,16 @@ vec4 paraboloidFetchLod(vec3 dirFromCentre, float lod) {
 
 // R: radiance arriving along the mirror direction, from the reflection map of this recursion
 // level. At the recursion limit it is 0, so a perfect mirror shows black there.
+uniform vec4 uSphereWindow;
 vec3 sphereMapRadiance(vec3 direction) {
   vec4 clip = uSphereViewProj * vec4(direction, 0.0);
   float extent = max(abs(clip.x), abs(clip.y));
   // In front of the map's eye: the perspective divide; beside or behind it: the border texel
   // in the direction's image-plane direction.
   vec2 ndc = clip.w > 1e-6 * extent ? clip.xy / clip.w : clip.xy / max(extent, 1e-30);
-  vec2 uv = clamp(0.5 * ndc + 0.5, 0.0, 1.0);
+  // uSphereWindow: the part of the map the sphere map was drawn into (xy, area-scaled maps)
+  // and half a texel of it (zw): lookups stay inside that part.
+  vec2 uv = clamp(0.5 * ndc + 0.5, uSphereWindow.zw, 1.0 - uSphereWindow.zw) * uSphereWindow.xy;
   return texture(uReflectionMap, uv).rgb;
 }
 
@@ -453,7 +458,8 @@ vec3 reflectedRadiance(vec3 x, vec3 n) {
   if (uReflection == 3 || uReflection == 4)
     return envFetchLod(envDirection(x, reflect(normalize(x - uEye), n)), uEnvLod).rgb;
   if (uReflection == 1) return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
-  if (uReflection == 2) return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel).rgb;
+  if (uReflection == 2)
+    return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel + uReflectionOffset).rgb;
   return vec3(0.0);
 }
 
@@ -525,6 +531,8 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.tint = p.uniformLocation("uTint");
   loc.reflection = p.uniformLocation("uReflection");
   loc.reflectionTexel = p.uniformLocation("uReflectionTexel");
+  loc.reflectionOffset = p.uniformLocation("uReflectionOffset");
+  loc.sphereWindow = p.uniformLocation("uSphereWindow");
   loc.sphereViewProj = p.uniformLocation("uSphereViewProj");
   loc.envCorrection = p.uniformLocation("uEnvCorrection");
   loc.envCentre = p.uniformLocation("uEnvCentre");
@@ -710,6 +718,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
       lookup = 5;
       gl::bindTexture(kReflectionUnit, *reflection.map);
       p.set(mLoc.sphereViewProj, reflection.sphereViewProj);
+      p.set(mLoc.sphereWindow, reflection.sphereWindow);
     }
   } else if (reflection.lookup == ReflectionLookup::Paraboloid) {
     if (reflection.map != nullptr) {
@@ -721,8 +730,11 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   } else if (reflection.map != nullptr && reflection.lookup != ReflectionLookup::None) {
     lookup = reflection.lookup == ReflectionLookup::TexelFetch ? 1 : 2;
     gl::bindTexture(kReflectionUnit, *reflection.map);
-    p.set(mLoc.reflectionTexel, glm::vec2(1.0f / static_cast<float>(std::max(1, reflection.targetSize.x)),
-                                          1.0f / static_cast<float>(std::max(1, reflection.targetSize.y))));
+    p.set(mLoc.reflectionTexel,
+          reflection.mapScale /
+              glm::vec2(static_cast<float>(std::max(1, reflection.targetSize.x)),
+                        static_cast<float>(std::max(1, reflection.targetSize.y))));
+    p.set(mLoc.reflectionOffset, reflection.mapOffset);
   }
   p.set(mLoc.reflection, lookup);
 

@@ -68,10 +68,18 @@ struct ReflectionInput {
   const gl::Texture* map = nullptr;  // must stay alive until the draw is submitted (also the
                                      // Paraboloid lookup's map)
   const gl::CubeTexture* cube = nullptr;  // CubeMap lookups (instead of `map`)
-  glm::ivec2 targetSize{1, 1};       // pixels of the bound target (Scaled lookups)
+  glm::ivec2 targetSize{1, 1};       // pixels of the bound target's grid (Scaled lookups)
+  // Scaled lookups: uv = fragment position * mapScale / targetSize + mapOffset (area-scaled
+  // maps: the reflection's grid against the map and where its part sits; frame_context.h
+  // mapInput). 1 and 0: the map spans the target.
+  glm::vec2 mapScale{1.0f};
+  glm::vec2 mapOffset{0.0f};
   // SphereMap lookups: the sphere-map view's projection * view; a direction d (w = 0) lands
   // at its clip position, directions outside the map clamp to its border.
   glm::mat4 sphereViewProj{1.0f};
+  // SphereMap lookups: the used part of `map` (xy, 1 = all of it; area-scaled maps) and half a
+  // texel of that part in uv (zw): the lookup is clamped inside it.
+  glm::vec4 sphereWindow{1.0f, 1.0f, 0.0f, 0.0f};
 };
 
 // Fixed-function choices of one pass beyond the defaults (reversed-Z Greater depth test and
@@ -132,7 +140,7 @@ class ForwardPass {
     int baseColorFactor, hasBaseColorTexture, baseColorTexCoord, baseColorUvTransform;
     int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
     int unlit, doubleSided, reflectivity, tint;
-    int reflection, reflectionTexel, sphereViewProj;
+    int reflection, reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
     int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
     int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
   };

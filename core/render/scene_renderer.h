@@ -80,6 +80,8 @@ class SceneRenderer {
   std::optional<RenderPlan> mPlan;  // cached on the scene's state hash and the settings
   std::uint64_t mPlanKey = 0;
   RenderSettings mPlanSettings;
+  // Area-scaled maps: the last frame's scale steps, for the hysteresis (reflection_tree.h).
+  ScaleHistory mScaleHistory;
 };
 
 }  // namespace specula
