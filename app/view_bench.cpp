@@ -6,8 +6,9 @@
 #include <limits>
 
 #include "core/bench/chart.h"
-#include "core/bench/neighbours.h"
+#include "core/bench/measure.h"
 #include "core/metrics/metrics.h"
+#include "core/bench/neighbours.h"
 
 namespace specula::app {
 
@@ -26,8 +27,8 @@ Status LiveBench::start(const Scene& scene, const View& view, const RenderSettin
   }
   mView = view;
   mSettings = settings;
-  mReference = reference;
-  mMask = mask;
+  mReference.image = reference;
+  mReference.mask = mask;
   mSceneName = std::filesystem::path(scene.sourcePath).stem().string();
   int mapWidth = 0, mapHeight = 0;
   SceneRenderer::mapSizeFor(settings.width, settings.height, settings.mapSize, mapWidth, mapHeight);
@@ -54,24 +55,15 @@ bool LiveBench::step(const Scene& scene) {
   std::string error;
   if (auto applied = bench::applyCombination(combination, settings); !applied) error = applied.error().message;
 
-  std::vector<double> cpuMs, gpuMs;
-  for (int i = 0; error.empty() && i < kWarmupFrames + kTimedFrames; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (auto drawn = mRenderer->draw(scene, mView, settings); !drawn) {
-      error = drawn.error().message;
-      break;
-    }
-    if (i >= kWarmupFrames) {
-      cpuMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      gpuMs.push_back(mRenderer->lastStats().gpuMs);
-    }
-  }
   if (error.empty()) {
-    auto comparison = compareImages(mRenderer->readColor(), mReference, &mMask);
-    if (!comparison) {
-      error = comparison.error().message;
+    bench::MeasureOptions options;
+    options.warmup = kWarmupFrames;
+    options.frames = kTimedFrames;
+    auto measured = bench::measureConfiguration(*mRenderer, scene, mView, settings, &mReference, options);
+    if (!measured) {
+      error = measured.error().message;
     } else {
-      const FrameStats& stats = mRenderer->lastStats();
+      const FrameStats& stats = measured->stats;
       row.method = toString(settings.method);
       row.curved = toString(stats.curved);
       row.culling = settings.culling;
@@ -79,16 +71,19 @@ bool LiveBench::step(const Scene& scene) {
       row.height = settings.height;
       row.depth = stats.maxDepth;
       row.frames = kTimedFrames;
-      row.cpuMs = bench::spreadOf(cpuMs);
-      row.gpuMs = bench::spreadOf(gpuMs);
+      row.cpuMs = bench::spreadOf(measured->cpuMs);
+      row.gpuMs = bench::spreadOf(measured->gpuMs);
       row.reflections = stats.reflections;
       row.cubeFaces = stats.cubeFacesRendered;
       row.texels = stats.texelsRendered;
       row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
       row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
-      row.psnr = comparison->masked ? comparison->masked->psnr : 0.0;
-      row.rmse = comparison->masked ? comparison->masked->rmse : 0.0;
-      row.reflectivePixels = comparison->masked ? static_cast<long long>(comparison->masked->pixels) : 0;
+      const auto& masked = measured->comparison->masked;
+      row.psnr = masked ? masked->psnr : 0.0;
+      row.rmse = masked ? masked->rmse : 0.0;
+      row.reflectivePixels = masked ? static_cast<long long>(masked->pixels) : 0;
+      row.reflectedSamples = reflectedSamples(mReference.mask);
+      row.texelEfficiency = texelEfficiency(row.texels, row.reflectedSamples);
     }
   }
   if (!error.empty()) {

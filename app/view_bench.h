@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
 #include "core/image/image.h"
 #include "core/render/render_settings.h"
@@ -50,7 +51,7 @@ class LiveBench {
   std::unique_ptr<SceneRenderer> mRenderer;
   View mView;
   RenderSettings mSettings;
-  Image mReference, mMask;
+  bench::CachedReference mReference;  // the reference image and its reflective-pixel mask
   std::string mSceneName;
   std::vector<bench::Combination> mCombinations;
   std::size_t mNext = 0;

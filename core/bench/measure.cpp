@@ -10,7 +10,6 @@ Result<Measurement> measureConfiguration(SceneRenderer& renderer, const Scene& s
                                          const CachedReference* reference,
                                          const MeasureOptions& options) {
   Measurement m;
-  m.plan = planRender(scene, settings);
   const std::uint64_t errorsBefore = options.context ? options.context->glErrorCount() : 0;
   const int total = options.warmup + options.frames;
   for (int i = 0; i < total; ++i) {
@@ -29,6 +28,7 @@ Result<Measurement> measureConfiguration(SceneRenderer& renderer, const Scene& s
     if (options.onFrame) options.onFrame();
   }
   m.stats = renderer.lastStats();
+  m.plan = renderer.lastPlan() ? *renderer.lastPlan() : planRender(scene, settings);
   m.image = renderer.readColor();
   m.nonFinitePixels = countNonFinitePixels(m.image);
   if (m.nonFinitePixels > 0) ++m.nonFiniteFrames;
