@@ -321,7 +321,8 @@ Command addRenderCommand(CLI::App& app) {
       ->default_str("256");
   // The rest straight from the settings table: its help, its checks.
   constexpr const char* kTableOptions[] = {"sphere-fov", "env",   "distance-correction",
-                                           "env-update", "env-slice", "gloss", "gloss-filter"};
+                                           "env-update", "env-slice", "gloss", "gloss-filter",
+                                           "lod", "lod-pixels"};
   options->tableOptions.reserve(std::size(kTableOptions));  // CLI11 keeps references to them
   for (const char* name : kTableOptions) {
     const SettingField* field = findSettingField(name);

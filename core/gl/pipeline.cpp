@@ -58,6 +58,12 @@ void bindFramebuffer(const Framebuffer& framebuffer, int width, int height) {
 
 void setViewport(int x, int y, int width, int height) { glViewport(x, y, width, height); }
 void setScissor(int x, int y, int width, int height) { glScissor(x, y, width, height); }
+void currentViewportSize(int& width, int& height) {
+  GLint viewport[4] = {0, 0, 0, 0};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  width = viewport[2];
+  height = viewport[3];
+}
 
 void useProgram(const Program& program) {
   SPECULA_CHECK(program.valid());

@@ -61,6 +61,8 @@ void applyPipelineState(const PipelineState& state);
 void bindFramebuffer(const Framebuffer& framebuffer, int width, int height);
 void setViewport(int x, int y, int width, int height);
 void setScissor(int x, int y, int width, int height);
+// The current viewport's width and height (GL_VIEWPORT): the pixel grid a pass draws into.
+void currentViewportSize(int& width, int& height);
 
 void useProgram(const Program& program);
 void bindVertexArray(const VertexArray& vertexArray);

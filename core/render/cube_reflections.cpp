@@ -229,6 +229,9 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
   View view = cubeFaceView(centre, paraboloid ? 4 : face, znear);
   if (paraboloid) view.viewMatrix = paraboloidViewMatrix(centre, face);
   ReflectionTree faceTree = buildReflectionTree(scene, view, tree);
+  // The face is what the curved reflector reflects: a reflection view of level 1 for LOD, and
+  // its tree's mirrored views one level deeper than their nodes say.
+  for (TreeView& v : faceTree.views) v.pass.level += 1;
   if (paraboloid) {
     // Every view of the tree is projected onto the half's paraboloid after its (mirrored) view
     // matrix, texel for texel like the perspective views; a mirror's near plane becomes a clip

@@ -11,6 +11,7 @@
 #include "core/base/check.h"
 
 #include "core/gl/pipeline.h"
+#include "core/render/lod_select.h"
 
 namespace specula {
 namespace {
@@ -640,6 +641,22 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   mApplied = state;
   mMirrored = view.mirrored;
   mBegun = true;
+  mLodBudget = mLod.enabled ? lodPixelBudget(mLod.pixels, view.level) : 0.0f;
+  if (mLodBudget > 0.0f) {
+    mLodView = view;
+    gl::currentViewportSize(mGridWidth, mGridHeight);
+  }
+}
+
+std::size_t ForwardPass::lodLevelOf(const GpuMeshRange& range, const Object& object) const {
+  if (!(mLodBudget > 0.0f) || range.levels.size() < 2) return 0;
+  // A planar mirror's map is traced from its full triangles and looked up texel for pixel.
+  if (object.reflector == ReflectorClass::Planar) return 0;
+  const float scale = maxScale(object.world);
+  const glm::vec3 centre = glm::vec3(object.world * glm::vec4(range.centre, 1.0f));
+  const float pixelsPerUnit =
+      pixelsPerWorldUnit(mLodView, mGridWidth, mGridHeight, centre, range.radius * scale);
+  return selectLodLevel(range.levels, pixelsPerUnit * scale, mLodBudget);
 }
 
 void ForwardPass::setEnvLookup(const EnvLookup& env) const {
@@ -727,11 +744,19 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   p.set(mLoc.reflection, lookup);
 
   const GpuMeshRange& range = gpu.mesh(object.mesh);
+  const std::size_t level = lodLevelOf(range, object);
+  const int indexCount = level == 0 ? range.indexCount
+                                    : static_cast<int>(range.levels[level].indexCount);
+  const std::size_t firstIndex = level == 0 ? range.firstIndex : range.levels[level].firstIndex;
   if (mParaboloid) {
-    gl::drawTrianglePatches(range.indexCount, range.firstIndex, range.baseVertex);
+    gl::drawTrianglePatches(indexCount, firstIndex, range.baseVertex);
   } else {
-    gl::drawTriangles(range.indexCount, range.firstIndex, range.baseVertex);
+    gl::drawTriangles(indexCount, firstIndex, range.baseVertex);
   }
+  mCounts.triangles += indexCount / 3;
+  mCounts.fullTriangles += range.indexCount / 3;
+  ++mCounts.objects;
+  if (level > 0) ++mCounts.reducedObjects;
   return true;
 }
 

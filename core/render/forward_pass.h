@@ -37,6 +37,25 @@ struct PassView {
   // -Z axis, clipping the other hemisphere. clipPlane still applies (mirror views use it as
   // their near plane: no oblique projection exists for a paraboloid).
   std::optional<ParaboloidProjection> paraboloid;
+  // Recursion level of the view: 0 = the main view; L = a reflection seen in a level L-1 view
+  // (a curved reflector's environment-map face counts as level 1). Level 0 always draws full
+  // detail; deeper views may draw simplified meshes (ForwardPass::setLod).
+  int level = 0;
+};
+
+// Level-of-detail choice of the reflection views (RenderSettings::lod, lodPixels;
+// core/render/lod_select.h): off by default, so a pass draws every mesh in full.
+struct LodOptions {
+  bool enabled = false;
+  float pixels = 0.5f;  // the error budget at level 1, pixels of the view's grid
+};
+
+// Triangles a pass drew since ForwardPass::resetCounts().
+struct DrawCounts {
+  long long triangles = 0;      // drawn
+  long long fullTriangles = 0;  // the same objects at full detail (triangles + those LOD saved)
+  long long objects = 0;        // objects drawn
+  long long reducedObjects = 0; // of them, drawn at a simplified level
 };
 
 // Where an object's R comes from (core/SHADING.md "Radiance").
@@ -117,8 +136,18 @@ class ForwardPass {
   // Persists across begin() calls until reset. Compose passes ignore it.
   void setDistanceOutput(std::optional<EnvLookup> from) { mDistanceOutput = from; }
 
+  // Level of detail in views with PassView::level >= 1: each object is drawn at the coarsest
+  // level of its mesh's chain (GpuScene) whose error, projected into the view's grid, is within
+  // lodPixelBudget(options.pixels, level). Planar reflectors are always drawn in full (their
+  // maps are traced from their full triangles). Persists across begin() calls.
+  void setLod(const LodOptions& options) { mLod = options; }
+  const DrawCounts& counts() const { return mCounts; }
+  void resetCounts() { mCounts = {}; }
+
  private:
   void setEnvLookup(const EnvLookup& env) const;  // the uEnv* uniforms of an environment lookup
+  // The LOD level of `range`'s chain to draw `object` at in the current view (0 = full).
+  std::size_t lodLevelOf(const GpuMeshRange& range, const Object& object) const;
 
   gl::Program mProgram;            // vertex + fragment
   gl::Program mParaboloidProgram;  // the same with tessellation stages (PassView::paraboloid)
@@ -139,6 +168,13 @@ class ForwardPass {
   static Locations locationsOf(const gl::Program& p);
   Locations mPlainLoc{}, mParaboloidLoc{};
   std::optional<EnvLookup> mDistanceOutput;
+  LodOptions mLod;
+  DrawCounts mCounts;
+  // Between begin() and the next begin(): the view and its grid for the LOD choice, and the
+  // view's error budget (0: full detail).
+  PassView mLodView;
+  int mGridWidth = 1, mGridHeight = 1;
+  float mLodBudget = 0.0f;
   // Between begin() and the next begin(): the program of the pass and its uniforms.
   const gl::Program* mActive = nullptr;
   Locations mLoc{};

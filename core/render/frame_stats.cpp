@@ -230,6 +230,17 @@ std::string formatStatsText(const FrameStats& stats) {
                   stats.glossBytes);
     out << line;
   }
+  const long long saved = stats.trianglesFull - stats.trianglesDrawn;
+  std::snprintf(line, sizeof line,
+                "triangles   %lld drawn, %lld objects; lod %s: %lld triangles saved (%.1f%%), "
+                "%lld objects simplified\n",
+                stats.trianglesDrawn, stats.objectsDrawn,
+                stats.lod ? "on" : "off", saved,
+                stats.trianglesFull > 0 ? 100.0 * static_cast<double>(saved) /
+                                              static_cast<double>(stats.trianglesFull)
+                                        : 0.0,
+                stats.lodReducedObjects);
+  out << line;
   std::snprintf(line, sizeof line, "time        gpu %.3f ms, tree %.3f ms, cpu %.3f ms\n",
                 stats.gpuMs, stats.treeMs, stats.cpuMs);
   out << line;
@@ -276,6 +287,13 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["proxyBoxReflectors"] = stats.proxyBoxReflectors;
   j["plannedLevels"] = stats.plannedLevels;
   j["mapLevels"] = stats.mapLevels;
+  j["lod"] = stats.lod;
+  j["lodPixels"] = stats.lodPixels;
+  j["trianglesDrawn"] = stats.trianglesDrawn;
+  j["trianglesFull"] = stats.trianglesFull;
+  j["trianglesSavedByLod"] = stats.trianglesFull - stats.trianglesDrawn;
+  j["objectsDrawn"] = stats.objectsDrawn;
+  j["lodReducedObjects"] = stats.lodReducedObjects;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
   j["cpuMs"] = stats.cpuMs;

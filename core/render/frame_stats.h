@@ -85,6 +85,16 @@ struct FrameStats {
   // reflection tracer holds after this frame (0 for the other methods).
   int plannedLevels = 0;
   int mapLevels = 0;
+  // Triangles the forward pass drew this frame, every view and environment-map face included
+  // (the stencil method's composition of mirrors aside), and what the same draws would have
+  // cost at full detail; objects drawn, and those drawn at a simplified LOD level
+  // (RenderSettings::lod, core/render/README.md "LOD").
+  bool lod = false;
+  float lodPixels = 0.0f;
+  long long trianglesDrawn = 0;
+  long long trianglesFull = 0;
+  long long objectsDrawn = 0;
+  long long lodReducedObjects = 0;
   double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded

@@ -1,6 +1,7 @@
 // Uploading a Scene to GL (see gpu_scene.h).
 #include "core/render/gpu_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -91,7 +92,13 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
     Status status = checkMesh(scene.meshes[i], i);
     if (!status) return status.error();
     vertexCount += scene.meshes[i].positions.size();
-    indexCount += scene.meshes[i].indices.size();
+  }
+  // LOD chains: every level's indices behind the mesh's own, in the same buffer.
+  std::vector<MeshLodChain> chains;
+  chains.reserve(scene.meshes.size());
+  for (const Mesh& mesh : scene.meshes) {
+    chains.push_back(buildLodChain(mesh.positions, mesh.indices));
+    indexCount += chains.back().indices.size();
   }
   if (vertexCount > static_cast<std::size_t>(INT32_MAX) || indexCount > static_cast<std::size_t>(INT32_MAX)) {
     return makeError("scene too large: " + std::to_string(vertexCount) + " vertices, " +
@@ -101,11 +108,23 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
   std::vector<std::uint32_t> indices;
   vertices.reserve(vertexCount);
   indices.reserve(indexCount);
-  for (const Mesh& mesh : scene.meshes) {
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
     GpuMeshRange range;
     range.firstIndex = indices.size();
     range.indexCount = static_cast<int>(mesh.indices.size());
     range.baseVertex = static_cast<int>(vertices.size());
+    range.levels = chains[m].levels;
+    for (LodLevel& level : range.levels) level.firstIndex += range.firstIndex;
+    // From the positions themselves: meshes built in memory may leave boundsMin/Max unset.
+    glm::vec3 lo = mesh.positions.empty() ? glm::vec3(0.0f) : mesh.positions[0], hi = lo;
+    for (const glm::vec3& p : mesh.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    range.centre = 0.5f * (lo + hi);
+    for (const glm::vec3& p : mesh.positions)
+      range.radius = std::max(range.radius, glm::length(p - range.centre));
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
       Vertex vertex;
       vertex.position = mesh.positions[v];
@@ -115,8 +134,8 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
       vertex.color = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
       vertices.push_back(vertex);
     }
-    indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
-    gpu->mMeshes.push_back(range);
+    indices.insert(indices.end(), chains[m].indices.begin(), chains[m].indices.end());
+    gpu->mMeshes.push_back(std::move(range));
   }
   gpu->mVertices = gl::Buffer::create(vertices.size() * sizeof(Vertex), vertices.data(),
                                       gl::BufferUsage::Static, "scene vertices");

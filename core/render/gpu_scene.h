@@ -12,6 +12,7 @@
 #include "core/gl/buffer.h"
 #include "core/gl/texture.h"
 #include "core/gl/vertex_array.h"
+#include "core/scene/mesh_lod.h"
 #include "core/scene/scene.h"
 
 namespace specula {
@@ -28,9 +29,15 @@ inline constexpr int kLightBufferBinding = 0;
 
 // Where one Mesh lies in the shared vertex and index buffers.
 struct GpuMeshRange {
-  std::size_t firstIndex = 0;
+  std::size_t firstIndex = 0;  // the full mesh (LOD level 0)
   int indexCount = 0;
   int baseVertex = 0;
+  // The mesh's LOD chain (core/scene/mesh_lod.h), firstIndex into the shared index buffer:
+  // levels[0] is the range above; a mesh that is not simplified has that level only.
+  std::vector<LodLevel> levels;
+  // Local-space bounding sphere of the positions (the LOD choice's distance).
+  glm::vec3 centre{0.0f};
+  float radius = 0.0f;
 };
 
 // One light as the shaders read it (std430, 64 bytes).
@@ -47,7 +54,8 @@ class GpuScene {
   // Uploads every mesh into one vertex and one index buffer and every image as an
   // SRGB8_ALPHA8 texture (one level, no mipmaps; row 0 at t = 0). Fails on inconsistent
   // meshes (attribute counts, indices out of range), unusable images (size, byte count) and
-  // material texture references to missing images. Precondition: a current context.
+  // material texture references to missing images. Every mesh's LOD chain is built here
+  // (buildLodChain) and uploaded behind its indices. Precondition: a current context.
   static Result<std::unique_ptr<GpuScene>> create(const Scene& scene);
 
   // Checks that `scene` is still the one uploaded (same meshes and images) before a draw.

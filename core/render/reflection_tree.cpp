@@ -363,6 +363,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                        static_cast<float>(settings.mapWidth) /
                                            static_cast<float>(settings.mapHeight));
           map.scissor = PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
+          map.pass.level = level + 1;  // LOD (ForwardPass::setLod)
           map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
                                       glm::vec2(1.0f), false);
           child.status = NodeStatus::Rendered;
@@ -372,6 +373,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
           tracedHere.push_back(j);
         } else {
           TreeView mirrored = mirrorView(parentView, o.planeNormal, o.planeDistance, lo, hi);
+          mirrored.pass.level = level + 1;  // LOD (ForwardPass::setLod)
           mirrored.scissor = settings.culling
                                  ? convertRect(child.bounds, gridWidth, gridHeight,
                                                settings.mapWidth, settings.mapHeight)

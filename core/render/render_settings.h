@@ -122,6 +122,12 @@ struct RenderSettings {
   // reflector is a perfect mirror). Perfect mirrors are never filtered.
   bool gloss = true;
   GlossFilter glossFilter = GlossFilter::Gaussian;
+  // Level of detail in reflection views (core/render/README.md, "LOD"): meshes are drawn from
+  // chains simplified at load, at the coarsest level whose error projected into the view's
+  // grid is within lodPixels at recursion level 1 (half a texel: see the README for why), twice that per further level. The main
+  // view always draws full detail.
+  bool lod = true;
+  float lodPixels = 0.5f;  // > 0, pixels (texels of the view's grid)
 
   static constexpr int kDefaultDepth = 2;
 

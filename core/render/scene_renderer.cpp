@@ -33,6 +33,10 @@ Status checkSettings(const RenderSettings& settings, int depth) {
     return makeError("sphere map field of view " + std::to_string(settings.sphereFov) +
                      " is invalid: it must be 1..170 degrees");
   }
+  if (!(settings.lodPixels > 0.0f) || !std::isfinite(settings.lodPixels)) {
+    return makeError("LOD pixels " + std::to_string(settings.lodPixels) +
+                     " is invalid: it must be a positive number of texels");
+  }
   if (settings.envSize < 1) {
     return makeError("cube map size " + std::to_string(settings.envSize) +
                      " is invalid: use a positive number of texels");
@@ -145,6 +149,8 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     mGloss->release();
   }
 
+  mForward.setLod(LodOptions{settings.lod, settings.lodPixels});
+  mForward.resetCounts();
   std::vector<std::pair<int, int>> marks(tree.nodes.size(), {-1, -1});
   mTimeline.beginFrame();
   FrameContext ctx{scene, *mGpu, tree, mForward, mTimeline,
@@ -216,6 +222,12 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     stats.glossTexels = mGloss->stats().texels;
     stats.glossBytes = mGloss->bytes();
   }
+  stats.lod = settings.lod;
+  stats.lodPixels = settings.lodPixels;
+  stats.trianglesDrawn = mForward.counts().triangles;
+  stats.trianglesFull = mForward.counts().fullTriangles;
+  stats.objectsDrawn = mForward.counts().objects;
+  stats.lodReducedObjects = mForward.counts().reducedObjects;
   stats.plannedLevels = plan.mapLevels;
   // Reflection tracing holds the plan's levels, not the depth setting's.
   if (settings.method == ReflectionMethod::ReflectionTracing) stats.predictedTextureBytes = plan.mapBytes;

@@ -118,6 +118,14 @@ const std::vector<SettingField>& fieldTable() {
       {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
        .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
        .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},
+      {.key = "lod", .name = "lod", .label = "LOD",
+       .help = "level of detail in reflection views: simplified meshes where their error is "
+               "below lod-pixels",
+       .kind = SettingKind::Bool, .boolMember = &RenderSettings::lod},
+      {.key = "lodPixels", .name = "lod-pixels", .label = "LOD pixels",
+       .help = "LOD error budget at reflection level 1, map texels (doubling per level)",
+       .kind = SettingKind::Float, .min = 0.01, .max = 64,
+       .floatMember = &RenderSettings::lodPixels},
   };
   return kFields;
 }

@@ -40,7 +40,7 @@ View someView() {
 TEST(SettingsIo, TableCoversTheKnownFieldsWithUniqueKeysAndNames) {
   for (const char* key : {"width", "height", "method", "maxDepth", "mapSize", "culling", "maxReflections",
                           "curved", "sphereFov", "envMap", "envSize", "envCorrection", "envUpdate",
-                          "envSlice", "gloss", "glossFilter"})
+                          "envSlice", "gloss", "glossFilter", "lod", "lodPixels"})
     EXPECT_NE(findSettingField(key), nullptr) << key;
   EXPECT_EQ(findSettingField("depth"), findSettingField("maxDepth"));
   EXPECT_EQ(findSettingField("map-size"), findSettingField("mapSize"));
