@@ -125,8 +125,9 @@ struct RenderSettings {
   // Level of detail in reflection views (core/render/README.md, "LOD"): meshes are drawn from
   // chains simplified at load, at the coarsest level whose error projected into the view's
   // grid is within lodPixels at recursion level 1 (half a texel: see the README for why), twice that per further level. The main
-  // view always draws full detail.
-  bool lod = true;
+  // view always draws full detail. Off by default: exact planar reflections lose up to 40 dB of
+  // reflective-pixel PSNR (silhouette pixels that change sides; core/render/README.md "LOD").
+  bool lod = false;
   float lodPixels = 0.5f;  // > 0, pixels (texels of the view's grid)
 
   static constexpr int kDefaultDepth = 2;

@@ -34,7 +34,9 @@ MeshLodChain buildLodChain(const std::vector<glm::vec3>& positions,
   if (!(scale > 0.0f) || !std::isfinite(scale)) return chain;  // every vertex at one point
 
   // Each level from the full mesh (not from the previous level), so its error is against the
-  // full mesh and errors do not accumulate along the chain.
+  // full mesh and errors do not accumulate along the chain. Borders stay where they are: the two
+  // sides of an attribute seam (duplicated vertices) or of two meshes that meet would otherwise
+  // be simplified apart and open cracks.
   std::vector<std::uint32_t> level(indices.size());
   std::size_t previous = indices.size();
   float previousError = 0.0f;
@@ -44,7 +46,8 @@ MeshLodChain buildLodChain(const std::vector<glm::vec3>& positions,
     float relativeError = 0.0f;
     const std::size_t count =
         meshopt_simplify(level.data(), indices.data(), indices.size(), xyz, positions.size(),
-                         sizeof(glm::vec3), target, settings.maxRelativeError, 0, &relativeError);
+                         sizeof(glm::vec3), target, settings.maxRelativeError,
+                         meshopt_SimplifyLockBorder, &relativeError);
     if (count == 0 || count % 3 != 0 ||
         static_cast<float>(count) > settings.stallFraction * static_cast<float>(previous))
       break;

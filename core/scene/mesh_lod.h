@@ -41,7 +41,8 @@ struct LodChainSettings {
   // mesh's extent (meshoptimizer's scale): a level that would need more is not made coarser.
   float maxRelativeError = 0.02f;
   // The chain stops when a level keeps more than this fraction of the previous level's
-  // triangles: simplification has stalled (borders, attribute seams, a flat-shaded mesh).
+  // triangles: simplification has stalled (borders and attribute seams are locked, so a
+  // flat-shaded mesh, whose every edge is a border, stops at once).
   float stallFraction = 0.85f;
 };
 

@@ -93,13 +93,13 @@ TEST_F(LodGlTest, ReflectionsOfADenseSphereDrawFewerTriangles) {
 
   const test::Reference ref = test::renderReference(scene, view, kWidth, kHeight, kDepth);
   const double psnrOff = test::reflectivePsnr(*full, ref, "lod_off", 25.0);
-  const double psnrOn = test::reflectivePsnr(*reduced, ref, "lod_on", 35.0);
+  const double psnrOn = test::reflectivePsnr(*reduced, ref, "lod_on", 45.0);
   // Planar mirrors are exact: full detail matches the reference to ~78 dB, so no relative bound
   // applies here. LOD moves the sphere's silhouette by up to the budget and every pixel whose
-  // centre changes sides is a full-contrast error: 37.8 dB measured at lodPixels 0.5 (42.2 at
-  // 0.25, 36.3 at 1); scene (c) below holds the 0.5 dB bound.
+  // centre changes sides is a full-contrast error: 48.8 dB measured at lodPixels 0.5 with
+  // locked borders (37.8 dB before they were locked); scene (c) below holds the 0.5 dB bound.
   EXPECT_GE(psnrOff, 60.0);
-  EXPECT_GE(psnrOn, 35.0) << "off " << psnrOff << " dB, on " << psnrOn << " dB";
+  EXPECT_GE(psnrOn, 45.0) << "off " << psnrOff << " dB, on " << psnrOn << " dB";
   EXPECT_EQ(differingOutsideReflections(*full, *reduced, ref.mask), 0);
   // Not a no-op: the reflections did change somewhere.
   EXPECT_GT(differingOutsideReflections(*full, *reduced, Image(kWidth, kHeight)), 0);
