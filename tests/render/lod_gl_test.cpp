@@ -3,6 +3,7 @@
 // stay close to the reference ray tracer and every other pixel (the main view) stays exactly as
 // it was; scene (c) keeps its PSNR within 0.5 dB of full detail, environment-map faces included.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <string>
 
@@ -101,6 +102,17 @@ TEST_F(LodGlTest, ReflectionsOfADenseSphereDrawFewerTriangles) {
   EXPECT_GE(psnrOff, 60.0);
   EXPECT_GE(psnrOn, 45.0) << "off " << psnrOff << " dB, on " << psnrOn << " dB";
   EXPECT_EQ(differingOutsideReflections(*full, *reduced, ref.mask), 0);
+  // The counts in --stats and --stats-json.
+  const long long saved = on.trianglesFull - on.trianglesDrawn;
+  EXPECT_NE(formatStatsText(on).find("triangles   " + std::to_string(on.trianglesDrawn) +
+                                     " drawn, " + std::to_string(on.objectsDrawn) +
+                                     " objects; lod on: " + std::to_string(saved) +
+                                     " triangles saved"),
+            std::string::npos)
+      << formatStatsText(on);
+  const nlohmann::json json = nlohmann::json::parse(formatStatsJson(on));
+  EXPECT_EQ(json["trianglesSavedByLod"].get<long long>(), saved);
+  EXPECT_EQ(json["lodReducedObjects"].get<long long>(), on.lodReducedObjects);
   // Not a no-op: the reflections did change somewhere.
   EXPECT_GT(differingOutsideReflections(*full, *reduced, Image(kWidth, kHeight)), 0);
   EXPECT_EQ(newGlErrors(), 0u);
