@@ -124,9 +124,10 @@ struct RenderSettings {
   GlossFilter glossFilter = GlossFilter::Gaussian;
   // Level of detail in reflection views (core/render/README.md, "LOD"): meshes are drawn from
   // chains simplified at load, at the coarsest level whose error projected into the view's
-  // grid is within lodPixels at recursion level 1 (half a texel: see the README for why), twice that per further level. The main
-  // view always draws full detail. Off by default: exact planar reflections lose up to 40 dB of
-  // reflective-pixel PSNR (silhouette pixels that change sides; core/render/README.md "LOD").
+  // grid is within lodPixels at recursion level 1, twice that per further level (0.5: a
+  // silhouette moved by under half a texel crosses few texel centres). The main view always
+  // draws full detail. Off by default: exact planar reflections lose up to 40 dB of
+  // reflective-pixel PSNR (silhouette pixels that change sides).
   bool lod = false;
   float lodPixels = 0.5f;  // > 0, pixels (texels of the view's grid)
 
