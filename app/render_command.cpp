@@ -322,7 +322,7 @@ Command addRenderCommand(CLI::App& app) {
   // The rest straight from the settings table: its help, its checks.
   constexpr const char* kTableOptions[] = {"sphere-fov", "env",   "distance-correction",
                                            "env-update", "env-slice", "gloss", "gloss-filter",
-                                           "cutoff", "area-scaling"};
+                                           "cutoff", "area-scaling", "lod", "lod-pixels"};
   options->tableOptions.reserve(std::size(kTableOptions));  // CLI11 keeps references to them
   for (const char* name : kTableOptions) {
     const SettingField* field = findSettingField(name);

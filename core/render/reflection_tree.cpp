@@ -547,6 +547,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
           map.gridWidth = std::max(1, static_cast<int>(std::lround(scale * settings.mapWidth)));
           map.gridHeight = std::max(1, static_cast<int>(std::lround(scale * settings.mapHeight)));
           map.scissor = PixelRect{0, 0, map.gridWidth, map.gridHeight};
+          map.pass.level = level + 1;  // LOD (ForwardPass::setLod)
           map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
                                       glm::vec2(1.0f), false);
           child.status = NodeStatus::Rendered;
@@ -556,6 +557,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
           tracedHere.push_back(j);
         } else {
           TreeView mirrored = mirrorView(parentView, o.planeNormal, o.planeDistance, lo, hi);
+          mirrored.pass.level = level + 1;  // LOD (ForwardPass::setLod)
           child.scaleStep = scaleStepFor(tree, index, j, o, child, gridWidth, gridHeight, settings);
           if (child.scaleStep >= 0) {
             mirrored.scissor = scissorAtStep(child.bounds, gridWidth, gridHeight,

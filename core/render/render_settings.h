@@ -137,6 +137,14 @@ struct RenderSettings {
   // map per level at mapSize. Needs culling; glossy reflectors and the traditional method keep
   // the whole map.
   bool areaScaling = false;
+  // Level of detail in reflection views (core/render/README.md, "LOD"): meshes are drawn from
+  // chains simplified at load, at the coarsest level whose error projected into the view's
+  // grid is within lodPixels at recursion level 1, twice that per further level (0.5: a
+  // silhouette moved by under half a texel crosses few texel centres). The main view always
+  // draws full detail. Off by default: exact planar reflections lose up to 40 dB of
+  // reflective-pixel PSNR (silhouette pixels that change sides).
+  bool lod = false;
+  float lodPixels = 0.5f;  // > 0, pixels (texels of the view's grid)
 
   static constexpr int kDefaultDepth = 2;
 

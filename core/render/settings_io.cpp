@@ -125,6 +125,14 @@ const std::vector<SettingField>& fieldTable() {
       {.key = "areaScaling", .name = "area-scaling", .label = "Area scaling",
        .help = "scale each reflection's part of its map to the screen pixels that can show it",
        .kind = SettingKind::Bool, .boolMember = &RenderSettings::areaScaling},
+      {.key = "lod", .name = "lod", .label = "LOD",
+       .help = "level of detail in reflection views: simplified meshes where their error is "
+               "below lod-pixels",
+       .kind = SettingKind::Bool, .boolMember = &RenderSettings::lod},
+      {.key = "lodPixels", .name = "lod-pixels", .label = "LOD pixels",
+       .help = "LOD error budget at reflection level 1, map texels (doubling per level)",
+       .kind = SettingKind::Float, .min = 0.01, .max = 64,
+       .floatMember = &RenderSettings::lodPixels},
   };
   return kFields;
 }
