@@ -22,7 +22,7 @@ std::vector<std::string> splitCommas(std::string_view text) {
 }
 
 std::string acceptedKeys() {
-  std::string keys = "size";
+  std::string keys = "size, savings";
   for (const SettingField& field : settingFields()) {
     if (std::string_view(field.name) == "width" || std::string_view(field.name) == "height") continue;
     keys += ", ";
@@ -40,12 +40,25 @@ Status applyOne(const std::string& key, const std::string& value, RenderSettings
     settings.height = size->second;
     return Ok{};
   }
+  if (key == "savings") {
+    if (value != "on" && value != "off")
+      return makeError("savings: expected on or off, got '" + value + "'");
+    applySavings(value == "on", settings);
+    return Ok{};
+  }
   const SettingField* field = findSettingField(key);
   if (!field) return makeError("unknown key '" + key + "'");
   return setSettingFromText(*field, settings, value);
 }
 
 }  // namespace
+
+void applySavings(bool on, RenderSettings& settings) {
+  settings.culling = on;
+  settings.areaScaling = on;
+  settings.lod = on;
+  settings.cutoff = on ? kSavingsCutoff : 0.0f;
+}
 
 Result<std::pair<int, int>> parseSizeText(std::string_view text) {
   const auto fail = [&] {
@@ -72,7 +85,7 @@ Result<SweepAxis> parseSweep(std::string_view text) {
   axis.key = std::string(text.substr(0, eq));
   const SettingField* field = findSettingField(axis.key);
   // Keys are the short names (the CLI's); "width"/"height" are covered by "size".
-  if (axis.key != "size" &&
+  if (axis.key != "size" && axis.key != "savings" &&
       (!field || field->name != axis.key || axis.key == "width" || axis.key == "height"))
     return makeError("--sweep: unknown key '" + axis.key + "' (expected one of " + acceptedKeys() + ")");
   for (std::string& value : splitCommas(text.substr(eq + 1))) {

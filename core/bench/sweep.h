@@ -1,5 +1,5 @@
 // Benchmark sweeps: `--sweep KEY=V1,V2,...` parsed against the settings table
-// (core/render/settings_io.h) plus "size" (WxH), and the cartesian product of several sweeps as
+// (core/render/settings_io.h) plus "size" (WxH) and "savings" (on|off, below), and the cartesian product of several sweeps as
 // the list of configurations `specula bench` renders. No GL.
 #pragma once
 
@@ -31,6 +31,12 @@ Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts
 
 // The cartesian product, the first axis varying slowest. No axes: one empty combination.
 std::vector<Combination> expandSweeps(const std::vector<SweepAxis>& axes);
+
+// The sweep key "savings" (on|off) sets every saving of issue #9 together: culling, area-scaled
+// maps, LOD and the contribution cut-off (at kSavingsCutoff pixels), or none of them. The render
+// plan (what is allocated at all) is not a setting: it always applies.
+inline constexpr float kSavingsCutoff = 1.0f;
+void applySavings(bool on, RenderSettings& settings);
 
 // "WxH" with 1 <= W, H <= 16384.
 Result<std::pair<int, int>> parseSizeText(std::string_view text);

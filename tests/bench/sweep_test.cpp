@@ -74,3 +74,31 @@ TEST(BenchSweep, Errors) {
 
 }  // namespace
 }  // namespace specula::bench
+
+namespace specula::bench {
+namespace {
+
+TEST(BenchSweep, SavingsTurnsEverySavingOnOrOffTogether) {
+  auto axis = parseSweep("savings=on,off");
+  ASSERT_TRUE(axis) << axis.error().message;
+  RenderSettings on, off;
+  on.culling = false;  // the opposite of what "on" sets
+  ASSERT_TRUE(applyCombination({{"savings", "on"}}, on));
+  EXPECT_TRUE(on.culling);
+  EXPECT_TRUE(on.areaScaling);
+  EXPECT_TRUE(on.lod);
+  EXPECT_EQ(on.cutoff, kSavingsCutoff);
+  off = on;
+  ASSERT_TRUE(applyCombination({{"savings", "off"}}, off));
+  EXPECT_FALSE(off.culling);
+  EXPECT_FALSE(off.areaScaling);
+  EXPECT_FALSE(off.lod);
+  EXPECT_EQ(off.cutoff, 0.0f);
+  auto bad = parseSweep("savings=some");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("savings: expected on or off, got 'some'"), std::string::npos)
+      << bad.error().message;
+}
+
+}  // namespace
+}  // namespace specula::bench
