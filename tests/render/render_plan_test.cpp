@@ -44,6 +44,19 @@ TEST(RenderPlan, PaperAndStiffScenesGetExactlyWhatTheyNeed) {
       {"stiff_corridor", 2, 0, 0, 10, 0, false},       // two facing mirrors: all 10 levels
       {"stiff_no_reflectors", 0, 0, 0, 0, 0, false},
       {"stiff_inside_sphere", 0, 1, 0, 0, 1, false},   // a cube map, no planar maps
+      {"stiff_ball_in_room", 0, 1, 0, 0, 1, false},
+      {"stiff_bent_5", 0, 1, 0, 0, 1, false},          // the bent mirror is curved
+      {"stiff_close_to_curved", 0, 1, 0, 0, 1, false},
+      {"stiff_camera_near_mirror", 1, 0, 0, 1, 0, false},
+      {"stiff_camera_on_mirror", 1, 0, 0, 1, 0, false},
+      {"stiff_degenerate_triangles", 1, 0, 0, 1, 0, false},
+      {"stiff_grazing", 1, 0, 0, 1, 0, false},
+      {"stiff_mirror_behind", 1, 0, 0, 1, 0, false},
+      {"stiff_depth_range", 1, 1, 0, 1, 1, false},     // cube maps apart from the planar chain
+      {"stiff_reflectors_outside_view", 2, 1, 0, 2, 1, false},  // two facing: the depth (2)
+      {"stiff_scale_1mm", 1, 1, 0, 1, 1, false},       // depth 3, one planar mirror: 1 level
+      {"stiff_scale_10km", 1, 1, 0, 1, 1, false},
+      {"stiff_sphere_touching_wall", 1, 1, 0, 1, 1, false},  // depth 4, 1 level
   };
   for (const Expected& e : expected) {
     SCOPED_TRACE(e.scene);
