@@ -16,3 +16,13 @@ if(SPECULA_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(specula_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+
+# Executables that create GL contexts: in sanitizer builds, dlclose() keeps modules mapped so
+# that LeakSanitizer can see the GL driver's memory still referenced from its globals at exit
+# (the reason is in tests/sanitizers/keep_modules_loaded.cpp). Nothing in other builds.
+function(specula_keep_modules_loaded target)
+  if(SPECULA_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizers/keep_modules_loaded.cpp)
+    target_link_options(${target} PRIVATE -Wl,--export-dynamic-symbol=dlclose)
+  endif()
+endfunction()

@@ -25,6 +25,9 @@ foreach(kind unit gl)
     GTest::gtest GTest::gtest_main PkgConfig::EPOXY nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
   target_compile_definitions(specula_${kind}_tests PRIVATE ${SPECULA_TEST_DEFS})
   add_dependencies(specula_${kind}_tests specula)
+  if(kind STREQUAL "gl")
+    specula_keep_modules_loaded(specula_gl_tests)
+  endif()
   gtest_discover_tests(specula_${kind}_tests
     PROPERTIES LABELS ${kind}
     DISCOVERY_TIMEOUT 60)
