@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 namespace specula::bench {
-namespace {
 
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -20,6 +19,8 @@ std::string csvField(const std::string& text) {
   }
   return quoted + "\"";
 }
+
+namespace {
 
 std::string number(double value, const char* format = "%.4g") {
   if (!std::isfinite(value)) return value > 0 ? "inf" : (value < 0 ? "-inf" : "nan");

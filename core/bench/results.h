@@ -61,6 +61,9 @@ std::vector<bool> paretoFront(const std::vector<double>& times, const std::vecto
 // Sets BenchRow::pareto per scene from cpuMs.median and psnr.
 void markPareto(std::vector<BenchRow>& rows);
 
+// A CSV field: as it is, or quoted (quotes doubled) where it holds a comma, quote or newline.
+std::string csvField(const std::string& text);
+
 // One header line and one line per row; strings quoted where they contain a comma or quote.
 std::string formatCsv(const std::vector<BenchRow>& rows);
 // {"rows": [...], "note": ...}, pretty-printed.

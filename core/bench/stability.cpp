@@ -1,6 +1,8 @@
 // Stability rows: methods, verdicts and the table forms (see stability.h).
 #include "core/bench/stability.h"
 
+#include "core/bench/results.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,16 +37,6 @@ std::string memoryText(const StabilityRow& row) {
   if (row.glossBytes > 0 || row.glossPlanBytes > 0)
     text += " gloss " + kib(row.glossBytes) + "/" + kib(row.glossPlanBytes);
   return text;
-}
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
 }
 
 std::string padded(std::string text, std::size_t width) {

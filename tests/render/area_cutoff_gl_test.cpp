@@ -8,18 +8,12 @@
 #include <string>
 
 #include "core/render/scene_renderer.h"
-#include "core/scene/gltf_loader.h"
 #include "tests/support/curved_scenes.h"
 #include "tests/support/gl_test_context.h"
+#include "tests/support/scene_builder.h"
 
 namespace specula {
 namespace {
-
-Scene asset(const std::string& name) {
-  auto loaded = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + name + ".gltf");
-  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
-  return loaded.ok() ? std::move(loaded).value() : Scene{};
-}
 
 bool sameBits(const Image& a, const Image& b) {
   return a.width() == b.width() && a.height() == b.height() &&
@@ -29,7 +23,7 @@ bool sameBits(const Image& a, const Image& b) {
 class AreaCutoffGlTest : public test::GlTest {};
 
 TEST_F(AreaCutoffGlTest, CutoffZeroIsBitIdenticalAndAreaScalingCostsLittle) {
-  const Scene scene = asset("paper_d");
+  const Scene scene = test::committedScene("paper_d");
   const View view = scene.cameraView(0);
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok());

@@ -8,22 +8,16 @@
 #include "core/gl/live_objects.h"
 #include "core/render/render_plan.h"
 #include "core/render/scene_renderer.h"
-#include "core/scene/gltf_loader.h"
 #include "tests/support/gl_test_context.h"
+#include "tests/support/scene_builder.h"
 
 namespace specula {
 namespace {
 
-Scene asset(const std::string& name) {
-  auto loaded = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + name + ".gltf");
-  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
-  return loaded.ok() ? std::move(loaded).value() : Scene{};
-}
-
 class RenderPlanGlTest : public test::GlTest {};
 
 TEST_F(RenderPlanGlTest, NoReflectorsMeansNoReflectionResourcesAtAll) {
-  const Scene scene = asset("stiff_no_reflectors");
+  const Scene scene = test::committedScene("stiff_no_reflectors");
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok());
   RenderSettings settings;
@@ -58,7 +52,7 @@ TEST_F(RenderPlanGlTest, NoReflectorsMeansNoReflectionResourcesAtAll) {
 TEST_F(RenderPlanGlTest, TheRendererHoldsThePlansLevels) {
   for (const char* name : {"stiff_bent_0p1", "paper_b", "paper_a", "stiff_faceted_ball"}) {
     SCOPED_TRACE(name);
-    const Scene scene = asset(name);
+    const Scene scene = test::committedScene(name);
     auto renderer = SceneRenderer::create(scene);
     ASSERT_TRUE(renderer.ok());
     RenderSettings settings;

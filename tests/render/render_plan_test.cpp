@@ -6,17 +6,10 @@
 
 #include <string>
 
-#include "core/scene/gltf_loader.h"
 #include "tests/support/scene_builder.h"
 
 namespace specula {
 namespace {
-
-Scene asset(const std::string& name) {
-  auto loaded = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + name + ".gltf");
-  EXPECT_TRUE(loaded.ok()) << name << ": " << loaded.error().message;
-  return loaded.ok() ? std::move(loaded).value() : Scene{};
-}
 
 RenderSettings cliDefaults() {  // what `specula render` uses
   RenderSettings s;
@@ -60,7 +53,7 @@ TEST(RenderPlan, PaperAndStiffScenesGetExactlyWhatTheyNeed) {
   };
   for (const Expected& e : expected) {
     SCOPED_TRACE(e.scene);
-    const Scene scene = asset(e.scene);
+    const Scene scene = test::committedScene(e.scene);
     ASSERT_FALSE(scene.objects.empty());
     const RenderPlan plan = planRender(scene, cliDefaults());
     EXPECT_EQ(plan.planarReflectors, e.planar);
@@ -110,7 +103,7 @@ TEST(RenderPlan, OneMirrorNeedsOneLevelWhateverTheDepth) {
 }
 
 TEST(RenderPlan, MethodsAndCurvedModesChangeWhatIsAllocated) {
-  const Scene scene = asset("paper_c");
+  const Scene scene = test::committedScene("paper_c");
   RenderSettings settings = cliDefaults();
   settings.method = ReflectionMethod::Stencil;
   RenderPlan plan = planRender(scene, settings);
@@ -130,7 +123,7 @@ TEST(RenderPlan, MethodsAndCurvedModesChangeWhatIsAllocated) {
   plan = planRender(scene, settings);
   EXPECT_EQ(plan.envBytes, 2u * 2u * (2u * 64u * 64u) * 8u);  // 2 reflectors x 2 buffers
   settings.gloss = false;
-  EXPECT_FALSE(planRender(asset("paper_b"), settings).glossFilter);
+  EXPECT_FALSE(planRender(test::committedScene("paper_b"), settings).glossFilter);
 }
 
 }  // namespace

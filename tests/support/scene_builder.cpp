@@ -4,8 +4,17 @@
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "core/scene/gltf_loader.h"
 
 namespace specula::test {
+
+Scene committedScene(const std::string& name) {
+  auto loaded = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/" + name + ".gltf");
+  EXPECT_TRUE(loaded.ok()) << name << ": " << loaded.error().message;
+  return loaded.ok() ? std::move(loaded).value() : Scene{};
+}
 
 int addMaterial(Scene& scene, glm::vec3 color, float metallic, float roughness, bool unlit) {
   Material m;

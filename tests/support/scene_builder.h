@@ -8,6 +8,10 @@
 
 namespace specula::test {
 
+// A committed scene, assets/scenes/NAME.gltf, loaded; a load failure is a test failure (and an
+// empty scene).
+Scene committedScene(const std::string& name);
+
 // Adds a material and returns its index.
 int addMaterial(Scene& scene, glm::vec3 color, float metallic = 0.0f, float roughness = 1.0f,
                 bool unlit = false);
