@@ -35,8 +35,8 @@ ctest --test-dir "$build" -L unit --output-on-failure -j "$(nproc)" --timeout 12
 # LeakSanitizer's own stop-the-world tracer sometimes crashes at exit ("Tracer caught signal 11",
 # "LeakSanitizer has encountered a fatal error") in GL processes that also ran the reference
 # tracer: llvmpipe's and TBB's worker threads are being torn down while it suspends them; 3 of 124
-# GL tests here, never the same one twice, each passing alone. The test has passed by then and
-# no leak was reported, so a failing GL test gets up to two more runs; a real leak or a real
-# failure fails every run.
+# GL tests in one run here, 0 and 1 in two others, each passing when run again. The test has
+# passed by then and no leak was reported, so a failing GL test gets up to two more runs; a real
+# leak or a real failure fails every run.
 ctest --test-dir "$build" -L gl -E 'Soak' --output-on-failure -j "$(nproc)" --timeout 1200 \
   --repeat until-pass:3
