@@ -291,7 +291,8 @@ Command addBenchCommand(CLI::App& app) {
                   "glTF scenes; default: assets/scenes/paper_{a,b,c,d}.gltf");
   cmd->add_option("--sweep", options->sweeps,
                   "KEY=V1,V2,...: render every combination of the swept values; KEY is size "
-                  "(WxH) or a setting's name (method, depth, map-size, culling, curved, env, "
+                  "(WxH), savings (on|off: culling, area scaling, LOD and cut-off together) or a "
+                  "setting's name (method, depth, map-size, culling, curved, env, "
                   "env-size, distance-correction, gloss, gloss-filter, sphere-fov, ...)")
       ->allow_extra_args(false);
   cmd->add_option("--frames", options->frames, "Timed frames per configuration")->default_str("10");

@@ -790,13 +790,8 @@ int Viewer::benchReferenceDepth() const {
 bool Viewer::referenceMatchesView(int depth) const {
   if (!mReferenceResult || !mReferenceResult->error.empty() || !mFrameOk) return false;
   const ReferenceOutcome& r = *mReferenceResult;
-  const Camera& a = r.view.camera;
-  const Camera& b = mView.camera;
   return r.reference.width() == mStats.width && r.reference.height() == mStats.height &&
-         r.depth == depth && r.time == mScene->time && r.view.eye == mView.eye &&
-         r.view.viewMatrix == mView.viewMatrix && a.perspective == b.perspective && a.yfov == b.yfov &&
-         a.aspectRatio == b.aspectRatio && a.xmag == b.xmag && a.ymag == b.ymag && a.znear == b.znear &&
-         a.zfar == b.zfar;
+         r.depth == depth && r.time == mScene->time && r.view == mView;
 }
 
 void Viewer::startBench() {

@@ -152,6 +152,7 @@ struct Camera {
   float znear = 0.05f;
   float zfar = 0.0f;                // 0 = infinite (perspective only)
   int node = -1;                    // the node that places it; -1 for synthesized cameras
+  bool operator==(const Camera&) const = default;
 };
 
 // A camera placed in the world: what the renderers actually consume.
@@ -159,6 +160,7 @@ struct View {
   glm::vec3 eye{0.0f};
   glm::mat4 viewMatrix{1.0f};       // world -> view (looking down -Z, +Y up)
   Camera camera;
+  bool operator==(const View&) const = default;
 };
 
 // ---------------------------------------------------------------------------------------------
