@@ -26,6 +26,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SpeculaDependencies)
 include(SpeculaWarnings)
+include(SpeculaShaders)
 
 if(SPECULA_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -12,3 +12,25 @@ target_link_libraries(specula_core
   PRIVATE specula_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
           OpenImageIO::OpenImageIO embree TBB::tbb meshoptimizer::meshoptimizer
           PkgConfig::EPOXY PkgConfig::STB)
+# The shaders (core/render/shaders), checked and embedded at build time. VARIANTS: one check per
+# branch of each file's compile-time variants (core/render/forward_pass.h, ForwardVariant).
+specula_embed_shaders(specula_core FUNCTION renderShaderFiles
+  DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders
+  FILES forward.vert.glsl forward.tesc.glsl forward.tese.glsl forward.frag.glsl
+        fullscreen.vert.glsl fill.frag.glsl gloss_blur.frag.glsl plain.vert.glsl plain.frag.glsl
+  DEFINES PARABOLOID_BORDER=2.0 TOLERANCE=0.25 COS_FINITE=-0.866
+  VARIANTS
+    "forward.vert.glsl:PARABOLOID=0" "forward.vert.glsl:PARABOLOID=1"
+    "forward.frag.glsl:LOOKUP=0"
+    "forward.frag.glsl:LOOKUP=1,BASE_COLOR_TEXTURE=1,EMISSIVE_TEXTURE=1,VERTEX_COLOR=1,DIFFUSE=1,LIGHTS=1"
+    "forward.frag.glsl:LOOKUP=2,DIFFUSE=1"
+    "forward.frag.glsl:LOOKUP=3,ENV_CORRECTION=0,DISTANCE_OUTPUT=1"
+    "forward.frag.glsl:LOOKUP=3,ENV_CORRECTION=1,DIFFUSE=1,LIGHTS=1"
+    "forward.frag.glsl:LOOKUP=3,ENV_CORRECTION=2"
+    "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=1"
+    "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=2,DISTANCE_OUTPUT=1"
+    "forward.frag.glsl:LOOKUP=5,VERTEX_COLOR=1"
+    "forward.frag.glsl:COMPOSE=1,DIFFUSE=1,LIGHTS=1,BASE_COLOR_TEXTURE=1"
+    "forward.frag.glsl:UNLIT=1,COMPOSE=1"
+    "forward.frag.glsl:UNLIT=1,DISTANCE_OUTPUT=1,BASE_COLOR_TEXTURE=1"
+    "gloss_blur.frag.glsl:PLANAR=0" "gloss_blur.frag.glsl:PLANAR=1")

@@ -10,6 +10,7 @@ packages=(
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev
   libembree-dev libtbb-dev libmeshoptimizer-dev libcli11-dev
   libgtest-dev libgmock-dev libstb-dev fonts-dejavu-core
+  glslang-tools  # glslangValidator checks every shader file while building
   clang libclang-rt-14-dev  # the fuzzer (scripts/fuzz.sh): clang 14 and its libFuzzer runtime
   xvfb xauth
 )

@@ -14,3 +14,9 @@ if(SPECULA_UI_SOURCES)
 else()
   target_link_libraries(specula_ui INTERFACE specula_core)
 endif()
+if(SPECULA_UI_SOURCES)
+  specula_embed_shaders(specula_ui FUNCTION uiShaderFiles
+    DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders
+    FILES ui.vert.glsl ui.frag.glsl
+    VARIANTS "ui.frag.glsl:CUBE_FACE=1" "ui.frag.glsl:CUBE_FACE=0")
+endif()

@@ -5,7 +5,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
+#include <string>
+#include <unordered_map>
 
 #include <glm/glm.hpp>
 
@@ -50,17 +54,19 @@ struct LodOptions {
   float pixels = 0.5f;  // the error budget at level 1, pixels of the view's grid
 };
 
-// Triangles a pass drew since ForwardPass::resetCounts().
+// Triangles a pass drew since ForwardPass::resetCounts(), and the programs it compiled.
 struct DrawCounts {
   long long triangles = 0;      // drawn
   long long fullTriangles = 0;  // the same objects at full detail (triangles + those LOD saved)
   long long objects = 0;        // objects drawn
   long long reducedObjects = 0; // of them, drawn at a simplified level
+  int programsCompiled = 0;     // shader variants compiled and linked (first use)
+  double compileMs = 0.0;       // CPU milliseconds spent on that (the driver compiles eagerly)
 };
 
 // Where an object's R comes from (core/SHADING.md "Radiance").
 enum class ReflectionLookup {
-  None,        // R = 0: not a reflector, at the depth limit, culled, or curved (until issue #7)
+  None,        // R = 0: not a reflector, at the depth limit, or culled
   TexelFetch,  // R = the map's texel at the fragment's pixel: map and target share the pixel grid
   Scaled,      // R = bilinear lookup at the pixel centre in normalised coordinates (smaller map)
   CubeMap,     // R = the cube map in the mirror direction reflect(-v, n), n the shading normal
@@ -101,6 +107,38 @@ struct ReflectionInput {
   glm::vec4 sphereWindow{1.0f, 1.0f, 0.0f, 0.0f};
 };
 
+// The compile-time variant of the forward shader one object is drawn with: the macros of
+// core/render/shaders/forward.frag.glsl. Everything an object does not use is compiled out,
+// because a software rasterizer pays for both sides of a branch on a uniform. Programs are
+// compiled on first use and cached per key (ForwardPass).
+struct ForwardVariant {
+  ReflectionLookup lookup = ReflectionLookup::None;  // None when r = 0
+  EnvCorrection correction = EnvCorrection::Off;     // CubeMap and Paraboloid lookups only
+  bool baseColorTexture = false;
+  bool emissiveTexture = false;
+  bool vertexColor = false;     // the mesh has COLOR_0
+  bool unlit = false;           // A only: every other bit is off
+  bool diffuse = false;         // r < 1: (1 - r) A D
+  bool lights = false;          // diffuse, and the scene has lights
+  bool distanceOutput = false;  // ForwardPass::setDistanceOutput
+  bool compose = false;         // ForwardPass::Output::Compose (no lookup)
+  bool paraboloid = false;      // the tessellated paraboloid projection (PassView::paraboloid)
+
+  // A number that differs between any two variants, for the program cache.
+  std::uint32_t key() const;
+  // The #define lines the variant compiles with (shader_file.h, shaderSource).
+  std::string defines() const;
+  // Short, for program names and messages: e.g. "cube+distance base-texture lights".
+  std::string name() const;
+  bool operator==(const ForwardVariant&) const = default;
+};
+
+// The variant `object` of `scene` is drawn with: R from `lookup` (with `correction`), in a
+// pass that has `lightCount` lights and the given output options.
+ForwardVariant forwardVariantOf(const Scene& scene, const Object& object, ReflectionLookup lookup,
+                                EnvCorrection correction, int lightCount, bool distanceOutput,
+                                bool compose, bool paraboloid);
+
 // Fixed-function choices of one pass beyond the defaults (reversed-Z Greater depth test and
 // write, face culling and winding per object).
 struct PassState {
@@ -120,9 +158,17 @@ class ForwardPass {
   // dual-source output, r * tint * A (for PassState::composeReflection).
   enum class Output { Radiance, Compose };
 
-  // Compiles and links the forward shader and its paraboloid variant (the same vertex and
-  // fragment stages plus tessellation stages); fails with the driver's log.
+  // Creates the pass's samplers and fallback textures. The programs are compiled on first use,
+  // one per ForwardVariant; warm() compiles ahead.
   static Result<ForwardPass> create(Output output = Output::Radiance);
+
+  // Compiles the variant's program now unless cached; fails with the driver's log.
+  Status warm(const ForwardVariant& variant);
+  // Programs compiled so far (the cache's size).
+  std::size_t programCount() const { return mPrograms.size(); }
+  // The first failure to compile a variant since the last call, and clears it: drawObject()
+  // skips an object whose program fails (a driver bug; the build checks every file).
+  Status takeError();
 
   // Draws every object of scene.objects (their current world matrices) with R = 0 into the
   // bound framebuffer; the caller has bound and cleared it (colour = background, depth = 0).
@@ -153,39 +199,51 @@ class ForwardPass {
   void resetCounts() { mCounts = {}; }
 
  private:
-  void setEnvLookup(const EnvLookup& env) const;  // the uEnv* uniforms of an environment lookup
+  struct Locations {
+    int world, normalMatrix, viewProj, clipPlane, eye;
+    int lightCount, ambient;
+    int baseColorFactor, baseColorTexCoord, baseColorUvTransform;
+    int emissive, emissiveTexCoord, emissiveUvTransform;
+    int doubleSided, reflectivity, tint;
+    int reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
+    int envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
+    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
+  };
+  // One compiled variant and the pass whose uniforms it holds (ForwardPass::mPassSerial).
+  struct VariantProgram {
+    gl::Program program;
+    Locations loc{};
+    std::uint64_t passSerial = 0;
+  };
+  static Locations locationsOf(const gl::Program& p);
+  // The cached program of `variant`, compiled if new; null when that failed (mError).
+  VariantProgram* programFor(const ForwardVariant& variant);
+  // Binds `program` and gives it this pass's uniforms unless it holds them already.
+  void usePassProgram(VariantProgram& program);
+  void setEnvLookup(const VariantProgram& program, const EnvLookup& env) const;
+  void setReflectionUniforms(const VariantProgram& program, const ReflectionInput& reflection);
   // The LOD level of `range`'s chain to draw `object` at in the current view (0 = full).
   std::size_t lodLevelOf(const GpuMeshRange& range, const Object& object) const;
 
-  gl::Program mProgram;            // vertex + fragment
-  gl::Program mParaboloidProgram;  // the same with tessellation stages (PassView::paraboloid)
+  std::unordered_map<std::uint32_t, std::unique_ptr<VariantProgram>> mPrograms;
+  Status mError = Ok{};
   gl::Sampler mMapSampler;
   gl::Sampler mMipSampler;  // trilinear: prefiltered paraboloid maps of glossy reflectors
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
   Output mOutput = Output::Radiance;
-  struct Locations {
-    int world, normalMatrix, viewProj, clipPlane, eye;
-    int lightCount, ambient;
-    int baseColorFactor, hasBaseColorTexture, baseColorTexCoord, baseColorUvTransform;
-    int emissive, hasEmissiveTexture, emissiveTexCoord, emissiveUvTransform;
-    int unlit, doubleSided, reflectivity, tint;
-    int reflection, reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
-    int envCorrection, envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
-    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
-  };
-  static Locations locationsOf(const gl::Program& p);
-  Locations mPlainLoc{}, mParaboloidLoc{};
   std::optional<EnvLookup> mDistanceOutput;
   LodOptions mLod;
   DrawCounts mCounts;
-  // Between begin() and the next begin(): the view and its grid for the LOD choice, and the
-  // view's error budget (0: full detail).
-  PassView mLodView;
+  // Between begin() and the next begin(): the view's grid for the LOD choice, and the view's
+  // error budget (0: full detail).
   int mGridWidth = 1, mGridHeight = 1;
   float mLodBudget = 0.0f;
-  // Between begin() and the next begin(): the program of the pass and its uniforms.
-  const gl::Program* mActive = nullptr;
-  Locations mLoc{};
+  // Between begin() and the next begin(): the pass's view and the program bound last.
+  PassView mView;
+  std::uint64_t mPassSerial = 0;  // counts begin() calls
+  int mLightCount = 0;
+  glm::vec3 mAmbient{0.0f};
+  const VariantProgram* mBound = nullptr;
   bool mParaboloid = false;
   gl::PipelineState mApplied;
   bool mMirrored = false;

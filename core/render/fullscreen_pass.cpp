@@ -1,32 +1,20 @@
 // A full-viewport triangle at the far plane (see fullscreen_pass.h).
 #include "core/render/fullscreen_pass.h"
 
+#include <span>
+#include <string>
+
+#include "core/render/render_shaders.h"
+
 namespace specula {
 
-const char* const kFullscreenVertexShader = R"glsl(
-#version 450 core
-void main() {
-  // One triangle whose clipped part is the whole viewport; z = 0 is depth 0, the far plane.
-  const vec2 corners[3] = vec2[](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
-  gl_Position = vec4(corners[gl_VertexID], 0.0, 1.0);
-}
-)glsl";
-
-namespace {
-
-constexpr const char* kFragmentShader = R"glsl(
-#version 450 core
-uniform vec4 uColor;
-layout(location = 0) out vec4 outColor;
-void main() { outColor = uColor; }
-)glsl";
-
-}  // namespace
-
 Result<FullscreenPass> FullscreenPass::create() {
+  const std::span<const gl::ShaderFile> files = renderShaderFiles();
+  const std::string vertex = gl::shaderSource(gl::findShaderFile(files, "fullscreen.vert.glsl"), "");
+  const std::string fragment = gl::shaderSource(gl::findShaderFile(files, "fill.frag.glsl"), "");
   Result<gl::Program> program = gl::Program::build(
-      "fullscreen", {{gl::ShaderStage::Vertex, kFullscreenVertexShader, "fullscreen.vert"},
-                     {gl::ShaderStage::Fragment, kFragmentShader, "fullscreen.frag"}});
+      "fullscreen", {{gl::ShaderStage::Vertex, vertex, "fullscreen.vert.glsl"},
+                     {gl::ShaderStage::Fragment, fragment, "fill.frag.glsl"}});
   if (!program) return program.error();
   FullscreenPass pass;
   pass.mProgram = std::move(program).value();

@@ -12,10 +12,6 @@
 
 namespace specula {
 
-// The vertex shader of every full-viewport pass: one triangle (drawn as 3 vertices with no
-// attributes) whose clipped part is the whole viewport, at depth 0 (the far plane).
-extern const char* const kFullscreenVertexShader;
-
 class FullscreenPass {
  public:
   static Result<FullscreenPass> create();

@@ -3,71 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
 
 #include "core/base/check.h"
 #include "core/gl/pipeline.h"
-#include "core/render/fullscreen_pass.h"
+#include "core/render/render_shaders.h"
 
 namespace specula {
 namespace {
 
-// One pass of the separable Gaussian along uDirection. The width at a texel comes from the
-// map's depth there: the reflected point P in the map view's space, the distance along the ray
-// from the mirror plane to P against the ray's whole length, times the lobe's sigma in texels.
-// Taps stay inside uRect (the map's valid texels).
-constexpr const char* kFragmentShader = R"glsl(
-#version 450 core
-layout(binding = 0) uniform sampler2D uSource;  // colour to blur, linear filter
-layout(binding = 1) uniform sampler2D uDepth;   // the map's depth (reversed Z, 0 = infinity)
-uniform mat4 uInverseProjection;
-uniform vec4 uMirrorPlane;     // the mirror plane in the map view's space
-uniform bool uPlanar;          // false: every texel as if at infinity (ratio 1)
-uniform float uSigmaTexels;    // the lobe's sigma in texels at ratio 1
-uniform vec2 uDirection;       // (1, 0) or (0, 1)
-uniform vec4 uRect;            // x0, y0, x1, y1: the valid texels
-uniform vec2 uSourceScale;     // 1 / the source texture's size
-layout(location = 0) out vec4 outColor;
-
-const int kTaps = 12;           // each side
-const float kMaxSigma = 64.0;   // texels
-
-float sigmaAt(ivec2 p) {
-  if (!uPlanar) return min(uSigmaTexels, kMaxSigma);
-  float depth = texelFetch(uDepth, p, 0).r;
-  if (depth <= 0.0) return min(uSigmaTexels, kMaxSigma);  // at infinity: all of it behind
-  vec2 ndc = (vec2(p) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
-  vec4 v = uInverseProjection * vec4(ndc, depth, 1.0);
-  vec3 point = v.xyz / v.w;
-  float len = length(point);
-  if (!(len > 0.0)) return 0.0;
-  float along = dot(uMirrorPlane.xyz, point / len);
-  float toPlane = abs(along) > 1e-12 ? -uMirrorPlane.w / along : 0.0;
-  float behind = clamp(len - toPlane, 0.0, len);
-  return min(uSigmaTexels * behind / len, kMaxSigma);
-}
-
-void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  float sigma = sigmaAt(p);
-  if (sigma < 0.25) {  // under a quarter texel: the Gaussian is a copy
-    outColor = texelFetch(uSource, p, 0);
-    return;
-  }
-  float spacing = max(3.0 * sigma / float(kTaps), 1.0);
-  vec2 lo = uRect.xy + 0.5;
-  vec2 hi = uRect.zw - 0.5;
-  vec4 sum = vec4(0.0);
-  float weights = 0.0;
-  for (int i = -kTaps; i <= kTaps; ++i) {
-    float offset = float(i) * spacing;
-    float w = exp(-0.5 * offset * offset / (sigma * sigma));
-    vec2 q = clamp(gl_FragCoord.xy + uDirection * offset, lo, hi);
-    sum += w * texture(uSource, q * uSourceScale);
-    weights += w;
-  }
-  outColor = sum / weights;
-}
-)glsl";
 
 }  // namespace
 
@@ -78,21 +23,36 @@ float glossLobeSigma(float roughness) {
   return s > 0.0f ? 1.0f / std::sqrt(s) : 1.0f;
 }
 
-Result<GlossBlur> GlossBlur::create() {
-  Result<gl::Program> program = gl::Program::build(
-      "gloss filter", {{gl::ShaderStage::Vertex, kFullscreenVertexShader, "gloss.vert"},
-                       {gl::ShaderStage::Fragment, kFragmentShader, "gloss.frag"}});
+Result<GlossBlur::FilterProgram> GlossBlur::buildProgram(bool planar) {
+  const std::span<const gl::ShaderFile> files = renderShaderFiles();
+  const std::string name = planar ? "gloss filter (planar)" : "gloss filter";
+  const std::string vertex =
+      gl::shaderSource(gl::findShaderFile(files, "fullscreen.vert.glsl"), "");
+  const std::string fragment = gl::shaderSource(gl::findShaderFile(files, "gloss_blur.frag.glsl"),
+                                                planar ? "#define PLANAR 1\n" : "");
+  Result<gl::Program> program =
+      gl::Program::build(name, {{gl::ShaderStage::Vertex, vertex, "fullscreen.vert.glsl"},
+                                {gl::ShaderStage::Fragment, fragment, "gloss_blur.frag.glsl"}});
   if (!program) return program.error();
+  FilterProgram f;
+  f.program = std::move(program).value();
+  const gl::Program& p = f.program;
+  f.loc.inverseProjection = p.uniformLocation("uInverseProjection");
+  f.loc.mirrorPlane = p.uniformLocation("uMirrorPlane");
+  f.loc.sigmaTexels = p.uniformLocation("uSigmaTexels");
+  f.loc.direction = p.uniformLocation("uDirection");
+  f.loc.rect = p.uniformLocation("uRect");
+  f.loc.sourceScale = p.uniformLocation("uSourceScale");
+  return f;
+}
+
+Result<GlossBlur> GlossBlur::create() {
   GlossBlur f;
-  f.mProgram = std::move(program).value();
-  const gl::Program& p = f.mProgram;
-  f.mLoc.inverseProjection = p.uniformLocation("uInverseProjection");
-  f.mLoc.mirrorPlane = p.uniformLocation("uMirrorPlane");
-  f.mLoc.planar = p.uniformLocation("uPlanar");
-  f.mLoc.sigmaTexels = p.uniformLocation("uSigmaTexels");
-  f.mLoc.direction = p.uniformLocation("uDirection");
-  f.mLoc.rect = p.uniformLocation("uRect");
-  f.mLoc.sourceScale = p.uniformLocation("uSourceScale");
+  for (int planar = 0; planar < 2; ++planar) {
+    Result<FilterProgram> program = buildProgram(planar == 1);
+    if (!program) return program.error();
+    f.mPrograms[planar] = std::move(program).value();
+  }
   f.mEmpty = gl::VertexArray::create("gloss filter (no attributes)");
   gl::SamplerDesc linear;
   linear.wrapS = gl::WrapMode::ClampToEdge;
@@ -135,14 +95,15 @@ void GlossBlur::apply(const gl::Texture& color, const gl::Texture& depth, const 
   const PixelRect r = rect.intersect(PixelRect{0, 0, width, height});
   if (r.empty() || !(sigma > 0.0f)) return;
 
-  const gl::Program& p = mProgram;
+  const FilterProgram& filter = mPrograms[view.mirrorPlane.has_value() ? 1 : 0];
+  const gl::Program& p = filter.program;
+  const Locations& loc = filter.loc;
   // Texels per unit of the image plane at its centre: the lobe's angle in texels.
   const float focalTexels = 0.5f * view.projection[1][1] * static_cast<float>(height);
-  p.set(mLoc.inverseProjection, glm::inverse(view.projection));
-  p.set(mLoc.mirrorPlane, view.mirrorPlane.value_or(glm::vec4(0.0f)));
-  p.set(mLoc.planar, view.mirrorPlane.has_value() ? 1 : 0);
-  p.set(mLoc.sigmaTexels, sigma * focalTexels);
-  p.set(mLoc.rect, glm::vec4(r.x0, r.y0, r.x1, r.y1));
+  p.set(loc.inverseProjection, glm::inverse(view.projection));
+  p.set(loc.mirrorPlane, view.mirrorPlane.value_or(glm::vec4(0.0f)));
+  p.set(loc.sigmaTexels, sigma * focalTexels);
+  p.set(loc.rect, glm::vec4(r.x0, r.y0, r.x1, r.y1));
   gl::PipelineState state;
   state.depthTest = false;
   state.depthWrite = false;
@@ -158,8 +119,8 @@ void GlossBlur::apply(const gl::Texture& color, const gl::Texture& depth, const 
   gl::setScissor(r.x0, r.y0, r.width(), r.height());
   gl::bindTexture(0, color);
   gl::bindSampler(0, mLinear);
-  p.set(mLoc.direction, glm::vec2(1.0f, 0.0f));
-  p.set(mLoc.sourceScale, glm::vec2(1.0f / static_cast<float>(width),
+  p.set(loc.direction, glm::vec2(1.0f, 0.0f));
+  p.set(loc.sourceScale, glm::vec2(1.0f / static_cast<float>(width),
                                     1.0f / static_cast<float>(height)));
   gl::drawArrays(3);
 
@@ -169,8 +130,8 @@ void GlossBlur::apply(const gl::Texture& color, const gl::Texture& depth, const 
   gl::bindFramebuffer(mOutFramebuffer, width, height);
   gl::setScissor(r.x0, r.y0, r.width(), r.height());
   gl::bindTexture(0, mTemp);
-  p.set(mLoc.direction, glm::vec2(0.0f, 1.0f));
-  p.set(mLoc.sourceScale, glm::vec2(1.0f / static_cast<float>(mTemp.width()),
+  p.set(loc.direction, glm::vec2(0.0f, 1.0f));
+  p.set(loc.sourceScale, glm::vec2(1.0f / static_cast<float>(mTemp.width()),
                                     1.0f / static_cast<float>(mTemp.height())));
   gl::drawArrays(3);
 

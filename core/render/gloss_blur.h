@@ -60,15 +60,22 @@ class GlossBlur {
   void release();
 
  private:
-  gl::Program mProgram;
+  // The filter's program for curved reflectors' maps ([0]: every texel at infinity) and planar
+  // ones ([1]: widths from the depth), core/render/shaders/gloss_blur.frag.glsl.
+  struct Locations {
+    int inverseProjection, mirrorPlane, sigmaTexels, direction, rect, sourceScale;
+  };
+  struct FilterProgram {
+    gl::Program program;
+    Locations loc{};
+  };
+  static Result<FilterProgram> buildProgram(bool planar);
+  FilterProgram mPrograms[2];
   gl::VertexArray mEmpty;
   gl::Sampler mLinear;
   gl::Texture mTemp;  // the horizontal pass's output, at the largest map size seen
   gl::Framebuffer mTempFramebuffer;
   gl::Framebuffer mOutFramebuffer;  // the map's colour alone (its depth is being read)
-  struct Locations {
-    int inverseProjection, mirrorPlane, planar, sigmaTexels, direction, rect, sourceScale;
-  } mLoc{};
   GlossStats mStats;
 };
 

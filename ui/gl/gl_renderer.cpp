@@ -1,5 +1,5 @@
 // The overlay's OpenGL backend (see gl_renderer.h): shaders, atlas upload, texture registry,
-// draw-call loop and GL state save/restore. Sections: shaders, saved state, registry, render.
+// draw-call loop and GL state save/restore. Sections: saved state, programs, registry, render.
 #include "ui/gl/gl_renderer.h"
 
 #include <epoxy/gl.h>
@@ -7,68 +7,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <span>
+#include <string>
 
 #include "core/base/check.h"
 #include "core/base/log.h"
 #include "core/gl/pipeline.h"
+#include "core/gl/shader_file.h"
+#include "ui/gl/ui_shaders.h"
 
 namespace specula::ui {
 namespace {
-
-// ---- Shaders -------------------------------------------------------------------------------
-
-constexpr const char* kVertexShader = R"(#version 450 core
-layout(location = 0) in vec2 aPos;    // logical pixels, y down
-layout(location = 1) in vec2 aUv;
-layout(location = 2) in vec4 aColor;  // normalised RGBA8
-uniform vec4 uTransform;              // xy: scale to clip space, zw: offset
-out vec2 vUv;
-out vec4 vColor;
-void main() {
-  vUv = aUv;
-  vColor = aColor;
-  gl_Position = vec4(aPos * uTransform.xy + uTransform.zw, 0.0, 1.0);
-}
-)";
-
-// Mode 0 samples a 2D texture (the atlas holds white texels with coverage in alpha); mode 1
-// shows one face of a cube map: the uv is the face's (s, t), turned into the direction that
-// GL's cube map selection (OpenGL 4.5 table 8.19) maps back to that face and texel.
-constexpr const char* kFragmentShader = R"(#version 450 core
-layout(binding = 0) uniform sampler2D uTexture2D;
-layout(binding = 1) uniform samplerCube uTextureCube;
-uniform int uMode;
-uniform int uFace;
-uniform int uIgnoreAlpha;
-uniform int uLinearToSrgb;
-uniform int uAlphaAsGrey;
-in vec2 vUv;
-in vec4 vColor;
-layout(location = 0) out vec4 fragColor;
-
-vec3 faceDirection(int face, vec2 uv) {
-  vec2 c = uv * 2.0 - 1.0;  // (sc, tc) before the divide by |major axis|
-  if (face == 0) return vec3(1.0, -c.y, -c.x);
-  if (face == 1) return vec3(-1.0, -c.y, c.x);
-  if (face == 2) return vec3(c.x, 1.0, c.y);
-  if (face == 3) return vec3(c.x, -1.0, -c.y);
-  if (face == 4) return vec3(c.x, -c.y, 1.0);
-  return vec3(-c.x, -c.y, -1.0);
-}
-
-vec3 linearToSrgb(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
-}
-
-void main() {
-  vec4 t = uMode == 1 ? texture(uTextureCube, faceDirection(uFace, vUv)) : texture(uTexture2D, vUv);
-  if (uAlphaAsGrey != 0) t = vec4(vec3(t.a), 1.0);
-  if (uIgnoreAlpha != 0) t.a = 1.0;
-  if (uLinearToSrgb != 0) t.rgb = linearToSrgb(t.rgb);
-  fragColor = vColor * t;
-}
-)";
 
 // ---- Saved state ---------------------------------------------------------------------------
 
@@ -173,21 +122,38 @@ std::size_t roundUpPow2(std::size_t n) {
 
 }  // namespace
 
+// ---- Programs ------------------------------------------------------------------------------
+
+Result<GlRenderer::OverlayProgram> GlRenderer::OverlayProgram::build(bool cube) {
+  const std::span<const gl::ShaderFile> files = uiShaderFiles();
+  const std::string defines = cube ? "#define CUBE_FACE 1\n" : "";
+  const std::string name = cube ? "ui overlay (cube face)" : "ui overlay";
+  const std::string vertex = gl::shaderSource(gl::findShaderFile(files, "ui.vert.glsl"), "");
+  const std::string fragment =
+      gl::shaderSource(gl::findShaderFile(files, "ui.frag.glsl"), defines);
+  Result<gl::Program> program =
+      gl::Program::build(name, {{gl::ShaderStage::Vertex, vertex, "ui.vert.glsl"},
+                                {gl::ShaderStage::Fragment, fragment, "ui.frag.glsl"}});
+  if (!program) return program.error();
+  OverlayProgram o;
+  o.program = std::move(program).value();
+  o.transform = o.program.uniformLocation("uTransform");
+  o.face = o.program.uniformLocation("uFace");
+  o.ignoreAlpha = o.program.uniformLocation("uIgnoreAlpha");
+  o.srgb = o.program.uniformLocation("uLinearToSrgb");
+  o.alphaAsGrey = o.program.uniformLocation("uAlphaAsGrey");
+  return o;
+}
+
 // ---- Registry ------------------------------------------------------------------------------
 
 Result<std::unique_ptr<GlRenderer>> GlRenderer::create(FontAtlas& atlas) {
   std::unique_ptr<GlRenderer> r(new GlRenderer());
-  Result<gl::Program> program =
-      gl::Program::build("ui overlay", {{gl::ShaderStage::Vertex, kVertexShader, "ui.vert"},
-                                        {gl::ShaderStage::Fragment, kFragmentShader, "ui.frag"}});
-  if (!program) return program.error();
-  r->mProgram = std::move(program).value();
-  r->mTransformLocation = r->mProgram.uniformLocation("uTransform");
-  r->mModeLocation = r->mProgram.uniformLocation("uMode");
-  r->mFaceLocation = r->mProgram.uniformLocation("uFace");
-  r->mIgnoreAlphaLocation = r->mProgram.uniformLocation("uIgnoreAlpha");
-  r->mSrgbLocation = r->mProgram.uniformLocation("uLinearToSrgb");
-  r->mAlphaAsGreyLocation = r->mProgram.uniformLocation("uAlphaAsGrey");
+  for (int cube = 0; cube < 2; ++cube) {
+    Result<OverlayProgram> program = OverlayProgram::build(cube == 1);
+    if (!program) return program.error();
+    r->mPrograms[cube] = std::move(program).value();
+  }
 
   gl::SamplerDesc sampler;
   sampler.wrapS = sampler.wrapT = sampler.wrapR = gl::WrapMode::ClampToEdge;
@@ -333,12 +299,12 @@ void GlRenderer::render(const DrawList& list) {
   glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
   glViewport(0, 0, fbWidth, fbHeight);
 
-  gl::useProgram(mProgram);
   gl::bindVertexArray(mVertexArray);
   gl::bindSampler(0, mSampler);
   gl::bindSampler(1, mSampler);
-  mProgram.set(mTransformLocation,
-               glm::vec4(2.0f / list.displaySize.x, -2.0f / list.displaySize.y, -1.0f, 1.0f));
+  const glm::vec4 transform(2.0f / list.displaySize.x, -2.0f / list.displaySize.y, -1.0f, 1.0f);
+  for (const OverlayProgram& program : mPrograms) program.program.set(program.transform, transform);
+  const OverlayProgram* current = nullptr;
 
   const Entry* bound = nullptr;
   int boundFace = -1;
@@ -362,12 +328,17 @@ void GlRenderer::render(const DrawList& list) {
 
     if (entry != bound || (entry->kind == Kind::CubeMap && boundFace != command.texture.layer)) {
       const bool cube = entry->kind == Kind::CubeMap;
+      const OverlayProgram& program = mPrograms[cube ? 1 : 0];
+      if (current != &program) {
+        gl::useProgram(program.program);
+        current = &program;
+      }
       glBindTextureUnit(cube ? 1u : 0u, entry->name);
-      mProgram.set(mModeLocation, cube ? 1 : 0);
-      mProgram.set(mFaceLocation, std::clamp(command.texture.layer, 0, 5));
-      mProgram.set(mIgnoreAlphaLocation, entry->options.ignoreAlpha ? 1 : 0);
-      mProgram.set(mSrgbLocation, entry->options.linearToSrgb ? 1 : 0);
-      mProgram.set(mAlphaAsGreyLocation, entry->options.alphaAsGrey ? 1 : 0);
+      const gl::Program& p = program.program;
+      p.set(program.face, std::clamp(command.texture.layer, 0, 5));
+      p.set(program.ignoreAlpha, entry->options.ignoreAlpha ? 1 : 0);
+      p.set(program.srgb, entry->options.linearToSrgb ? 1 : 0);
+      p.set(program.alphaAsGrey, entry->options.alphaAsGrey ? 1 : 0);
       bound = entry;
       boundFace = command.texture.layer;
     }

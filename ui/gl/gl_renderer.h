@@ -82,13 +82,13 @@ class GlRenderer {
   Status uploadAtlas(const FontAtlas& atlas);
   void ensureCapacity(std::size_t vertexBytes, std::size_t indexBytes);
 
-  gl::Program mProgram;
-  int mTransformLocation = -1;
-  int mModeLocation = -1;
-  int mFaceLocation = -1;
-  int mIgnoreAlphaLocation = -1;
-  int mSrgbLocation = -1;
-  int mAlphaAsGreyLocation = -1;
+  // The overlay's program for 2D textures ([0]) and cube-map faces ([1]), ui/gl/shaders.
+  struct OverlayProgram {
+    static Result<OverlayProgram> build(bool cube);
+    gl::Program program;
+    int transform = -1, face = -1, ignoreAlpha = -1, srgb = -1, alphaAsGrey = -1;
+  };
+  OverlayProgram mPrograms[2];
   gl::Sampler mSampler;
   gl::Texture mAtlasTexture;
   TextureId mAtlasId;

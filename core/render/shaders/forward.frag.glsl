@@ -1,0 +1,329 @@
+#version 450 core
+// Forward fragment stage: L = E + (1 - r) * A * D + r * tint * A * R (core/SHADING.md), the
+// executable form of that text: change both together. Every feature is a compile-time variant
+// (ForwardVariant in core/render/forward_pass.h), so a fragment pays only for what its object
+// uses: software rasterizers run both sides of a branch on a uniform.
+//
+// Variant macros (0 or absent = off):
+//   LOOKUP           where R comes from: 0 none (R = 0), 1 texel for pixel, 2 scaled, 3 cube
+//                    map, 4 dual-paraboloid map, 5 view-dependent sphere map
+//   ENV_CORRECTION   LOOKUP 3 and 4: 0 the mirror direction, 1 distance impostor, 2 proxy box
+//   BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE, VERTEX_COLOR   the material's inputs
+//   UNLIT            KHR_materials_unlit: A only
+//   DIFFUSE          r < 1: the (1 - r) A D term (ambient)
+//   LIGHTS           DIFFUSE with lights: D sums them
+//   DISTANCE_OUTPUT  alpha = radius / |x - centre| (cube faces of distance impostors)
+//   COMPOSE          the stencil reflections' variant: base shading, and r * tint * A as the
+//                    second dual-source output
+// PARABOLOID_BORDER (always defined): texels between a paraboloid half's rim and its edge.
+//
+// Sections: inputs · lights · environment lookups · reflection lookups · main.
+#ifndef LOOKUP
+#define LOOKUP 0
+#endif
+#ifndef ENV_CORRECTION
+#define ENV_CORRECTION 0
+#endif
+
+const float PI = 3.14159265358979;
+
+// ---- Inputs ---------------------------------------------------------------------------------
+uniform vec3 uEye;
+uniform vec4 uBaseColorFactor;
+uniform vec3 uEmissive;       // emissiveFactor * emissiveStrength
+uniform bool uDoubleSided;
+uniform float uReflectivity;  // r = Object::reflectivity
+uniform vec3 uTint;           // Object::tint
+
+#if BASE_COLOR_TEXTURE
+uniform int uBaseColorTexCoord;
+uniform mat3 uBaseColorUvTransform;
+layout(binding = 0) uniform sampler2D uBaseColorTexture;
+#endif
+#if EMISSIVE_TEXTURE
+uniform int uEmissiveTexCoord;
+uniform mat3 uEmissiveUvTransform;
+layout(binding = 1) uniform sampler2D uEmissiveTexture;
+#endif
+
+in vec3 vWorldPosition;
+in vec3 vWorldNormal;
+in vec2 vUv0;
+in vec2 vUv1;
+in vec4 vColor;
+#if COMPOSE
+layout(location = 0, index = 0) out vec4 outColor;
+layout(location = 0, index = 1) out vec4 outFactor;
+#else
+layout(location = 0) out vec4 outColor;
+#endif
+
+vec2 textureUv(int texCoord, mat3 transform) {
+  vec2 uv = texCoord == 1 ? vUv1 : vUv0;
+  return (transform * vec3(uv, 1.0)).xy;
+}
+
+// ---- Lights ---------------------------------------------------------------------------------
+#if DIFFUSE
+uniform vec3 uAmbient;
+#if LIGHTS
+struct GpuLight {
+  vec4 position;   // xyz world position; w: 0 directional, 1 point, 2 spot
+  vec4 direction;  // xyz unit travel direction; w: range (0 = infinite)
+  vec4 radiance;   // rgb colour * intensity
+  vec4 cone;       // x cos(outer); y max(1e-4, cos(inner) - cos(outer))
+};
+layout(std430, binding = 0) readonly buffer Lights { GpuLight lights[]; };
+uniform int uLightCount;
+#endif
+
+// D: ambient plus the cosine-weighted irradiance / pi of every light (no shadows).
+vec3 diffuseLighting(vec3 x, vec3 n) {
+  vec3 d = uAmbient;
+#if LIGHTS
+  for (int i = 0; i < uLightCount; ++i) {
+    GpuLight light = lights[i];
+    vec3 l;
+    float att = 1.0;
+    if (light.position.w == 0.0) {
+      l = -light.direction.xyz;
+    } else {
+      vec3 toLight = light.position.xyz - x;
+      float d2 = dot(toLight, toLight);
+      if (d2 <= 0.0) continue;  // x at the light: no defined direction
+      float dist = sqrt(d2);
+      l = toLight / dist;
+      att = 1.0 / max(d2, 1e-8);
+      float range = light.direction.w;
+      if (range > 0.0) {
+        float q = dist / range;
+        float window = clamp(1.0 - q * q * q * q, 0.0, 1.0);
+        att *= window * window;
+      }
+      if (light.position.w == 2.0) {
+        float t = clamp((dot(light.direction.xyz, -l) - light.cone.x) / light.cone.y, 0.0, 1.0);
+        att *= t * t;
+      }
+    }
+    d += light.radiance.rgb * att * max(0.0, dot(n, l)) / PI;
+  }
+#endif
+  return d;
+}
+#endif
+
+// ---- Distance output: the alpha of cube-map faces -------------------------------------------
+#if DISTANCE_OUTPUT
+// xyz: the map's centre; w: the radius. alpha = w / |x - xyz|, the relative inverse distance
+// that distance impostors store (0 = the background, infinitely far).
+uniform vec4 uDistanceOutput;
+// Clamped: fp16 maps, and nothing nearer than the faces' near plane at 1/100 radius is drawn.
+float outputAlpha(vec3 x) {
+  return min(uDistanceOutput.w / max(length(x - uDistanceOutput.xyz), 1e-30), 1e4);
+}
+#else
+float outputAlpha(vec3 x) { return 1.0; }
+#endif
+
+// ---- Environment lookups of curved reflectors (core/SHADING.md "Corrected environment
+// lookups"). envFetch is the one place that reads the map for a direction from its centre.
+#if LOOKUP == 3 || LOOKUP == 4
+uniform vec4 uEnvCentre;  // xyz: the map's centre (world); w: its reflector's bounding radius
+uniform float uEnvLod;    // glossy reflectors: the mip level of the final fetch; 0 = sharp
+
+#if LOOKUP == 3
+layout(binding = 3) uniform samplerCube uReflectionCube;
+// The map's texel for a direction from its centre: rgb radiance, a = radius / distance.
+vec4 envFetchLod(vec3 dirFromCentre, float lod) {
+  return textureLod(uReflectionCube, dirFromCentre, lod);
+}
+#else
+// Both halves of the dual-paraboloid map (core/render/paraboloid.h) side by side, 2N x N.
+layout(binding = 4) uniform sampler2D uReflectionParaboloid;
+// The half by the sign of y, uv = (x, z) / (1 + y) or (x, -z) / (1 - y), scaled into the
+// half's oversized square (the rim lies PARABOLOID_BORDER texels inside its edge, so bilinear
+// filtering at the rim never reads the other half).
+vec4 envFetchLod(vec3 dirFromCentre, float lod) {
+  vec3 d = normalize(dirFromCentre);
+  float size = float(textureSize(uReflectionParaboloid, 0).y);
+  float inner = 1.0 - 2.0 * PARABOLOID_BORDER / size;  // 1 / s
+  bool up = d.y >= 0.0;
+  vec2 uv = up ? vec2(d.x, d.z) / (1.0 + d.y) : vec2(d.x, -d.z) / (1.0 - d.y);
+  vec2 st = 0.5 + 0.5 * inner * uv;
+  return textureLod(uReflectionParaboloid, vec2((st.x + (up ? 0.0 : 1.0)) * 0.5, st.y), lod);
+}
+#endif
+vec4 envFetch(vec3 dirFromCentre) { return envFetchLod(dirFromCentre, 0.0); }
+
+#if ENV_CORRECTION == 1
+// Distance impostors (Szirmay-Kalos et al. 2005). The mirror ray is p(t) = xr + t r, xr the
+// shaded point relative to the centre in units of the radius. Its points are parametrised by
+// s in [0, 1] with t = L s / (1 - s), L = |xr|: then 1 / |p| falls linearly in s along a radial
+// ray, so the gap g(s) = 1 / |p| - stored(p / |p|) is nearly linear and the secant converges
+// fast. g > 0 in front of the stored surface, g < 0 behind it; s = 1 is the direction r at
+// infinity, where g = -stored(r). Returns the direction from the centre to the hit.
+const int ENV_LINEAR_STEPS = 12;
+const int ENV_SECANT_STEPS = 8;
+
+float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir) {
+  if (s >= 1.0) {
+    dir = r;
+    return -envFetch(r).a;
+  }
+  vec3 p = xr + r * (l * s / (1.0 - s));
+  float len = length(p);
+  if (len < 1e-6) {  // through the centre: no direction of its own, and nothing is that close
+    dir = r;
+    return 1.0;
+  }
+  dir = p / len;
+  return 1.0 / len - envFetch(dir).a;
+}
+
+vec3 envDirection(vec3 x, vec3 r) {
+  float radius = max(uEnvCentre.w, 1e-30);
+  vec3 xr = (x - uEnvCentre.xyz) / radius;
+  float l = length(xr);
+  if (!(l > 1e-4)) return r;  // at the centre the map is exact
+  vec3 dir0 = xr / l;
+  float g0 = 1.0 / l - envFetch(dir0).a;
+  if (!(g0 > 0.0)) return dir0;  // x itself is at or behind the stored surface: the hit is x
+  // Linear search for the first sample behind the stored surface...
+  float a = 0.0, ga = g0, b = 1.0, gb = 0.0;
+  vec3 dir = r;
+  bool found = false;
+  for (int i = 1; i <= ENV_LINEAR_STEPS && !found; ++i) {
+    float s = float(i) / float(ENV_LINEAR_STEPS);
+    float g = envGap(xr, r, l, s, dir);
+    if (g < 0.0) {
+      b = s;
+      gb = g;
+      found = true;
+    } else {
+      a = s;
+      ga = g;
+    }
+  }
+  if (!found) return r;  // nothing stored along the ray (the background): at infinity
+  // ...then false position (Illinois) on the bracket a (in front) .. b (behind).
+  int side = 0;
+  for (int k = 0; k < ENV_SECANT_STEPS; ++k) {
+    float s = (ga * b - gb * a) / (ga - gb);  // ga > 0 > gb: a finite point inside [a, b]
+    float g = envGap(xr, r, l, s, dir);
+    if (g < 0.0) {
+      b = s;
+      gb = g;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = s;
+      ga = g;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir);
+  return dir;
+}
+#elif ENV_CORRECTION == 2
+uniform vec3 uEnvBoxMin;  // the proxy box (world)
+uniform vec3 uEnvBoxMax;
+// Box projection: where the ray leaves the proxy box, seen from the centre. A ray that
+// leaves it behind x (x outside the box, looking away) keeps its own direction.
+vec3 envDirection(vec3 x, vec3 r) {
+  float tExit = 3.4e38;
+  for (int i = 0; i < 3; ++i) {
+    if (abs(r[i]) < 1e-12) continue;  // parallel to this slab: it never leaves through it
+    float t1 = (uEnvBoxMin[i] - x[i]) / r[i];
+    float t2 = (uEnvBoxMax[i] - x[i]) / r[i];
+    tExit = min(tExit, max(t1, t2));
+  }
+  if (!(tExit > 0.0) || tExit >= 3.4e38) return r;
+  vec3 d = x + tExit * r - uEnvCentre.xyz;
+  float len = length(d);
+  return len > 1e-6 * max(uEnvCentre.w, 1e-30) ? d / len : r;
+}
+#else
+vec3 envDirection(vec3 x, vec3 r) { return r; }  // the paper's lookup
+#endif
+#endif
+
+// ---- Reflection lookups: R, the radiance arriving along the mirror direction from the
+// reflection map of this recursion level -------------------------------------------------------
+#if LOOKUP == 1 || LOOKUP == 2 || LOOKUP == 5
+layout(binding = 2) uniform sampler2D uReflectionMap;
+#endif
+#if LOOKUP == 2
+// uv = gl_FragCoord.xy * uReflectionTexel + uReflectionOffset (a map smaller than the target,
+// or an area-scaled reflection's part of its map).
+uniform vec2 uReflectionTexel;
+uniform vec2 uReflectionOffset;
+#endif
+#if LOOKUP == 5
+// The view-dependent sphere map (a wide perspective render from the reflector's centre towards
+// the eye): the mirror direction's clip position under uSphereViewProj, clamped to the map.
+uniform mat4 uSphereViewProj;
+// The part of the map the sphere map was drawn into (xy, area-scaled maps) and half a texel of
+// that part in uv (zw): lookups stay inside that part.
+uniform vec4 uSphereWindow;
+vec3 sphereMapRadiance(vec3 direction) {
+  vec4 clip = uSphereViewProj * vec4(direction, 0.0);
+  float extent = max(abs(clip.x), abs(clip.y));
+  // In front of the map's eye: the perspective divide; beside or behind it: the border texel
+  // in the direction's image-plane direction.
+  vec2 ndc = clip.w > 1e-6 * extent ? clip.xy / clip.w : clip.xy / max(extent, 1e-30);
+  vec2 uv = clamp(0.5 * ndc + 0.5, uSphereWindow.zw, 1.0 - uSphereWindow.zw) * uSphereWindow.xy;
+  return texture(uReflectionMap, uv).rgb;
+}
+#endif
+
+#if LOOKUP != 0
+vec3 reflectedRadiance(vec3 x, vec3 n) {
+#if LOOKUP == 1
+  return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
+#elif LOOKUP == 2
+  return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel + uReflectionOffset).rgb;
+#elif LOOKUP == 5
+  return sphereMapRadiance(reflect(normalize(x - uEye), n));
+#else
+  return envFetchLod(envDirection(x, reflect(normalize(x - uEye), n)), uEnvLod).rgb;
+#endif
+}
+#endif
+
+// ---- main -----------------------------------------------------------------------------------
+void main() {
+  vec4 a = uBaseColorFactor;
+#if VERTEX_COLOR
+  a *= vColor;
+#endif
+#if BASE_COLOR_TEXTURE
+  a *= texture(uBaseColorTexture, textureUv(uBaseColorTexCoord, uBaseColorUvTransform));
+#endif
+#if UNLIT
+  outColor = vec4(a.rgb, outputAlpha(vWorldPosition));
+#if COMPOSE
+  outFactor = vec4(0.0);
+#endif
+#else
+  vec3 e = uEmissive;
+#if EMISSIVE_TEXTURE
+  e *= texture(uEmissiveTexture, textureUv(uEmissiveTexCoord, uEmissiveUvTransform)).rgb;
+#endif
+  vec3 n = normalize(vWorldNormal);
+  if (uDoubleSided && !gl_FrontFacing) n = -n;
+  vec3 x = vWorldPosition;
+  vec3 base = e;
+#if DIFFUSE
+  base += (1.0 - uReflectivity) * a.rgb * diffuseLighting(x, n);
+#endif
+#if COMPOSE
+  outColor = vec4(base, 1.0);
+  outFactor = vec4(uReflectivity * uTint * a.rgb, 0.0);
+#elif LOOKUP != 0
+  outColor = vec4(base + uReflectivity * uTint * a.rgb * reflectedRadiance(x, n), outputAlpha(x));
+#else
+  outColor = vec4(base, outputAlpha(x));
+#endif
+#endif
+}
