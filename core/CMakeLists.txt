@@ -26,6 +26,7 @@ specula_embed_shaders(specula_core FUNCTION renderShaderFiles
     "forward.frag.glsl:LOOKUP=2,DIFFUSE=1"
     "forward.frag.glsl:LOOKUP=3,ENV_CORRECTION=0,DISTANCE_OUTPUT=1"
     "forward.frag.glsl:LOOKUP=3,ENV_CORRECTION=1,DIFFUSE=1,LIGHTS=1"
+    "forward.frag.glsl:DIFFUSE=1,LIGHTS=1,LIGHT_COUNT=1,LIGHT_KINDS=5"
     "forward.frag.glsl:LOOKUP=3,ENV_CORRECTION=2"
     "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=1"
     "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=2,DISTANCE_OUTPUT=1"
@@ -33,4 +34,5 @@ specula_embed_shaders(specula_core FUNCTION renderShaderFiles
     "forward.frag.glsl:COMPOSE=1,DIFFUSE=1,LIGHTS=1,BASE_COLOR_TEXTURE=1"
     "forward.frag.glsl:UNLIT=1,COMPOSE=1"
     "forward.frag.glsl:UNLIT=1,DISTANCE_OUTPUT=1,BASE_COLOR_TEXTURE=1"
-    "gloss_blur.frag.glsl:PLANAR=0" "gloss_blur.frag.glsl:PLANAR=1")
+    "gloss_blur.frag.glsl:PLANAR=0" "gloss_blur.frag.glsl:PLANAR=1"
+    "plain.frag.glsl:LIGHT_COUNT=0" "plain.frag.glsl:LIGHT_COUNT=2")

@@ -131,6 +131,13 @@ void Program::set(int location, const glm::mat3& value) const {
     glProgramUniformMatrix3fv(mName.get(), location, 1, GL_FALSE, glm::value_ptr(value));
   }
 }
+void Program::set(int location, std::span<const glm::vec4> values) const {
+  if (location >= 0 && !values.empty()) {
+    glProgramUniform4fv(mName.get(), location, static_cast<GLsizei>(values.size()),
+                        glm::value_ptr(values[0]));
+  }
+}
+
 void Program::set(int location, const glm::mat4& value) const {
   if (location >= 0) {
     glProgramUniformMatrix4fv(mName.get(), location, 1, GL_FALSE, glm::value_ptr(value));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +60,8 @@ class Program {
   void set(int location, const glm::vec4& value) const;
   void set(int location, const glm::mat3& value) const;
   void set(int location, const glm::mat4& value) const;
+  // An array uniform from `location` (its element 0) on: element i at location + i.
+  void set(int location, std::span<const glm::vec4> values) const;
 
   bool valid() const { return mName.get() != 0; }
   std::uint32_t id() const { return mName.get(); }

@@ -67,13 +67,26 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 // ---------------------------------------------------------------------------------------------
 // Variants
 
-std::uint32_t ForwardVariant::key() const {
-  std::uint32_t k = static_cast<std::uint32_t>(lookupMacro(lookup));         // 3 bits
-  k |= static_cast<std::uint32_t>(correctionMacro(correction)) << 3;         // 2 bits
+std::uint32_t lightLayoutOf(const std::vector<GpuLight>& lights) {
+  if (lights.empty() || lights.size() > static_cast<std::size_t>(kMaxCompiledLights)) return 0;
+  std::uint32_t layout = static_cast<std::uint32_t>(lights.size()) << 24;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const GpuLight& light = lights[i];
+    const std::uint32_t type = light.position.w == 0.0f ? 0u : light.position.w == 2.0f ? 2u : 1u;
+    const std::uint32_t kind = type + (light.direction.w > 0.0f ? 3u : 0u);
+    layout |= kind << (3 * i);
+  }
+  return layout;
+}
+
+std::uint64_t ForwardVariant::key() const {
+  std::uint64_t k = static_cast<std::uint64_t>(lookupMacro(lookup));         // 3 bits
+  k |= static_cast<std::uint64_t>(correctionMacro(correction)) << 3;         // 2 bits
+  k |= static_cast<std::uint64_t>(lightLayout) << 32;
   const bool bits[] = {baseColorTexture, emissiveTexture, vertexColor, unlit, diffuse,
                        lights,           distanceOutput,  compose,     paraboloid};
   for (std::size_t i = 0; i < std::size(bits); ++i) {
-    if (bits[i]) k |= 1u << (5 + i);
+    if (bits[i]) k |= std::uint64_t{1} << (5 + i);
   }
   return k;
 }
@@ -91,6 +104,16 @@ std::string ForwardVariant::defines() const {
   define("UNLIT", unlit);
   define("DIFFUSE", diffuse);
   define("LIGHTS", lights);
+  if (lights && lightLayout != 0) {
+    const int count = static_cast<int>(lightLayout >> 24);
+    std::string kinds;
+    for (int i = 0; i < count; ++i) {
+      if (i > 0) kinds += ",";
+      kinds += std::to_string((lightLayout >> (3 * i)) & 7u);
+    }
+    define("LIGHT_COUNT", count);
+    d += "#define LIGHT_KINDS " + kinds + "\n";
+  }
   define("DISTANCE_OUTPUT", distanceOutput);
   define("COMPOSE", compose);
   define("PARABOLOID", paraboloid);
@@ -152,6 +175,10 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.eye = p.uniformLocation("uEye");
   loc.lightCount = p.uniformLocation("uLightCount");
   loc.ambient = p.uniformLocation("uAmbient");
+  loc.lightPosition = p.uniformLocation("uLightPosition[0]");
+  loc.lightDirection = p.uniformLocation("uLightDirection[0]");
+  loc.lightRadiance = p.uniformLocation("uLightRadiance[0]");
+  loc.lightCone = p.uniformLocation("uLightCone[0]");
   loc.baseColorFactor = p.uniformLocation("uBaseColorFactor");
   loc.baseColorTexCoord = p.uniformLocation("uBaseColorTexCoord");
   loc.baseColorUvTransform = p.uniformLocation("uBaseColorUvTransform");
@@ -198,7 +225,7 @@ Result<ForwardPass> ForwardPass::create(Output output) {
 
 ForwardPass::VariantProgram* ForwardPass::programFor(const ForwardVariant& variant) {
   SPECULA_CHECK(!variant.compose || mOutput == Output::Compose);
-  const std::uint32_t key = variant.key();
+  const std::uint64_t key = variant.key();
   if (auto found = mPrograms.find(key); found != mPrograms.end()) return found->second.get();
 
   const auto start = std::chrono::steady_clock::now();
@@ -261,6 +288,8 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   mParaboloid = view.paraboloid.has_value();
   mView = view;
   mLightCount = gpu.lightCount();
+  mLights = &gpu.lights();
+  mLightLayout = lightLayoutOf(gpu.lights());
   mAmbient = scene.ambient;
   ++mPassSerial;
   mBound = nullptr;
@@ -312,6 +341,17 @@ void ForwardPass::usePassProgram(VariantProgram& program) {
   p.set(loc.clipPlane, mView.clipPlane.value_or(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   p.set(loc.eye, mView.eye);
   p.set(loc.lightCount, mLightCount);
+  if (loc.lightPosition >= 0) {  // the lights as uniform arrays (LIGHT_KINDS)
+    std::vector<glm::vec4> column(mLights->size());
+    const auto setColumn = [&](int location, glm::vec4 GpuLight::*member) {
+      for (std::size_t i = 0; i < column.size(); ++i) column[i] = (*mLights)[i].*member;
+      p.set(location, std::span<const glm::vec4>(column));
+    };
+    setColumn(loc.lightPosition, &GpuLight::position);
+    setColumn(loc.lightDirection, &GpuLight::direction);
+    setColumn(loc.lightRadiance, &GpuLight::radiance);
+    setColumn(loc.lightCone, &GpuLight::cone);
+  }
   p.set(loc.ambient, mAmbient);
   if (mDistanceOutput)
     p.set(loc.distanceOutput, glm::vec4(mDistanceOutput->centre, mDistanceOutput->radius));
@@ -388,10 +428,11 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
   const Material& material = scene.materialOf(mesh);
 
-  const ForwardVariant variant = forwardVariantOf(
+  ForwardVariant variant = forwardVariantOf(
       scene, object, usableLookup(reflection), reflection.env.correction, mLightCount,
       mDistanceOutput.has_value() && mOutput == Output::Radiance, mOutput == Output::Compose,
       mParaboloid);
+  if (variant.lights) variant.lightLayout = mLightLayout;
   VariantProgram* program = programFor(variant);
   if (program == nullptr) return false;
   usePassProgram(*program);

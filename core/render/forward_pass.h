@@ -123,15 +123,25 @@ struct ForwardVariant {
   bool distanceOutput = false;  // ForwardPass::setDistanceOutput
   bool compose = false;         // ForwardPass::Output::Compose (no lookup)
   bool paraboloid = false;      // the tessellated paraboloid projection (PassView::paraboloid)
+  // With lights: the scene's lights as constants (lightLayoutOf), 0 = read from their buffer.
+  std::uint32_t lightLayout = 0;
 
   // A number that differs between any two variants, for the program cache.
-  std::uint32_t key() const;
+  std::uint64_t key() const;
   // The #define lines the variant compiles with (shader_file.h, shaderSource).
   std::string defines() const;
   // Short, for program names and messages: e.g. "cube+distance base-texture lights".
   std::string name() const;
   bool operator==(const ForwardVariant&) const = default;
 };
+
+// Lights up to this many are compiled into a variant as constants (forward.frag.glsl
+// LIGHT_KINDS); more are read from the light buffer in a loop.
+inline constexpr int kMaxCompiledLights = 8;
+// The number and kinds of `lights` packed for ForwardVariant::lightLayout: bits 24-27 the count
+// (1..kMaxCompiledLights), 3 bits per light from bit 0 (0 directional, 1 point, 2 spot; + 3
+// with a range). 0 when there are none or more than kMaxCompiledLights.
+std::uint32_t lightLayoutOf(const std::vector<GpuLight>& lights);
 
 // The variant `object` of `scene` is drawn with: R from `lookup` (with `correction`), in a
 // pass that has `lightCount` lights and the given output options.
@@ -201,7 +211,7 @@ class ForwardPass {
  private:
   struct Locations {
     int world, normalMatrix, viewProj, clipPlane, eye;
-    int lightCount, ambient;
+    int lightCount, ambient, lightPosition, lightDirection, lightRadiance, lightCone;
     int baseColorFactor, baseColorTexCoord, baseColorUvTransform;
     int emissive, emissiveTexCoord, emissiveUvTransform;
     int doubleSided, reflectivity, tint;
@@ -225,7 +235,7 @@ class ForwardPass {
   // The LOD level of `range`'s chain to draw `object` at in the current view (0 = full).
   std::size_t lodLevelOf(const GpuMeshRange& range, const Object& object) const;
 
-  std::unordered_map<std::uint32_t, std::unique_ptr<VariantProgram>> mPrograms;
+  std::unordered_map<std::uint64_t, std::unique_ptr<VariantProgram>> mPrograms;
   Status mError = Ok{};
   gl::Sampler mMapSampler;
   gl::Sampler mMipSampler;  // trilinear: prefiltered paraboloid maps of glossy reflectors
@@ -242,6 +252,8 @@ class ForwardPass {
   PassView mView;
   std::uint64_t mPassSerial = 0;  // counts begin() calls
   int mLightCount = 0;
+  std::uint32_t mLightLayout = 0;
+  const std::vector<GpuLight>* mLights = nullptr;
   glm::vec3 mAmbient{0.0f};
   const VariantProgram* mBound = nullptr;
   bool mParaboloid = false;

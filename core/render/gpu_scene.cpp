@@ -221,6 +221,13 @@ void GpuScene::updateLights(const std::vector<PlacedLight>& lights) {
   std::vector<GpuLight> data;
   data.reserve(lights.size());
   for (const PlacedLight& light : lights) data.push_back(toGpuLight(light));
+  if (mLights.valid() && data.size() == mLightData.size() &&
+      std::equal(data.begin(), data.end(), mLightData.begin(), [](const GpuLight& a, const GpuLight& b) {
+        return a.position == b.position && a.direction == b.direction &&
+               a.radiance == b.radiance && a.cone == b.cone;
+      })) {
+    return;  // unchanged (static lights): no upload, so no wait for passes still reading it
+  }
   const std::size_t bytes = data.size() * sizeof(GpuLight);
   if (!mLights.valid() || mLights.size() < bytes) {
     // Grow geometrically so animated light counts do not reallocate every frame.
@@ -230,6 +237,7 @@ void GpuScene::updateLights(const std::vector<PlacedLight>& lights) {
   }
   mLights.update(0, bytes, data.data());
   mLightCount = static_cast<int>(data.size());
+  mLightData = std::move(data);
 }
 
 const gl::Sampler& GpuScene::sampler(Wrap wrapS, Wrap wrapT) const {

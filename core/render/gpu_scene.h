@@ -76,6 +76,8 @@ class GpuScene {
   const gl::Sampler& sampler(Wrap wrapS, Wrap wrapT) const;
   const gl::Buffer& lightBuffer() const { return mLights; }
   int lightCount() const { return mLightCount; }
+  // The lights of the last updateLights(), as uploaded.
+  const std::vector<GpuLight>& lights() const { return mLightData; }
 
  private:
   GpuScene() = default;
@@ -88,6 +90,7 @@ class GpuScene {
   gl::Texture mWhite;
   std::array<gl::Sampler, 9> mSamplers;  // [wrapS * 3 + wrapT]
   gl::Buffer mLights;
+  std::vector<GpuLight> mLightData;
   int mLightCount = 0;
 };
 

@@ -6,6 +6,8 @@
 // core/scene and core/render/gpu_scene.h; includes no GL header.
 #pragma once
 
+#include <map>
+
 #include "core/base/result.h"
 #include "core/gl/program.h"
 #include "core/gl/texture.h"
@@ -18,7 +20,8 @@ namespace specula {
 
 class PlainPass {
  public:
-  // Compiles the plain program. Precondition: a current OpenGL 4.5 context.
+  // Checks that the plain program compiles (for the scene's light count, on first draw()).
+  // Precondition: a current OpenGL 4.5 context.
   static Result<PlainPass> create();
 
   // Clears and draws every object of `scene` from `view` at width x height (projection from
@@ -33,10 +36,14 @@ class PlainPass {
 
  private:
   PlainPass() = default;
-  gl::Program mProgram;
-  struct Locations {
-    int world, normalMatrix, viewProj, lightCount, ambient, baseColorFactor;
-  } mLoc{};
+  // The program for a number of lights (LIGHT_COUNT), compiled on first use.
+  struct Program {
+    gl::Program program;
+    int world, normalMatrix, viewProj, ambient, baseColorFactor;
+    int lightPosition, lightDirection, lightRadiance;
+  };
+  static Result<Program> build(int lightCount);
+  std::map<int, Program> mPrograms;
   RenderTarget mTarget{"plain pass", gl::TextureFormat::RGBA16F, gl::TextureFormat::Depth32F};
 };
 

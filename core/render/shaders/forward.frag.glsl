@@ -12,6 +12,10 @@
 //   UNLIT            KHR_materials_unlit: A only
 //   DIFFUSE          r < 1: the (1 - r) A D term (ambient)
 //   LIGHTS           DIFFUSE with lights: D sums them
+//   LIGHT_COUNT, LIGHT_KINDS   LIGHTS, for at most 8 lights: their number and a list of their
+//                    kinds as constants (0 directional, 1 point, 2 spot; + 3 with a range), so
+//                    the loop unrolls and each light's branches compile away; without them
+//                    the lights come from a storage buffer and their kinds from its data
 //   DISTANCE_OUTPUT  alpha = radius / |x - centre| (cube faces of distance impostors)
 //   COMPOSE          the stencil reflections' variant: base shading, and r * tint * A as the
 //                    second dual-source output
@@ -67,46 +71,72 @@ vec2 textureUv(int texCoord, mat3 transform) {
 #if DIFFUSE
 uniform vec3 uAmbient;
 #if LIGHTS
+// One light (GpuLight, core/render/gpu_scene.h): position xyz world, w 0 directional, 1 point,
+// 2 spot; direction xyz unit travel direction, w range (0 = infinite); radiance rgb colour *
+// intensity; cone x cos(outer), y max(1e-4, cos(inner) - cos(outer)).
+#ifdef LIGHT_KINDS
+const int kLightKinds[LIGHT_COUNT] = int[](LIGHT_KINDS);
+uniform vec4 uLightPosition[LIGHT_COUNT];
+uniform vec4 uLightDirection[LIGHT_COUNT];
+uniform vec4 uLightRadiance[LIGHT_COUNT];
+uniform vec4 uLightCone[LIGHT_COUNT];
+#else
 struct GpuLight {
-  vec4 position;   // xyz world position; w: 0 directional, 1 point, 2 spot
-  vec4 direction;  // xyz unit travel direction; w: range (0 = infinite)
-  vec4 radiance;   // rgb colour * intensity
-  vec4 cone;       // x cos(outer); y max(1e-4, cos(inner) - cos(outer))
+  vec4 position;
+  vec4 direction;
+  vec4 radiance;
+  vec4 cone;
 };
 layout(std430, binding = 0) readonly buffer Lights { GpuLight lights[]; };
 uniform int uLightCount;
+#endif
+
+// The cosine-weighted irradiance / pi of one light at x. kind >= 0: the light's kind as a
+// constant (LIGHT_KINDS); -1: read from its data.
+vec3 lightIrradiance(vec4 position, vec4 direction, vec4 radiance, vec4 cone, int kind, vec3 x,
+                     vec3 n) {
+  int type = kind >= 0 ? kind % 3 : int(position.w);
+  bool ranged = kind >= 0 ? kind >= 3 : direction.w > 0.0;
+  vec3 l;
+  float att = 1.0;
+  if (type == 0) {
+    l = -direction.xyz;
+  } else {
+    vec3 toLight = position.xyz - x;
+    float d2 = dot(toLight, toLight);
+    if (d2 <= 0.0) return vec3(0.0);  // x at the light: no defined direction
+    float dist = sqrt(d2);
+    l = toLight / dist;
+    att = 1.0 / max(d2, 1e-8);
+    if (ranged) {
+      float q = dist / direction.w;
+      float window = clamp(1.0 - q * q * q * q, 0.0, 1.0);
+      att *= window * window;
+    }
+    if (type == 2) {
+      float t = clamp((dot(direction.xyz, -l) - cone.x) / cone.y, 0.0, 1.0);
+      att *= t * t;
+    }
+  }
+  return radiance.rgb * att * max(0.0, dot(n, l)) / PI;
+}
 #endif
 
 // D: ambient plus the cosine-weighted irradiance / pi of every light (no shadows).
 vec3 diffuseLighting(vec3 x, vec3 n) {
   vec3 d = uAmbient;
 #if LIGHTS
-  for (int i = 0; i < uLightCount; ++i) {
-    GpuLight light = lights[i];
-    vec3 l;
-    float att = 1.0;
-    if (light.position.w == 0.0) {
-      l = -light.direction.xyz;
-    } else {
-      vec3 toLight = light.position.xyz - x;
-      float d2 = dot(toLight, toLight);
-      if (d2 <= 0.0) continue;  // x at the light: no defined direction
-      float dist = sqrt(d2);
-      l = toLight / dist;
-      att = 1.0 / max(d2, 1e-8);
-      float range = light.direction.w;
-      if (range > 0.0) {
-        float q = dist / range;
-        float window = clamp(1.0 - q * q * q * q, 0.0, 1.0);
-        att *= window * window;
-      }
-      if (light.position.w == 2.0) {
-        float t = clamp((dot(light.direction.xyz, -l) - light.cone.x) / light.cone.y, 0.0, 1.0);
-        att *= t * t;
-      }
-    }
-    d += light.radiance.rgb * att * max(0.0, dot(n, l)) / PI;
+#ifdef LIGHT_KINDS
+  for (int i = 0; i < LIGHT_COUNT; ++i) {
+    d += lightIrradiance(uLightPosition[i], uLightDirection[i], uLightRadiance[i], uLightCone[i],
+                         kLightKinds[i], x, n);
   }
+#else
+  for (int i = 0; i < uLightCount; ++i) {
+    d += lightIrradiance(lights[i].position, lights[i].direction, lights[i].radiance,
+                         lights[i].cone, -1, x, n);
+  }
+#endif
 #endif
   return d;
 }
