@@ -90,7 +90,20 @@ int Viewer::run(const ViewerOptions& options) {
   if (mCameraIndex >= 0) selectCamera(mCameraIndex);
   mLastFrame = std::chrono::steady_clock::now();
   while (!mQuit && !mWindow->shouldClose()) frame();
+  if (mScript) printFrameSummary();
   return mExitCode;
+}
+
+void Viewer::printFrameSummary() const {
+  // The first frames compile shaders and converge the environment maps: leave out a fifth.
+  if (mWallMs.size() < 5) return;
+  std::vector<double> steady(mWallMs.begin() + static_cast<std::ptrdiff_t>(mWallMs.size() / 5),
+                             mWallMs.end());
+  std::sort(steady.begin(), steady.end());
+  const double median = steady[steady.size() / 2];
+  std::printf("viewer: %zu frames, first %.1f ms, median of the last %zu %.1f ms (%.1f fps)\n",
+              mWallMs.size() + 1, mWallMs.front(), steady.size(), median,
+              median > 0.0 ? 1000.0 / median : 0.0);
 }
 
 Status Viewer::loadInitial(const ViewerOptions& options, glm::ivec2& windowSize) {
@@ -252,6 +265,8 @@ void Viewer::frame() {
   const auto now = std::chrono::steady_clock::now();
   // Scripts advance time by a fixed step, so that a scripted animation or flight gives the same
   // frames however fast the machine is.
+  if (mFrameIndex > 0)
+    mWallMs.push_back(std::chrono::duration<double, std::milli>(now - mLastFrame).count());
   mFrameSeconds = mScript ? 1.0f / 30.0f : std::min(std::chrono::duration<float>(now - mLastFrame).count(), 0.25f);
   mLastFrame = now;
   ++mFrameIndex;

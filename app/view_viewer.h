@@ -68,6 +68,8 @@ class Viewer {
   };
 
   // ---- Set-up and scene (view_viewer.cpp) --------------------------------------------------
+  // After a script run: the frame count and the median whole-frame time and rate (stdout).
+  void printFrameSummary() const;
   Status loadInitial(const ViewerOptions& options, glm::ivec2& windowSize);
   Status initGraphics(glm::ivec2 windowSize);
   // Makes a renderer for `scene` and, when that works, replaces the current scene.
@@ -175,6 +177,9 @@ class Viewer {
   bool mReferenceRequested = false;
   std::chrono::steady_clock::time_point mLastFrame;
   float mFrameSeconds = 0.0f;
+  // Wall-clock milliseconds from one frame's start to the next's (the whole frame: render,
+  // panels, presentation, swap), for the summary a script run prints when it quits.
+  std::vector<double> mWallMs;
   long long mFrameIndex = 0;
   ui::DrawList mBackground;  // the scene image and the hovered reflector, under the panels
   ui::DrawList mOverlay;     // the tree diagram, drawn into mTreeTexture
