@@ -1,10 +1,13 @@
 // `specula bench`: for each scene and each combination of swept settings, a warm-up and N timed
 // headless frames (CPU wall time and GPU timestamps per frame), the reflection statistics, and
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
-// under the output folder (core/bench/reference_cache.h). Writes bench.csv, bench.json,
-// bench.md and one error-against-time chart per scene (core/bench/chart.h). The loop over
-// frames is core/bench/measure.h, shared with `specula stability`.
+// under the output folder (core/bench/reference_cache.h). Per scene and size a plain row first:
+// the same view at depth 0 by core/render/plain_pass.h, the floor every row's time is divided
+// by (x plain). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
+// scene with the plain pass as a vertical line (core/bench/chart.h). The loop over frames is
+// core/bench/measure.h, shared with `specula stability`.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -19,6 +22,8 @@
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
+#include "core/render/gpu_scene.h"
+#include "core/render/plain_pass.h"
 #include "core/render/scene_renderer.h"
 
 namespace specula::app {
@@ -47,6 +52,29 @@ int fail(int code, const std::string& message) {
 
 bool isBaselineMethod(ReflectionMethod m) {
   return m == ReflectionMethod::Traditional || m == ReflectionMethod::Stencil;
+}
+
+// The chart's label of a plain row: "plain pass 1.23 ms", with its size where the scene has
+// several.
+std::string plainLabel(const std::vector<BenchRow>& rows, const BenchRow& plain) {
+  const bool sized = std::any_of(rows.begin(), rows.end(), [&](const BenchRow& r) {
+    return r.kind == RowKind::Plain && r.scene == plain.scene && &r != &plain;
+  });
+  char text[96];
+  if (sized)
+    std::snprintf(text, sizeof text, "plain pass %dx%d %.3g ms", plain.width, plain.height, plain.cpuMs.median);
+  else
+    std::snprintf(text, sizeof text, "plain pass %.3g ms", plain.cpuMs.median);
+  return text;
+}
+
+// ", 3.42x plain", or nothing without a plain row for the size.
+std::string ratioNote(const std::vector<BenchRow>& rows, const BenchRow& row) {
+  const BenchRow* plain = plainRowFor(rows, row);
+  if (!plain || !(plain->cpuMs.median > 0.0)) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, ", %.2fx plain", row.cpuMs.median / plain->cpuMs.median);
+  return text;
 }
 
 int runBench(const BenchOptions& options) {
@@ -112,6 +140,8 @@ int runBench(const BenchOptions& options) {
   auto context = gl::Context::createHeadless();
   if (!context) return fail(kExitFailure, context.error().message);
   const std::string glRenderer = (*context)->renderer();
+  const std::string glLine = glRenderer + ", " + (*context)->version() + ", " + (*context)->platform();
+  std::printf("gl          %s\n", glLine.c_str());
   const bool softwareGl = glRenderer.find("llvmpipe") != std::string::npos ||
                           glRenderer.find("softpipe") != std::string::npos;
   const std::string note =
@@ -120,18 +150,23 @@ int runBench(const BenchOptions& options) {
                                                " is a software rasteriser, its timestamps do not "
                                                "measure the work; compare cpu ms)"
                                          : "") +
-      "; psnr: reflective pixels against the reference ray tracer (200 = identical); reference "
-      "rows: the tracer's own time for the image.";
+      "; x plain: median cpu ms over that of the plain row of the same scene and size (the same "
+      "view at depth 0 by a minimal Lambert shader, measured in this run: the floor); psnr: "
+      "reflective pixels against the reference ray tracer (200 = identical); reference rows: the "
+      "tracer's own time for the image.";
   if (softwareGl)
     std::printf("note        GPU times come from timer queries, unreliable on %s: compare CPU "
                 "times\n", glRenderer.c_str());
 
   std::vector<BenchRow> rows;
   std::vector<std::vector<PointStyle>> styles(scenes.size());
+  // Frames of the plain rows are not counted: one per size, cheap beside the configurations.
   const long long totalFrames =
       static_cast<long long>(scenes.size() * combinations.size()) * (options.warmup + options.frames);
   long long framesDone = 0;
   ProgressBar bar("bench");  // over every frame; finish()ed before each line printed
+  auto plainPass = PlainPass::create();
+  if (!plainPass) return fail(kExitFailure, plainPass.error().message);
 
   for (std::size_t si = 0; si < scenes.size(); ++si) {
     Scene& scene = scenes[si];
@@ -140,6 +175,11 @@ int runBench(const BenchOptions& options) {
     if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
     auto renderer = SceneRenderer::create(scene);
     if (!renderer) return fail(kExitFailure, renderer.error().message);
+    // The plain pass's own upload of the same scene: the renderer's is read-only outside it, and
+    // the plain rows are measured before any of the renderer's frames.
+    auto plainGpu = GpuScene::create(scene);
+    if (!plainGpu) return fail(kExitFailure, plainGpu.error().message);
+    (*plainGpu)->updateLights(scene.placedLights());
     SceneReferences references(scene, name, *sceneHash, outDir / "references");
 
     for (const Combination& combination : combinations) {
@@ -155,6 +195,39 @@ int runBench(const BenchOptions& options) {
       viewOptions.scene = scene.sourcePath;
       auto view = viewFor(scene, viewOptions, Size{settings.width, settings.height});
       if (!view) return fail(kExitBadInput, view.error().message);
+
+      // The plain row of this size, before its first configuration: the same view at depth 0.
+      BenchRow sizeRow;
+      sizeRow.scene = name;
+      sizeRow.width = settings.width;
+      sizeRow.height = settings.height;
+      if (!plainRowFor(rows, sizeRow)) {
+        MeasureOptions plainOptions;
+        plainOptions.warmup = options.warmup;
+        plainOptions.frames = options.frames;
+        auto plain = measurePlain(*plainPass, **plainGpu, scene, *view, settings.width,
+                                  settings.height, plainOptions);
+        bar.finish();
+        if (!plain) return fail(kExitFailure, name + ": plain: " + plain.error().message);
+        BenchRow row = sizeRow;
+        row.kind = RowKind::Plain;
+        row.config = "plain";
+        row.method = "plain";
+        row.curved = "none";
+        row.culling = false;
+        row.depth = 0;
+        row.frames = options.frames;
+        row.cpuMs = spreadOf(plain->cpuMs);
+        row.gpuMs = spreadOf(plain->gpuMs);
+        row.psnr = NAN;  // no reflections, not compared
+        row.rmse = NAN;
+        std::printf("%-11s plain %dx%d: %.2f ms [%.2f, %.2f], gpu %.2f ms (the floor: x plain = "
+                    "1)\n",
+                    name.c_str(), row.width, row.height, row.cpuMs.median, row.cpuMs.min,
+                    row.cpuMs.max, row.gpuMs.median);
+        std::fflush(stdout);
+        rows.push_back(row);  // no PointStyle: on the chart it is a line, not a point
+      }
 
       // The reference for this view, size and depth.
       ProgressBar referenceBar("reference " + name);  // shown only while tracing
@@ -222,11 +295,11 @@ int runBench(const BenchOptions& options) {
       row.reflectivePixels = comparison.masked ? static_cast<long long>(comparison.masked->pixels) : 0;
       row.reflectedSamples = reflectedSamples(reference.mask);
       row.texelEfficiency = texelEfficiency(row.texels, row.reflectedSamples);
-      std::printf("%-11s %s: %.2f ms [%.2f, %.2f], gpu %.2f ms, %d reflections, %.2f MB, "
+      std::printf("%-11s %s: %.2f ms [%.2f, %.2f]%s, gpu %.2f ms, %d reflections, %.2f MB, "
                   "PSNR %.2f dB, texel efficiency %.2f\n",
                   name.c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
-                  row.cpuMs.max, row.gpuMs.median, row.reflections, row.textureBytes / 1048576.0,
-                  row.psnr, row.texelEfficiency);
+                  row.cpuMs.max, ratioNote(rows, row).c_str(), row.gpuMs.median,
+                  row.reflections, row.textureBytes / 1048576.0, row.psnr, row.texelEfficiency);
       std::fflush(stdout);
       rows.push_back(row);
       styles[si].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline
@@ -240,7 +313,8 @@ int runBench(const BenchOptions& options) {
                 static_cast<unsigned long long>((*context)->glErrorCount()));
 
   markPareto(rows);
-  const std::string md = "# specula bench\n\n" + note + "\n\nGL: " + glRenderer + "\n\n" +
+  setPlainRatios(rows);
+  const std::string md = "# specula bench\n\n" + note + "\n\nGL: " + glLine + "\n\n" +
                          formatMarkdownRows(rows) +
                          [&] {
                            const std::string paper = formatPaperTable(rows);
@@ -248,15 +322,20 @@ int runBench(const BenchOptions& options) {
                                                 : "\n## Against the paper's Table 1\n\n" + paper;
                          }();
   for (const auto& [path, text] :
-       {std::pair{outputs[0], formatCsv(rows)}, std::pair{outputs[1], formatJson(rows, note)},
+       {std::pair{outputs[0], formatCsv(rows)}, std::pair{outputs[1], formatJson(rows, note, glLine)},
         std::pair{outputs[2], md}}) {
     if (auto w = writeTextFile(path.string(), text, options.force); !w) return fail(kExitFailure, w.error().message);
   }
   for (std::size_t si = 0; si < scenes.size(); ++si) {
     std::vector<ChartPoint> points;
+    std::vector<ChartLine> lines;
     std::size_t k = 0;
     for (const BenchRow& row : rows) {
       if (row.scene != names[si]) continue;
+      if (row.kind == RowKind::Plain) {
+        lines.push_back({row.cpuMs.median, plainLabel(rows, row)});
+        continue;
+      }
       const std::string label = row.kind == RowKind::Reference ? "reference ray tracer" : shortLabel(row.combination);
       points.push_back({row.cpuMs.median, row.psnr, label, styles[si][k++], row.pareto});
     }
@@ -271,7 +350,7 @@ int runBench(const BenchOptions& options) {
         p.label += " (exact, at +10 dB)";
       }
     const Image chart = drawChart(points, names[si] + ": reflective-pixel PSNR against frame time",
-                                  chartSize->first, chartSize->second);
+                                  chartSize->first, chartSize->second, lines);
     WriteOptions write;
     write.overwrite = options.force;
     const std::string path = (outDir / ("chart-" + names[si] + ".png")).string();

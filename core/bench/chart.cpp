@@ -114,6 +114,8 @@ bool plottable(const ChartPoint& p) {
   return std::isfinite(p.timeMs) && p.timeMs > 0 && std::isfinite(p.psnr);
 }
 
+bool plottable(const ChartLine& line) { return std::isfinite(line.timeMs) && line.timeMs > 0; }
+
 constexpr int kLegendLine = 14;  // pixels per legend line (scale 2 font: 10 px + spacing)
 
 int legendColumns(int width) { return width >= 720 ? 2 : 1; }
@@ -136,7 +138,8 @@ glm::ivec2 ChartLayout::toPixel(double timeMs, double psnr) const {
           bottom - static_cast<int>(std::lround(fy * (bottom - top)))};
 }
 
-ChartLayout chartLayout(const std::vector<ChartPoint>& points, int width, int height) {
+ChartLayout chartLayout(const std::vector<ChartPoint>& points, int width, int height,
+                        const std::vector<ChartLine>& lines) {
   ChartLayout layout;
   layout.width = width;
   layout.height = height;
@@ -155,7 +158,13 @@ ChartLayout chartLayout(const std::vector<ChartPoint>& points, int width, int he
     pMin = std::min(pMin, p.psnr);
     pMax = std::max(pMax, p.psnr);
   }
-  if (!std::isfinite(tMin)) tMin = 1.0, tMax = 10.0, pMin = 0.0, pMax = 50.0;
+  if (!std::isfinite(pMin)) pMin = 0.0, pMax = 50.0;
+  for (const ChartLine& line : lines) {
+    if (!plottable(line)) continue;
+    tMin = std::min(tMin, line.timeMs);
+    tMax = std::max(tMax, line.timeMs);
+  }
+  if (!std::isfinite(tMin)) tMin = 1.0, tMax = 10.0;
   // Whole decades around the data, a little margin on the PSNR axis.
   layout.logMin = std::floor(std::log10(tMin) - 0.05);
   layout.logMax = std::ceil(std::log10(tMax) + 0.05);
@@ -181,9 +190,10 @@ int drawText(Image& image, int x, int y, const std::string& text, const glm::vec
   return pen - x;
 }
 
-Image drawChart(const std::vector<ChartPoint>& points, const std::string& title, int width, int height) {
+Image drawChart(const std::vector<ChartPoint>& points, const std::string& title, int width,
+                int height, const std::vector<ChartLine>& lines) {
   Image image(width, height, kChartBackground);
-  const ChartLayout L = chartLayout(points, width, height);
+  const ChartLayout L = chartLayout(points, width, height, lines);
   const glm::vec4 ink{0.1f, 0.1f, 0.1f, 1.0f}, grid{0.85f, 0.85f, 0.85f, 1.0f};
 
   // Grid and ticks: every decade (and 2, 5 within) on x, about 8 steps on y.
@@ -209,6 +219,18 @@ Image drawChart(const std::vector<ChartPoint>& points, const std::string& title,
   drawText(image, L.left, 12, title, ink);
   drawText(image, (L.left + L.right) / 2 - 100, L.bottom + 22, "median frame time ms (log)", ink);
   drawText(image, 4, L.top - 16, "PSNR dB", ink);
+
+  // Vertical lines (the floor), their labels at the top beside them: right of the line, or left
+  // where the label would leave the plot. Several are stacked a line apart.
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const ChartLine& line = lines[i];
+    if (!plottable(line)) continue;
+    const int x = L.toPixel(line.timeMs, L.yMin).x;
+    drawLine(image, {x, L.top}, {x, L.bottom}, kChartLine, 2);
+    const int textWidth = static_cast<int>(line.label.size()) * 8;
+    const int tx = x + 6 + textWidth <= L.right ? x + 6 : x - 5 - textWidth;
+    drawText(image, tx, L.top + 4 + static_cast<int>(i) * kLegendLine, line.label, kChartLine);
+  }
 
   // The Pareto front: its points by time, joined as a staircase (each step holds its PSNR
   // until the next faster-but-worse point's time).

@@ -2,7 +2,8 @@
 // warm-up frames (maps allocated, shaders compiled, environment maps settled) and then timed
 // frames, with each frame's CPU and GPU time, the last frame's statistics, image and render
 // plan, the GL errors raised while drawing, the non-finite pixels, and the comparison with a
-// reference. The loop `specula bench` and `specula stability` share. Needs a current context.
+// reference. The loop `specula bench` and `specula stability` share, and the same loop over the
+// plain pass (core/render/plain_pass.h), the floor of every bench row. Needs a current context.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,8 @@
 #include "core/image/image.h"
 #include "core/metrics/metrics.h"
 #include "core/render/frame_stats.h"
+#include "core/render/gpu_scene.h"
+#include "core/render/plain_pass.h"
 #include "core/render/render_plan.h"
 #include "core/render/render_settings.h"
 #include "core/render/scene_renderer.h"
@@ -57,5 +60,15 @@ Result<Measurement> measureConfiguration(SceneRenderer& renderer, const Scene& s
                                          const View& view, const RenderSettings& settings,
                                          const CachedReference* reference,
                                          const MeasureOptions& options);
+
+// The same warm-up and timed frames of the plain pass: PlainPass::draw of `scene` from `view` at
+// width x height, cpuMs its wall time (it waits for the GPU), gpuMs from GPU timestamps around
+// it. Fills cpuMs, gpuMs, image, the non-finite counts and glErrors; stats, plan and
+// comparison stay empty (the pass has no reflections and is not compared with a reference).
+// Preconditions: gpu.checkMatches(scene) succeeded and gpu.updateLights(scene.placedLights())
+// was called for the scene's current time. Errors: a failed draw (its error).
+Result<Measurement> measurePlain(PlainPass& pass, const GpuScene& gpu, const Scene& scene,
+                                 const View& view, int width, int height,
+                                 const MeasureOptions& options);
 
 }  // namespace specula::bench

@@ -36,7 +36,17 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[lo] + (sorted[hi] - sorted[lo]) * (at - static_cast<double>(lo));
 }
 
-const char* kindName(RowKind kind) { return kind == RowKind::Reference ? "reference" : "renderer"; }
+const char* kindName(RowKind kind) {
+  switch (kind) {
+    case RowKind::Renderer: return "renderer";
+    case RowKind::Reference: return "reference";
+    case RowKind::Plain: return "plain";
+  }
+  return "renderer";
+}
+
+// "3.42", or "-" where there is no ratio.
+std::string ratioText(double ratio) { return std::isfinite(ratio) ? number(ratio, "%.2f") : "-"; }
 
 double megabytes(double bytes) { return bytes / (1024.0 * 1024.0); }
 
@@ -77,12 +87,32 @@ void markPareto(std::vector<BenchRow>& rows) {
   for (const auto& [scene, indices] : byScene) {
     std::vector<double> times, psnrs;
     for (std::size_t i : indices) {
-      times.push_back(rows[i].cpuMs.median);
+      // The plain pass is the floor, not a configuration: a non-finite point is out of the front.
+      const bool plain = rows[i].kind == RowKind::Plain;
+      times.push_back(plain ? NAN : rows[i].cpuMs.median);
       psnrs.push_back(rows[i].psnr);
     }
     const std::vector<bool> front = paretoFront(times, psnrs);
     for (std::size_t k = 0; k < indices.size(); ++k) rows[indices[k]].pareto = front[k];
   }
+}
+
+const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& row) {
+  for (const BenchRow& r : rows)
+    if (r.kind == RowKind::Plain && r.scene == row.scene && r.width == row.width &&
+        r.height == row.height)
+      return &r;
+  return nullptr;
+}
+
+void setPlainRatios(std::vector<BenchRow>& rows) {
+  std::vector<double> ratios(rows.size(), NAN);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const BenchRow* plain = plainRowFor(rows, rows[i]);
+    if (!plain || !std::isfinite(plain->cpuMs.median) || plain->cpuMs.median <= 0.0) continue;
+    ratios[i] = plain == &rows[i] ? 1.0 : rows[i].cpuMs.median / plain->cpuMs.median;
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].plainRatio = ratios[i];
 }
 
 std::string formatCsv(const std::vector<BenchRow>& rows) {
@@ -91,7 +121,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       "cpu_ms_median,cpu_ms_min,cpu_ms_max,cpu_ms_q1,cpu_ms_q3,"
       "gpu_ms_median,gpu_ms_min,gpu_ms_max,reflections,cube_faces,texels,texture_bytes,"
       "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto,reflected_samples,"
-      "texel_efficiency\n";
+      "texel_efficiency,x_plain\n";
   for (const BenchRow& r : rows) {
     const std::vector<std::string> fields = {
         kindName(r.kind), r.scene, r.config, r.method, r.curved, r.culling ? "on" : "off",
@@ -102,7 +132,8 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
         std::to_string(r.cubeFaces), std::to_string(r.texels), number(r.textureBytes, "%.0f"),
         number(r.traditionalBytes, "%.0f"), number(r.psnr), number(r.rmse, "%.5g"),
         std::to_string(r.reflectivePixels), r.pareto ? "1" : "0",
-        std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f")};
+        std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f"),
+        std::isfinite(r.plainRatio) ? number(r.plainRatio, "%.4g") : std::string()};
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv += ',';
       csv += csvField(fields[i]);
@@ -112,7 +143,8 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
   return csv;
 }
 
-std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note) {
+std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note,
+                       const std::string& gl) {
   using nlohmann::json;
   // JSON has no infinity: non-finite numbers are written as null.
   const auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
@@ -134,9 +166,12 @@ std::string formatJson(const std::vector<BenchRow>& rows, const std::string& not
                     {"traditionalBytes", num(r.traditionalBytes)}, {"psnr", num(r.psnr)},
                     {"rmse", num(r.rmse)}, {"reflectivePixels", r.reflectivePixels},
                     {"pareto", r.pareto}, {"reflectedSamples", r.reflectedSamples},
-                    {"texelEfficiency", num(r.texelEfficiency)}});
+                    {"texelEfficiency", num(r.texelEfficiency)}, {"xPlain", num(r.plainRatio)}});
   }
-  return json{{"format", "specula-bench"}, {"version", 1}, {"note", note}, {"rows", list}}.dump(2) + "\n";
+  json root{{"format", "specula-bench"}, {"version", 2}, {"note", note}};
+  if (!gl.empty()) root["gl"] = gl;
+  root["rows"] = list;
+  return root.dump(2) + "\n";
 }
 
 const std::vector<PaperFigures>& paperTable1() {
@@ -194,18 +229,21 @@ std::string formatPaperTable(const std::vector<BenchRow>& rows) {
 
 std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
   std::string table =
-      "| scene | config | frame ms median [min, max] | gpu ms | reflections | texels | "
+      "| scene | config | frame ms median [min, max] | x plain | gpu ms | reflections | texels | "
       "memory MB | PSNR dB | RMSE | Pareto | texel efficiency |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchRow& r : rows) {
+    const bool reference = r.kind == RowKind::Reference, plain = r.kind == RowKind::Plain;
     table += "| " + r.scene + " | " + r.config + " | " + number(r.cpuMs.median, "%.2f") + " [" +
              number(r.cpuMs.min, "%.2f") + ", " + number(r.cpuMs.max, "%.2f") + "] | " +
-             (r.kind == RowKind::Reference ? std::string("-") : number(r.gpuMs.median, "%.2f")) +
+             ratioText(r.plainRatio) + " | " +
+             (reference ? std::string("-") : number(r.gpuMs.median, "%.2f")) +
              " | " + std::to_string(r.reflections) + " | " + std::to_string(r.texels) + " | " +
              number(megabytes(r.textureBytes), "%.2f") + " | " +
-             (r.kind == RowKind::Reference ? std::string("(exact)") : number(r.psnr, "%.2f")) +
-             " | " + number(r.rmse, "%.4f") + " | " + (r.pareto ? "yes" : "") + " | " +
-             (r.kind == RowKind::Reference ? std::string("-") : number(r.texelEfficiency, "%.2f")) +
+             (reference ? std::string("(exact)") : plain ? std::string("-") : number(r.psnr, "%.2f")) +
+             " | " + (plain ? std::string("-") : number(r.rmse, "%.4f")) + " | " +
+             (r.pareto ? "yes" : "") + " | " +
+             (reference || plain ? std::string("-") : number(r.texelEfficiency, "%.2f")) +
              " |\n";
   }
   return table;

@@ -1,8 +1,10 @@
 // Benchmark results: one row per scene and configuration (and one per scene for the reference
-// ray tracer), the Pareto front of error against time, and the CSV, JSON and markdown forms
+// ray tracer and per scene and size for the plain pass, the floor), the Pareto front of error
+// against time, each row's time over the plain pass's, and the CSV, JSON and markdown forms
 // `specula bench` writes. No GL.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,15 +23,17 @@ struct Spread {
 // Median, min, max and quartiles; all zero for no samples.
 Spread spreadOf(std::vector<double> samples);
 
-enum class RowKind { Renderer, Reference };
+// Plain: the scene at depth 0 by the minimal shader of core/render/plain_pass.h, the floor every
+// row's time is divided by (BenchRow::plainRatio).
+enum class RowKind { Renderer, Reference, Plain };
 
 struct BenchRow {
   RowKind kind = RowKind::Renderer;
   std::string scene;   // the scene file's stem, e.g. "paper_a"
-  std::string config;  // combinationLabel(), or "reference ray tracer"
+  std::string config;  // combinationLabel(), "reference ray tracer" or "plain"
   Combination combination;
   // Effective settings (after the scene's defaults):
-  std::string method;  // reflection-tracing, stencil, traditional; "reference"
+  std::string method;  // reflection-tracing, stencil, traditional; "reference"; "plain"
   std::string curved;  // none, view-dependent, view-independent
   bool culling = true;
   int width = 0, height = 0;
@@ -42,8 +46,8 @@ struct BenchRow {
   long long texels = 0;       // reflection-map texels rendered
   double textureBytes = 0.0;  // reflection maps + environment maps + gloss intermediates
   double traditionalBytes = 0.0;  // what the traditional method would allocate for this tree
-  double psnr = 0.0;          // reflective pixels against the reference, dB
-  double rmse = 0.0;
+  double psnr = 0.0;          // reflective pixels against the reference, dB (NaN: not compared,
+  double rmse = 0.0;          // the plain row)
   long long reflectivePixels = 0;
   bool pareto = false;        // on the Pareto front of its scene (see markPareto)
   // The reflected rays the reference needs for one sample per pixel (reflectedSamples() of
@@ -51,6 +55,9 @@ struct BenchRow {
   // reference's own row.
   long long reflectedSamples = 0;
   double texelEfficiency = 0.0;
+  // cpuMs.median over the cpuMs.median of the plain row of the same scene and size, measured in
+  // the same run (1 for the plain row itself); NaN where there is none (setPlainRatios).
+  double plainRatio = NAN;
 };
 
 // For each point (time, psnr): true when no other point is at least as fast and at least as
@@ -58,16 +65,30 @@ struct BenchRow {
 // the front and dominate nothing.
 std::vector<bool> paretoFront(const std::vector<double>& times, const std::vector<double>& psnrs);
 
-// Sets BenchRow::pareto per scene from cpuMs.median and psnr.
+// Sets BenchRow::pareto per scene from cpuMs.median and psnr. Plain rows are never on the front
+// and dominate nothing.
 void markPareto(std::vector<BenchRow>& rows);
+
+// Sets BenchRow::plainRatio of every row: cpuMs.median over that of the first plain row with the
+// same scene, width and height; exactly 1 for that plain row; NaN where no such plain row exists
+// or its median is not a positive finite number.
+void setPlainRatios(std::vector<BenchRow>& rows);
+
+// The plain row of `row`'s scene and size in `rows` (the first one), or null.
+const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& row);
 
 // A CSV field: as it is, or quoted (quotes doubled) where it holds a comma, quote or newline.
 std::string csvField(const std::string& text);
 
 // One header line and one line per row; strings quoted where they contain a comma or quote.
+// The last column, x_plain, is plainRatio, empty where it is NaN.
 std::string formatCsv(const std::vector<BenchRow>& rows);
-// {"rows": [...], "note": ...}, pretty-printed.
-std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note);
+// {"format": "specula-bench", "version": 2, "note": ..., "gl": ..., "rows": [...]},
+// pretty-printed; "gl" (the GL renderer, version and context platform) only where `gl` is not
+// empty; each row's xPlain is plainRatio (null where NaN). Version 2 added plain rows, xPlain
+// and gl.
+std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note,
+                       const std::string& gl = "");
 
 // The paper's Table 1 (Nielsen & Christensen 2002) for scene (a)..(d).
 struct PaperFigures {
@@ -92,7 +113,7 @@ const std::vector<PaperFigures>& paperTable1();
 // figures for that method. Empty when no row qualifies.
 std::string formatPaperTable(const std::vector<BenchRow>& rows);
 
-// Every row as a markdown table (scene, config, times, reflections, memory, PSNR).
+// Every row as a markdown table (scene, config, times, x plain, reflections, memory, PSNR).
 std::string formatMarkdownRows(const std::vector<BenchRow>& rows);
 
 }  // namespace specula::bench

@@ -1,14 +1,19 @@
 // End-to-end checks of `specula bench`: a tiny sweep on a paper scene writes CSV/JSON rows with
-// finite PSNR and a chart of the asked size, a rerun reads the cached reference, existing
-// outputs are kept without --force, and bad sweeps exit 2 with the settings table's message.
+// finite PSNR, a plain row per scene and size whose median every row's x plain divides by, and
+// a chart of the asked size with the plain pass's line; a rerun reads the cached reference,
+// existing outputs are kept without --force, and bad sweeps exit 2 with the settings table's
+// message.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/bench/chart.h"
 #include "core/image/image_io.h"
 #include "tests/support/process.h"
 
@@ -34,8 +39,31 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
 
   std::ifstream in(out + "/bench.json");
   const auto json = nlohmann::json::parse(in);
-  int renderers = 0, references = 0;
+  int renderers = 0, references = 0, plains = 0;
+  double plainMs = 0.0;
   for (const auto& row : json["rows"]) {
+    if (row["kind"] == "plain") {
+      ++plains;
+      plainMs = row["cpuMs"]["median"].get<double>();
+      EXPECT_GT(plainMs, 0.0);
+      EXPECT_EQ(row["xPlain"], 1.0) << row.dump();
+      EXPECT_EQ(row["depth"], 0);
+      EXPECT_EQ(row["frames"], 2);
+      EXPECT_EQ(row["width"], 48);
+      EXPECT_EQ(row["height"], 36);
+      EXPECT_FALSE(row["pareto"].get<bool>());
+    }
+  }
+  ASSERT_EQ(plains, 1);  // one scene, one size
+  EXPECT_TRUE(json["gl"].is_string() && !json["gl"].get<std::string>().empty()) << json["gl"];
+  EXPECT_NE(first.out.find("gl          "), std::string::npos) << first.out;
+  EXPECT_EQ(json["rows"][0]["kind"], "plain");  // measured before the configurations
+  for (const auto& row : json["rows"]) {
+    if (row["kind"] == "plain") continue;
+    ASSERT_TRUE(row["xPlain"].is_number()) << row.dump();
+    EXPECT_NEAR(row["xPlain"].get<double>(), row["cpuMs"]["median"].get<double>() / plainMs,
+                1e-9 * row["xPlain"].get<double>())
+        << row.dump();
     if (row["kind"] == "reference") {
       ++references;
       continue;
@@ -54,13 +82,30 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   std::stringstream csvText;
   csvText << csv.rdbuf();
   const std::string text = csvText.str();
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 3);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 4);
   EXPECT_NE(text.find("method=traditional curved=view-dependent"), std::string::npos) << text;
+  EXPECT_NE(text.find(",x_plain\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nplain,paper_c,plain,"), std::string::npos) << text;
+  std::ifstream md(out + "/bench.md");
+  std::stringstream mdText;
+  mdText << md.rdbuf();
+  EXPECT_NE(mdText.str().find("| x plain |"), std::string::npos) << mdText.str();
+  EXPECT_NE(mdText.str().find("| paper_c | plain | "), std::string::npos) << mdText.str();
+  EXPECT_NE(first.out.find("x plain"), std::string::npos) << first.out;
 
   auto chart = readImage(out + "/chart-paper_c.png");
   ASSERT_TRUE(chart) << chart.error().message;
   EXPECT_EQ(chart->width(), 400);
   EXPECT_EQ(chart->height(), 300);
+  // The plain pass's line: a column mostly of its colour (8-bit sRGB in the PNG: near it).
+  int longestColumn = 0;
+  for (int x = 0; x < chart->width(); ++x) {
+    int count = 0;
+    for (int y = 0; y < chart->height(); ++y)
+      count += glm::all(glm::lessThan(glm::abs(chart->at(x, y) - bench::kChartLine), glm::vec4(0.02f)));
+    longestColumn = std::max(longestColumn, count);
+  }
+  EXPECT_GT(longestColumn, chart->height() / 3);
   EXPECT_TRUE(fs::exists(out + "/bench.md"));
 
   // Outputs exist: kept without --force, exit 2 before any work.
@@ -75,6 +120,30 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   ASSERT_EQ(second.exitCode, 0) << second.err;
   EXPECT_NE(second.out.find("reference cached"), std::string::npos) << second.out;
   EXPECT_EQ(second.out.find("traced"), std::string::npos) << second.out;
+}
+
+TEST(CliBench, SweptSizesEachGetTheirPlainRow) {
+  const std::string out = test::freshTestDir() + "/bench";
+  const auto run = runSpecula({"bench", kScene, "--sweep", "size=48x36,32x24", "--sweep",
+                               "curved=view-dependent", "--no-baselines", "--frames", "1",
+                               "--warmup", "0", "--out-dir", out, "--chart-size", "400x300"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+  std::ifstream in(out + "/bench.json");
+  const auto json = nlohmann::json::parse(in);
+  std::map<int, double> plainMs;  // by width
+  for (const auto& row : json["rows"])
+    if (row["kind"] == "plain") plainMs[row["width"].get<int>()] = row["cpuMs"]["median"].get<double>();
+  ASSERT_EQ(plainMs.size(), 2u);
+  int renderers = 0;
+  for (const auto& row : json["rows"]) {
+    if (row["kind"] != "renderer") continue;
+    ++renderers;
+    const double plain = plainMs.at(row["width"].get<int>());
+    EXPECT_NEAR(row["xPlain"].get<double>(), row["cpuMs"]["median"].get<double>() / plain,
+                1e-9 * row["xPlain"].get<double>())
+        << row.dump();
+  }
+  EXPECT_EQ(renderers, 2);
 }
 
 TEST(CliBench, BadSweepExitsTwoWithOneLine) {

@@ -53,6 +53,51 @@ TEST(BenchChart, MarkersInTheirColoursWhereTheLayoutPutsThem) {
   EXPECT_TRUE(near(chart.at(a.x + 7, a.y + 1), kChartFront) || near(chart.at(a.x, a.y + 7), kChartFront));
 }
 
+TEST(BenchChart, LinesAreVerticalInTheirColourAtTheirTime) {
+  const std::vector<ChartPoint> points = samplePoints();
+  // 0.3 ms: faster than every point, so the time axis must stretch to hold it.
+  const std::vector<ChartLine> lines = {{0.3, "plain pass 0.3 ms"}};
+  const Image chart = drawChart(points, "t", 640, 480, lines);
+  const ChartLayout layout = chartLayout(points, 640, 480, lines);
+  EXPECT_LE(layout.logMin, std::log10(0.3));
+  EXPECT_GT(chartLayout(points, 640, 480).logMin, std::log10(0.3));
+  const int x = layout.toPixel(0.3, layout.yMin).x;
+  int onLine = 0, besideLine = 0;
+  for (int y = layout.top; y <= layout.bottom; ++y) {
+    onLine += near(chart.at(x, y), kChartLine) && near(chart.at(x + 1, y), kChartLine);
+    besideLine += y > layout.top + 20 && near(chart.at(x + 20, y), kChartLine);
+  }
+  EXPECT_EQ(onLine, layout.bottom - layout.top + 1);  // no marker lies on it
+  EXPECT_EQ(besideLine, 0);
+  // Its label: ink of the line's colour right of its top end.
+  int label = 0;
+  for (int y = layout.top; y < layout.top + 16; ++y)
+    for (int xx = x + 4; xx < x + 160; ++xx) label += near(chart.at(xx, y), kChartLine);
+  EXPECT_GT(label, 50);
+  // Without lines there is none of its colour.
+  const Image plainless = drawChart(points, "t", 640, 480);
+  int none = 0;
+  for (int y = 0; y < 480; ++y)
+    for (int xx = 0; xx < 640; ++xx) none += near(plainless.at(xx, y), kChartLine);
+  EXPECT_EQ(none, 0);
+}
+
+TEST(BenchChart, LineNearTheRightEdgeKeepsItsLabelInside) {
+  // Times up to 800 ms: an axis to 1000 ms, the line 20 pixels from the plot's right edge.
+  const std::vector<ChartLine> lines = {{800.0, "plain pass 800 ms"}};
+  const std::vector<ChartPoint> points = {samplePoints()[0], samplePoints()[2]};
+  const Image chart = drawChart(points, "t", 640, 480, lines);
+  const ChartLayout layout = chartLayout(points, 640, 480, lines);
+  const int x = layout.toPixel(800.0, layout.yMin).x;
+  ASSERT_GT(x + 6 + 17 * 8, layout.right);
+  int left = 0, right = 0;
+  for (int y = layout.top; y < layout.top + 16; ++y)
+    for (int xx = 0; xx < 640; ++xx)
+      if (near(chart.at(xx, y), kChartLine) && (xx < x || xx > x + 1)) ++(xx < x ? left : right);
+  EXPECT_GT(left, 50);
+  EXPECT_EQ(right, 0);
+}
+
 TEST(BenchChart, TextDrawsInk) {
   Image image(40, 12, kChartBackground);
   const int width = drawText(image, 1, 1, "A1", glm::vec4(0, 0, 0, 1), 2);

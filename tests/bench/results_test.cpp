@@ -74,12 +74,93 @@ TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   rows[0].reflectedSamples = 2000;
   rows[0].texelEfficiency = 1.5;
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find("reflected_samples,texel_efficiency\n"), std::string::npos);
-  EXPECT_NE(csv.find(",2000,1.500\n"), std::string::npos);
+  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain\n"), std::string::npos);
+  EXPECT_NE(csv.find(",2000,1.500,\n"), std::string::npos);  // no plain row: x_plain empty
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
   EXPECT_EQ(json["rows"][0]["reflectedSamples"], 2000);
   EXPECT_DOUBLE_EQ(json["rows"][0]["texelEfficiency"].get<double>(), 1.5);
   EXPECT_NE(formatMarkdownRows(rows).find("| 1.50 |"), std::string::npos);
+}
+
+// Scene "a" at 320x240: plain 2 ms, a configuration 6 ms, the reference 50 ms; "a" at 64x48
+// (no plain row of that size) and scene "b" (none at all).
+std::vector<BenchRow> rowsWithPlain() {
+  std::vector<BenchRow> rows(5);
+  for (BenchRow& r : rows) r.scene = "a", r.width = 320, r.height = 240, r.psnr = 30.0;
+  rows[0].kind = RowKind::Plain, rows[0].config = "plain", rows[0].cpuMs.median = 2.0;
+  rows[0].psnr = NAN, rows[0].rmse = NAN;
+  rows[1].config = "default", rows[1].cpuMs.median = 6.0;
+  rows[2].kind = RowKind::Reference, rows[2].cpuMs.median = 50.0, rows[2].psnr = 200.0;
+  rows[3].config = "size=64x48", rows[3].width = 64, rows[3].height = 48, rows[3].cpuMs.median = 1.0;
+  rows[4].scene = "b", rows[4].cpuMs.median = 3.0;
+  return rows;
+}
+
+TEST(BenchPlain, RatiosAreTimeOverThePlainRowOfTheSameSceneAndSize) {
+  std::vector<BenchRow> rows = rowsWithPlain();
+  setPlainRatios(rows);
+  EXPECT_EQ(rows[0].plainRatio, 1.0);
+  for (std::size_t i : {1u, 2u})
+    EXPECT_DOUBLE_EQ(rows[i].plainRatio, rows[i].cpuMs.median / rows[0].cpuMs.median) << i;
+  EXPECT_DOUBLE_EQ(rows[1].plainRatio, 3.0);
+  EXPECT_TRUE(std::isnan(rows[3].plainRatio));  // another size
+  EXPECT_TRUE(std::isnan(rows[4].plainRatio));  // another scene
+  EXPECT_EQ(plainRowFor(rows, rows[2]), &rows[0]);
+  EXPECT_EQ(plainRowFor(rows, rows[4]), nullptr);
+
+  // A plain row of no time gives no ratios.
+  rows[0].cpuMs.median = 0.0;
+  setPlainRatios(rows);
+  EXPECT_TRUE(std::isnan(rows[0].plainRatio));
+  EXPECT_TRUE(std::isnan(rows[1].plainRatio));
+}
+
+TEST(BenchPlain, PlainRowIsNeverOnTheParetoFront) {
+  std::vector<BenchRow> rows = rowsWithPlain();
+  rows[0].cpuMs.median = 0.5;  // faster and more accurate than every row, were it a configuration
+  rows[0].psnr = 300.0;
+  markPareto(rows);
+  EXPECT_FALSE(rows[0].pareto);
+  EXPECT_FALSE(rows[1].pareto);  // dominated by rows[3], not by the plain row
+  EXPECT_TRUE(rows[2].pareto);
+  EXPECT_TRUE(rows[3].pareto);
+  EXPECT_TRUE(rows[4].pareto);
+}
+
+TEST(BenchPlain, RatioIsAColumnInCsvJsonAndMarkdown) {
+  std::vector<BenchRow> rows = rowsWithPlain();
+  setPlainRatios(rows);
+  const std::string csv = formatCsv(rows);
+  EXPECT_NE(csv.find(",texel_efficiency,x_plain\n"), std::string::npos) << csv;
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, next; (next = csv.find('\n', at)) != std::string::npos; at = next + 1)
+    lines.push_back(csv.substr(at, next - at));
+  ASSERT_EQ(lines.size(), 1 + rows.size());
+  EXPECT_EQ(lines[1].substr(0, 14), "plain,a,plain,");
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 2), ",1");
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 2), ",3");
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 3), ",25");
+  EXPECT_EQ(lines[4].back(), ',');  // no ratio: an empty field
+  const auto header = std::count(lines[0].begin(), lines[0].end(), ',');
+  for (const std::string& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), header);
+
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  EXPECT_EQ(json["version"], 2);
+  EXPECT_EQ(json["rows"][0]["kind"], "plain");
+  EXPECT_DOUBLE_EQ(json["rows"][0]["xPlain"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(json["rows"][1]["xPlain"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(json["rows"][2]["xPlain"].get<double>(), 25.0);
+  EXPECT_TRUE(json["rows"][4]["xPlain"].is_null());
+  EXPECT_TRUE(json["rows"][0]["psnr"].is_null());
+  EXPECT_FALSE(json.contains("gl"));
+  EXPECT_EQ(nlohmann::json::parse(formatJson(rows, "note", "llvmpipe, 4.5, EGL surfaceless"))["gl"],
+            "llvmpipe, 4.5, EGL surfaceless");
+
+  const std::string md = formatMarkdownRows(rows);
+  EXPECT_NE(md.find("| frame ms median [min, max] | x plain |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | plain | 2.00 [0.00, 0.00] | 1.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | default | 6.00 [0.00, 0.00] | 3.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | size=64x48 | 1.00 [0.00, 0.00] | - |"), std::string::npos) << md;
 }
 
 TEST(BenchResults, PaperTableMatchesPaperScenesAtTheirDepth) {
