@@ -259,6 +259,7 @@ ForwardPass::VariantProgram* ForwardPass::programFor(const ForwardVariant& varia
   auto entry = std::make_unique<VariantProgram>();
   entry->program = std::move(program).value();
   entry->loc = locationsOf(entry->program);
+  entry->variantLights = variant.lights && variant.lightLayout != 0;
   ++mCounts.programsCompiled;
   return mPrograms.emplace(key, std::move(entry)).first->second.get();
 }
@@ -341,7 +342,9 @@ void ForwardPass::usePassProgram(VariantProgram& program) {
   p.set(loc.clipPlane, mView.clipPlane.value_or(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   p.set(loc.eye, mView.eye);
   p.set(loc.lightCount, mLightCount);
-  if (loc.lightPosition >= 0) {  // the lights as uniform arrays (LIGHT_KINDS)
+  // The lights as uniform arrays (LIGHT_KINDS); the compiler drops an array the kinds never
+  // read (a directional light's position), so each is set on its own.
+  if (program.variantLights) {
     std::vector<glm::vec4> column(mLights->size());
     const auto setColumn = [&](int location, glm::vec4 GpuLight::*member) {
       for (std::size_t i = 0; i < column.size(); ++i) column[i] = (*mLights)[i].*member;

@@ -223,6 +223,7 @@ class ForwardPass {
   struct VariantProgram {
     gl::Program program;
     Locations loc{};
+    bool variantLights = false;  // the lights are compiled in (uniform arrays)
     std::uint64_t passSerial = 0;
   };
   static Locations locationsOf(const gl::Program& p);
