@@ -46,14 +46,23 @@ void main() {
   float spacing = max(3.0 * sigma / float(kTaps), 1.0);
   vec2 lo = uRect.xy + 0.5;
   vec2 hi = uRect.zw - 0.5;
-  vec4 sum = vec4(0.0);
-  float weights = 0.0;
-  for (int i = -kTaps; i <= kTaps; ++i) {
-    float offset = float(i) * spacing;
-    float w = exp(-0.5 * offset * offset / (sigma * sigma));
-    vec2 q = clamp(gl_FragCoord.xy + uDirection * offset, lo, hi);
-    sum += w * texture(uSource, q * uSourceScale);
-    weights += w;
+  // The weights exp(-0.5 (i spacing / sigma)^2) by recurrence (w_i = w_(i-1) g_(i-1), g_i =
+  // g_(i-1) c), two exponentials instead of one per tap; taps beyond 4 sigma (weights under
+  // 3e-4, under 1e-5 of the sum) are left out, so a narrow lobe reads only the texels it needs.
+  float a = spacing * spacing / (sigma * sigma);
+  float g = exp(-0.5 * a);
+  float c = g * g;
+  int taps = min(kTaps, int(ceil(4.0 * sigma / spacing)));
+  vec4 sum = texture(uSource, clamp(gl_FragCoord.xy, lo, hi) * uSourceScale);
+  float weights = 1.0;
+  float w = 1.0;
+  for (int i = 1; i <= taps; ++i) {
+    w *= g;
+    g *= c;
+    vec2 offset = uDirection * (float(i) * spacing);
+    sum += w * (texture(uSource, clamp(gl_FragCoord.xy + offset, lo, hi) * uSourceScale) +
+                texture(uSource, clamp(gl_FragCoord.xy - offset, lo, hi) * uSourceScale));
+    weights += 2.0 * w;
   }
   outColor = sum / weights;
 }
