@@ -26,6 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr ui::ImageOptions kLinearImage{.ignoreAlpha = true, .linearToSrgb = true};
+// The frame itself: it covers the window, so nothing under it needs clearing or blending.
+constexpr ui::ImageOptions kFrameImage{.ignoreAlpha = true, .linearToSrgb = true, .opaque = true};
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -698,7 +700,8 @@ void Viewer::pollReference() {
 
 ui::TextureId Viewer::bindTexture(ui::TextureId& slot, std::uint32_t glName) {
   if (!slot.valid()) {
-    slot = mUiRenderer->registerTexture2D(glName, kLinearImage);
+    const bool frame = &slot == &mSceneTex || &slot == &mFallbackTex;
+    slot = mUiRenderer->registerTexture2D(glName, frame ? kFrameImage : kLinearImage);
   } else {
     mUiRenderer->updateTexture(slot, glName);
   }

@@ -305,6 +305,7 @@ void GlRenderer::render(const DrawList& list) {
   const glm::vec4 transform(2.0f / list.displaySize.x, -2.0f / list.displaySize.y, -1.0f, 1.0f);
   for (const OverlayProgram& program : mPrograms) program.program.set(program.transform, transform);
   const OverlayProgram* current = nullptr;
+  bool blending = true;
 
   const Entry* bound = nullptr;
   int boundFace = -1;
@@ -334,6 +335,14 @@ void GlRenderer::render(const DrawList& list) {
         current = &program;
       }
       glBindTextureUnit(cube ? 1u : 0u, entry->name);
+      if (blending == entry->options.opaque) {
+        blending = !entry->options.opaque;
+        if (blending) {
+          glEnable(GL_BLEND);
+        } else {
+          glDisable(GL_BLEND);
+        }
+      }
       const gl::Program& p = program.program;
       p.set(program.face, std::clamp(command.texture.layer, 0, 5));
       p.set(program.ignoreAlpha, entry->options.ignoreAlpha ? 1 : 0);

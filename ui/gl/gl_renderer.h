@@ -32,6 +32,9 @@ struct ImageOptions {
   bool ignoreAlpha = true;    // show RGB opaque (rendered maps rarely carry a meaningful alpha)
   bool linearToSrgb = false;  // encode linear values (HDR renders, sRGB textures) for display
   bool alphaAsGrey = false;   // show the alpha channel alone, as grey (distance maps)
+  // Drawn without blending: the image replaces what lies under it (a full-window render), so
+  // a software rasterizer need not read the framebuffer back for every pixel.
+  bool opaque = false;
 };
 
 class GlRenderer {
