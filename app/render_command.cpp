@@ -1,7 +1,8 @@
 // `specula render`: one headless frame of a scene to PNG or EXR, with the planar reflection
 // method, depth, map size and culling chosen on the command line, the reflection statistics
-// (--stats, --stats-json) and a frame-time loop for benchmarks (--frames), which also lets the
-// curved reflectors' environment maps converge (--curved, --env, --env-size, ...).
+// (--stats, --stats-json, with per-pass times: --stats-timing) and a frame-time loop for
+// benchmarks (--frames, the first frame and its shader compilation reported apart), which also
+// lets the curved reflectors' environment maps converge (--curved, --env, --env-size, ...).
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -34,6 +35,7 @@ struct RenderOptions {
   bool noCulling = false;
   bool stats = false;
   std::string statsJson;
+  std::string statsTiming = "auto";  // auto, fenced or gpu-timestamps (core/render/pass_timing.h)
   int frames = 0;
   std::string curved = "view-independent";
   int envSize = 256;
@@ -51,6 +53,11 @@ std::string defaultOutput(const std::string& scenePath) {
   std::string candidate = stem + ".png";
   for (int n = 1; fs::exists(candidate); ++n) candidate = stem + "-" + std::to_string(n) + ".png";
   return candidate;
+}
+
+// "fenced" or "gpu": what a frame's times are (FrameStats::passTiming).
+const char* timeWord(const FrameStats& stats) {
+  return stats.passTiming == PassTiming::Fenced ? "fenced" : "gpu";
 }
 
 double median(std::vector<double> values) {
@@ -119,6 +126,18 @@ int runRender(const RenderOptions& given) {
     std::fprintf(stderr, "specula: --env-size must be 1..16384 texels\n");
     return kExitBadInput;
   }
+  const bool autoTiming = options.statsTiming == "auto";  // chosen once the context is known
+  PassTiming passTiming = PassTiming::GpuTimestamps;
+  if (!autoTiming) {
+    const std::optional<PassTiming> parsed = parsePassTiming(options.statsTiming);
+    if (!parsed) {
+      std::fprintf(stderr,
+                   "specula: --stats-timing: expected auto, fenced or gpu-timestamps, got '%s'\n",
+                   options.statsTiming.c_str());
+      return kExitBadInput;
+    }
+    passTiming = *parsed;
+  }
   if (options.frames < 0 || options.frames > 100000) {
     std::fprintf(stderr, "specula: --frames must be between 0 and 100000\n");
     return kExitBadInput;
@@ -162,6 +181,13 @@ int runRender(const RenderOptions& given) {
     std::fprintf(stderr, "specula: %s\n", renderer.error().message.c_str());
     return kExitFailure;
   }
+  // Pass times: auto is fenced on a software rasteriser when statistics are asked for (its
+  // timestamps stamp the queueing of commands, not their execution), else GPU timestamps (the
+  // GPU never stalls for them).
+  const bool wantStats = options.stats || !options.statsJson.empty();
+  if (autoTiming && wantStats && isSoftwareRenderer((*context)->renderer()))
+    passTiming = PassTiming::Fenced;
+  (*renderer)->setPassTiming(passTiming);
   RenderSettings settings = file ? file->settings : RenderSettings{};
   settings.width = size->width;
   settings.height = size->height;
@@ -189,11 +215,12 @@ int runRender(const RenderOptions& given) {
   FrameStats firstStats = (*renderer)->lastStats();
   const auto printFrame = [&](int index, const FrameStats& stats) {
     if (!options.stats || stats.curved == CurvedMethod::None) return;
-    std::printf("frame %-5d %s faces %d, %d maps completed (generation %d), gpu %.3f ms\n", index,
+    std::printf("frame %-5d %s faces %d, %d maps completed (generation %d), %s %.3f ms\n", index,
                 toString(stats.envMap), stats.cubeFacesRendered, stats.envMapsCompleted,
-                stats.cubeGenerations, stats.gpuMs);
+                stats.cubeGenerations, timeWord(stats), stats.gpuMs);
   };
   printFrame(0, firstStats);
+  const FrameStats frame0 = firstStats;  // its compile time is reported apart
 
   // --frames: the same frame again N times (no read-back), for the median frame time.
   std::vector<double> frameMs, gpuMs;
@@ -240,8 +267,10 @@ int runRender(const RenderOptions& given) {
   std::printf("scene       %s\n", scene->sourcePath.c_str());
   std::printf("objects     %zu (%zu triangles), %zu planar and %zu curved reflectors\n",
               scene->objects.size(), scene->triangleCount(), planar, curved);
-  std::printf("image       %dx%d, frame %.1f ms, total %.1f ms\n", size->width, size->height,
-              ms(frameStart, frameEnd), ms(start, frameEnd));
+  std::printf("image       %dx%d, frame %.1f ms (%d shader programs compiled in %.1f ms), "
+              "total %.1f ms\n",
+              size->width, size->height, ms(frameStart, frameEnd), frame0.programsCompiled,
+              frame0.compileMs, ms(start, frameEnd));
   std::printf("method      %s, depth %d, culling %s, maps %dx%d\n", toString(*method),
               firstStats.maxDepth, settings.culling ? "on" : "off", firstStats.mapWidth,
               firstStats.mapHeight);
@@ -265,8 +294,14 @@ int runRender(const RenderOptions& given) {
                 toString(settings.curved));
   }
   if (options.frames > 0) {
-    std::printf("frames      %d: median %.3f ms (min %.3f), gpu median %.3f ms\n", options.frames,
-                median(frameMs), *std::min_element(frameMs.begin(), frameMs.end()), median(gpuMs));
+    // The first frame compiles the shader variants it needs: apart from the steady ones.
+    std::printf("frames      %d: median %.3f ms (min %.3f), %s median %.3f ms; the first "
+                "frame apart\n",
+                options.frames, median(frameMs), *std::min_element(frameMs.begin(), frameMs.end()),
+                timeWord(frame0), median(gpuMs));
+    std::printf("first frame %.3f ms cpu, %s %.3f ms, %d shader programs compiled in %.1f ms\n",
+                frame0.cpuMs, timeWord(frame0), frame0.gpuMs, frame0.programsCompiled,
+                frame0.compileMs);
   }
   std::printf("gl          %s\n", (*context)->renderer().c_str());
   if ((*context)->glErrorCount() > 0)
@@ -303,9 +338,16 @@ Command addRenderCommand(CLI::App& app) {
                 "(no frustum culling, no narrowing), for comparison");
   cmd->add_flag("--stats", options->stats,
                 "Print the reflection tree (nodes by level, culled ones with the reason), "
-                "reflections per level, texels and texture memory");
+                "reflections per level, texels, texture memory, the time of every pass (see "
+                "--stats-timing) and the shaders compiled");
   cmd->add_option("--stats-json", options->statsJson,
                   "Write the frame's statistics as JSON to FILE");
+  cmd->add_option("--stats-timing", options->statsTiming,
+                  "How pass times are measured: fenced (each pass waits for the GPU, wall-clock; "
+                  "serialises the frame), gpu-timestamps (GL_TIMESTAMP queries), or auto: fenced "
+                  "on a software rasteriser (llvmpipe, softpipe) with --stats or --stats-json, "
+                  "else gpu-timestamps")
+      ->default_str("auto");
   cmd->add_option("--frames", options->frames,
                   "Draw the frame N more times: prints the median frame time, lets curved "
                   "interreflections converge (the last frame is written; --stats: one line per "

@@ -448,18 +448,22 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
     auto it = std::find_if(mEntries.begin(), mEntries.end(),
                            [&](const Entry& e) { return e.nextFace < perMap; });
     SPECULA_CHECK(it != mEntries.end());
+    const int facePass = timeline.beginPass(PassKind::EnvFace, -1, it->object, it->nextFace);
     Status status = renderFace(scene, gpu, forward, timeline, settings, *it, it->nextFace, previous);
     if (!status) return status;
+    timeline.endPass(facePass);
     ++mFacesRendered;
     --budget;
     if (++it->nextFace == perMap) {  // this map is complete: the frame's views see it now
       it->complete = it->source == 0 ? 1 : 0;
       if (mMipmapped) {  // prefilter the completed map for the glossy lookups
+        const int mipPass = timeline.beginPass(PassKind::EnvMips, -1, it->object);
         if (mMap == EnvMap::Paraboloid) {
           it->paraboloids[static_cast<std::size_t>(it->complete)].generateMipmaps();
         } else {
           it->maps[static_cast<std::size_t>(it->complete)].generateMipmaps();
         }
+        timeline.endPass(mipPass);
         ++mMipsGenerated;
       }
       ++mMapsCompleted;

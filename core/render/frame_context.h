@@ -49,7 +49,9 @@ inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
   gloss.projection = view.pass.projection;
   if (!node.curved && ctx.glossFilter == GlossFilter::Gaussian)
     gloss.mirrorPlane = transformPlane(view.pass.viewMatrix, view.mirrorPlane);
+  const int pass = ctx.timeline.beginPass(PassKind::Gloss, child, node.reflector);
   ctx.gloss->apply(color, depth, view.scissor, gloss, sigma);
+  ctx.timeline.endPass(pass);
 }
 
 // Draws the objects of node `node`'s view other than its traced children (TreeView::plain)

@@ -1,6 +1,7 @@
 // Reflection statistics of a frame: prediction, text and JSON (see frame_stats.h).
 #include "core/render/frame_stats.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -14,18 +15,6 @@ namespace {
 // The formats of core/render/planar_tracer.cpp and traditional_reflections.cpp.
 constexpr gl::TextureFormat kMapColorFormat = gl::TextureFormat::RGBA16F;
 constexpr gl::TextureFormat kMapDepthFormat = gl::TextureFormat::Depth32F;
-
-// The node's name; the mesh's where the node has several (one object per primitive).
-std::string objectName(const Scene& scene, int index) {
-  const Object& o = scene.objects[static_cast<std::size_t>(index)];
-  if (o.node >= 0 && static_cast<std::size_t>(o.node) < scene.nodes.size()) {
-    const Node& node = scene.nodes[static_cast<std::size_t>(o.node)];
-    const std::string& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)].name;
-    if (node.meshes.size() > 1 && !mesh.empty()) return mesh;
-    if (!node.name.empty()) return node.name;
-  }
-  return "objects[" + std::to_string(index) + "]";
-}
 
 std::string bytesText(double bytes) {
   char buffer[64];
@@ -79,7 +68,124 @@ void printNode(const FrameStats& stats, const std::vector<std::vector<int>>& chi
   }
 }
 
+// "gpu" or "fenced": what the times of the text are.
+const char* timeWord(const FrameStats& stats) {
+  return stats.passTiming == PassTiming::Fenced ? "fenced" : "gpu";
+}
+
+// Up to `most` items of `list`, comma separated, "..." for the rest.
+std::string firstOf(const std::vector<std::string>& list, std::size_t most) {
+  std::string text;
+  for (std::size_t k = 0; k < list.size() && k < most; ++k) text += (k ? ", " : "") + list[k];
+  if (list.size() > most) text += ", ...";
+  return text;
+}
+
+std::string msText(double ms) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", ms);
+  return buffer;
+}
+
+// The passes: how they were timed, the main view against its reflections, each environment
+// map's faces and mips, the gloss filters.
+void printPasses(const FrameStats& stats, std::ostringstream& out) {
+  out << "passes      " << describe(stats.passTiming) << "\n";
+  // The frame: environment maps (faces, mips and their setup), then the main view.
+  double facesMs = 0.0, mipsMs = 0.0, mainMs = 0.0;
+  int faceCount = 0, mipCount = 0;
+  for (const PassStats& p : stats.passes) {
+    if (p.parent >= 0) continue;
+    if (p.kind == PassKind::EnvFace) {
+      facesMs += p.ms;
+      ++faceCount;
+    } else if (p.kind == PassKind::EnvMips) {
+      mipsMs += p.ms;
+      ++mipCount;
+    } else if (p.kind == PassKind::MainView) {
+      mainMs += p.ms;
+    }
+  }
+  out << "            frame " << msText(stats.gpuMs) << " ms: ";
+  if (stats.curved == CurvedMethod::ViewIndependent) {
+    out << "env maps " << msText(stats.cubeGpuMs) << " (" << faceCount << " faces "
+        << msText(facesMs);
+    if (mipCount > 0) out << ", " << mipCount << " mip chains " << msText(mipsMs);
+    out << "), ";
+  }
+  out << "main view " << msText(mainMs) << "\n";
+  static constexpr const char* kCubeFaces[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  static constexpr const char* kHalves[] = {"+Y half", "-Y half"};
+  std::vector<int> envObjects;  // curved reflectors in the order their faces were rendered
+  std::vector<std::string> gloss;
+  for (std::size_t i = 0; i < stats.passes.size(); ++i) {
+    const PassStats& p = stats.passes[i];
+    if (p.kind == PassKind::MainView) {
+      double reflections = 0.0;
+      int count = 0;
+      for (const PassStats& c : stats.passes) {
+        if (c.parent == static_cast<int>(i) && c.kind == PassKind::Reflection) {
+          reflections += c.ms;
+          ++count;
+        }
+      }
+      out << "            main view " << msText(p.ms) << " ms: own "
+          << msText(std::max(p.ms - reflections, 0.0)) << ", " << count
+          << " L1 reflections with their subtrees " << msText(reflections) << "\n";
+    } else if ((p.kind == PassKind::EnvFace || p.kind == PassKind::EnvMips) &&
+               std::find(envObjects.begin(), envObjects.end(), p.object) == envObjects.end()) {
+      envObjects.push_back(p.object);
+    } else if (p.kind == PassKind::Gloss) {
+      std::string label = p.name;
+      if (!p.inEnvFace && p.node >= 0 && static_cast<std::size_t>(p.node) < stats.nodes.size())
+        label = "L" + std::to_string(stats.nodes[static_cast<std::size_t>(p.node)].level) + " " +
+                label;
+      else if (p.inEnvFace)
+        label += " (in an env face)";
+      gloss.push_back(label + " " + msText(p.ms));
+    }
+  }
+  for (int object : envObjects) {
+    std::vector<std::string> faces;
+    std::string name, mips;
+    for (const PassStats& p : stats.passes) {
+      if (p.object != object) continue;
+      if (p.kind == PassKind::EnvFace) {
+        name = p.name;
+        const bool half = stats.envMap == EnvMap::Paraboloid && p.face >= 0 && p.face < 2;
+        const bool cube = !half && p.face >= 0 && p.face < 6;
+        const std::string label = half   ? kHalves[p.face]
+                                  : cube ? kCubeFaces[p.face]
+                                         : "face " + std::to_string(p.face);
+        faces.push_back(label + " " + msText(p.ms));
+      } else if (p.kind == PassKind::EnvMips) {
+        name = p.name;
+        mips += (mips.empty() ? "" : ", ") + msText(p.ms);
+      }
+    }
+    out << "            env map " << name << " (object " << object << "): ";
+    if (!faces.empty()) out << firstOf(faces, 12) << " ms";
+    if (!mips.empty()) out << (faces.empty() ? "" : "; ") << "mips " << mips << " ms";
+    out << "\n";
+  }
+  if (!gloss.empty()) {
+    out << "            gloss filters (" << gloss.size() << "): " << firstOf(gloss, 8) << " ms\n";
+  }
+}
+
 }  // namespace
+
+std::string statsObjectName(const Scene& scene, int index) {
+  const Object& o = scene.objects[static_cast<std::size_t>(index)];
+  // The node's name; the mesh's where the node has several (one object per primitive).
+  if (o.node >= 0 && static_cast<std::size_t>(o.node) < scene.nodes.size()) {
+    const Node& node = scene.nodes[static_cast<std::size_t>(o.node)];
+    const std::string& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)].name;
+    if (node.meshes.size() > 1 && !mesh.empty()) return mesh;
+    if (!node.name.empty()) return node.name;
+  }
+  return "objects[" + std::to_string(index) + "]";
+}
 
 std::size_t mapColorBytesPerTexel() {
   return static_cast<std::size_t>(gl::bytesPerTexel(kMapColorFormat));
@@ -128,7 +234,7 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
     NodeStats n;
     n.reflector = node.reflector;
     n.curved = node.curved;
-    n.name = node.reflector < 0 ? "main view" : objectName(scene, node.reflector);
+    n.name = node.reflector < 0 ? "main view" : statsObjectName(scene, node.reflector);
     n.level = node.level;
     n.parent = node.parent;
     n.status = node.status;
@@ -213,11 +319,11 @@ std::string formatStatsText(const FrameStats& stats) {
   } else if (stats.curved != CurvedMethod::None) {
     std::snprintf(line, sizeof line,
                   "curved      %s, %s maps (%s): %d reflectors, %d faces of %dx%d per map, %d "
-                  "rendered this frame, %d maps completed (generation %d), %.3f ms gpu\n",
+                  "rendered this frame, %d maps completed (generation %d), %.3f ms %s\n",
                   toString(stats.curved), toString(stats.envMap), toString(stats.envUpdate),
                   stats.curvedReflectors, stats.envFacesPerMap, stats.envSize, stats.envSize,
                   stats.cubeFacesRendered, stats.envMapsCompleted, stats.cubeGenerations,
-                  stats.cubeGpuMs);
+                  stats.cubeGpuMs, timeWord(stats));
     out << line << "            " << toString(stats.envMap) << " memory " << stats.cubeBytes
         << " bytes (" << bytesText(static_cast<double>(stats.cubeBytes)) << "), lookup "
         << toString(stats.envCorrection);
@@ -243,8 +349,12 @@ std::string formatStatsText(const FrameStats& stats) {
                                         : 0.0,
                 stats.lodReducedObjects);
   out << line;
-  std::snprintf(line, sizeof line, "time        gpu %.3f ms, tree %.3f ms, cpu %.3f ms\n",
-                stats.gpuMs, stats.treeMs, stats.cpuMs);
+  printPasses(stats, out);
+  std::snprintf(line, sizeof line, "time        %s %.3f ms, tree %.3f ms, cpu %.3f ms\n",
+                timeWord(stats), stats.gpuMs, stats.treeMs, stats.cpuMs);
+  out << line;
+  std::snprintf(line, sizeof line, "shaders     %d programs compiled this frame, %.1f ms cpu\n",
+                stats.programsCompiled, stats.compileMs);
   out << line;
   return out.str();
 }
@@ -296,6 +406,9 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["trianglesSavedByLod"] = stats.trianglesFull - stats.trianglesDrawn;
   j["objectsDrawn"] = stats.objectsDrawn;
   j["lodReducedObjects"] = stats.lodReducedObjects;
+  j["passTiming"] = toString(stats.passTiming);
+  j["programsCompiled"] = stats.programsCompiled;
+  j["compileMs"] = stats.compileMs;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
   j["cpuMs"] = stats.cpuMs;
@@ -319,6 +432,20 @@ std::string formatStatsJson(const FrameStats& stats) {
     nodes.push_back(std::move(node));
   }
   j["nodes"] = std::move(nodes);
+  nlohmann::json passes = nlohmann::json::array();
+  for (const PassStats& p : stats.passes) {
+    nlohmann::json pass;
+    pass["kind"] = toString(p.kind);
+    pass["parent"] = p.parent;
+    pass["node"] = p.node;
+    pass["inEnvFace"] = p.inEnvFace;
+    pass["object"] = p.object;
+    pass["face"] = p.face;
+    pass["name"] = p.name;
+    pass["ms"] = p.ms;
+    passes.push_back(std::move(pass));
+  }
+  j["passes"] = std::move(passes);
   return j.dump(2) + "\n";
 }
 

@@ -1,14 +1,17 @@
 // FrameStats: what one frame's planar reflections cost: the reflection tree (every node with its
-// reflector, level, parent, rendered or culled and why, texels rendered and GPU time), the
-// reflections generated per level, and texture memory in use against what the traditional
-// method would need (the paper's Table 1). Text and JSON forms for `specula render --stats`.
-// Depends on core/render/reflection_tree.h and render_settings.h; no GL.
+// reflector, level, parent, rendered or culled and why, texels rendered and time), the
+// reflections generated per level, texture memory in use against what the traditional
+// method would need (the paper's Table 1), the time of every pass (environment-map faces and
+// mips, main view, reflections, gloss filters) and the shaders compiled. Text and JSON forms
+// for `specula render --stats`. Depends on core/render/reflection_tree.h, render_settings.h
+// and pass_timing.h; no GL.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "core/render/pass_timing.h"
 #include "core/render/reflection_tree.h"
 #include "core/render/render_settings.h"
 
@@ -28,12 +31,26 @@ struct NodeStats {
                          // whole texture)
   bool oblique = false;  // near plane on the mirror (else a clip plane); rendered nodes
   int objectsDrawn = 0;  // objects drawn in the node's view; rendered nodes
-  // GPU milliseconds of the node and its subtree (map clear, view, the reflector drawn with
-  // it). The root: the whole frame.
+  // Milliseconds of the node and its subtree (map clear, view, gloss filter, the reflector
+  // drawn with it), measured as FrameStats::passTiming says. The root: the whole frame.
   double gpuMs = 0.0;
   // The contribution cut-off's measure and the area-scale step (reflection_tree.h).
   float contribution = 0.0f;
   int scaleStep = -1;
+};
+
+// One timed pass of the frame (core/render/gpu_timeline.h), in the order it began.
+struct PassStats {
+  PassKind kind = PassKind::MainView;
+  int parent = -1;  // index into FrameStats::passes of the pass it is nested in; -1: none
+  // MainView, Reflection, Gloss: the node drawn, a FrameStats::nodes index; for passes inside
+  // an EnvFace (inEnvFace) a node of that face's own tree, which FrameStats does not hold.
+  int node = -1;
+  bool inEnvFace = false;
+  int object = -1;   // Reflection, Gloss: the reflector; EnvFace, EnvMips: the curved reflector
+  int face = -1;     // EnvFace: cube face 0..5 (+X, -X, +Y, -Y, +Z, -Z) or paraboloid half 0..1
+  std::string name;  // the object's, as NodeStats::name; "main view"
+  double ms = 0.0;   // with the passes nested in it, measured as FrameStats::passTiming says
 };
 
 struct FrameStats {
@@ -72,7 +89,7 @@ struct FrameStats {
   // Two RGBA16F maps per curved reflector (double-buffered; cube 6 N^2 texels, paraboloid
   // 2N x N), the face target and the planar maps used inside faces; not part of textureBytes.
   std::size_t cubeBytes = 0;
-  double cubeGpuMs = 0.0;                  // GPU time generating faces this frame
+  double cubeGpuMs = 0.0;                  // time generating faces this frame (passTiming)
   // Environment maps prefiltered (mipmaps regenerated) this frame for glossy curved reflectors.
   int envMipsGenerated = 0;
   // Glossy reflections (core/render/gloss_blur.h): whether a map was filtered this frame, by
@@ -98,7 +115,14 @@ struct FrameStats {
   long long trianglesFull = 0;
   long long objectsDrawn = 0;
   long long lodReducedObjects = 0;
-  double gpuMs = 0.0;                      // GPU time of the whole frame (timestamps)
+  // How gpuMs, cubeGpuMs, the nodes' and the passes' times were measured.
+  PassTiming passTiming = PassTiming::GpuTimestamps;
+  std::vector<PassStats> passes;  // every timed pass, parents before children
+  // Shader programs the forward pass compiled this frame (first use of a variant) and the CPU
+  // milliseconds that took: the first frame's, 0 once every variant it needs exists.
+  int programsCompiled = 0;
+  double compileMs = 0.0;
+  double gpuMs = 0.0;                      // time of the whole frame (passTiming)
   double treeMs = 0.0;                     // CPU time building the reflection tree
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded
 };
@@ -113,7 +137,11 @@ std::size_t mapDepthBytesPerTexel();
 // depth buffer.
 std::size_t predictTextureBytes(ReflectionMethod method, const ReflectionTree& tree);
 
-// Everything but the GPU times and the allocation, filled from the tree.
+// The name statistics give Scene::objects[object]: its node's (its mesh's where the node has
+// several), else "objects[i]".
+std::string statsObjectName(const Scene& scene, int object);
+
+// Everything but the times and the allocation, filled from the tree.
 FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, ReflectionMethod method);
 
 // The tree indented by level with a summary (reflections per level, texels, memory, times).

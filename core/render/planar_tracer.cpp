@@ -83,7 +83,7 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
     if (child.status != NodeStatus::Rendered) continue;
     SPECULA_CHECK(node.level < static_cast<int>(mMaps.size()));
     RenderTarget& map = mMaps[static_cast<std::size_t>(node.level)];
-    const int start = ctx.timeline.mark();
+    const int pass = ctx.timeline.beginPass(PassKind::Reflection, childIndex, child.reflector);
     // The mirrored view into this level's map; the deeper levels use the deeper maps, so the
     // target's colour and depth stay intact meanwhile.
     clearInside(map, scissorInTarget(ctx.tree.viewOf(childIndex)), ctx.background);
@@ -99,7 +99,7 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
         mapInput(ctx.tree, childIndex, map.color(), map.width(), map.height(), view.gridWidth,
                  view.gridHeight);
     ctx.forward.drawObject(ctx.gpu, ctx.scene, static_cast<std::size_t>(child.reflector), input);
-    ctx.nodeMarks[static_cast<std::size_t>(childIndex)] = {start, ctx.timeline.mark()};
+    ctx.nodeMarks[static_cast<std::size_t>(childIndex)] = ctx.timeline.endPass(pass);
   }
 }
 

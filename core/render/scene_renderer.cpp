@@ -48,6 +48,28 @@ Status checkSettings(const RenderSettings& settings, int depth) {
   return Ok{};
 }
 
+// The timeline's passes of the frame in milliseconds, named after their objects.
+std::vector<PassStats> passStatsOf(const Scene& scene, const GpuTimeline& timeline) {
+  std::vector<PassStats> passes;
+  passes.reserve(timeline.passes().size());
+  for (const TimedPass& t : timeline.passes()) {
+    PassStats p;
+    p.kind = t.kind;
+    p.parent = t.parent;
+    p.node = t.node;
+    p.object = t.object;
+    p.face = t.face;
+    if (t.parent >= 0) {
+      const PassStats& parent = passes[static_cast<std::size_t>(t.parent)];
+      p.inEnvFace = parent.inEnvFace || parent.kind == PassKind::EnvFace;
+    }
+    p.name = t.object >= 0 ? statsObjectName(scene, t.object) : "main view";
+    if (t.end >= 0) p.ms = timeline.milliseconds(t.start, t.end);
+    passes.push_back(std::move(p));
+  }
+  return passes;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(const Scene& scene) {
@@ -194,6 +216,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   } else {
     mCubes.release();
   }
+  const int mainPass = mTimeline.beginPass(PassKind::MainView, 0);
   switch (settings.method) {
     case ReflectionMethod::ReflectionTracing: mTracer.render(ctx, screen); break;
     case ReflectionMethod::Stencil: mStencil->render(ctx, screen); break;
@@ -202,6 +225,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
       if (!status) return status;
       break;
   }
+  mTimeline.endPass(mainPass);
   marks[0] = {frameMark, mTimeline.mark()};
   gl::applyPipelineState({});  // leave no scissor or stencil test behind for other passes
   gl::finish();
@@ -212,6 +236,10 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     if (marks[i].first >= 0) stats.nodes[i].gpuMs = mTimeline.milliseconds(marks[i].first, marks[i].second);
   }
   stats.gpuMs = stats.nodes[0].gpuMs;
+  stats.passTiming = mTimeline.timing();
+  stats.passes = passStatsOf(scene, mTimeline);
+  stats.programsCompiled = mForward.counts().programsCompiled;
+  stats.compileMs = mForward.counts().compileMs;
   switch (settings.method) {
     case ReflectionMethod::ReflectionTracing: stats.textureBytes = mTracer.bytes(); break;
     case ReflectionMethod::Stencil: stats.textureBytes = 0; break;

@@ -52,6 +52,9 @@ class SceneRenderer {
 
   // The statistics of the last successful draw() or render().
   const FrameStats& lastStats() const { return mStats; }
+  // How the statistics' times are measured from the next draw() on (core/render/
+  // pass_timing.h): GPU timestamps by default; Fenced serialises every pass.
+  void setPassTiming(PassTiming timing) { mTimeline.setTiming(timing); }
   // The render plan (core/render/render_plan.h) the last draw() allocated by; empty before one.
   const std::optional<RenderPlan>& lastPlan() const { return mPlan; }
 

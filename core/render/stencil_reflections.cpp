@@ -59,7 +59,7 @@ void StencilReflections::drawView(FrameContext& ctx, int nodeIndex) {
     const ReflectionNode& child = ctx.tree.nodes[static_cast<std::size_t>(childIndex)];
     if (child.status != NodeStatus::Rendered) continue;
     const auto reflector = static_cast<std::size_t>(child.reflector);
-    const int start = ctx.timeline.mark();
+    const int pass = ctx.timeline.beginPass(PassKind::Reflection, childIndex, child.reflector);
 
     // 1. Mark where the reflector is visible: stencil level -> level + 1 (each pixel once:
     //    after the increment a second fragment fails the test). No colour, no depth.
@@ -88,7 +88,7 @@ void StencilReflections::drawView(FrameContext& ctx, int nodeIndex) {
     setScissor(view.scissor);
     mCompose.begin(ctx.gpu, ctx.scene, view.pass, compose);
     mCompose.drawObject(ctx.gpu, ctx.scene, reflector);
-    ctx.nodeMarks[static_cast<std::size_t>(childIndex)] = {start, ctx.timeline.mark()};
+    ctx.nodeMarks[static_cast<std::size_t>(childIndex)] = ctx.timeline.endPass(pass);
   }
 }
 

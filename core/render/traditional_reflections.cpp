@@ -69,7 +69,7 @@ std::size_t TraditionalReflections::bytes() const {
 
 void TraditionalReflections::generate(FrameContext& ctx, int nodeIndex) {
   const ReflectionNode& node = ctx.tree.nodes[static_cast<std::size_t>(nodeIndex)];
-  const int start = ctx.timeline.mark();
+  const int pass = ctx.timeline.beginPass(PassKind::Reflection, nodeIndex, node.reflector);
   for (int child : node.children) {
     if (ctx.tree.nodes[static_cast<std::size_t>(child)].status == NodeStatus::Rendered)
       generate(ctx, child);
@@ -84,7 +84,7 @@ void TraditionalReflections::generate(FrameContext& ctx, int nodeIndex) {
   mFramebuffer.clearDepth(0.0f);
   drawView(ctx, nodeIndex, mWidth, mHeight);
   filterGlossy(ctx, nodeIndex, mTextures[static_cast<std::size_t>(texture)], mDepth);
-  ctx.nodeMarks[static_cast<std::size_t>(nodeIndex)] = {start, ctx.timeline.mark()};
+  ctx.nodeMarks[static_cast<std::size_t>(nodeIndex)] = ctx.timeline.endPass(pass);
 }
 
 void TraditionalReflections::drawView(FrameContext& ctx, int nodeIndex, int targetWidth,

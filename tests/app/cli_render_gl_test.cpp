@@ -1,6 +1,6 @@
 // End-to-end checks of `specula render`: output files, overwrite protection, pixels, exit codes,
 // and the planar reflection options (--method, --depth, --map-size, --no-culling, --stats,
-// --stats-json, --frames) and --distance-correction.
+// --stats-json, --stats-timing, --frames) and --distance-correction.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -221,6 +221,61 @@ TEST(CliRender, StatsJsonHasTheTreeAndIsNeverOverwrittenWithoutForce) {
   EXPECT_EQ(nlohmann::json::parse(again)["maxDepth"], 1);
 }
 
+TEST(CliRender, StatsSayWhichPassTimingAndReportTheFirstFrameApart) {
+  const std::string dir = test::freshTestDir();
+  // auto: fenced on a software rasteriser (the "gl" line names it), GPU timestamps elsewhere.
+  const std::string json = dir + "/auto.json";
+  auto r = runSpecula({"render", sceneAsset("paper_a"), "--out", dir + "/a.png", "--size", "64x48",
+                       "--env-size", "16", "--stats", "--stats-json", json, "--frames", "2"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const bool software = r.out.find("llvmpipe") != std::string::npos ||
+                        r.out.find("softpipe") != std::string::npos;
+  std::ifstream in(json);
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  EXPECT_EQ(stats["passTiming"], software ? "fenced" : "gpu-timestamps");
+  EXPECT_NE(r.out.find(software ? "passes      fenced CPU wall-clock" : "passes      GPU timestamps"),
+            std::string::npos)
+      << r.out;
+  // The JSON is the last frame's: the first compiled the shaders, the last none; both printed.
+  EXPECT_EQ(stats["programsCompiled"], 0);
+  ASSERT_TRUE(stats["passes"].is_array());
+  EXPECT_EQ(stats["passes"][0]["kind"], "main-view");  // the cube map settled after 2 frames
+  EXPECT_NE(r.out.find("frames      2: median"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("first frame "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(" 0 shader programs compiled"), std::string::npos) << r.out;
+
+  // Either kind on request, whatever the renderer.
+  for (const char* timing : {"fenced", "gpu-timestamps"}) {
+    SCOPED_TRACE(timing);
+    const std::string file = dir + "/" + timing + ".json";
+    r = runSpecula({"render", sceneAsset("paper_a"), "--out", dir + "/" + timing + ".png",
+                    "--size", "64x48", "--env-size", "16", "--stats", "--stats-json", file,
+                    "--stats-timing", timing});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream timed(file);
+    const nlohmann::json j = nlohmann::json::parse(timed);
+    EXPECT_EQ(j["passTiming"], timing);
+    EXPECT_GT(j["programsCompiled"].get<int>(), 0);  // a single frame: the first
+    // The main view, six cube faces (the first frame), each reflection of the main tree and
+    // those inside the faces; no gloss filter or mip chain (perfect mirrors).
+    int main = 0, faces = 0, reflections = 0, other = 0;
+    for (const nlohmann::json& p : j["passes"]) {
+      const std::string kind = p["kind"];
+      main += kind == "main-view";
+      faces += kind == "env-face";
+      reflections += kind == "reflection" && !p["inEnvFace"].get<bool>();
+      other += kind == "gloss" || kind == "env-mips";
+    }
+    EXPECT_EQ(main, 1);
+    EXPECT_EQ(faces, 6);
+    EXPECT_EQ(faces, j["cubeFacesRendered"]);
+    EXPECT_EQ(reflections, j["reflections"]);
+    EXPECT_EQ(other, 0);
+    // The first frame renders the sphere's six faces, each timed.
+    EXPECT_NE(r.out.find("env map mirror_sphere (object 16): +X "), std::string::npos) << r.out;
+  }
+}
+
 TEST(CliRender, ParaboloidMapsTimeSlicedPrintHalvesPerFrame) {
   const std::string dir = test::freshTestDir();
   // paper_d has one curved reflector: one half per frame, so its map completes every 2 frames.
@@ -250,7 +305,7 @@ TEST(CliRender, BadReflectionOptionsAreExitTwo) {
   const std::string scene = writeQuad(dir);
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{"--method", "raytracing"}, {"--depth", "65"}, {"--depth", "-2"},
-        {"--map-size", "-1"}, {"--frames", "-1"}}) {
+        {"--map-size", "-1"}, {"--frames", "-1"}, {"--stats-timing", "queries"}}) {
     std::vector<std::string> args = {"render", scene, "--out", dir + "/a.png", "--size", "16x16"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = runSpecula(args);
