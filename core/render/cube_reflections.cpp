@@ -306,8 +306,9 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
   return Ok{};
 }
 
-Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
-                               GpuTimeline& timeline, const CubeSettings& settings) {
+Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, const GpuScene& gpu,
+                               ForwardPass& forward, GpuTimeline& timeline,
+                               const CubeSettings& settings) {
   mFacesRendered = 0;
   mMapsCompleted = 0;
   mMipsGenerated = 0;
@@ -406,7 +407,7 @@ Status CubeReflections::update(const Scene& scene, const GpuScene& gpu, ForwardP
 
   // Anything visible changed: regenerate for maxDepth generations from what is there.
   Hasher h;
-  h.value(sceneStateHash(scene));
+  h.value(sceneHash);
   h.value(settings.envSize);  // field by field: the struct's padding is not initialised
   h.value(settings.maxDepth);
   h.value(settings.culling);

@@ -67,8 +67,9 @@ class CubeReflections {
   // EveryFrame renders a whole generation every frame. Preconditions: gpu.checkMatches(scene)
   // succeeded, gpu.updateLights(...) was called, `timeline` is in a frame. Leaves no
   // framebuffer bound that the caller relies on: bind the screen afterwards.
-  Status update(const Scene& scene, const GpuScene& gpu, ForwardPass& forward,
-                GpuTimeline& timeline, const CubeSettings& settings);
+  // `sceneHash`: sceneStateHash(scene), which the caller has computed for this frame already.
+  Status update(const Scene& scene, std::uint64_t sceneHash, const GpuScene& gpu,
+                ForwardPass& forward, GpuTimeline& timeline, const CubeSettings& settings);
 
   // Per Scene::objects index: R for the views of the frame (CubeMap or Paraboloid for a curved
   // reflector with a complete map, else None). Valid until the next update() or release().

@@ -205,7 +205,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   int cubeStart = -1, cubeEnd = -1;
   if (cubes) {
     cubeStart = mTimeline.mark();
-    status = mCubes.update(scene, *mGpu, mForward, mTimeline,
+    status = mCubes.update(scene, planKey, *mGpu, mForward, mTimeline,
                            CubeSettings{settings.envSize, depth, settings.culling,
                                         settings.maxReflections, settings.envCorrection,
                                         settings.envMap, settings.envUpdate, settings.envSlice,

@@ -150,7 +150,7 @@ TEST_F(CurvedReflectionsGlTest, ParaboloidHalvesHoldEachDirectionWhereTheLookupS
   settings.envSize = kSize;
   settings.maxDepth = 1;
   settings.map = EnvMap::Paraboloid;
-  ASSERT_TRUE(maps.update(s, **gpu, *forward, timeline, settings).ok());
+  ASSERT_TRUE(maps.update(s, sceneStateHash(s), **gpu, *forward, timeline, settings).ok());
   EXPECT_EQ(maps.facesRendered(), 2);
   const ReflectionInput& in = maps.inputs()[0];
   ASSERT_EQ(in.lookup, ReflectionLookup::Paraboloid);

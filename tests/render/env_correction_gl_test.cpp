@@ -241,7 +241,7 @@ TEST_F(EnvCorrectionGlTest, MapsStoreInverseDistancesOnlyWhenCorrecting) {
     SCOPED_TRACE(toString(c));
     timeline.beginFrame();
     CubeSettings settings{kEnv, 1, true, 4096, c};
-    ASSERT_TRUE(cubes.update(s, **gpu, *forward, timeline, settings).ok());
+    ASSERT_TRUE(cubes.update(s, sceneStateHash(s), **gpu, *forward, timeline, settings).ok());
     const std::vector<float> side = faceAlpha(cubes, 0, 0);   // +X: the sphere at 10 m
     const std::vector<float> bottom = faceAlpha(cubes, 0, 3); // -Y: its bottom
     const std::vector<float> top = faceAlpha(cubes, 0, 2);    // +Y: the hole, the background
