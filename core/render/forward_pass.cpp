@@ -289,18 +289,8 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   mParaboloid = view.paraboloid.has_value();
   mView = view;
   mLightCount = gpu.lightCount();
+  mLights = &gpu.lights();
   mLightLayout = lightLayoutOf(gpu.lights());
-  // The lights' uniform arrays, column by column, when they are compiled in (at most
-  // kMaxCompiledLights; the vectors keep their capacity, so nothing is allocated per pass).
-  const std::vector<GpuLight>& lights = gpu.lights();
-  const std::size_t compiled = mLightLayout != 0 ? lights.size() : 0;
-  for (std::vector<glm::vec4>& column : mLightColumns) column.resize(compiled);
-  for (std::size_t i = 0; i < compiled; ++i) {
-    mLightColumns[0][i] = lights[i].position;
-    mLightColumns[1][i] = lights[i].direction;
-    mLightColumns[2][i] = lights[i].radiance;
-    mLightColumns[3][i] = lights[i].cone;
-  }
   mAmbient = scene.ambient;
   ++mPassSerial;
   mBound = nullptr;
@@ -355,10 +345,15 @@ void ForwardPass::usePassProgram(VariantProgram& program) {
   // The lights as uniform arrays (LIGHT_KINDS); the compiler drops an array the kinds never
   // read (a directional light's position), so each is set on its own.
   if (program.variantLights) {
-    p.set(loc.lightPosition, std::span<const glm::vec4>(mLightColumns[0]));
-    p.set(loc.lightDirection, std::span<const glm::vec4>(mLightColumns[1]));
-    p.set(loc.lightRadiance, std::span<const glm::vec4>(mLightColumns[2]));
-    p.set(loc.lightCone, std::span<const glm::vec4>(mLightColumns[3]));
+    std::vector<glm::vec4> column(mLights->size());
+    const auto setColumn = [&](int location, glm::vec4 GpuLight::*member) {
+      for (std::size_t i = 0; i < column.size(); ++i) column[i] = (*mLights)[i].*member;
+      p.set(location, std::span<const glm::vec4>(column));
+    };
+    setColumn(loc.lightPosition, &GpuLight::position);
+    setColumn(loc.lightDirection, &GpuLight::direction);
+    setColumn(loc.lightRadiance, &GpuLight::radiance);
+    setColumn(loc.lightCone, &GpuLight::cone);
   }
   p.set(loc.ambient, mAmbient);
   if (mDistanceOutput)

@@ -4,7 +4,6 @@
 // or is 0. Depends on core/gl and core/scene.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -255,9 +254,7 @@ class ForwardPass {
   std::uint64_t mPassSerial = 0;  // counts begin() calls
   int mLightCount = 0;
   std::uint32_t mLightLayout = 0;
-  // Between begin() and the next begin(): position, direction, radiance and cone of every
-  // light, the uniform arrays of variants that compile the lights in.
-  std::array<std::vector<glm::vec4>, 4> mLightColumns;
+  const std::vector<GpuLight>* mLights = nullptr;
   glm::vec3 mAmbient{0.0f};
   const VariantProgram* mBound = nullptr;
   bool mParaboloid = false;
