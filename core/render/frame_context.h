@@ -49,8 +49,12 @@ inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
   gloss.projection = view.pass.projection;
   if (!node.curved && ctx.glossFilter == GlossFilter::Gaussian)
     gloss.mirrorPlane = transformPlane(view.pass.viewMatrix, view.mirrorPlane);
+  gloss.gridSize = glm::ivec2(view.gridWidth, view.gridHeight);
+  gloss.gridOffset = view.mapOffset;
+  const PixelRect texels{view.scissor.x0 - view.mapOffset.x, view.scissor.y0 - view.mapOffset.y,
+                         view.scissor.x1 - view.mapOffset.x, view.scissor.y1 - view.mapOffset.y};
   const int pass = ctx.timeline.beginPass(PassKind::Gloss, child, node.reflector);
-  ctx.gloss->apply(color, depth, view.scissor, gloss, sigma);
+  ctx.gloss->apply(color, depth, texels, gloss, sigma);
   ctx.timeline.endPass(pass);
 }
 

@@ -43,6 +43,7 @@ Result<GlossBlur::FilterProgram> GlossBlur::buildProgram(bool planar) {
   f.loc.direction = p.uniformLocation("uDirection");
   f.loc.rect = p.uniformLocation("uRect");
   f.loc.sourceScale = p.uniformLocation("uSourceScale");
+  f.loc.grid = p.uniformLocation("uGrid");
   return f;
 }
 
@@ -98,12 +99,14 @@ void GlossBlur::apply(const gl::Texture& color, const gl::Texture& depth, const 
   const FilterProgram& filter = mPrograms[view.mirrorPlane.has_value() ? 1 : 0];
   const gl::Program& p = filter.program;
   const Locations& loc = filter.loc;
+  const glm::ivec2 grid = view.gridSize.x > 0 ? view.gridSize : glm::ivec2(width, height);
   // Texels per unit of the image plane at its centre: the lobe's angle in texels.
-  const float focalTexels = 0.5f * view.projection[1][1] * static_cast<float>(height);
+  const float focalTexels = 0.5f * view.projection[1][1] * static_cast<float>(grid.y);
   p.set(loc.inverseProjection, glm::inverse(view.projection));
   p.set(loc.mirrorPlane, view.mirrorPlane.value_or(glm::vec4(0.0f)));
   p.set(loc.sigmaTexels, sigma * focalTexels);
   p.set(loc.rect, glm::vec4(r.x0, r.y0, r.x1, r.y1));
+  p.set(loc.grid, glm::vec4(glm::vec2(view.gridOffset), glm::vec2(grid)));
   gl::PipelineState state;
   state.depthTest = false;
   state.depthWrite = false;

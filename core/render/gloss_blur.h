@@ -33,6 +33,11 @@ struct GlossView {
   // The mirror plane in the map view's space, for planar reflections; unset: every texel is
   // treated as infinitely far behind the reflector (sphere maps, the Uniform filter).
   std::optional<glm::vec4> mirrorPlane;
+  // The grid the view was drawn in (TreeView::gridWidth, gridHeight) and its offset from the
+  // map's texels (TreeView::mapOffset): an area-scaled view's part sits at the map's origin.
+  // Zero size: the map's own grid.
+  glm::ivec2 gridSize{0};
+  glm::ivec2 gridOffset{0};
 };
 
 struct GlossStats {
@@ -47,7 +52,8 @@ class GlossBlur {
   // Makes room for maps up to width x height (the intermediate texture, RGBA16F).
   Status prepare(int width, int height);
 
-  // Blurs the map `color` (with its `depth`, same size) inside `rect` (its valid texels) for a
+  // Blurs the map `color` (with its `depth`, same size) inside `rect` (its valid texels, in map
+  // texels) for a
   // lobe of `sigma` radians: the colour is replaced, the depth read. Precondition: prepare()
   // with at least the map's size; `color` is RGBA16F. Leaves a default pipeline state and no
   // framebuffer the caller relies on: rebind the target afterwards.
@@ -63,7 +69,7 @@ class GlossBlur {
   // The filter's program for curved reflectors' maps ([0]: every texel at infinity) and planar
   // ones ([1]: widths from the depth), core/render/shaders/gloss_blur.frag.glsl.
   struct Locations {
-    int inverseProjection, mirrorPlane, sigmaTexels, direction, rect, sourceScale;
+    int inverseProjection, mirrorPlane, sigmaTexels, direction, rect, sourceScale, grid;
   };
   struct FilterProgram {
     gl::Program program;

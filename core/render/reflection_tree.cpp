@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/render/gloss_blur.h"
 #include "core/render/projection.h"
 
 namespace specula {
@@ -371,7 +372,7 @@ bool fitsInMap(const PixelRect& scissor, const TreeSettings& settings) {
 // Area-scaled maps: the step of planar node `child` (reflector j, seen in node `parent`'s view
 // whose grid is gridWidth x gridHeight): the finest step finer than the map's own grid whose
 // scissor fits in the map, with the previous frame's step kept as chooseScaleStep says.
-// Glossy reflectors keep the map's grid: their blur widths are in map texels.
+// Glossy reflectors take glossStepFor's grid instead.
 int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
                  const ReflectionNode& child, int gridWidth, int gridHeight,
                  const TreeSettings& settings) {
@@ -404,6 +405,30 @@ int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
       chosen = finest;
   }
   return chosen;
+}
+
+// Area-scaled maps, a glossy planar reflector (core/render/README.md, "Glossy maps at the
+// lobe's resolution"): the coarsest step, relative to the screen, at which the lobe of
+// something infinitely far behind the mirror still spans kGlossSigmaTexels texels (one
+// standard deviation), when that is coarser than the map's own grid; -1 otherwise. Far from
+// the mirror the blur removes what a finer grid would add; what the coarser grid loses is the
+// sharp band where objects touch the mirror (6 texels: measured in the README's section).
+// The step depends on the lens, the screen and the roughness only, so it needs no
+// hysteresis. `projection`: the mirrored view's (its focal length is the parent's lens).
+constexpr double kGlossSigmaTexels = 6.0;
+
+int glossStepFor(const Object& o, const glm::mat4& projection, const TreeSettings& settings) {
+  if (!settings.areaScaling || !settings.culling || !settings.gloss || !(o.roughness > 0.0f))
+    return -1;
+  const double sigmaScreen = static_cast<double>(glossLobeSigma(o.roughness)) * 0.5 *
+                             std::abs(static_cast<double>(projection[1][1])) * settings.height;
+  if (!(sigmaScreen > kGlossSigmaTexels)) return -1;
+  const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
+                              static_cast<double>(settings.mapHeight) / settings.height);
+  const int step = std::clamp(
+      static_cast<int>(std::floor(std::log2(sigmaScreen / kGlossSigmaTexels) * kScaleStepsPerOctave)),
+      0, kMaxScaleStep);
+  return scaleOfStep(step) < own * 0.9999 ? step : -1;
 }
 
 // Area-scaled maps, a curved reflector's sphere map (looked up by direction, not texel for
@@ -558,7 +583,10 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
         } else {
           TreeView mirrored = mirrorView(parentView, o.planeNormal, o.planeDistance, lo, hi);
           mirrored.pass.level = level + 1;  // LOD (ForwardPass::setLod)
-          child.scaleStep = scaleStepFor(tree, index, j, o, child, gridWidth, gridHeight, settings);
+          child.scaleStep = o.roughness > 0.0f
+                                ? glossStepFor(o, mirrored.pass.projection, settings)
+                                : scaleStepFor(tree, index, j, o, child, gridWidth, gridHeight,
+                                               settings);
           if (child.scaleStep >= 0) {
             mirrored.scissor = scissorAtStep(child.bounds, gridWidth, gridHeight,
                                              child.scaleStep, settings, mirrored.gridWidth,

@@ -79,6 +79,9 @@ struct TreeSettings {
   // previous frame's steps (scaleHistoryOf), may be null.
   bool areaScaling = false;
   const ScaleHistory* scaleHistory = nullptr;
+  // Glossy reflections are filtered (RenderSettings::gloss): with area scaling, a glossy planar
+  // reflector's map is drawn at the grid its lobe needs; without, it is a mirror's.
+  bool gloss = true;
 };
 
 // A view of the tree: the main view (node 0) or a mirrored view (a rendered reflection).

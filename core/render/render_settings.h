@@ -133,10 +133,12 @@ struct RenderSettings {
   // Area-scaled maps (core/render/README.md, "Area-scaled maps"), reflection tracing only, with
   // hysteresis across frames: view-dependent sphere maps use the part of the map their ball's
   // screen area needs (about 2 texels per pixel); with maps smaller than the screen, planar
-  // reflections draw at up to screen density where their part fits the map. Memory stays one
-  // map per level at mapSize. Needs culling; glossy reflectors and the traditional method keep
-  // the whole map.
-  bool areaScaling = false;
+  // reflections draw at up to screen density where their part fits the map; a glossy planar
+  // reflector draws at the grid its lobe needs (3 texels per standard deviation). Memory stays
+  // one map per level at mapSize. Needs culling; glossy sphere maps and the traditional method
+  // keep the whole map. On by default: as accurate against the reference as the whole map
+  // (paper scenes, 512x512) for a fraction of the texels.
+  bool areaScaling = true;
   // Level of detail in reflection views (core/render/README.md, "LOD"): meshes are drawn from
   // chains simplified at load, at the coarsest level whose error projected into the view's
   // grid is within lodPixels at recursion level 1, twice that per further level (0.5: a

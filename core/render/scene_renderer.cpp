@@ -131,6 +131,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   treeSettings.areaScaling =
       settings.areaScaling && settings.method == ReflectionMethod::ReflectionTracing;
   treeSettings.scaleHistory = &mScaleHistory;
+  treeSettings.gloss = settings.gloss;
   const auto treeStart = std::chrono::steady_clock::now();
   // The plan depends on the scene's state and the settings only: recomputed when either changed
   // (it tests every reflector's vertices against every planar reflector's plane).

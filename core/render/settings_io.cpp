@@ -123,7 +123,8 @@ const std::vector<SettingField>& fieldTable() {
                "pixels; 0 = off",
        .kind = SettingKind::Float, .min = 0, .max = 1e6, .floatMember = &RenderSettings::cutoff},
       {.key = "areaScaling", .name = "area-scaling", .label = "Area scaling",
-       .help = "scale each reflection's part of its map to the screen pixels that can show it",
+       .help = "scale each reflection's part of its map to the screen pixels that can show it "
+               "(a glossy one to the texels its blur needs)",
        .kind = SettingKind::Bool, .boolMember = &RenderSettings::areaScaling},
       {.key = "lod", .name = "lod", .label = "LOD",
        .help = "level of detail in reflection views: simplified meshes where their error is "

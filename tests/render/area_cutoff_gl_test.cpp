@@ -53,6 +53,7 @@ TEST_F(AreaCutoffGlTest, CutoffZeroIsBitIdenticalAndAreaScalingCostsLittle) {
   // Maps of half the screen, alone and with area scaling: fewer texels than screen-size maps;
   // with area scaling within 0.5 dB of them.
   settings.mapSize = 80;
+  settings.areaScaling = false;
   auto small = (*renderer)->render(scene, view, settings);
   ASSERT_TRUE(small.ok());
   settings.areaScaling = true;

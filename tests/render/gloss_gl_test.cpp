@@ -240,6 +240,42 @@ TEST_F(GlossGlTest, DistanceAwareFilterKeepsContactSharperThanAUniformBlur) {
   EXPECT_EQ(newGlErrors(), 0u);
 }
 
+TEST_F(GlossGlTest, AGlossyMapDrawsAtItsLobesGridWithFewerTexels) {
+  // Area scaling (the default): a rough floor's map is drawn at the grid where its lobe spans 6
+  // texels, fewer texels than the whole map. A ball touching the floor is the worst case (the
+  // contact band is sharp in the reference): the coarser grid costs at most 3 dB there.
+  Scene scene = stripedRoom(0.4f);
+  const int ball = test::addMaterial(scene, glm::vec3(0.9f, 0.3f, 0.1f));
+  test::addSphere(scene, {0.0f, 0.4f, -0.5f}, 0.4f, ball);
+  test::finish(scene);
+  const int floor = findObject(scene, ReflectorClass::Planar);
+  const View view = scene.cameraView(0);
+  const ObjectReference ref = referenceOf(scene, view, 1, 512, floor);
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok());
+  RenderSettings settings = glossSettings(1);
+  settings.areaScaling = false;
+  auto whole = (*renderer)->render(scene, view, settings);
+  ASSERT_TRUE(whole.ok());
+  const long long wholeTexels = (*renderer)->lastStats().glossTexels;
+  settings.areaScaling = true;
+  auto scaled = (*renderer)->render(scene, view, settings);
+  ASSERT_TRUE(scaled.ok());
+  const FrameStats& stats = (*renderer)->lastStats();
+  ASSERT_EQ(stats.glossMaps, 1);
+  EXPECT_LT(2 * stats.glossTexels, wholeTexels);
+  int coarser = 0;
+  for (const NodeStats& n : stats.nodes) coarser += n.level == 1 && n.scaleStep > 0;
+  EXPECT_EQ(coarser, 1);
+  EXPECT_GE(maskedPsnr(*scaled, ref, "gloss_grid_scaled"),
+            maskedPsnr(*whole, ref, "gloss_grid_whole") - 3.0);
+  // Without the filter a rough reflector is a mirror and keeps the map's grid.
+  settings.gloss = false;
+  ASSERT_TRUE((*renderer)->render(scene, view, settings).ok());
+  for (const NodeStats& n : (*renderer)->lastStats().nodes) EXPECT_LT(n.scaleStep, 0);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Recursion
 
@@ -267,13 +303,17 @@ TEST_F(GlossGlTest, GlossyFloorSeenInAMirrorIsFilteredAtLevelTwo) {
   EXPECT_EQ(stats.glossMaps, floorNodes);  // every glossy node filtered, no mirror filtered
   EXPECT_GT(maskedPsnr(*glossy, ref, "gloss_in_mirror_on"),
             maskedPsnr(*sharp, ref, "gloss_in_mirror_off"));
-  // The traditional method filters the same nodes and gives the same image.
+  // The traditional method filters the same nodes and gives the same image as whole maps.
+  RenderSettings whole = glossSettings(2, true);
+  whole.areaScaling = false;
+  auto wholeMaps = (*renderer)->render(scene, view, whole);
+  ASSERT_TRUE(wholeMaps.ok());
   RenderSettings traditional = glossSettings(2, true);
   traditional.method = ReflectionMethod::Traditional;
   auto pre = (*renderer)->render(scene, view, traditional);
   ASSERT_TRUE(pre.ok());
   EXPECT_EQ((*renderer)->lastStats().glossMaps, floorNodes);
-  auto c = compareImages(*pre, *glossy);
+  auto c = compareImages(*pre, *wholeMaps);
   ASSERT_TRUE(c.ok());
   EXPECT_GE(c->all.psnr, 50.0);
   EXPECT_EQ(newGlErrors(), 0u);

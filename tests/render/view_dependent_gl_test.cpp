@@ -170,14 +170,18 @@ TEST_F(ViewDependentGlTest, PaperScenesCloseInOnTheReferenceAndMatchTheTradition
     EXPECT_GT(test::reflectivePsnr(*traced, ref, stem, 0.0),
               test::reflectivePsnr(*black, ref, stem + "_none", 0.0) + 3.0);
 
-    // The traditional method renders the same tree into a texture per node: the same image
-    // up to the rounding of a different order of work.
+    // The traditional method renders the same tree into a whole texture per node: the same
+    // image as whole maps up to the rounding of a different order of work.
+    RenderSettings whole = viewDependent(depth);
+    whole.areaScaling = false;
+    auto wholeMaps = (*renderer)->render(scene, view, whole);
+    ASSERT_TRUE(wholeMaps.ok()) << wholeMaps.error().message;
     RenderSettings traditional = viewDependent(depth);
     traditional.method = ReflectionMethod::Traditional;
     auto pre = (*renderer)->render(scene, view, traditional);
     ASSERT_TRUE(pre.ok()) << pre.error().message;
     EXPECT_EQ(renderedSphereMaps((*renderer)->lastStats()), renderedSphereMaps(stats));
-    auto c = compareImages(*pre, *traced);
+    auto c = compareImages(*pre, *wholeMaps);
     ASSERT_TRUE(c.ok());
     EXPECT_GE(c->all.psnr, 60.0);
   }

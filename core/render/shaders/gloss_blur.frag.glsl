@@ -11,6 +11,7 @@ uniform float uSigmaTexels;    // the lobe's sigma in texels at ratio 1
 uniform vec2 uDirection;       // (1, 0) or (0, 1)
 uniform vec4 uRect;            // x0, y0, x1, y1: the valid texels
 uniform vec2 uSourceScale;     // 1 / the source texture's size
+uniform vec4 uGrid;            // the view's grid: offset from map texels (xy), size (zw)
 layout(location = 0) out vec4 outColor;
 
 const int kTaps = 12;           // each side
@@ -24,7 +25,7 @@ float sigmaAt(ivec2 p) {
 #else
   float depth = texelFetch(uDepth, p, 0).r;
   if (depth <= 0.0) return min(uSigmaTexels, kMaxSigma);  // at infinity: all of it behind
-  vec2 ndc = (vec2(p) + 0.5) / vec2(textureSize(uDepth, 0)) * 2.0 - 1.0;
+  vec2 ndc = (vec2(p) + uGrid.xy + 0.5) / uGrid.zw * 2.0 - 1.0;
   vec4 v = uInverseProjection * vec4(ndc, depth, 1.0);
   vec3 point = v.xyz / v.w;
   float len = length(point);
