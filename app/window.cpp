@@ -151,7 +151,7 @@ Image Window::readBackBuffer() const {
   GLint readFramebuffer = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  // The back buffer: under GLX the front buffer reads back as zeros (shared/PLATFORM.md), and
+  // The back buffer: under GLX (GLFW on Xvfb, llvmpipe) the front buffer reads back as zeros, and
   // GL_BGRA is the driver's native order (about 10x faster than GL_RGBA on llvmpipe).
   glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -37,7 +37,11 @@ seeds="$build/seeds"
 work="$build/corpus"
 rm -rf "$seeds"
 mkdir -p "$seeds" "$work" "$build/artifacts"
-corpus="${SPECULA_CORPUS_DIR:-$root/../shared/corpus}"
+corpus="${SPECULA_CORPUS_DIR:-$root/tests/data/corpus}"
+if [ ! -d "$corpus" ]; then
+  echo "fuzz: corpus directory not found: $corpus (it ships in tests/data/corpus)" >&2
+  exit 1
+fi
 n=0
 for f in $(find "$corpus" "$root/assets/scenes" -type f \( -name '*.gltf' -o -name '*.glb' \) 2>/dev/null | sort); do
   n=$((n + 1))

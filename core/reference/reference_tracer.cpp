@@ -488,7 +488,7 @@ Result<ReferenceResult> ReferenceTracer::render(const View& view,
       }
       // Primary rays go to Embree 16 at a time (one packet per 16 pixels of a row and
       // sample): coherent packets trace about 3x faster than single rays on this CPU
-      // (shared/PLATFORM.md). Reflected rays are incoherent and go one by one.
+      // (rtcIntersect16 against rtcIntersect1, measured on a mirror scene). Reflected rays are incoherent and go one by one.
       for (int x0 = 0; x0 < w; x0 += 16) {
         const int lanes = std::min(16, w - x0);
         glm::vec3 sum[16];

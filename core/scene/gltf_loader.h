@@ -1,6 +1,6 @@
 // Safe loading of .gltf / .glb files into specula::Scene: tinygltf parses, Specula validates
 // every range, reference and number itself first (tinygltf 2.7.0 checks almost nothing; see
-// /work/shared/corpus/README.md). Depends on core/base and core/scene/scene.h; callers never see
+// tests/data/corpus/README.md). Depends on core/base and core/scene/scene.h; callers never see
 // tinygltf.
 #pragma once
 

@@ -1,7 +1,9 @@
-// Every real model of the corpus loads, is described and renders headless with no NaN and no
-// GL error; the Draco-compressed variant is refused with a clear message.
+// Every real model of the corpus (tests/data/corpus/models) loads, is described and renders
+// headless with no NaN and no GL error; the Draco-compressed variant is refused with a clear
+// message. A missing corpus fails.
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +24,8 @@ std::string corpusDir() {
 std::vector<std::string> modelFiles() {
   std::vector<std::string> files;
   const fs::path root = fs::path(corpusDir()) / "models";
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) return files;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const std::string ext = e.path().extension().string();
     if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb")) files.push_back(e.path().string());
@@ -33,8 +37,13 @@ std::vector<std::string> modelFiles() {
 class CorpusRender : public test::GlTest {};
 
 TEST_F(CorpusRender, EveryModelRendersWithoutNaNOrGlError) {
+  const fs::path models = fs::path(corpusDir()) / "models";
+  std::error_code ec;
+  ASSERT_TRUE(fs::is_directory(models, ec))
+      << "test corpus not found: " << models.string()
+      << " is not a directory (it ships in tests/data/corpus; SPECULA_CORPUS overrides it)";
   const auto files = modelFiles();
-  ASSERT_GE(files.size(), 12u) << "corpus not found under " << corpusDir();
+  ASSERT_GE(files.size(), 12u) << "test corpus has too few models under " << models.string();
   int rendered = 0;
   for (const std::string& path : files) {
     SCOPED_TRACE(path);

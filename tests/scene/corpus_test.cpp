@@ -1,6 +1,7 @@
-// Walks every .gltf/.glb of the shared test corpus (SPECULA_CORPUS overrides SPECULA_CORPUS_DIR)
-// through loadScene and checks each outcome against the corpus's stated expectations
-// (corpus/README.md, glTF-Validator/EXPECTED.tsv). Unit test: no GL.
+// Walks every .gltf/.glb of the test corpus, tests/data/corpus (SPECULA_CORPUS overrides
+// SPECULA_CORPUS_DIR), through loadScene and checks each outcome against the corpus's stated
+// expectations (corpus/README.md, glTF-Validator/EXPECTED.tsv). A missing or empty corpus fails
+// every test here; it never skips. Unit test: no GL.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "core/base/log.h"
@@ -24,6 +26,17 @@ namespace fs = std::filesystem;
 std::string corpusDir() {
   if (const char* env = std::getenv("SPECULA_CORPUS"); env && *env) return env;
   return SPECULA_CORPUS_DIR;
+}
+
+// Empty when the corpus is there; otherwise what is wrong with it.
+std::string corpusProblem() {
+  const fs::path root = corpusDir();
+  std::error_code ec;
+  if (!fs::is_directory(root, ec))
+    return "test corpus not found: " + root.string() +
+           " is not a directory (it ships in tests/data/corpus; SPECULA_CORPUS overrides it)";
+  if (fs::is_empty(root, ec)) return "test corpus is empty: " + root.string();
+  return "";
 }
 
 struct Outcome {
@@ -44,6 +57,7 @@ bool startsWith(const std::string& s, const std::string& prefix) {
 const std::vector<Outcome>& outcomes() {
   static const std::vector<Outcome> all = [] {
     std::vector<Outcome> out;
+    if (!corpusProblem().empty()) return out;
     const fs::path root = corpusDir();
     std::vector<fs::path> files;
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -91,6 +105,17 @@ std::string describe(const Outcome& o) {
   return o.relative + (o.loaded ? " loaded" : " failed: " + o.error);
 }
 
+// Every test starts by requiring the corpus: a missing, empty or file-less corpus is a failure
+// with the reason, not a pass over zero files.
+class Corpus : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string problem = corpusProblem();
+    ASSERT_TRUE(problem.empty()) << problem;
+    ASSERT_FALSE(outcomes().empty()) << "test corpus has no .gltf/.glb files: " << corpusDir();
+  }
+};
+
 void expectLoads(const std::string& relative) {
   const Outcome* o = find(relative);
   ASSERT_NE(o, nullptr) << relative << " is not in the corpus";
@@ -106,7 +131,7 @@ void expectFails(const std::string& relative, const std::string& containing = ""
   }
 }
 
-TEST(Corpus, EveryFileLoadsOrFailsWithAOneLineElementMessage) {
+TEST_F(Corpus, EveryFileLoadsOrFailsWithAOneLineElementMessage) {
   ASSERT_GT(outcomes().size(), 400u) << "corpus not found at " << corpusDir();
   std::size_t loaded = 0, rejected = 0;
   for (const Outcome& o : outcomes()) {
@@ -131,7 +156,7 @@ TEST(Corpus, EveryFileLoadsOrFailsWithAOneLineElementMessage) {
   }
 }
 
-TEST(Corpus, SampleModelsLoadWithTriangles) {
+TEST_F(Corpus, SampleModelsLoadWithTriangles) {
   std::size_t count = 0;
   for (const Outcome& o : outcomes()) {
     if (!startsWith(o.relative, "models/")) continue;
@@ -150,7 +175,7 @@ TEST(Corpus, SampleModelsLoadWithTriangles) {
   EXPECT_GE(count, 20u);
 }
 
-TEST(Corpus, AssetGeneratorCompatibility) {
+TEST_F(Corpus, AssetGeneratorCompatibility) {
   const std::string dir = "invalid/glTF-Asset-Generator/Output/Compatibility/";
   for (const char* n : {"00", "01", "02", "03"}) expectLoads(dir + "Compatibility_" + n + ".gltf");
   expectFails(dir + "Compatibility_04.gltf", "asset.minVersion");
@@ -158,7 +183,7 @@ TEST(Corpus, AssetGeneratorCompatibility) {
               "extensionsRequired: unsupported extension FAKE_materials_quantumRendering");
 }
 
-TEST(Corpus, ProbesFailSafely) {
+TEST_F(Corpus, ProbesFailSafely) {
   const std::string p = "invalid/probes/";
   expectFails(p + "traversal/scene/buffer_uri_dotdot.gltf", "outside the scene's folder");
   expectFails(p + "traversal/scene/buffer_uri_percent_encoded_dotdot.gltf",
@@ -183,7 +208,7 @@ TEST(Corpus, ProbesFailSafely) {
   EXPECT_FALSE(fs::exists(fs::path(corpusDir()) / "invalid/probes/poc"));
 }
 
-TEST(Corpus, TinygltfAndCgltfInputs) {
+TEST_F(Corpus, TinygltfAndCgltfInputs) {
   const std::string t = "invalid/tinygltf/models/";
   expectFails(t + "BoundsChecking/invalid-primitive-indices.gltf");
   expectFails(t + "BoundsChecking/invalid-buffer-view-index.gltf");
@@ -282,7 +307,7 @@ std::vector<ValidatorRow> validatorRows() {
   return rows;
 }
 
-TEST(Corpus, ValidatorAssetsAgreeWithTheValidator) {
+TEST_F(Corpus, ValidatorAssetsAgreeWithTheValidator) {
   const std::vector<ValidatorRow> rows = validatorRows();
   ASSERT_GT(rows.size(), 300u);
   std::size_t clean = 0, cleanLoaded = 0, rejectable = 0, rejectableRejected = 0;
