@@ -369,6 +369,19 @@ bool fitsInMap(const PixelRect& scissor, const TreeSettings& settings) {
   return scissor.width() <= settings.mapWidth && scissor.height() <= settings.mapHeight;
 }
 
+// Area-scaled maps: the step at which a planar child has the density of its parent's grid
+// (gridHeight rows, the screen's being settings.height), when that grid is coarser than the
+// map's own (a scaled sphere map, a glossy map at its lobe's grid): a finer child would hold
+// detail its parent cannot show. -1 otherwise.
+int parentStepFor(int gridHeight, const TreeSettings& settings) {
+  const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
+                              static_cast<double>(settings.mapHeight) / settings.height);
+  const double parent = static_cast<double>(gridHeight) / settings.height;
+  if (!(parent < own * 0.9999)) return -1;
+  return std::clamp(static_cast<int>(std::ceil(-std::log2(parent) * kScaleStepsPerOctave - 1e-6)),
+                    0, kMaxScaleStep);
+}
+
 // Area-scaled maps: the step of planar node `child` (reflector j, seen in node `parent`'s view
 // whose grid is gridWidth x gridHeight): the finest step finer than the map's own grid whose
 // scissor fits in the map, with the previous frame's step kept as chooseScaleStep says.
@@ -377,6 +390,7 @@ int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
                  const ReflectionNode& child, int gridWidth, int gridHeight,
                  const TreeSettings& settings) {
   if (!settings.areaScaling || !settings.culling || o.roughness > 0.0f) return -1;
+  if (const int coarse = parentStepFor(gridHeight, settings); coarse >= 0) return coarse;
   // The map's own scale against the screen's: only finer steps are worth a different grid.
   const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
                               static_cast<double>(settings.mapHeight) / settings.height);
@@ -410,38 +424,42 @@ int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
 // Area-scaled maps, a glossy planar reflector (core/render/README.md, "Glossy maps at the
 // lobe's resolution"): the coarsest step, relative to the screen, at which the lobe of
 // something infinitely far behind the mirror still spans kGlossSigmaTexels texels (one
-// standard deviation), when that is coarser than the map's own grid; -1 otherwise. Far from
+// standard deviation), when that is coarser than the map's own grid, and never finer than a
+// coarse parent's (parentStepFor); -1 otherwise. Far from
 // the mirror the blur removes what a finer grid would add; what the coarser grid loses is the
 // sharp band where objects touch the mirror (6 texels: measured in the README's section).
 // The step depends on the lens, the screen and the roughness only, so it needs no
 // hysteresis. `projection`: the mirrored view's (its focal length is the parent's lens).
 constexpr double kGlossSigmaTexels = 6.0;
 
-int glossStepFor(const Object& o, const glm::mat4& projection, const TreeSettings& settings) {
+int glossStepFor(const Object& o, const glm::mat4& projection, int gridHeight,
+                 const TreeSettings& settings) {
   if (!settings.areaScaling || !settings.culling || !settings.gloss || !(o.roughness > 0.0f))
     return -1;
+  const int parent = parentStepFor(gridHeight, settings);
   const double sigmaScreen = static_cast<double>(glossLobeSigma(o.roughness)) * 0.5 *
                              std::abs(static_cast<double>(projection[1][1])) * settings.height;
-  if (!(sigmaScreen > kGlossSigmaTexels)) return -1;
+  if (!(sigmaScreen > kGlossSigmaTexels)) return parent;
   const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
                               static_cast<double>(settings.mapHeight) / settings.height);
   const int step = std::clamp(
       static_cast<int>(std::floor(std::log2(sigmaScreen / kGlossSigmaTexels) * kScaleStepsPerOctave)),
       0, kMaxScaleStep);
+  if (parent >= 0) return std::max(step, parent);
   return scaleOfStep(step) < own * 0.9999 ? step : -1;
 }
 
 // Area-scaled maps, a curved reflector's sphere map (looked up by direction, not texel for
 // pixel): a fraction 2^(-step / kScaleStepsPerOctave) of the map each way, the coarsest step
-// that still gives kSphereTexelsPerPixel texels per screen pixel the reflector can cover
-// (ReflectionNode::screenArea). Hysteresis: the previous step is kept while it is that step or
+// that still gives kSphereTexelsPerPixel texels per screen pixel that shows the reflector
+// (`seenPixels`). Hysteresis: the previous step is kept while it is that step or
 // one finer. -1: the whole map (area scaling off, or a glossy reflector).
 constexpr double kSphereTexelsPerPixel = 2.0;
 
 int sphereStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
-                  const ReflectionNode& child, const TreeSettings& settings) {
+                  double seenPixels, const TreeSettings& settings) {
   if (!settings.areaScaling || !settings.culling || o.roughness > 0.0f) return -1;
-  const double needed = kSphereTexelsPerPixel * static_cast<double>(child.screenArea);
+  const double needed = kSphereTexelsPerPixel * seenPixels;
   const double whole = static_cast<double>(settings.mapWidth) * settings.mapHeight;
   const double scale = std::sqrt(std::min(1.0, needed / whole));
   const int coarsest = std::clamp(
@@ -567,7 +585,17 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                        settings.sphereFov,
                                        static_cast<float>(settings.mapWidth) /
                                            static_cast<float>(settings.mapHeight));
-          child.scaleStep = sphereStepFor(tree, index, j, o, child, settings);
+          // The screen pixels that show this ball: its screen area in a planar or main view;
+          // inside a sphere map (whose grid is not the screen's) its share of that map times
+          // the area of the ball showing the map.
+          const double seenPixels =
+              parentView.sphereMap
+                  ? std::min(static_cast<double>(child.screenArea),
+                             shape.area / (static_cast<double>(gridWidth) * gridHeight) *
+                                 static_cast<double>(
+                                     tree.nodes[static_cast<std::size_t>(index)].screenArea))
+                  : static_cast<double>(child.screenArea);
+          child.scaleStep = sphereStepFor(tree, index, j, o, seenPixels, settings);
           const double scale = child.scaleStep >= 0 ? scaleOfStep(child.scaleStep) : 1.0;
           map.gridWidth = std::max(1, static_cast<int>(std::lround(scale * settings.mapWidth)));
           map.gridHeight = std::max(1, static_cast<int>(std::lround(scale * settings.mapHeight)));
@@ -584,7 +612,7 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
           TreeView mirrored = mirrorView(parentView, o.planeNormal, o.planeDistance, lo, hi);
           mirrored.pass.level = level + 1;  // LOD (ForwardPass::setLod)
           child.scaleStep = o.roughness > 0.0f
-                                ? glossStepFor(o, mirrored.pass.projection, settings)
+                                ? glossStepFor(o, mirrored.pass.projection, gridHeight, settings)
                                 : scaleStepFor(tree, index, j, o, child, gridWidth, gridHeight,
                                                settings);
           if (child.scaleStep >= 0) {

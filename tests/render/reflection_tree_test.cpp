@@ -646,5 +646,59 @@ TEST(ReflectionTree, AreaScalingSizesSphereMapsToTheirBall) {
   EXPECT_EQ(spheres, 1);
 }
 
+// What a scaled sphere map sees is drawn at its density: a planar mirror in it at the sphere
+// map's grid (not the whole map's), a second ball in it sized by its share of the sphere map
+// times the pixels of the ball showing that map. And a rough mirror draws at the grid its lobe
+// needs, never finer than a coarse parent's.
+TEST(ReflectionTree, AreaScalingDrawsWhatASphereMapSeesAtItsDensity) {
+  Scene s;
+  const int mirror = test::addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  const int chrome = test::addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  test::addQuad(s, 4.0f, 4.0f, mirror, test::facing({0, -1, 0}, {0, 1, 0}));
+  test::addSphere(s, {-0.4f, -0.6f, -2.0f}, 0.3f, chrome, 12, 24);
+  test::addSphere(s, {0.4f, -0.8f, -2.2f}, 0.15f, chrome, 12, 24);
+  test::addDirectionalLight(s, {0, -1, 0}, 1.0f);
+  test::addCamera(s, {0.0f, 0.0f, 1.0f}, {0.0f, -0.5f, -2.0f}, 0.9f, 0.05f);
+  test::finish(s);
+  s.objects[1].reflector = ReflectorClass::Curved;
+  s.objects[2].reflector = ReflectorClass::Curved;
+  TreeSettings settings = treeSettings(2, true, 640, 480);
+  settings.viewDependent = true;
+  settings.areaScaling = true;
+  const ReflectionTree tree = buildReflectionTree(s, s.cameraView(0), settings);
+  int planarInSphere = 0, sphereInSphere = 0;
+  for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
+    const ReflectionNode& n = tree.nodes[i];
+    if (n.status != NodeStatus::Rendered || n.parent <= 0) continue;
+    const ReflectionNode& parent = tree.nodes[static_cast<std::size_t>(n.parent)];
+    const TreeView& pv = tree.viewOf(n.parent);
+    const TreeView& v = tree.viewOf(static_cast<int>(i));
+    if (!parent.curved || parent.scaleStep <= 0) continue;
+    if (!n.curved) {
+      ++planarInSphere;
+      EXPECT_GE(n.scaleStep, 0);
+      EXPECT_LE(v.gridHeight, pv.gridHeight);  // no finer than the sphere map
+      EXPECT_GE(v.gridHeight, pv.gridHeight * 0.84);  // within a step of it
+    } else {
+      ++sphereInSphere;
+      EXPECT_LE(v.scissor.area(), pv.scissor.area() / 4);  // the whole ball drew as much
+    }
+  }
+  EXPECT_GT(planarInSphere, 0);
+  EXPECT_GT(sphereInSphere, 0);
+
+  // A rough floor: its far lobe spans many screen texels at 640x480, so it draws coarser.
+  s.objects[0].roughness = 0.3f;
+  const ReflectionTree rough = buildReflectionTree(s, s.cameraView(0), settings);
+  ASSERT_GT(rough.nodes.size(), 1u);
+  const ReflectionNode& floor = rough.nodes[rough.nodes[0].children[0]];
+  ASSERT_EQ(floor.status, NodeStatus::Rendered);
+  EXPECT_GT(floor.scaleStep, 0);
+  EXPECT_LT(rough.viewOf(rough.nodes[0].children[0]).gridHeight, 480);
+  settings.gloss = false;  // unfiltered, a rough reflector is a mirror: the map's own grid
+  const ReflectionTree sharp = buildReflectionTree(s, s.cameraView(0), settings);
+  EXPECT_EQ(sharp.nodes[sharp.nodes[0].children[0]].scaleStep, -1);
+}
+
 }  // namespace
 }  // namespace specula
