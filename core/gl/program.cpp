@@ -107,6 +107,19 @@ Result<Program> Program::build(std::string name, const std::vector<ShaderSource>
   return link(std::move(name), pointers);
 }
 
+Result<Program> Program::build(std::string name, std::span<const ShaderFile> files,
+                               const std::vector<ShaderFileStage>& stages) {
+  std::vector<std::string> texts;
+  texts.reserve(stages.size());
+  std::vector<ShaderSource> sources;
+  sources.reserve(stages.size());
+  for (const ShaderFileStage& stage : stages) {
+    texts.push_back(shaderSource(findShaderFile(files, stage.file), stage.defines));
+    sources.push_back({stage.stage, texts.back(), std::string(stage.file)});
+  }
+  return build(std::move(name), sources);
+}
+
 int Program::uniformLocation(const char* uniform) const {
   return glGetUniformLocation(mName.get(), uniform);
 }

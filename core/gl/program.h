@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "core/base/result.h"
+#include "core/gl/shader_file.h"
 #include "core/gl/types.h"
 
 namespace specula::gl {
@@ -41,6 +42,14 @@ struct ShaderSource {
   std::string name;  // e.g. "forward.vert"
 };
 
+// One stage of a program made from an embedded shader file (core/gl/shader_file.h): the file's
+// name and the variant's #define lines.
+struct ShaderFileStage {
+  ShaderStage stage;
+  std::string_view file;  // e.g. "forward.frag.glsl"
+  std::string defines;    // whole lines, e.g. "#define LOOKUP 3\n"; may be empty
+};
+
 class Program {
  public:
   Program() = default;
@@ -48,6 +57,10 @@ class Program {
   static Result<Program> link(std::string name, const std::vector<const Shader*>& shaders);
   // Compiles every source then links; the first failure is returned.
   static Result<Program> build(std::string name, const std::vector<ShaderSource>& sources);
+  // The same from embedded files: each stage's file found in `files` (a missing name is a bug)
+  // and given its defines (gl::shaderSource), so driver messages name the file and its line.
+  static Result<Program> build(std::string name, std::span<const ShaderFile> files,
+                               const std::vector<ShaderFileStage>& stages);
 
   // -1 when the program has no active uniform of that name (setters ignore -1).
   int uniformLocation(const char* uniform) const;

@@ -233,24 +233,17 @@ ForwardPass::VariantProgram* ForwardPass::programFor(const ForwardVariant& varia
   std::string defines = variant.defines() + "#define PARABOLOID_BORDER " +
                         std::to_string(kParaboloidBorder) + ".0\n";
   const std::string name = "forward (" + variant.name() + ")";
-  const std::string vertex =
-      gl::shaderSource(gl::findShaderFile(files, "forward.vert.glsl"), defines);
-  const std::string fragment =
-      gl::shaderSource(gl::findShaderFile(files, "forward.frag.glsl"), defines);
-  std::vector<gl::ShaderSource> sources = {
-      {gl::ShaderStage::Vertex, vertex, "forward.vert.glsl"},
-      {gl::ShaderStage::Fragment, fragment, "forward.frag.glsl"}};
-  std::string control, evaluation;
+  std::vector<gl::ShaderFileStage> stages = {
+      {gl::ShaderStage::Vertex, "forward.vert.glsl", defines},
+      {gl::ShaderStage::Fragment, "forward.frag.glsl", defines}};
   if (variant.paraboloid) {
     const std::string segment = "#define TOLERANCE " + std::to_string(kParaboloidTolerance) +
                                 "\n#define COS_FINITE " + std::to_string(kParaboloidCosFinite) +
                                 "\n";
-    control = gl::shaderSource(gl::findShaderFile(files, "forward.tesc.glsl"), defines + segment);
-    evaluation = gl::shaderSource(gl::findShaderFile(files, "forward.tese.glsl"), defines);
-    sources.push_back({gl::ShaderStage::TessControl, control, "forward.tesc.glsl"});
-    sources.push_back({gl::ShaderStage::TessEvaluation, evaluation, "forward.tese.glsl"});
+    stages.push_back({gl::ShaderStage::TessControl, "forward.tesc.glsl", defines + segment});
+    stages.push_back({gl::ShaderStage::TessEvaluation, "forward.tese.glsl", defines});
   }
-  Result<gl::Program> program = gl::Program::build(name, sources);
+  Result<gl::Program> program = gl::Program::build(name, files, stages);
   mCounts.compileMs += millisecondsSince(start);
   if (!program) {
     if (mError) mError = program.error();

@@ -10,11 +10,10 @@ namespace specula {
 
 Result<FullscreenPass> FullscreenPass::create() {
   const std::span<const gl::ShaderFile> files = renderShaderFiles();
-  const std::string vertex = gl::shaderSource(gl::findShaderFile(files, "fullscreen.vert.glsl"), "");
-  const std::string fragment = gl::shaderSource(gl::findShaderFile(files, "fill.frag.glsl"), "");
-  Result<gl::Program> program = gl::Program::build(
-      "fullscreen", {{gl::ShaderStage::Vertex, vertex, "fullscreen.vert.glsl"},
-                     {gl::ShaderStage::Fragment, fragment, "fill.frag.glsl"}});
+  Result<gl::Program> program =
+      gl::Program::build("fullscreen", files,
+                         {{gl::ShaderStage::Vertex, "fullscreen.vert.glsl", ""},
+                          {gl::ShaderStage::Fragment, "fill.frag.glsl", ""}});
   if (!program) return program.error();
   FullscreenPass pass;
   pass.mProgram = std::move(program).value();

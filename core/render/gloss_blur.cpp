@@ -26,13 +26,10 @@ float glossLobeSigma(float roughness) {
 Result<GlossBlur::FilterProgram> GlossBlur::buildProgram(bool planar) {
   const std::span<const gl::ShaderFile> files = renderShaderFiles();
   const std::string name = planar ? "gloss filter (planar)" : "gloss filter";
-  const std::string vertex =
-      gl::shaderSource(gl::findShaderFile(files, "fullscreen.vert.glsl"), "");
-  const std::string fragment = gl::shaderSource(gl::findShaderFile(files, "gloss_blur.frag.glsl"),
-                                                planar ? "#define PLANAR 1\n" : "");
-  Result<gl::Program> program =
-      gl::Program::build(name, {{gl::ShaderStage::Vertex, vertex, "fullscreen.vert.glsl"},
-                                {gl::ShaderStage::Fragment, fragment, "gloss_blur.frag.glsl"}});
+  Result<gl::Program> program = gl::Program::build(
+      name, files,
+      {{gl::ShaderStage::Vertex, "fullscreen.vert.glsl", ""},
+       {gl::ShaderStage::Fragment, "gloss_blur.frag.glsl", planar ? "#define PLANAR 1\n" : ""}});
   if (!program) return program.error();
   FilterProgram f;
   f.program = std::move(program).value();

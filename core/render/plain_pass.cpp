@@ -17,12 +17,10 @@ namespace specula {
 Result<PlainPass::Program> PlainPass::build(int lightCount) {
   const std::span<const gl::ShaderFile> files = renderShaderFiles();
   const std::string defines = "#define LIGHT_COUNT " + std::to_string(lightCount) + "\n";
-  const std::string vertex = gl::shaderSource(gl::findShaderFile(files, "plain.vert.glsl"), "");
-  const std::string fragment =
-      gl::shaderSource(gl::findShaderFile(files, "plain.frag.glsl"), defines);
   Result<gl::Program> built =
-      gl::Program::build("plain", {{gl::ShaderStage::Vertex, vertex, "plain.vert.glsl"},
-                                   {gl::ShaderStage::Fragment, fragment, "plain.frag.glsl"}});
+      gl::Program::build("plain", files,
+                         {{gl::ShaderStage::Vertex, "plain.vert.glsl", ""},
+                          {gl::ShaderStage::Fragment, "plain.frag.glsl", defines}});
   if (!built) return built.error();
   Program program;
   program.program = std::move(built).value();

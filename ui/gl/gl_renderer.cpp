@@ -128,12 +128,10 @@ Result<GlRenderer::OverlayProgram> GlRenderer::OverlayProgram::build(bool cube) 
   const std::span<const gl::ShaderFile> files = uiShaderFiles();
   const std::string defines = cube ? "#define CUBE_FACE 1\n" : "";
   const std::string name = cube ? "ui overlay (cube face)" : "ui overlay";
-  const std::string vertex = gl::shaderSource(gl::findShaderFile(files, "ui.vert.glsl"), "");
-  const std::string fragment =
-      gl::shaderSource(gl::findShaderFile(files, "ui.frag.glsl"), defines);
   Result<gl::Program> program =
-      gl::Program::build(name, {{gl::ShaderStage::Vertex, vertex, "ui.vert.glsl"},
-                                {gl::ShaderStage::Fragment, fragment, "ui.frag.glsl"}});
+      gl::Program::build(name, files,
+                         {{gl::ShaderStage::Vertex, "ui.vert.glsl", ""},
+                          {gl::ShaderStage::Fragment, "ui.frag.glsl", defines}});
   if (!program) return program.error();
   OverlayProgram o;
   o.program = std::move(program).value();

@@ -14,7 +14,7 @@ uniform vec2 uSourceScale;     // 1 / the source texture's size
 uniform vec4 uGrid;            // the view's grid: offset from map texels (xy), size (zw)
 layout(location = 0) out vec4 outColor;
 
-const int kTaps = 12;           // each side
+const int kTaps = 9;            // each side
 const float kMaxSigma = 64.0;   // texels
 
 // PLANAR: a planar reflector's map, whose texels lie at their own distances behind the mirror;
