@@ -14,7 +14,7 @@ endif()
 option(SPECULA_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SPECULA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPECULA_BUILD_TESTS "Build the test executables" ON)
-option(SPECULA_FUZZ "Build only the libFuzzer targets in tests/fuzz (clang; see README Reliability)" OFF)
+option(SPECULA_FUZZ "Build only the libFuzzer targets in tests/fuzz (clang; see docs/reliability.md)" OFF)
 
 # ccache, when installed, makes rebuilds in several checkouts cheap; nothing depends on it.
 find_program(SPECULA_CCACHE ccache)

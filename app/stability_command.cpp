@@ -1,4 +1,4 @@
-// `specula stability`: the stability report of issue #10. Renders every stiff and extreme scene
+// `specula stability`: the stability report. Renders every stiff and extreme scene
 // (assets/scenes/stiff_*.gltf by default) with every method (core/bench/stability.h) at each
 // depth of --depths, a few frames each, and prints one row per scene, method and depth: NaN or
 // Inf pixels, GL errors, reflective-pixel PSNR against the reference ray tracer (cached as

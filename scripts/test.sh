@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The second set-up command: installs what is missing, builds, and runs every test through ctest.
-# GL tests use a headless EGL context (Mesa's surfaceless platform here); no display is needed.
-# Then the reliability stages (README "Reliability"): the whole suite again under ASan+UBSan in
+# GL tests use a headless EGL context (Mesa's surfaceless platform without a GPU); no display is needed.
+# Then the reliability stages (docs/reliability.md): the whole suite again under ASan+UBSan in
 # build-asan (scripts/sanitize.sh), and, when clang is installed, the fuzzer's regressions plus
 # SPECULA_FUZZ_SECONDS (default 60) of fuzzing (scripts/fuzz.sh).
 # SPECULA_QUICK=1 stops after the first stage (a normal build and its tests only).

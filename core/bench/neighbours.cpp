@@ -29,7 +29,7 @@ std::vector<Combination> neighbourCombinations(const RenderSettings& current, in
   addIfField(out, "culling", current.culling ? "off" : "on");
   if (mapMax / 2 >= kSmallestMap) addIfField(out, "mapSize", std::to_string(mapMax / 2));
 
-  // The savings of issue #9, where this build has them: flipped.
+  // The savings (LOD, area scaling), where this build has them: flipped.
   for (const char* key : {"lod", "areaScaling"}) {
     const SettingField* field = findSettingField(key);
     if (field == nullptr || field->kind != SettingKind::Bool) continue;

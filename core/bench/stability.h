@@ -1,4 +1,4 @@
-// The stability report (`specula stability`, issue #10): every stiff and extreme scene rendered
+// The stability report (`specula stability`): every stiff and extreme scene rendered
 // with every method at several depths, one row each with what must never happen (NaN or Inf
 // pixels, GL errors, a failed frame), what should hold (texture memory as the render plan
 // predicts, reflective-pixel PSNR against the reference above a floor) and the frame time.

@@ -32,7 +32,7 @@ Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts
 // The cartesian product, the first axis varying slowest. No axes: one empty combination.
 std::vector<Combination> expandSweeps(const std::vector<SweepAxis>& axes);
 
-// The sweep key "savings" (on|off) sets every saving of issue #9 together: culling, area-scaled
+// The sweep key "savings" (on|off) sets every saving together: culling, area-scaled
 // maps, LOD and the contribution cut-off (at kSavingsCutoff pixels), or none of them. The render
 // plan (what is allocated at all) is not a setting: it always applies.
 inline constexpr float kSavingsCutoff = 1.0f;

@@ -34,7 +34,7 @@ void boundingSphere(const Scene& scene, const Object& o, glm::vec3& centre, floa
 // previous generation's map on it); a convex one cannot see itself and stays hidden, as in the
 // paper. Reflectors that see only parts of themselves (a torus from its hole, a bent sheet)
 // stay hidden too: from the centre their self-reflections land at the wrong parallax, which
-// measured worse than leaving them out (README.md, "Stability").
+// measured worse than leaving them out (docs/stability.md).
 bool enclosesCentre(const Scene& scene, const Object& o, const glm::vec3& centre) {
   const Mesh& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)];
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.world)));

@@ -76,7 +76,7 @@ struct FrameStats {
   double traditionalWorstCaseBytes = 0.0;  // double: it overflows 64 bits for large trees
   // Curved reflectors (RenderSettings::curved; core/render/README.md, "Curved reflectors"):
   CurvedMethod curved = CurvedMethod::None;
-  // The cube* names predate paraboloid maps; they count whichever RenderSettings::envMap is.
+  // The cube* names count either kind of environment map (whichever RenderSettings::envMap is).
   int curvedReflectors = 0;    // curved reflectors with an environment map (view-dependent: traceable)
   float sphereFov = 0.0f;      // view-dependent: the sphere maps' field of view, degrees
   EnvMap envMap = EnvMap::Cube;

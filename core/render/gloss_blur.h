@@ -1,5 +1,5 @@
-// GlossBlur: glossy reflections by filtering reflection images (the paper's point 2; issue
-// #8). A reflector with gloss roughness rho > 0 averages R over a Phong lobe of angular standard
+// GlossBlur: glossy reflections by filtering reflection images (the paper's point 2). A
+// reflector with gloss roughness rho > 0 averages R over a Phong lobe of angular standard
 // deviation sigma (core/SHADING.md, "Glossy lobe"); seen from the (mirrored) eye, that lobe
 // spreads the reflected point P over sigma * (distance from the mirror to P) / (distance from
 // the eye to P) radians. The filter blurs the map of that reflection in place, before the

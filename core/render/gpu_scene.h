@@ -1,5 +1,6 @@
 // GpuScene: a Scene's meshes, images, samplers and lights uploaded to GL, shared by every pass
-// that draws the scene (the main view now; planar and cube-map reflection views later).
+// that draws the scene (the main view, mirror views, sphere maps, environment-map faces, the
+// plain pass).
 // Depends on core/gl and core/scene; includes no GL header.
 #pragma once
 

@@ -1,6 +1,6 @@
-// Which level of detail a reflection view draws an object at (issue #9, core/render/README.md
-// "LOD"): how large a world-space length looks in the view's grid, and the pixel budget of a
-// recursion level. Pure math on PassView; no GL.
+// Which level of detail a reflection view draws an object at (core/render/README.md, "LOD"):
+// how large a world-space length looks in the view's grid, and the pixel budget of a recursion
+// level. Pure math on PassView; no GL.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -427,7 +427,8 @@ int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
 // standard deviation), when that is coarser than the map's own grid, and never finer than a
 // coarse parent's (parentStepFor); -1 otherwise. Far from
 // the mirror the blur removes what a finer grid would add; what the coarser grid loses is the
-// sharp band where objects touch the mirror (6 texels: measured in the README's section).
+// sharp band where objects touch the mirror (6 texels: measured in core/render/README.md,
+// "Glossy maps at the lobe's resolution").
 // The step depends on the lens, the screen and the roughness only, so it needs no
 // hysteresis. `projection`: the mirrored view's (its focal length is the parent's lens).
 constexpr double kGlossSigmaTexels = 6.0;

@@ -1,5 +1,5 @@
 // RenderPlan: what a scene needs from the renderer under given settings, decided before
-// anything is allocated (issue #9: "leave out what a given scene does not need"). Reflection
+// anything is allocated (what a given scene does not need is left out). Reflection
 // map levels are bounded by the longest chain of reflectors that can see one another (one
 // mirror needs one level whatever the depth), environment maps exist only for curved
 // reflectors under the view-independent method, the gloss filter only for glossy reflectors,

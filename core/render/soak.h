@@ -52,7 +52,7 @@ struct SoakOptions {
   // value of the reference period (the one after the warm-up), for resident memory and for the
   // malloc heap in use. Floors, not single frames: both have transient peaks of a few MiB
   // within a period; RSS also steps up now and then without the heap growing (pages the
-  // allocator and the driver keep). README.md, "Soak", has the measurements behind the values.
+  // allocator and the driver keep). docs/soak.md has the measurements behind the values.
   std::int64_t rssToleranceBytes = std::int64_t{16} << 20;
   std::int64_t heapToleranceBytes = std::int64_t{3} << 20;
 };

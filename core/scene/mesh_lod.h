@@ -1,4 +1,4 @@
-// Level-of-detail chains of triangle meshes (issue #9): simplified index lists of one mesh made
+// Level-of-detail chains of triangle meshes: simplified index lists of one mesh made
 // with meshoptimizer, all sharing the mesh's vertices, and the choice of a level from an error
 // budget. Pure geometry on GLM and meshoptimizer; no GL (core/render/gpu_scene.cpp uploads the
 // chains, core/render/forward_pass.cpp picks a level per draw).

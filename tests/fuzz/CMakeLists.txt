@@ -1,4 +1,4 @@
-# libFuzzer targets (SPECULA_FUZZ=ON, clang only; see README "Reliability"). The loader's sources
+# libFuzzer targets (SPECULA_FUZZ=ON, clang only; see docs/reliability.md). The loader's sources
 # are compiled here again with the fuzzer's instrumentation, together with tinygltf's and
 # stb_image's implementations, so coverage and ASan/UBSan reach the third-party parsers too
 # (the normal build links Debian's uninstrumented libtinygltf.so and libstb.so).

@@ -1,4 +1,4 @@
-// Area-scaled maps and the contribution cut-off in the renderer (issue 9): a cut-off of 0 gives
+// Area-scaled maps and the contribution cut-off in the renderer: a cut-off of 0 gives
 // the very image of a frame without it, and area scaling renders fewer texels than screen-size
 // maps (small planar maps refined, view-dependent sphere maps sized to their ball) at no more
 // than 0.5 dB of reflective-pixel PSNR against the reference.

@@ -1,4 +1,4 @@
-// Curved reflectors with cube and dual-paraboloid maps (issue 7, view-independent method)
+// Curved reflectors with cube and dual-paraboloid maps (the view-independent method)
 // against the reference ray tracer on the reflective pixels: a mirror sphere far from
 // everything, two mirror spheres whose interreflections converge frame by frame and then stop
 // being regenerated, a planar mirror traced inside the maps, the update modes (on change,

@@ -1,4 +1,4 @@
-// Corrected environment lookups of curved reflectors (issue 7, "beyond the paper"): distance
+// Corrected environment lookups of curved reflectors ("beyond the paper"): distance
 // impostors and box-projected lookups against the reference ray tracer on the reflective
 // pixels, the inverse distances stored in the maps' alpha (only when correcting), alpha 1 in
 // the main view, the statistics, and no NaN where rays point inwards (camera inside a mirror

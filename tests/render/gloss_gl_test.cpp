@@ -1,4 +1,4 @@
-// Glossy reflections by filtering reflection maps (issue 8): roughness 0 is bit-identical to
+// Glossy reflections by filtering reflection maps: roughness 0 is bit-identical to
 // the mirror path and costs nothing; blur grows with roughness; scene (b)'s glossy floor against
 // a converged reference; the distance-aware filter against the uniform one; glossy maps inside
 // reflections.

@@ -1,4 +1,4 @@
-// Level of detail in reflection views (issue #9, RenderSettings::lod): a dense sphere between
+// Level of detail in reflection views (RenderSettings::lod): a dense sphere between
 // two facing mirrors is drawn with fewer triangles in its reflections, its reflective pixels
 // stay close to the reference ray tracer and every other pixel (the main view) stays exactly as
 // it was; scene (c) keeps its PSNR within 0.5 dB of full detail, environment-map faces included.

@@ -1,4 +1,4 @@
-// Recursive planar reflections (issue 5) against the reference ray tracer and between methods:
+// Recursive planar reflections against the reference ray tracer and between methods:
 // PSNR on reflective pixels at depths 1-6 and in the depth-10 corridor, the three methods and
 // culling on/off giving the same image, the reflection tree (revisits, self, back faces, the
 // frustum), memory as predicted, and every stiff scene free of NaN, Inf and GL errors.
@@ -40,8 +40,8 @@ Scene load(const std::string& name) {
   return scene.ok() ? std::move(scene).value() : Scene();
 }
 
-// Curved reflectors are drawn with R = 0 until issue #7; the reference reflects in them. For a
-// comparison of planar reflections alone they become plain diffuse surfaces in both renderers.
+// Curved reflectors carry their environment maps' own error. For a comparison of planar
+// reflections alone they become plain diffuse surfaces in both renderers.
 void dropCurvedReflectors(Scene& scene) {
   for (Object& o : scene.objects) {
     if (o.reflector == ReflectorClass::Curved) {
@@ -173,7 +173,7 @@ Scene kaleidoscope() {
 // Accuracy
 
 // Scenes with curved reflectors take part with those made diffuse. Not here: paper_b (its planar
-// floor is glossy, roughness 0.2: issue #8) and stiff_depth_range (its checker floor 80 km away
+// floor is glossy, roughness 0.2: tests/render/gloss_gl_test.cpp) and stiff_depth_range (its checker floor 80 km away
 // aliases: even the base shading at depth 0 differs from the reference by 32 dB).
 TEST_F(PlanarReflectionsGlTest, PlanarOnlyScenesReach40dBAtDepthsOneToSix) {
   for (const char* name :

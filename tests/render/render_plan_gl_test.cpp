@@ -1,4 +1,4 @@
-// The render plan in the renderer (issue 9): a scene without reflectors allocates no
+// The render plan in the renderer: a scene without reflectors allocates no
 // reflection resource at all, whatever the settings ask for; a scene with one mirror holds one
 // map level however deep the recursion; what the renderer holds is what the plan said.
 #include <gtest/gtest.h>

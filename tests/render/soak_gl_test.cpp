@@ -43,7 +43,7 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
   // frame 140 earlier.
   options.timeSamples = 7;
   // The default memory tolerances: 16 MiB on the RSS floor, 3 MiB on the heap floor
-  // (README.md, "Soak").
+  // (docs/soak.md).
 
   auto report = runSoak(*scene, context(), configurations, options);
   ASSERT_TRUE(report) << report.error().message;

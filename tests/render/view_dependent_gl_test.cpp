@@ -1,4 +1,4 @@
-// Curved reflectors by the view-dependent method (issue 7, the paper's Fig. 5): one wide
+// Curved reflectors by the view-dependent method (the paper's Fig. 5): one wide
 // field-of-view sphere map per view that sees a curved reflector, in the levels' maps, against
 // the reference ray tracer on reflective pixels; the objref rule in pixels; curved and planar
 // reflections mixed; the traditional method agreeing with reflection tracing; memory as for
