@@ -4,3 +4,12 @@ add_executable(specula ${SPECULA_APP_SOURCES})
 target_link_libraries(specula PRIVATE specula_core specula_ui specula_warnings CLI11::CLI11 glfw
   PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 specula_keep_modules_loaded(specula)
+# Where an installed specula finds its default scene, relative to its own folder (as installed:
+# ${CMAKE_INSTALL_BINDIR} -> ${CMAKE_INSTALL_DATADIR}/specula/scenes, see cmake/SpeculaInstall.cmake).
+if(IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_BINDIR}")
+  set(SPECULA_INSTALLED_SCENES "${CMAKE_INSTALL_FULL_DATADIR}/specula/scenes")
+else()
+  file(RELATIVE_PATH SPECULA_INSTALLED_SCENES "/prefix/${CMAKE_INSTALL_BINDIR}"
+    "/prefix/${CMAKE_INSTALL_DATADIR}/specula/scenes")
+endif()
+target_compile_definitions(specula PRIVATE SPECULA_INSTALLED_SCENES="${SPECULA_INSTALLED_SCENES}")

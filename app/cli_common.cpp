@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 void addViewOptions(CLI::App& command, ViewOptions& options) {
   command.add_option("scene", options.scene,
-                     "glTF scene (.gltf or .glb); default: assets/scenes/default.gltf");
+                     std::string("glTF scene (.gltf or .glb); default: ") + kDefaultSceneHelp);
   command.add_option("--size", options.size, "Output size WxH in pixels")
       ->default_str("512x512");
   command.add_option("--camera", options.camera, "Use glTF camera N (0-based)");
@@ -28,10 +28,34 @@ void addViewOptions(CLI::App& command, ViewOptions& options) {
                      "Background colour R,G,B (linear), overriding the scene's");
 }
 
-std::string defaultScenePath() {
+std::vector<std::string> defaultSceneCandidates() {
   if (const char* assets = std::getenv("SPECULA_ASSETS"); assets && *assets)
-    return std::string(assets) + "/scenes/default.gltf";
-  return std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/default.gltf";
+    return {(fs::path(assets) / "scenes" / "default.gltf").string()};
+  std::vector<std::string> candidates;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && !exe.empty())
+    candidates.push_back(
+        (exe.parent_path() / SPECULA_INSTALLED_SCENES / "default.gltf").lexically_normal().string());
+  candidates.push_back(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/default.gltf");
+  return candidates;
+}
+
+Result<std::string> findDefaultScene() {
+  const std::vector<std::string> candidates = defaultSceneCandidates();
+  std::string tried;
+  for (const std::string& path : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(path, ec)) return path;
+    tried += (tried.empty() ? "" : ", ") + path;
+  }
+  return makeError("no default scene (looked for " + tried +
+                   "); give a scene file, or set SPECULA_ASSETS to a folder holding scenes/");
+}
+
+std::string defaultScenePath() {
+  auto found = findDefaultScene();
+  return found ? *found : defaultSceneCandidates().front();
 }
 
 Result<Size> parseSize(const std::string& text) {
@@ -86,7 +110,12 @@ Status writeTextFile(const std::string& path, const std::string& text, bool over
 }
 
 Result<Scene> loadSceneFor(const ViewOptions& options) {
-  const std::string path = options.scene.empty() ? defaultScenePath() : options.scene;
+  std::string path = options.scene;
+  if (path.empty()) {
+    auto found = findDefaultScene();
+    if (!found) return found.error();
+    path = *found;
+  }
   std::optional<glm::vec3> background;
   if (!options.background.empty()) {
     auto rgb = parseFloats(options.background, 3, "--background");

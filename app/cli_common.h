@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -29,7 +30,19 @@ struct ViewOptions {
 // Adds SCENE, --size, --camera, --look-at, --time and --background to a sub-command.
 void addViewOptions(CLI::App& command, ViewOptions& options);
 
-// The default scene that ships in assets/scenes (SPECULA_ASSETS overrides the folder).
+// The default scene, default.gltf, is looked for in order (the first that exists wins):
+//   $SPECULA_ASSETS/scenes when SPECULA_ASSETS is set (then the only place looked in);
+//   <exe dir>/../share/specula/scenes, where `cmake --install` and the .deb put the scenes;
+//   the source tree's assets/scenes, for a binary run from its build tree.
+// Says so in --help ("default: " + kDefaultSceneHelp).
+inline constexpr const char* kDefaultSceneHelp =
+    "<bin>/../share/specula/scenes/default.gltf (installed), else the source tree's "
+    "assets/scenes/default.gltf";
+std::vector<std::string> defaultSceneCandidates();
+// The first candidate that exists, else an error naming every path tried.
+Result<std::string> findDefaultScene();
+// findDefaultScene()'s path, or the first candidate when none exists (its folder holds the
+// other committed scenes).
 std::string defaultScenePath();
 
 struct Size {

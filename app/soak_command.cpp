@@ -204,7 +204,7 @@ Command addSoakCommand(CLI::App& app) {
       "Render an animated scene for many frames through every method, curved method, env map "
       "kind, update mode and depth; fail on NaN, GL errors or growth of GL objects or memory");
   cmd->add_option("scene", options->view.scene,
-                  "glTF scene (.gltf or .glb); default: assets/scenes/default.gltf");
+                  std::string("glTF scene (.gltf or .glb); default: ") + kDefaultSceneHelp);
   cmd->add_option("--size", options->view.size, "Frame size WxH in pixels")->default_str("64x48");
   cmd->add_option("--camera", options->view.camera, "Use glTF camera N (0-based)");
   cmd->add_option("--frames", options->frames,

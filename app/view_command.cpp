@@ -15,8 +15,8 @@ Command addViewCommand(CLI::App& app) {
       "Open a window: orbit/fly cameras, live tuning of every render setting, reflection maps and "
       "tree, graphs, ray-traced reference, screenshots (F1 lists the keys)");
   cmd->add_option("scene", options->scene,
-                  "glTF scene (.gltf or .glb); default: the --settings file's, else "
-                  "assets/scenes/default.gltf");
+                  std::string("glTF scene (.gltf or .glb); default: the --settings file's, else ") +
+                      kDefaultSceneHelp);
   cmd->add_option("--size", options->size, "Window size WxH; default: the --settings file's, else 1280x720");
   cmd->add_option("--settings", options->settingsPath,
                   "Start from a settings file (a screenshot's .json): settings, camera, scene, time");

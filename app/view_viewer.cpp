@@ -122,7 +122,11 @@ Status Viewer::loadInitial(const ViewerOptions& options, glm::ivec2& windowSize)
   }
   std::string path = options.scene;
   if (path.empty() && file && file->scene) path = *file->scene;
-  if (path.empty()) path = defaultScenePath();
+  if (path.empty()) {
+    auto found = findDefaultScene();
+    if (!found) return found.error();
+    path = *found;
+  }
   auto scene = loadScene(path);
   if (!scene) return scene.error();
   mScene = std::make_unique<Scene>(std::move(scene).value());

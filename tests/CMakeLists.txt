@@ -32,3 +32,11 @@ foreach(kind unit gl)
     PROPERTIES LABELS ${kind}
     DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# `cmake --install` into a temporary prefix, and the installed specula renders its default scene
+# from another folder (tests/install/install_test.cmake). Needs a GL context like the gl tests.
+add_test(NAME install.render_default_scene
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.render_default_scene PROPERTIES LABELS "gl;install" TIMEOUT 120)
