@@ -27,7 +27,7 @@ endif()
 set(CPACK_PACKAGE_NAME specula)
 set(CPACK_PACKAGE_VENDOR "Specula")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_CONTACT "Specula maintainers <maintainers@users.noreply.specula.example>"
+set(CPACK_PACKAGE_CONTACT "Specula developers <specula@example.org>"
   CACHE STRING "Maintainer of the Debian package")
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
