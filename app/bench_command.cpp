@@ -186,7 +186,6 @@ int runBench(const BenchOptions& options) {
       RenderSettings settings;
       settings.width = baseSize->first;
       settings.height = baseSize->second;
-      settings.curved = CurvedMethod::ViewIndependent;  // `specula render`'s default
       if (auto applied = applyCombination(combination, settings); !applied)
         return fail(kExitBadInput, applied.error().message);
       const int depth = settings.effectiveDepth(scene.defaultDepth);
@@ -369,14 +368,16 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("scenes", options->scenes,
                   "glTF scenes; default: assets/scenes/paper_{a,b,c,d}.gltf");
   cmd->add_option("--sweep", options->sweeps,
-                  "KEY=V1,V2,...: render every combination of the swept values; KEY is size "
-                  "(WxH), savings (on|off: culling, area scaling, LOD and cut-off together) or a "
-                  "setting's name (method, depth, map-size, culling, curved, env, "
-                  "env-size, distance-correction, gloss, gloss-filter, sphere-fov, ...)")
+                  "KEY=V1,V2,...: render every combination of the swept values, each checked as "
+                  "`specula render` checks its option; KEY is size (WxH), savings (on|off: "
+                  "culling, area scaling, LOD and cut-off together) or a setting's name (" +
+                      sweepSettingKeys() + "), e.g. depth=scene,1,2")
       ->allow_extra_args(false);
   cmd->add_option("--frames", options->frames, "Timed frames per configuration")->default_str("10");
   cmd->add_option("--warmup", options->warmup, "Untimed frames before them")->default_str("3");
-  cmd->add_option("--size", options->size, "Image size WxH (unless swept)")->default_str("320x240");
+  cmd->add_option("--size", options->size, "Image size WxH (unless swept)")
+      ->default_str("320x240")
+      ->check(sizeValidator());
   cmd->add_option("--out-dir", options->outDir,
                   "Folder for bench.csv, bench.json, bench.md, chart-SCENE.png and the cached "
                   "references")

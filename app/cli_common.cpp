@@ -2,6 +2,7 @@
 #include "app/cli_common.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <system_error>
 
 #include "core/base/text_file.h"
+#include "core/render/settings_io.h"
 #include "core/scene/gltf_loader.h"
 
 namespace specula::app {
@@ -19,7 +21,8 @@ void addViewOptions(CLI::App& command, ViewOptions& options) {
   command.add_option("scene", options.scene,
                      "glTF scene (.gltf or .glb); default: assets/scenes/default.gltf");
   command.add_option("--size", options.size, "Output size WxH in pixels")
-      ->default_str("512x512");
+      ->default_str("512x512")
+      ->check(sizeValidator());
   command.add_option("--camera", options.camera, "Use glTF camera N (0-based)");
   command.add_option("--look-at", options.lookAt,
                      "Camera from EYE to TARGET: ex,ey,ez,tx,ty,tz (world space)");
@@ -37,7 +40,8 @@ std::string defaultScenePath() {
 Result<Size> parseSize(const std::string& text) {
   const auto x = text.find_first_of("xX");
   auto fail = [&] {
-    return makeError("--size: expected WxH with 1 <= W, H <= 16384, got '" + text + "'");
+    return makeError("--size: expected WxH with 1 <= W, H <= " + std::to_string(kMaxImageSize) +
+                     ", got '" + text + "'");
   };
   if (x == std::string::npos) return fail();
   try {
@@ -47,7 +51,7 @@ Result<Size> parseSize(const std::string& text) {
     if (used != ws.size()) return fail();
     const int h = std::stoi(hs, &used);
     if (used != hs.size()) return fail();
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) return fail();
+    if (w < 1 || h < 1 || w > kMaxImageSize || h > kMaxImageSize) return fail();
     return Size{w, h};
   } catch (const std::exception&) {
     return fail();
@@ -126,6 +130,133 @@ Result<View> viewFor(const Scene& scene, const ViewOptions& options, const Size&
   }
   if (!scene.cameras.empty()) return scene.cameraView(0);
   return frameBounds(scene, aspect);
+}
+
+namespace {
+
+// "Recursion depth: ..." from the table's "recursion depth: ...".
+std::string capitalised(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+// --method's shortcuts: reflection tracing with that curved method.
+constexpr std::pair<std::string_view, CurvedMethod> kMethodShortcuts[] = {
+    {"view-dependent", CurvedMethod::ViewDependent},
+    {"view-independent", CurvedMethod::ViewIndependent}};
+
+// The curved method of `text` when it is a --method shortcut.
+std::optional<CurvedMethod> methodShortcut(const SettingField& field, std::string_view text) {
+  if (std::string_view(field.name) != "method") return std::nullopt;
+  for (const auto& [word, curved] : kMethodShortcuts)
+    if (word == text) return curved;
+  return std::nullopt;
+}
+
+// The validator of a table field: what setSettingFromText accepts, as CLI11 validators.
+CLI::Validator fieldValidator(const SettingField& field) {
+  std::vector<std::string> words;
+  for (std::string_view word : settingWords(field)) words.emplace_back(word);
+  switch (field.kind) {
+    case SettingKind::Int: {
+      const CLI::Validator range =
+          CLI::Range(static_cast<int>(field.min), static_cast<int>(field.max));
+      if (words.empty()) return range;
+      std::string shown;
+      for (const std::string& word : words) shown += (shown.empty() ? "" : ",") + word;
+      return (CLI::IsMember(words) | range)
+          .description("{" + shown + "} or " + range.get_description());
+    }
+    case SettingKind::Float: return CLI::Range(field.min, field.max);
+    case SettingKind::Bool: return CLI::IsMember(words);
+    case SettingKind::Enum: {
+      // The help lists the choices; the aliases (earlier spellings) are accepted quietly.
+      std::string shown;
+      for (std::string_view choice : field.choices)
+        shown += (shown.empty() ? "" : ",") + std::string(choice);
+      if (std::string_view(field.name) == "method")
+        for (const auto& [word, curved] : kMethodShortcuts) {
+          words.emplace_back(word);
+          shown += "," + std::string(word);
+        }
+      return CLI::IsMember(words).description("{" + shown + "}");
+    }
+  }
+  return CLI::Validator();
+}
+
+}  // namespace
+
+void addRenderSettingOptions(CLI::App& command, RenderSettingOptions& options,
+                             const RenderSettings& defaults,
+                             std::initializer_list<std::string_view> only) {
+  for (const SettingField& field : settingFields()) {
+    if (isSizeField(field)) continue;  // --size WxH
+    if (only.size() > 0 && std::find(only.begin(), only.end(), field.name) == only.end()) continue;
+    RenderSettingOptions::Entry& entry = options.entries.emplace_back();
+    entry.field = &field;
+    entry.text = settingText(field, defaults);
+    std::string help = capitalised(field.help);
+    if (std::string_view(field.name) == "method")
+      help += "; view-dependent or view-independent: reflection-tracing with that --curved";
+    const std::string name = std::string("--") + field.name;
+    // CLI11's checks and the table's parse both: a value passes only if setSettingFromText
+    // takes it too (no "nan" past a range), and a refused value is said as the table says it
+    // everywhere ("--depth: expected scene or an integer from 0 to 64, got '99'"). The checks'
+    // description is the value's type in the help: "--depth {scene} or INT in [0 - 64]=scene".
+    const CLI::Validator checks = fieldValidator(field);
+    const CLI::Validator validator(
+        [checks, &field](std::string& text) {
+          const std::string problem = checks(text);
+          RenderSettings scratch;
+          const Status set = setSettingFromText(field, scratch, text);
+          if (problem.empty() && (set || methodShortcut(field, text))) return std::string();
+          if (set) return problem;
+          const std::string& message = set.error().message;  // "depth: expected ..."
+          return message.substr(message.find(": ") + 2);
+        },
+        "");
+    entry.option = command.add_option(name, entry.text, help)
+                       ->default_str(entry.text)
+                       ->check(validator)
+                       ->type_name(checks.get_description());
+    if (field.kind == SettingKind::Bool && defaults.*field.boolMember)
+      entry.negation = command.add_flag("--no-" + std::string(field.name))
+                           ->description("Same as " + name + " off");
+  }
+}
+
+Status RenderSettingOptions::apply(RenderSettings& settings) const {
+  std::optional<CurvedMethod> shortcut;
+  for (const Entry& entry : entries) {
+    if (entry.negation != nullptr && entry.negation->count() > 0) {
+      if (entry.option->count() > 0)
+        return makeError(entry.negation->get_name() + " and " + entry.option->get_name() +
+                         " exclude each other");
+      settings.*entry.field->boolMember = false;
+    }
+    if (entry.option->count() == 0) continue;
+    if (const auto curved = methodShortcut(*entry.field, entry.text)) {
+      settings.method = ReflectionMethod::ReflectionTracing;
+      shortcut = curved;  // over --curved, whatever the order
+      continue;
+    }
+    if (Status set = setSettingFromText(*entry.field, settings, entry.text); !set)
+      return makeError("--" + set.error().message);
+  }
+  if (shortcut) settings.curved = *shortcut;
+  return Ok{};
+}
+
+CLI::Validator sizeValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto size = parseSize(text);
+        if (size) return "";
+        const std::string& message = size.error().message;  // "--size: expected ..."
+        return message.substr(message.find(": ") + 2);
+      },
+      "WxH in [1 - " + std::to_string(kMaxImageSize) + "]", "size");
 }
 
 }  // namespace specula::app

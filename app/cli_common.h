@@ -2,13 +2,21 @@
 // them into a loaded Scene and a View. Part of the app: may use CLI11, never GL directly.
 #pragma once
 
+#include <deque>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
 #include "core/base/result.h"
+#include "core/render/render_settings.h"
 #include "core/scene/scene.h"
+
+namespace specula {
+struct SettingField;
+}
 
 namespace specula::app {
 
@@ -51,5 +59,36 @@ Result<Scene> loadSceneFor(const ViewOptions& options);
 // The view the options ask for: --look-at, else --camera N, else the first glTF camera, else a
 // camera that frames the scene's bounds.
 Result<View> viewFor(const Scene& scene, const ViewOptions& options, const Size& size);
+
+// The render settings a sub-command takes on its command line, generated from the settings
+// table (core/render/settings_io.h), the one source of their names, ranges and spellings: per
+// field (width and height excepted: --size) an option `--NAME VALUE` with the table's help, the
+// default shown from the command's base settings, and a validator built from the table
+// (CLI::Range from min to max, CLI::IsMember of the enum's or boolean's words, an Int's special
+// name such as depth's `scene`): a bad value is a parse error naming the option (exit 2). A
+// boolean that is on by default also gets `--no-NAME` (= `--NAME off`); --method also takes
+// view-dependent and view-independent (reflection tracing with that curved method).
+struct RenderSettingOptions {
+  struct Entry {
+    const SettingField* field = nullptr;
+    std::string text;                 // bound to the option (the default text until parsed)
+    CLI::Option* option = nullptr;
+    CLI::Option* negation = nullptr;  // --no-NAME, booleans on by default
+  };
+  std::deque<Entry> entries;  // a deque: CLI11 keeps references to the texts
+
+  // After parsing: sets the fields whose options were given on the command line; the others
+  // keep the values `settings` has (the base, or a settings file's). Errors name the option.
+  Status apply(RenderSettings& settings) const;
+};
+
+// Adds the render-setting options to `command`, every field of the table or those named in
+// `only` ({"depth"}); `defaults` are the values shown as defaults (those the command starts from).
+void addRenderSettingOptions(CLI::App& command, RenderSettingOptions& options,
+                             const RenderSettings& defaults = {},
+                             std::initializer_list<std::string_view> only = {});
+
+// The validator of every --size: WxH with 1 <= W, H <= kMaxImageSize (parseSize's rule).
+CLI::Validator sizeValidator();
 
 }  // namespace specula::app

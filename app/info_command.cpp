@@ -16,11 +16,10 @@ struct InfoOptions {
   bool json = false;
   float time = 0.0f;
   std::string size = "512x512";
-  std::string method = "reflection-tracing";
-  std::string curved = "view-independent";
+  RenderSettingOptions settings;  // the settings table's options, as `specula render` takes them
 };
 
-// The render plan for `specula render`'s defaults (or the given size, method, curved method).
+// The render plan for `specula render`'s defaults (or the given size and render settings).
 nlohmann::json planJson(const RenderPlan& plan) {
   return {{"depth", plan.depth},
           {"reachableDepth", plan.reachableDepth},
@@ -185,20 +184,17 @@ int runInfo(const InfoOptions& options) {
   }
   nlohmann::json j = describe(*scene);
   const auto size = parseSize(options.size);
-  const auto method = parseReflectionMethod(options.method);
-  const auto curved = parseCurvedMethod(options.curved);
-  if (!size || !method || !curved) {
-    std::fprintf(stderr, "specula: %s\n",
-                 !size     ? size.error().message.c_str()
-                 : !method ? "--method: expected reflection-tracing, stencil or traditional"
-                           : "--curved: expected none, view-dependent or view-independent");
+  if (!size) {
+    std::fprintf(stderr, "specula: %s\n", size.error().message.c_str());
     return kExitBadInput;
   }
   RenderSettings settings;
   settings.width = size->width;
   settings.height = size->height;
-  settings.method = *method;
-  settings.curved = *curved;
+  if (Status set = options.settings.apply(settings); !set) {
+    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
+    return kExitBadInput;
+  }
   const RenderPlan plan = planRender(*scene, settings);
   j["plan"] = planJson(plan);
   if (options.json) {
@@ -219,11 +215,11 @@ Command addInfoCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene, "glTF scene (.gltf or .glb); default: the default scene");
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->add_option("--time", options->time, "Animation time in seconds (moves the planes)");
-  cmd->add_option("--size", options->size, "The render plan's output size")->default_str("512x512");
-  cmd->add_option("--method", options->method, "The render plan's method")
-      ->default_str("reflection-tracing");
-  cmd->add_option("--curved", options->curved, "The render plan's curved method")
-      ->default_str("view-independent");
+  cmd->add_option("--size", options->size, "The render plan's output size")
+      ->default_str("512x512")
+      ->check(sizeValidator());
+  // The render plan's settings: those of `specula render`.
+  addRenderSettingOptions(*cmd, options->settings);
   return [options] { return runInfo(*options); };
 }
 

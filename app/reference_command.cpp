@@ -15,7 +15,7 @@ struct ReferenceOptions {
   ViewOptions view;
   std::string out;
   std::string mask;
-  int depth = -1;
+  RenderSettingOptions settings;  // --depth: the settings table's (`scene` = the scene's, else 2)
   int spp = 1;
   int glossSamples = 16;
   bool force = false;
@@ -53,10 +53,14 @@ int runReference(const ReferenceOptions& options) {
     std::fprintf(stderr, "specula: %s\n", view.error().message.c_str());
     return kExitBadInput;
   }
-  const int depth = options.depth >= 0 ? options.depth
-                                       : (scene->defaultDepth >= 0 ? scene->defaultDepth : 2);
-  if (depth > 64) {
-    std::fprintf(stderr, "specula: --depth must be between 0 and 64\n");
+  RenderSettings depthSetting;
+  if (Status set = options.settings.apply(depthSetting); !set) {
+    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
+    return kExitBadInput;
+  }
+  const int depth = depthSetting.effectiveDepth(scene->defaultDepth);
+  if (depth > kMaxReflectionDepth) {
+    std::fprintf(stderr, "specula: the scene's depth %d is over %d\n", depth, kMaxReflectionDepth);
     return kExitBadInput;
   }
 
@@ -117,8 +121,7 @@ Command addReferenceCommand(CLI::App& app) {
       "reference", "Ray-trace the ground truth of a view with Embree (core/SHADING.md)");
   addViewOptions(*cmd, options->view);
   cmd->add_option("-o,--out", options->out, "Output image (.exr linear or .png sRGB)");
-  cmd->add_option("--depth", options->depth,
-                  "Reflection depth (0 = none); default: the scene's, else 2");
+  addRenderSettingOptions(*cmd, options->settings, {}, {"depth"});
   cmd->add_option("--spp", options->spp, "Samples per pixel (1 = pixel centres)")->default_str("1");
   cmd->add_option("--gloss-samples", options->glossSamples, "Lobe samples per glossy hit")
       ->default_str("16");

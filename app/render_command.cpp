@@ -4,11 +4,9 @@
 // benchmarks (--frames, the first frame and its shader compilation reported apart), which also
 // lets the curved reflectors' environment maps converge (--curved, --env, --env-size, ...).
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iterator>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -29,19 +27,13 @@ struct RenderOptions {
   ViewOptions view;
   std::string out;
   bool force = false;
-  std::string method = "reflection-tracing";
-  int depth = -1;
-  int mapSize = 0;
-  bool noCulling = false;
+  // Every render setting (--method, --depth, --curved, ...) from the settings table
+  // (app/cli_common.h, addRenderSettingOptions).
+  RenderSettingOptions settings;
   bool stats = false;
   std::string statsJson;
   std::string statsTiming = "auto";  // auto, fenced or gpu-timestamps (core/render/pass_timing.h)
   int frames = 0;
-  std::string curved = "view-independent";
-  int envSize = 256;
-  // Options named after their settings-table rows (core/render/settings_io.h), applied with
-  // setSettingFromText when given: "sphere-fov", "env", "distance-correction", ...
-  std::vector<std::pair<std::string, std::string>> tableOptions;
   std::string settingsPath;     // --settings: a settings file (a viewer screenshot's .json)
   CLI::App* command = nullptr;  // to tell options given on the command line from defaults
 };
@@ -74,9 +66,7 @@ int runRender(const RenderOptions& given) {
   std::optional<SettingsFile> file;
   const auto fromCli = [&](const char* option) { return !file || options.command->count(option) > 0; };
   if (!options.settingsPath.empty()) {
-    RenderSettings defaults;
-    defaults.curved = parseCurvedMethod(options.curved).value_or(CurvedMethod::ViewIndependent);
-    auto read = readSettingsFile(options.settingsPath, defaults);
+    auto read = readSettingsFile(options.settingsPath);
     if (!read) {
       std::fprintf(stderr, "specula: %s\n", read.error().message.c_str());
       return kExitBadInput;
@@ -92,38 +82,12 @@ int runRender(const RenderOptions& given) {
     std::fprintf(stderr, "specula: %s\n", size.error().message.c_str());
     return kExitBadInput;
   }
-  // --method also names the curved methods: view-dependent and view-independent mean
-  // reflection tracing with that curved method.
-  const CurvedMethod curvedByMethod = options.method == "view-dependent"     ? CurvedMethod::ViewDependent
-                                      : options.method == "view-independent" ? CurvedMethod::ViewIndependent
-                                                                             : CurvedMethod::None;
-  const auto method = curvedByMethod != CurvedMethod::None
-                          ? std::optional(ReflectionMethod::ReflectionTracing)
-                          : parseReflectionMethod(options.method);
-  if (!method) {
-    std::fprintf(stderr,
-                 "specula: --method: expected reflection-tracing, stencil, traditional, "
-                 "view-dependent or view-independent, got '%s'\n",
-                 options.method.c_str());
-    return kExitBadInput;
-  }
-  if (options.depth < -1 || options.depth > kMaxReflectionDepth) {
-    std::fprintf(stderr, "specula: --depth must be between 0 and %d\n", kMaxReflectionDepth);
-    return kExitBadInput;
-  }
-  if (options.mapSize < 0 || options.mapSize > 16384) {
-    std::fprintf(stderr, "specula: --map-size must be 0 (the screen's) or 1..16384 texels\n");
-    return kExitBadInput;
-  }
-  const auto curvedMethod = parseCurvedMethod(options.curved);
-  if (!curvedMethod) {
-    std::fprintf(stderr,
-                 "specula: --curved: expected none, view-dependent or view-independent, got '%s'\n",
-                 options.curved.c_str());
-    return kExitBadInput;
-  }
-  if (options.envSize < 1 || options.envSize > 16384) {
-    std::fprintf(stderr, "specula: --env-size must be 1..16384 texels\n");
+  // The settings file's render settings (or the defaults), then the options given here.
+  RenderSettings settings = file ? file->settings : RenderSettings{};
+  settings.width = size->width;
+  settings.height = size->height;
+  if (Status set = options.settings.apply(settings); !set) {
+    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
     return kExitBadInput;
   }
   const bool autoTiming = options.statsTiming == "auto";  // chosen once the context is known
@@ -188,23 +152,6 @@ int runRender(const RenderOptions& given) {
   if (autoTiming && wantStats && isSoftwareRenderer((*context)->renderer()))
     passTiming = PassTiming::Fenced;
   (*renderer)->setPassTiming(passTiming);
-  RenderSettings settings = file ? file->settings : RenderSettings{};
-  settings.width = size->width;
-  settings.height = size->height;
-  if (fromCli("--method")) settings.method = *method;
-  if (fromCli("--depth")) settings.maxDepth = options.depth;
-  if (fromCli("--map-size")) settings.mapSize = options.mapSize;
-  if (fromCli("--no-culling")) settings.culling = !options.noCulling;
-  if (fromCli("--curved")) settings.curved = *curvedMethod;
-  if (curvedByMethod != CurvedMethod::None) settings.curved = curvedByMethod;
-  if (fromCli("--env-size")) settings.envSize = options.envSize;
-  for (const auto& [name, text] : options.tableOptions) {
-    if (options.command->count("--" + name) == 0) continue;
-    if (auto set = setSettingFromText(*findSettingField(name), settings, text); !set) {
-      std::fprintf(stderr, "specula: --%s\n", set.error().message.c_str());
-      return kExitBadInput;
-    }
-  }
   const auto frameStart = std::chrono::steady_clock::now();
   auto image = (*renderer)->render(*scene, *view, settings);
   const auto frameEnd = std::chrono::steady_clock::now();
@@ -271,7 +218,7 @@ int runRender(const RenderOptions& given) {
               "total %.1f ms\n",
               size->width, size->height, ms(frameStart, frameEnd), frame0.programsCompiled,
               frame0.compileMs, ms(start, frameEnd));
-  std::printf("method      %s, depth %d, culling %s, maps %dx%d\n", toString(*method),
+  std::printf("method      %s, depth %d, culling %s, maps %dx%d\n", toString(settings.method),
               firstStats.maxDepth, settings.culling ? "on" : "off", firstStats.mapWidth,
               firstStats.mapHeight);
   std::printf("reflections %d rendered, %lld texels, %zu bytes of reflection textures\n",
@@ -323,19 +270,9 @@ Command addRenderCommand(CLI::App& app) {
                   "Output file (.png sRGB, .exr linear); default: SCENE.png, never overwriting");
   cmd->add_flag("--force", options->force,
                 "Overwrite the output (and --stats-json) file if it exists");
-  cmd->add_option("--method", options->method,
-                  "Planar reflections: reflection-tracing (one map per recursion level), stencil "
-                  "(nested stencil masks, no textures) or traditional (a texture per reflection); "
-                  "view-dependent or view-independent: reflection-tracing with that --curved")
-      ->default_str("reflection-tracing");
-  cmd->add_option("--depth", options->depth,
-                  "Reflection depth (0 = none, at most 64); default: the scene's, else 2");
-  cmd->add_option("--map-size", options->mapSize,
-                  "Reflection map size: larger dimension in texels; default 0 = the screen's")
-      ->default_str("0");
-  cmd->add_flag("--no-culling", options->noCulling,
-                "Trace every front-facing reflector with whole-screen maps and draw every object "
-                "(no frustum culling, no narrowing), for comparison");
+  // --method, --depth, --map-size, --culling (--no-culling), --curved, --env-size, ...: the
+  // settings table's, its help, checks and defaults.
+  addRenderSettingOptions(*cmd, options->settings);
   cmd->add_flag("--stats", options->stats,
                 "Print the reflection tree (nodes by level, culled ones with the reason), "
                 "reflections per level, texels, texture memory, the time of every pass (see "
@@ -353,27 +290,6 @@ Command addRenderCommand(CLI::App& app) {
                   "interreflections converge (the last frame is written; --stats: one line per "
                   "frame)")
       ->default_str("0");
-  cmd->add_option("--curved", options->curved,
-                  "Curved reflectors: view-independent (an environment map per reflector, see "
-                  "--env), view-dependent (a sphere map per view that sees it) or none (R = 0); "
-                  "not with stencil")
-      ->default_str("view-independent");
-  cmd->add_option("--env-size", options->envSize,
-                  "Environment map face (or paraboloid) size in texels")
-      ->default_str("256");
-  // The rest straight from the settings table: its help, its checks.
-  constexpr const char* kTableOptions[] = {"sphere-fov", "env",   "distance-correction",
-                                           "env-update", "env-slice", "gloss", "gloss-filter",
-                                           "cutoff", "area-scaling", "lod", "lod-pixels"};
-  options->tableOptions.reserve(std::size(kTableOptions));  // CLI11 keeps references to them
-  for (const char* name : kTableOptions) {
-    const SettingField* field = findSettingField(name);
-    options->tableOptions.emplace_back(name, settingText(*field, RenderSettings{}));
-    std::string help = field->help;
-    help[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(help[0])));
-    cmd->add_option(std::string("--") + name, options->tableOptions.back().second, help)
-        ->default_str(options->tableOptions.back().second);
-  }
   cmd->add_option("--settings", options->settingsPath,
                   "Settings file (a viewer screenshot's .json): scene, size, camera, time and "
                   "render settings; options given here win over it");

@@ -29,12 +29,17 @@ struct SoakCliOptions {
   int timeSamples = 0;
   int warmup = -1;
   std::string depths;  // "" = 0, 1 and the scene's depth
-  int mapSize = 0;
-  int envSize = 16;
-  int envSlice = 2;
+  RenderSettingOptions settings;  // --map-size, --env-size, --env-slice: the settings table's
   double rssToleranceMiB = 16.0;
   double heapToleranceMiB = 3.0;
 };
+
+// The settings every configuration starts from: the defaults with small environment maps.
+RenderSettings soakDefaults() {
+  RenderSettings settings;
+  settings.envSize = 16;
+  return settings;
+}
 
 // "0,1,3" -> {0, 1, 3}; each 0..kMaxReflectionDepth.
 Result<std::vector<int>> parseDepths(const std::string& text) {
@@ -80,16 +85,11 @@ int runSoakCommand(const SoakCliOptions& options) {
     std::fprintf(stderr, "specula: --time-samples must be 0 (automatic) or more\n");
     return kExitBadInput;
   }
-  if (options.mapSize < 0 || options.mapSize > 16384) {
-    std::fprintf(stderr, "specula: --map-size must be 0 (the screen's) or 1..16384 texels\n");
-    return kExitBadInput;
-  }
-  if (options.envSize < 1 || options.envSize > 16384) {
-    std::fprintf(stderr, "specula: --env-size must be 1..16384 texels\n");
-    return kExitBadInput;
-  }
-  if (options.envSlice < 1) {
-    std::fprintf(stderr, "specula: --env-slice must be at least 1\n");
+  RenderSettings base = soakDefaults();
+  base.width = size->width;
+  base.height = size->height;
+  if (Status set = options.settings.apply(base); !set) {
+    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
     return kExitBadInput;
   }
   if (!(options.rssToleranceMiB >= 0.0)) {
@@ -124,12 +124,6 @@ int runSoakCommand(const SoakCliOptions& options) {
     depths = std::move(parsed).value();
   }
 
-  RenderSettings base;
-  base.width = size->width;
-  base.height = size->height;
-  base.mapSize = options.mapSize;
-  base.envSize = options.envSize;
-  base.envSlice = options.envSlice;
   const std::vector<SoakConfiguration> configurations = soakConfigurations(base, depths);
   SoakOptions soak;
   soak.frames = options.frames;
@@ -188,7 +182,7 @@ int runSoakCommand(const SoakCliOptions& options) {
   }
   std::printf("scene       %s\n", scene->sourcePath.c_str());
   std::printf("image       %dx%d, map size %d, env size %d, read back every %d frames\n",
-              size->width, size->height, options.mapSize, options.envSize, options.every);
+              size->width, size->height, base.mapSize, base.envSize, options.every);
   std::printf("gl          %s\n\n", (*context)->renderer().c_str());
   std::printf("%s", formatSoakReport(*report).c_str());
   return report->passed() ? kExitOk : kExitFailure;
@@ -205,7 +199,9 @@ Command addSoakCommand(CLI::App& app) {
       "kind, update mode and depth; fail on NaN, GL errors or growth of GL objects or memory");
   cmd->add_option("scene", options->view.scene,
                   "glTF scene (.gltf or .glb); default: assets/scenes/default.gltf");
-  cmd->add_option("--size", options->view.size, "Frame size WxH in pixels")->default_str("64x48");
+  cmd->add_option("--size", options->view.size, "Frame size WxH in pixels")
+      ->default_str("64x48")
+      ->check(sizeValidator());
   cmd->add_option("--camera", options->view.camera, "Use glTF camera N (0-based)");
   cmd->add_option("--frames", options->frames,
                   "Frames to draw; at least the warm-up plus two schedule periods (2790 for the "
@@ -225,15 +221,8 @@ Command addSoakCommand(CLI::App& app) {
       ->default_str("0");
   cmd->add_option("--warmup", options->warmup,
                   "Frames before the growth checks; default and minimum: one schedule period");
-  cmd->add_option("--map-size", options->mapSize,
-                  "Reflection map size: larger dimension in texels; 0 = the screen's")
-      ->default_str("0");
-  cmd->add_option("--env-size", options->envSize,
-                  "Environment map face (or paraboloid) size in texels")
-      ->default_str("16");
-  cmd->add_option("--env-slice", options->envSlice,
-                  "Faces (or paraboloid halves) per frame of the time-sliced update")
-      ->default_str("2");
+  addRenderSettingOptions(*cmd, options->settings, soakDefaults(),
+                          {"map-size", "env-size", "env-slice"});
   cmd->add_option("--rss-tolerance", options->rssToleranceMiB,
                   "Allowed growth of the resident memory's floor (lowest RSS of a period) from "
                   "the period after the warm-up to the last, MiB")

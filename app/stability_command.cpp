@@ -36,13 +36,20 @@ struct StabilityOptions {
   std::string size = "128x96";
   int frames = 5;
   int warmup = -1;
-  int envSize = 64;
+  RenderSettingOptions settings;  // --env-size: the settings table's
   int glossSamples = 16;
   double psnrFloor = 30.0;
   std::string cache = "stability-cache";
   std::string csv, json, markdown;
   bool force = false;
 };
+
+// What every row starts from: the defaults with 64-texel environment maps.
+RenderSettings stabilityDefaults() {
+  RenderSettings settings;
+  settings.envSize = 64;
+  return settings;
+}
 
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "specula: %s\n", message.c_str());
@@ -126,8 +133,9 @@ int runStability(const StabilityOptions& options) {
     return fail(kExitBadInput, "--frames must be between 1 and 10000");
   if (options.warmup < -1 || options.warmup > 1000)
     return fail(kExitBadInput, "--warmup must be between 0 and 1000 (or -1: automatic)");
-  if (options.envSize < 1 || options.envSize > 4096)
-    return fail(kExitBadInput, "--env-size must be between 1 and 4096");
+  RenderSettings base = stabilityDefaults();
+  if (Status set = options.settings.apply(base); !set)
+    return fail(kExitBadInput, set.error().message);
   if (options.glossSamples < 1 || options.glossSamples > 4096)
     return fail(kExitBadInput, "--gloss-samples must be between 1 and 4096");
   if (!std::isfinite(options.psnrFloor))
@@ -166,7 +174,7 @@ int runStability(const StabilityOptions& options) {
       " timed frames after " +
       (options.warmup >= 0 ? std::to_string(options.warmup) + " warm-up frames"
                            : std::string("1 warm-up frame (view-independent: depth)")) +
-      ", env maps " + std::to_string(options.envSize) + ", GL " + glRenderer +
+      ", env maps " + std::to_string(base.envSize) + ", GL " + glRenderer +
       ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
       "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
       "ray tracer at the same depth (a 'p' suffix: methods that leave curved reflectors without "
@@ -226,13 +234,12 @@ int runStability(const StabilityOptions& options) {
       }
 
       for (const StabilityMethod& method : *methods) {
-        RenderSettings settings;
+        RenderSettings settings = base;
         settings.width = size->first;
         settings.height = size->second;
         settings.method = method.method;
         settings.curved = method.curved;
         settings.envMap = method.envMap;
-        settings.envSize = options.envSize;
         settings.maxDepth = depth;
 
         StabilityRow row;
@@ -320,11 +327,13 @@ Command addStabilityCommand(CLI::App& app) {
                   "tracing with that curved method), traditional-view-dependent, "
                   "traditional-view-independent-cube, traditional-view-independent-paraboloid; "
                   "default: all");
-  cmd->add_option("--size", options->size, "Image size WxH")->default_str("128x96");
+  cmd->add_option("--size", options->size, "Image size WxH")
+      ->default_str("128x96")
+      ->check(sizeValidator());
   cmd->add_option("--frames", options->frames, "Timed frames per row")->default_str("5");
   cmd->add_option("--warmup", options->warmup,
                   "Untimed frames before them; default: 1, view-independent: the depth (maps settle)");
-  cmd->add_option("--env-size", options->envSize, "Environment map face size")->default_str("64");
+  addRenderSettingOptions(*cmd, options->settings, stabilityDefaults(), {"env-size"});
   cmd->add_option("--gloss-samples", options->glossSamples, "Reference lobe samples per glossy hit")
       ->default_str("16");
   cmd->add_option("--psnr-floor", options->psnrFloor,

@@ -17,7 +17,9 @@ Command addViewCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene,
                   "glTF scene (.gltf or .glb); default: the --settings file's, else "
                   "assets/scenes/default.gltf");
-  cmd->add_option("--size", options->size, "Window size WxH; default: the --settings file's, else 1280x720");
+  cmd->add_option("--size", options->size,
+                  "Window size WxH; default: the --settings file's, else 1280x720")
+      ->check(sizeValidator());
   cmd->add_option("--settings", options->settingsPath,
                   "Start from a settings file (a screenshot's .json): settings, camera, scene, time");
   cmd->add_option("--script", options->scriptPath,
@@ -25,6 +27,8 @@ Command addViewCommand(CLI::App& app) {
   cmd->add_option("--out-dir", options->outDir, "Folder for screenshots; default: the current folder");
   cmd->add_option("--camera", options->camera, "Start at glTF camera N (0-based)");
   cmd->add_option("--time", options->time, "Animation time in seconds at the start");
+  // The render settings to start with (over the --settings file's): the settings table's.
+  addRenderSettingOptions(*cmd, options->settings);
   return [options, cmd] {
     ViewerOptions o = *options;
     o.timeGiven = cmd->count("--time") > 0;

@@ -104,11 +104,25 @@ void Viewer::settingsPanel() {
     mUi->separator();
     // Every render setting from the one table, so a new RenderSettings field shows up here.
     for (const SettingField& field : settingFields()) {
-      if (field.intMember == &RenderSettings::width || field.intMember == &RenderSettings::height) continue;
+      if (isSizeField(field)) continue;
       switch (field.kind) {
         case SettingKind::Int: {
+          int& value = mSettings.*field.intMember;
+          int lo = static_cast<int>(field.min);
           const int hi = static_cast<int>(std::min(field.max, 4096.0));
-          mUi->sliderInt(field.label, &(mSettings.*field.intMember), static_cast<int>(field.min), hi);
+          // A value with a name (depth's "scene") sits at the slider's end, shown by its name:
+          // "scene (2)" with the depth it stands for.
+          std::string named;
+          if (field.specialName != nullptr) {
+            lo = std::min(lo, field.specialValue);
+            if (value == field.specialValue) {
+              named = field.specialName;
+              if (field.intMember == &RenderSettings::maxDepth)
+                named +=
+                    " (" + std::to_string(mSettings.effectiveDepth(mScene->defaultDepth)) + ")";
+            }
+          }
+          mUi->sliderInt(field.label, &value, lo, hi, named);
           break;
         }
         case SettingKind::Float:

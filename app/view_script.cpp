@@ -62,7 +62,7 @@ std::string check(const ScriptCommand& c) {
     const std::string& name = c.args[0];
     const std::string& value = c.args[1];
     if (const SettingField* field = findSettingField(name)) {
-      if (field->intMember == &RenderSettings::width || field->intMember == &RenderSettings::height)
+      if (isSizeField(*field))
         return name + ": the viewer renders at its window's size; use --size WxH";
       RenderSettings scratch;
       Status status = setSettingFromText(*field, scratch, value);

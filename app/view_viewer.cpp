@@ -109,17 +109,17 @@ void Viewer::printFrameSummary() const {
 }
 
 Status Viewer::loadInitial(const ViewerOptions& options, glm::ivec2& windowSize) {
-  // The defaults of `specula render`, so that the viewer and the CLI start from the same image.
-  RenderSettings defaults;
-  defaults.curved = CurvedMethod::ViewIndependent;
-  mSettings = defaults;
+  // The defaults of `specula render` (RenderSettings{}), so that the viewer and the CLI start
+  // from the same image; then the settings file's, then the options given on the command line.
+  mSettings = RenderSettings{};
   std::optional<SettingsFile> file;
   if (!options.settingsPath.empty()) {
-    auto read = readSettingsFile(options.settingsPath, defaults);
+    auto read = readSettingsFile(options.settingsPath);
     if (!read) return read.error();
     file = std::move(read).value();
     mSettings = file->settings;
   }
+  if (Status set = options.settings.apply(mSettings); !set) return set;
   std::string path = options.scene;
   if (path.empty() && file && file->scene) path = *file->scene;
   if (path.empty()) path = defaultScenePath();

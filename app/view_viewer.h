@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_common.h"
 #include "app/view_bench.h"
 #include "app/view_camera.h"
 #include "app/view_gl.h"
@@ -42,6 +43,7 @@ struct ViewerOptions {
   int camera = -1;           // --camera N
   float time = 0.0f;         // --time
   bool timeGiven = false;
+  RenderSettingOptions settings;  // --depth, --curved, ...: over the settings file's
 };
 
 // Runs the viewer; returns the process exit code (0, 1 = no display or a failure, 2 = bad input).

@@ -32,3 +32,7 @@ foreach(kind unit gl)
     PROPERTIES LABELS ${kind}
     DISCOVERY_TIMEOUT 60)
 endforeach()
+# The render-setting options (app/cli_common.cpp, generated from the settings table) are
+# checked in-process by the unit tests, every field and value, beside the executable's runs.
+target_sources(specula_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/cli_common.cpp)
+target_link_libraries(specula_unit_tests PRIVATE CLI11::CLI11)

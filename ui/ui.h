@@ -119,8 +119,10 @@ class Ui {
   // Drag or click to set, clamped to [min, max]. Clicking focuses it for the keyboard: Tab and
   // shift+Tab cycle the focus between sliders, arrows step, typing digits enters a value
   // (Backspace deletes, Enter commits, Escape cancels); Enter or Escape leave the slider.
-  // True when *value changed this frame.
-  bool sliderInt(std::string_view label, int* value, int min, int max);
+  // True when *value changed this frame. `valueText`, when not empty, is shown instead of the
+  // number (a value with a name: "scene (2)").
+  bool sliderInt(std::string_view label, int* value, int min, int max,
+                 std::string_view valueText = {});
   bool sliderFloat(std::string_view label, float* value, float min, float max,
                    const char* format = "%.3f");
   // A box showing items[*current]; a click opens a list drawn over everything, a click on an
@@ -178,7 +180,7 @@ class Ui {
   };
   ButtonState buttonBehavior(Id id, const Rect& rect);
   bool sliderScalar(std::string_view label, double* value, double min, double max, bool integer,
-                    const char* format);
+                    const char* format, std::string_view valueText = {});
   bool comboImpl(std::string_view label, int* current, int count,
                  std::string_view (*itemAt)(const void*, int), const void* items);
   void drawTooltip(std::string_view text);

@@ -127,10 +127,11 @@ bool Ui::checkbox(std::string_view label, bool* value) {
 
 // ---- Sliders -------------------------------------------------------------------------------
 
-bool Ui::sliderInt(std::string_view label, int* value, int min, int max) {
+bool Ui::sliderInt(std::string_view label, int* value, int min, int max,
+                   std::string_view valueText) {
   SPECULA_CHECK(value != nullptr && min <= max);
   double v = *value;
-  const bool changed = sliderScalar(label, &v, min, max, true, "%d");
+  const bool changed = sliderScalar(label, &v, min, max, true, "%d", valueText);
   if (changed) *value = static_cast<int>(v);
   return changed;
 }
@@ -145,7 +146,7 @@ bool Ui::sliderFloat(std::string_view label, float* value, float min, float max,
 }
 
 bool Ui::sliderScalar(std::string_view label, double* value, double min, double max, bool integer,
-                      const char* format) {
+                      const char* format, std::string_view valueText) {
   Panel& p = current();
   if (p.collapsed) return false;
   const Id id = makeId(label);
@@ -229,8 +230,10 @@ bool Ui::sliderScalar(std::string_view label, double* value, double min, double 
   const float grabX = frame.min.x + static_cast<float>(t) * (frame.width() - grab);
   p.draw.addRectFilled(Rect{{grabX, frame.min.y + 2.0f}, {grabX + grab, frame.max.y - 2.0f}},
                        mActiveId == id ? mStyle.sliderGrabActive : mStyle.sliderGrab);
-  const std::string shownValue =
-      focused && mEditing ? mEditText + "_" : formatValue(format, *value, integer);
+  const std::string shownValue = focused && mEditing ? mEditText + "_"
+                                 : !valueText.empty() && !changed
+                                     ? std::string(valueText)
+                                     : formatValue(format, *value, integer);
   const glm::vec2 valueSize = mFont->measure(shownValue);
   p.draw.addText(snap(frame.center() - valueSize * 0.5f), mStyle.text, shownValue);
   if (focused) p.draw.addRect(frame, mStyle.focusBorder, 1.0f);

@@ -21,15 +21,7 @@ std::vector<std::string> splitCommas(std::string_view text) {
   return items;
 }
 
-std::string acceptedKeys() {
-  std::string keys = "size, savings";
-  for (const SettingField& field : settingFields()) {
-    if (std::string_view(field.name) == "width" || std::string_view(field.name) == "height") continue;
-    keys += ", ";
-    keys += field.name;
-  }
-  return keys;
-}
+std::string acceptedKeys() { return "size, savings, " + sweepSettingKeys(); }
 
 // Applies one key=value; errors carry the table's text.
 Status applyOne(const std::string& key, const std::string& value, RenderSettings& settings) {
@@ -53,6 +45,16 @@ Status applyOne(const std::string& key, const std::string& value, RenderSettings
 
 }  // namespace
 
+std::string sweepSettingKeys() {
+  std::string keys;
+  for (const SettingField& field : settingFields()) {
+    if (isSizeField(field)) continue;
+    if (!keys.empty()) keys += ", ";
+    keys += field.name;
+  }
+  return keys;
+}
+
 void applySavings(bool on, RenderSettings& settings) {
   settings.culling = on;
   settings.areaScaling = on;
@@ -62,7 +64,8 @@ void applySavings(bool on, RenderSettings& settings) {
 
 Result<std::pair<int, int>> parseSizeText(std::string_view text) {
   const auto fail = [&] {
-    return makeError("size: expected WxH with 1 <= W, H <= 16384, got '" + std::string(text) + "'");
+    return makeError("size: expected WxH with 1 <= W, H <= " + std::to_string(kMaxImageSize) +
+                     ", got '" + std::string(text) + "'");
   };
   const std::size_t x = text.find_first_of("xX");
   if (x == std::string_view::npos) return fail();
@@ -73,7 +76,7 @@ Result<std::pair<int, int>> parseSizeText(std::string_view text) {
   if (ws.empty() || hs.empty() || a.ec != std::errc() || a.ptr != ws.data() + ws.size() ||
       b.ec != std::errc() || b.ptr != hs.data() + hs.size())
     return fail();
-  if (w < 1 || h < 1 || w > 16384 || h > 16384) return fail();
+  if (w < 1 || h < 1 || w > kMaxImageSize || h > kMaxImageSize) return fail();
   return std::pair{w, h};
 }
 
@@ -86,7 +89,7 @@ Result<SweepAxis> parseSweep(std::string_view text) {
   const SettingField* field = findSettingField(axis.key);
   // Keys are the short names (the CLI's); "width"/"height" are covered by "size".
   if (axis.key != "size" && axis.key != "savings" &&
-      (!field || field->name != axis.key || axis.key == "width" || axis.key == "height"))
+      (!field || field->name != axis.key || isSizeField(*field)))
     return makeError("--sweep: unknown key '" + axis.key + "' (expected one of " + acceptedKeys() + ")");
   for (std::string& value : splitCommas(text.substr(eq + 1))) {
     if (value.empty()) return makeError("--sweep " + axis.key + ": empty value in '" + std::string(text) + "'");

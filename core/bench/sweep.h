@@ -23,8 +23,11 @@ using Combination = std::vector<std::pair<std::string, std::string>>;
 
 // Parses "KEY=V1,V2,...". Errors (one line, prefixed "--sweep"): no '=', an unknown key (the
 // message lists the accepted ones), an empty value, a value the table rejects (its own text,
-// e.g. "--sweep depth: expected an integer from -1 to 64, got '99'"), a repeated value.
+// e.g. "--sweep depth: expected scene or an integer from 0 to 64, got '99'"), a repeated value.
 Result<SweepAxis> parseSweep(std::string_view text);
+
+// The settings-table names a sweep takes besides size and savings: "method, depth, ...".
+std::string sweepSettingKeys();
 
 // Parses every sweep; a key given twice is an error.
 Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts);
@@ -38,7 +41,7 @@ std::vector<Combination> expandSweeps(const std::vector<SweepAxis>& axes);
 inline constexpr float kSavingsCutoff = 1.0f;
 void applySavings(bool on, RenderSettings& settings);
 
-// "WxH" with 1 <= W, H <= 16384.
+// "WxH" with 1 <= W, H <= kMaxImageSize.
 Result<std::pair<int, int>> parseSizeText(std::string_view text);
 
 // Applies a combination to `settings` (size sets width and height). Errors as parseSweep's.

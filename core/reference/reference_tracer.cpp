@@ -17,6 +17,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/base/check.h"
+#include "core/render/render_settings.h"
 
 namespace specula {
 
@@ -452,11 +453,13 @@ void primaryRay(const View& view, int width, int height, float px, float py, glm
 
 Result<ReferenceResult> ReferenceTracer::render(const View& view,
                                                 const ReferenceSettings& settings) const {
-  if (settings.width < 1 || settings.height < 1 || settings.width > 16384 ||
-      settings.height > 16384)
-    return makeError("reference: image size must be between 1x1 and 16384x16384");
-  if (settings.depth < 0 || settings.depth > 64)
-    return makeError("reference: depth must be between 0 and 64");
+  if (settings.width < 1 || settings.height < 1 || settings.width > kMaxImageSize ||
+      settings.height > kMaxImageSize)
+    return makeError("reference: image size must be between 1x1 and " +
+                     std::to_string(kMaxImageSize) + "x" + std::to_string(kMaxImageSize));
+  if (settings.depth < 0 || settings.depth > kMaxReflectionDepth)
+    return makeError("reference: depth must be between 0 and " +
+                     std::to_string(kMaxReflectionDepth));
   if (settings.samplesPerPixel < 1 || settings.samplesPerPixel > 4096)
     return makeError("reference: samples per pixel must be between 1 and 4096");
 

@@ -88,15 +88,22 @@ std::optional<GlossFilter> parseGlossFilter(std::string_view text);
 // Upper bound of maxDepth (the stencil method keeps recursion levels in 8 stencil bits).
 inline constexpr int kMaxReflectionDepth = 64;
 
+// The largest image, reflection map and environment map dimension in pixels (the GL texture
+// limit assumed here): --size's maximum, the settings table's and the settings files' limit.
+inline constexpr int kMaxImageSize = 16384;
+
 struct RenderSettings {
-  int width = 512;  // output pixels, 1..GL_MAX_TEXTURE_SIZE
+  // maxDepth's "the scene's depth" (spelled `scene` wherever a user sees it; never -1).
+  static constexpr int kSceneDepth = -1;
+
+  int width = 512;  // output pixels, 1..kMaxImageSize
   int height = 512;
 
   ReflectionMethod method = ReflectionMethod::ReflectionTracing;
   // Recursion depth: 0 = no reflections, 1 = reflections with R = 0 inside them, ...
-  // -1 = the scene's default (Scene::defaultDepth), else kDefaultDepth. At most
+  // kSceneDepth = the scene's default (Scene::defaultDepth), else kDefaultDepth. At most
   // kMaxReflectionDepth.
-  int maxDepth = -1;
+  int maxDepth = kSceneDepth;
   // Reflection map resolution: 0 = the screen's; else the larger map dimension in texels (the
   // map keeps the screen's aspect). Maps never exceed the screen: a larger value is clamped.
   int mapSize = 0;
@@ -107,8 +114,10 @@ struct RenderSettings {
   // Safety net against exponential trees (many reflectors, deep recursion, culling off): at most
   // this many reflections per frame, breadth first; the rest are culled as "budget".
   int maxReflections = 4096;
-  // Curved reflectors (applied with ReflectionTracing only; the baselines keep R = 0 there).
-  CurvedMethod curved = CurvedMethod::None;
+  // Curved reflectors (reflection tracing and traditional; the stencil method has no maps, its
+  // curved reflectors keep R = 0 whatever this says). The default of every command and the
+  // viewer.
+  CurvedMethod curved = CurvedMethod::ViewIndependent;
   // View-dependent: the field of view of each approximate sphere map, degrees (1..170).
   float sphereFov = 150.0f;
   // View-independent: parameterization, face (or paraboloid) size in texels

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <iterator>
 #include <sstream>
 #include <system_error>
 
@@ -49,9 +50,11 @@ std::vector<std::string_view> choicesOf(std::initializer_list<E> values) {
 const std::vector<SettingField>& fieldTable() {
   static const std::vector<SettingField> kFields = {
       {.key = "width", .name = "width", .label = "Width", .help = "output width in pixels",
-       .kind = SettingKind::Int, .min = 1, .max = 16384, .intMember = &RenderSettings::width},
+       .kind = SettingKind::Int, .min = 1, .max = kMaxImageSize,
+       .intMember = &RenderSettings::width},
       {.key = "height", .name = "height", .label = "Height", .help = "output height in pixels",
-       .kind = SettingKind::Int, .min = 1, .max = 16384, .intMember = &RenderSettings::height},
+       .kind = SettingKind::Int, .min = 1, .max = kMaxImageSize,
+       .intMember = &RenderSettings::height},
       {.key = "method", .name = "method", .label = "Method",
        .help = "planar reflections: reflection-tracing (one map per level), stencil, traditional",
        .kind = SettingKind::Enum, .choices = choicesOf({ReflectionMethod::ReflectionTracing, ReflectionMethod::Stencil,
@@ -59,12 +62,13 @@ const std::vector<SettingField>& fieldTable() {
        .getIndex = &enumIndex<ReflectionMethod, &RenderSettings::method>,
        .setIndex = &setEnumIndex<ReflectionMethod, &RenderSettings::method>},
       {.key = "maxDepth", .name = "depth", .label = "Max depth",
-       .help = "recursion depth: 0 = no reflections; -1 = the scene's default",
-       .kind = SettingKind::Int, .min = -1, .max = kMaxReflectionDepth,
-       .intMember = &RenderSettings::maxDepth},
+       .help = "recursion depth: 0 = no reflections; scene = the scene's default, else 2",
+       .kind = SettingKind::Int, .min = 0, .max = kMaxReflectionDepth, .specialName = "scene",
+       .specialValue = RenderSettings::kSceneDepth, .intMember = &RenderSettings::maxDepth},
       {.key = "mapSize", .name = "map-size", .label = "Map size",
        .help = "reflection map size (larger dimension, texels); 0 = the screen's",
-       .kind = SettingKind::Int, .min = 0, .max = 16384, .intMember = &RenderSettings::mapSize},
+       .kind = SettingKind::Int, .min = 0, .max = kMaxImageSize,
+       .intMember = &RenderSettings::mapSize},
       {.key = "culling", .name = "culling", .label = "Culling",
        .help = "frustum culling and narrowing of every reflection view", .kind = SettingKind::Bool,
        .boolMember = &RenderSettings::culling},
@@ -92,7 +96,7 @@ const std::vector<SettingField>& fieldTable() {
        .setIndex = &setEnumIndex<EnvMap, &RenderSettings::envMap>},
       {.key = "envSize", .name = "env-size", .label = "Env map size",
        .help = "environment map face (or paraboloid) size in texels", .kind = SettingKind::Int,
-       .min = 1, .max = 16384, .intMember = &RenderSettings::envSize},
+       .min = 1, .max = kMaxImageSize, .intMember = &RenderSettings::envSize},
       {.key = "envCorrection", .name = "distance-correction", .label = "Env correction",
        .help = "environment lookups: off (direction only), distance (distance impostors) or box "
                "(the reflector's proxy box)",
@@ -150,6 +154,17 @@ std::string formatNumber(double value) {
 std::string rangeText(const SettingField& field) {
   return formatNumber(field.min) + " to " + formatNumber(field.max);
 }
+
+// "an integer from 0 to 64", "scene or an integer from 0 to 64" (`quote`: "\"scene\" or ...").
+std::string integerText(const SettingField& field, bool quote) {
+  std::string text = "an integer from " + rangeText(field);
+  if (field.specialName == nullptr) return text;
+  const std::string name = field.specialName;
+  return (quote ? "\"" + name + "\"" : name) + " or " + text;
+}
+
+constexpr std::string_view kTrueWords[] = {"true", "on", "1"};
+constexpr std::string_view kFalseWords[] = {"false", "off", "0"};
 
 std::string choicesText(const SettingField& field) {
   std::string text;
@@ -212,6 +227,9 @@ json settingsJson(const RenderSettings& settings) {
         out[field.key] = std::string(field.choices[static_cast<std::size_t>(field.getIndex(settings))]);
         break;
     }
+    if (field.kind == SettingKind::Int && field.specialName != nullptr &&
+        settings.*field.intMember == field.specialValue)
+      out[field.key] = field.specialName;  // never the number
   }
   return out;
 }
@@ -307,11 +325,18 @@ class Reader {
     const std::string where = std::string("settings.") + field.key;
     switch (field.kind) {
       case SettingKind::Int: {
+        if (field.specialName != nullptr && value.is_string() &&
+            value.get<std::string>() == field.specialName) {
+          out.*field.intMember = field.specialValue;
+          return Ok{};
+        }
         const bool integral = value.is_number_integer() ||
                               (value.is_number_float() && std::trunc(value.get<double>()) == value.get<double>());
         const double v = value.is_number() ? value.get<double>() : 0.0;
-        if (!integral || v < field.min || v > field.max)
-          return fail(where, "expected an integer from " + rangeText(field) + ", got " + value.dump());
+        // The special value as a number: what earlier versions wrote (maxDepth -1), still read.
+        const bool special = field.specialName != nullptr && integral && v == field.specialValue;
+        if (!special && (!integral || v < field.min || v > field.max))
+          return fail(where, "expected " + integerText(field, true) + ", got " + value.dump());
         out.*field.intMember = static_cast<int>(v);
         return Ok{};
       }
@@ -433,9 +458,37 @@ const SettingField* findSettingField(std::string_view keyOrName) {
   return nullptr;
 }
 
+bool isSizeField(const SettingField& field) {
+  return field.intMember == &RenderSettings::width || field.intMember == &RenderSettings::height;
+}
+
+std::vector<std::string_view> settingWords(const SettingField& field) {
+  std::vector<std::string_view> words;
+  switch (field.kind) {
+    case SettingKind::Int:
+      if (field.specialName != nullptr) words.emplace_back(field.specialName);
+      break;
+    case SettingKind::Float: break;
+    case SettingKind::Bool:
+      for (std::size_t i = 0; i < std::size(kTrueWords); ++i) {
+        words.push_back(kTrueWords[i]);
+        words.push_back(kFalseWords[i]);
+      }
+      break;
+    case SettingKind::Enum:
+      words = field.choices;
+      for (const auto& [alias, index] : field.aliases) words.push_back(alias);
+      break;
+  }
+  return words;
+}
+
 std::string settingText(const SettingField& field, const RenderSettings& settings) {
   switch (field.kind) {
-    case SettingKind::Int: return std::to_string(settings.*field.intMember);
+    case SettingKind::Int:
+      if (field.specialName != nullptr && settings.*field.intMember == field.specialValue)
+        return field.specialName;
+      return std::to_string(settings.*field.intMember);
     case SettingKind::Float: return formatNumber(settings.*field.floatMember);
     case SettingKind::Bool: return settings.*field.boolMember ? "true" : "false";
     case SettingKind::Enum:
@@ -448,9 +501,13 @@ Status setSettingFromText(const SettingField& field, RenderSettings& settings, s
   const std::string got = ", got '" + std::string(text) + "'";
   switch (field.kind) {
     case SettingKind::Int: {
+      if (field.specialName != nullptr && text == field.specialName) {
+        settings.*field.intMember = field.specialValue;
+        return Ok{};
+      }
       const auto v = parseInteger(text);
       if (!v || static_cast<double>(*v) < field.min || static_cast<double>(*v) > field.max)
-        return makeError(std::string(field.name) + ": expected an integer from " + rangeText(field) + got);
+        return makeError(std::string(field.name) + ": expected " + integerText(field, false) + got);
       settings.*field.intMember = static_cast<int>(*v);
       return Ok{};
     }
@@ -462,13 +519,11 @@ Status setSettingFromText(const SettingField& field, RenderSettings& settings, s
       return Ok{};
     }
     case SettingKind::Bool:
-      if (text == "true" || text == "on" || text == "1") {
-        settings.*field.boolMember = true;
-        return Ok{};
-      }
-      if (text == "false" || text == "off" || text == "0") {
-        settings.*field.boolMember = false;
-        return Ok{};
+      for (std::size_t i = 0; i < std::size(kTrueWords); ++i) {
+        if (text == kTrueWords[i] || text == kFalseWords[i]) {
+          settings.*field.boolMember = text == kTrueWords[i];
+          return Ok{};
+        }
       }
       return makeError(std::string(field.name) + ": expected on or off" + got);
     case SettingKind::Enum:

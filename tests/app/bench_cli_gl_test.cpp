@@ -154,7 +154,9 @@ TEST(CliBench, BadSweepExitsTwoWithOneLine) {
   EXPECT_EQ(std::count(unknown.err.begin(), unknown.err.end(), '\n'), 1) << unknown.err;
   const auto value = runSpecula({"bench", kScene, "--sweep", "depth=2,99", "--out-dir", out});
   EXPECT_EQ(value.exitCode, 2);
-  EXPECT_NE(value.err.find("--sweep depth: expected an integer"), std::string::npos) << value.err;
+  EXPECT_NE(value.err.find("--sweep depth: expected scene or an integer from 0 to 64, got '99'"),
+            std::string::npos)
+      << value.err;
   const auto scene = runSpecula({"bench", "/nonexistent/scene.gltf", "--out-dir", out});
   EXPECT_EQ(scene.exitCode, 2);
   EXPECT_NE(scene.err.find("/nonexistent/scene.gltf"), std::string::npos) << scene.err;

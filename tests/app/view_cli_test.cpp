@@ -39,7 +39,8 @@ TEST(ViewCli, ScriptMistakesAreRefusedWithTheirLineBeforeAnyWindow) {
   };
   const Case cases[] = {
       {"# a comment\nset depth 1\n\njump 3\n", "bad.txt:4: unknown command 'jump'"},
-      {"set depth 99\n", "bad.txt:1: depth: expected an integer from -1 to 64, got '99'"},
+      {"set depth 99\n", "bad.txt:1: depth: expected scene or an integer from 0 to 64, got '99'"},
+      {"set depth -1\n", "bad.txt:1: depth: expected scene or an integer from 0 to 64, got '-1'"},
       {"set method mirrors\n", "bad.txt:1: method: expected reflection-tracing, stencil or traditional"},
       {"set colour red\n", "bad.txt:1: unknown setting 'colour'"},
       {"set width 100\n", "bad.txt:1: width: the viewer renders at its window's size"},

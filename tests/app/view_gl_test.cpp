@@ -131,6 +131,36 @@ TEST_F(ViewGl, ScriptedScreenshotsShowTheDepthChangeAndTheirJsonReproducesThem) 
   EXPECT_EQ(zero->all.max, 0.0) << "PSNR " << zero->all.psnr;
 }
 
+TEST_F(ViewGl, RenderOptionsStartTheViewerAndTheScenesDepthIsScene) {
+  // The settings table's options on `view`, then `set depth scene`: the scene's depth (2 here,
+  // the red wall in the mirror), written to the screenshot's JSON as "scene", never -1.
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "screenshot given.png\n"
+                                       "set depth scene\n"
+                                       "wait 1\n"
+                                       "screenshot scene.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "160x120", "--depth", "0", "--curved", "none",
+                                "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto given = readSettingsFile(dir + "/given.json");
+  ASSERT_TRUE(given) << given.error().message;
+  EXPECT_EQ(given->settings.maxDepth, 0);
+  EXPECT_EQ(given->settings.curved, CurvedMethod::None);
+  EXPECT_LT(read(dir + "/given.png").at(80, 60).r, 0.1f);
+  auto sceneDepth = readSettingsFile(dir + "/scene.json");
+  ASSERT_TRUE(sceneDepth) << sceneDepth.error().message;
+  EXPECT_EQ(sceneDepth->settings.maxDepth, RenderSettings::kSceneDepth);
+  std::ifstream json(dir + "/scene.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"maxDepth\": \"scene\""), std::string::npos) << text;
+  EXPECT_GT(read(dir + "/scene.png").at(80, 60).r, 0.5f);
+  // A bad value is refused before any window, naming the option.
+  const auto bad = viewUnderXvfb({scene, "--depth", "-1"});
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--depth: expected scene or an integer"), std::string::npos) << bad.err;
+}
+
 TEST_F(ViewGl, MethodKeyAndSettingsChangeTheNextFrame) {
   const std::string script = writeFile(dir + "/script.txt",
                                        "key M\n"

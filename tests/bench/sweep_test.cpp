@@ -13,6 +13,20 @@ TEST(BenchSweep, ParsesKeyAndValues) {
   EXPECT_EQ(axis->values, (std::vector<std::string>{"1", "2", "3"}));
 }
 
+TEST(BenchSweep, TheScenesDepthIsSweptAsScene) {
+  auto axis = parseSweep("depth=scene,1,2");
+  ASSERT_TRUE(axis) << axis.error().message;
+  EXPECT_EQ(axis->values, (std::vector<std::string>{"scene", "1", "2"}));
+  RenderSettings s;
+  s.maxDepth = 4;
+  ASSERT_TRUE(applyCombination({{"depth", "scene"}}, s));
+  EXPECT_EQ(s.maxDepth, RenderSettings::kSceneDepth);
+  auto minusOne = parseSweep("depth=-1,2");
+  ASSERT_FALSE(minusOne);
+  EXPECT_EQ(minusOne.error().message,
+            "--sweep depth: expected scene or an integer from 0 to 64, got '-1'");
+}
+
 TEST(BenchSweep, CartesianProductFirstAxisSlowest) {
   auto axes = parseSweeps({"method=reflection-tracing,traditional", "culling=on,off", "size=48x36"});
   ASSERT_TRUE(axes) << axes.error().message;

@@ -30,6 +30,9 @@ TEST_F(AreaCutoffGlTest, CutoffZeroIsBitIdenticalAndAreaScalingCostsLittle) {
   RenderSettings settings;
   settings.width = 160;
   settings.height = 120;
+  // Planar reflections first, curved reflectors with R = 0 (view-independent maps would change
+  // from frame to frame as they converge); the sphere maps further down.
+  settings.curved = CurvedMethod::None;
   auto plain = (*renderer)->render(scene, view, settings);
   ASSERT_TRUE(plain.ok());
   const long long fullTexels = (*renderer)->lastStats().texelsRendered;

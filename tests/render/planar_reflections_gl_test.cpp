@@ -59,6 +59,8 @@ RenderSettings settingsFor(int depth, ReflectionMethod method = ReflectionMethod
   s.maxDepth = depth;
   s.method = method;
   s.culling = culling;
+  // Planar reflections alone: curved reflectors keep R = 0, as the stencil method has them.
+  s.curved = CurvedMethod::None;
   return s;
 }
 

@@ -157,8 +157,10 @@ TEST(SettingsIo, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
       {R"({"settngs": {}})", "bad.json: unknown key 'settngs'"},
       {R"({"settings": {"maxDepht": 2}})", "bad.json: settings: unknown key 'maxDepht'"},
       {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "fov": 1}})", "camera: unknown key 'fov'"},
-      {R"({"settings": {"maxDepth": 99}})", "settings.maxDepth: expected an integer from -1 to 64, got 99"},
-      {R"({"settings": {"maxDepth": 1.5}})", "settings.maxDepth: expected an integer"},
+      {R"({"settings": {"maxDepth": 99}})", "settings.maxDepth: expected \"scene\" or an integer from 0 to 64, got 99"},
+      {R"({"settings": {"maxDepth": -2}})", "settings.maxDepth: expected \"scene\" or an integer"},
+      {R"({"settings": {"maxDepth": "deep"}})", "settings.maxDepth: expected \"scene\" or an integer"},
+      {R"({"settings": {"maxDepth": 1.5}})", "settings.maxDepth: expected \"scene\" or an integer"},
       {R"({"settings": {"width": "wide"}})", "settings.width: expected an integer from 1 to 16384"},
       {R"({"settings": {"culling": 1}})", "settings.culling: expected true or false"},
       {R"({"settings": {"method": "mirrors"}})",
@@ -197,7 +199,7 @@ TEST(SettingsIo, TextValuesForTheViewerScript) {
   EXPECT_EQ(settingText(depth, s), "3");
   auto bad = setSettingFromText(depth, s, "65");
   ASSERT_FALSE(bad);
-  EXPECT_EQ(bad.error().message, "depth: expected an integer from -1 to 64, got '65'");
+  EXPECT_EQ(bad.error().message, "depth: expected scene or an integer from 0 to 64, got '65'");
   EXPECT_FALSE(setSettingFromText(depth, s, "2x"));
   EXPECT_EQ(s.maxDepth, 3);
 
@@ -216,6 +218,43 @@ TEST(SettingsIo, TextValuesForTheViewerScript) {
   auto badMethod = setSettingFromText(method, s, "magic");
   ASSERT_FALSE(badMethod);
   EXPECT_NE(badMethod.error().message.find("reflection-tracing, stencil or traditional"), std::string::npos);
+}
+
+TEST(SettingsIo, DefaultsAreTheCommandsDefaults) {
+  // One place for the defaults: what `specula render`, the viewer and bench start from.
+  const RenderSettings defaults;
+  EXPECT_EQ(defaults.curved, CurvedMethod::ViewIndependent);
+  EXPECT_EQ(defaults.maxDepth, RenderSettings::kSceneDepth);
+  EXPECT_EQ(settingText(*findSettingField("curved"), defaults), "view-independent");
+  EXPECT_EQ(settingText(*findSettingField("depth"), defaults), "scene");
+}
+
+TEST(SettingsIo, TheScenesDepthIsSpelledSceneNeverMinusOne) {
+  const SettingField& depth = *findSettingField("depth");
+  RenderSettings s;
+  s.maxDepth = 3;
+  ASSERT_TRUE(setSettingFromText(depth, s, "scene"));
+  EXPECT_EQ(s.maxDepth, RenderSettings::kSceneDepth);
+  EXPECT_EQ(settingText(depth, s), "scene");
+  // As text (the CLI, scripts, sweeps) -1 is not a depth.
+  auto minusOne = setSettingFromText(depth, s, "-1");
+  ASSERT_FALSE(minusOne);
+  EXPECT_EQ(minusOne.error().message, "depth: expected scene or an integer from 0 to 64, got '-1'");
+  EXPECT_EQ(settingWords(depth), std::vector<std::string_view>{"scene"});
+
+  // Files write the name and read it back; files of earlier versions said -1, still read.
+  SettingsFile file;
+  const std::string text = formatSettingsJson(file);
+  EXPECT_NE(text.find("\"maxDepth\": \"scene\""), std::string::npos) << text;
+  EXPECT_EQ(text.find("-1"), std::string::npos) << text;
+  file.settings.maxDepth = 5;
+  auto read = parseSettingsJson(text, "new.json", file.settings);
+  ASSERT_TRUE(read) << read.error().message;
+  EXPECT_EQ(read->settings.maxDepth, RenderSettings::kSceneDepth);
+  auto old = parseSettingsJson(R"({"settings": {"maxDepth": -1}})", "old.json", file.settings);
+  ASSERT_TRUE(old) << old.error().message;
+  EXPECT_EQ(old->settings.maxDepth, RenderSettings::kSceneDepth);
+  EXPECT_NE(formatSettingsJson(*old).find("\"maxDepth\": \"scene\""), std::string::npos);
 }
 
 TEST(SettingsIo, FilesResolveRelativeScenesAndNeverOverwriteUnlessAsked) {

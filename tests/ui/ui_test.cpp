@@ -378,6 +378,22 @@ TEST_F(UiTest, TypingIntoAFocusedSliderEntersAValue) {
   EXPECT_FLOAT_EQ(value, 4.0f);
 }
 
+TEST_F(UiTest, SliderShowsANamedValueInsteadOfItsNumber) {
+  // The viewer's depth slider at the scene's depth: "scene (2)", not -1.
+  int value = -1;
+  const auto frame = [&](std::string_view valueText) {
+    return run([&] {
+      ui->beginPanel("Panel", at(20, 20));
+      ui->sliderInt("Depth", &value, -1, 64, valueText);
+      ui->endPanel();
+    });
+  };
+  const std::size_t number = frame({}).vertices().size();
+  const std::size_t named = frame("scene (2)").vertices().size();
+  EXPECT_GE(named, number + 4 * 6);  // at least six more glyphs than "-1"
+  EXPECT_EQ(value, -1);
+}
+
 TEST_F(UiTest, ClickingASliderFocusesItAndClickingElsewhereUnfocuses) {
   int value = 0;
   Rect rect;
