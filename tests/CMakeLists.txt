@@ -40,3 +40,6 @@ add_test(NAME install.render_default_scene
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.render_default_scene PROPERTIES LABELS "gl;install" TIMEOUT 120)
+# The render-setting options (app/cli_common.cpp, generated from the settings table) are
+# checked in-process by the unit tests, every field and value, beside the executable's runs.
+target_link_libraries(specula_unit_tests PRIVATE specula_cli)
