@@ -112,12 +112,6 @@ std::string check(const ScriptCommand& c) {
 
 }  // namespace
 
-bool isViewerSetting(const std::string& name) {
-  for (const ViewerSetting& s : viewerSettings())
-    if (name == s.name) return true;
-  return false;
-}
-
 Result<Script> parseScript(const std::string& text, const std::string& path) {
   Script script;
   script.path = path;

@@ -49,7 +49,4 @@ struct Script {
 Result<Script> parseScript(const std::string& text, const std::string& path);
 Result<Script> readScript(const std::string& path);
 
-// The viewer settings `set` accepts besides the render settings, with their values.
-bool isViewerSetting(const std::string& name);
-
 }  // namespace specula::app

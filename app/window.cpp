@@ -118,7 +118,6 @@ WindowInput Window::takeInput() {
 }
 
 bool Window::shouldClose() const { return glfwWindowShouldClose(mWindow) == GLFW_TRUE; }
-void Window::requestClose() { glfwSetWindowShouldClose(mWindow, GLFW_TRUE); }
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(mWindow, title.c_str()); }
 void Window::swapBuffers() { glfwSwapBuffers(mWindow); }
 

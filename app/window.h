@@ -59,7 +59,6 @@ class Window {
   void pollEvents();
   WindowInput takeInput();  // everything gathered since the last call
   bool shouldClose() const;
-  void requestClose();
   void setTitle(const std::string& title);
   void swapBuffers();
 

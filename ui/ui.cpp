@@ -197,11 +197,6 @@ std::optional<Rect> Ui::panelRect(std::string_view title) const {
   return panel->rect();
 }
 
-void Ui::setPanelPosition(std::string_view title, glm::vec2 position) {
-  Panel* panel = findPanel(hashLabel(title, 0));
-  if (panel != nullptr) panel->pos = position;
-}
-
 bool Ui::beginPanel(std::string_view title, const PanelDesc& desc) {
   SPECULA_CHECK_MSG(mInFrame, "beginPanel outside beginFrame/endFrame");
   SPECULA_CHECK_MSG(mCurrent == nullptr, "panels do not nest: call endPanel first");

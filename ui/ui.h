@@ -92,8 +92,6 @@ class Ui {
   void endPanel();
   // Last frame's outer rectangle of a panel (its title bar only when collapsed), if it exists.
   std::optional<Rect> panelRect(std::string_view title) const;
-  // Moves a panel (persisting like a drag does); takes effect at its next beginPanel.
-  void setPanelPosition(std::string_view title, glm::vec2 position);
 
   // ---- Ids ---------------------------------------------------------------------------------
   void pushId(std::string_view label);  // scopes the ids of the widgets that follow

@@ -8,7 +8,7 @@ namespace specula {
 namespace {
 
 std::mutex gMutex;
-LogLevel gMinimum = LogLevel::Info;
+constexpr LogLevel kMinimum = LogLevel::Info;
 
 void defaultSink(LogLevel level, const std::string& message) {
   const char* prefix = "";
@@ -32,14 +32,9 @@ LogSink setLogSink(LogSink sink) {
   return previous;
 }
 
-void setLogLevel(LogLevel minimum) {
-  std::lock_guard<std::mutex> lock(gMutex);
-  gMinimum = minimum;
-}
-
 void logMessage(LogLevel level, const std::string& message) {
   std::lock_guard<std::mutex> lock(gMutex);
-  if (level < gMinimum) return;
+  if (level < kMinimum) return;
   gSink(level, message);
 }
 

@@ -14,7 +14,6 @@ using LogSink = std::function<void(LogLevel, const std::string&)>;
 // Replaces the sink (default: stderr for Info and above, "specula: warning: ..." prefixes).
 // Returns the previous one so callers (tests) can restore it.
 LogSink setLogSink(LogSink sink);
-void setLogLevel(LogLevel minimum);
 
 void logMessage(LogLevel level, const std::string& message);
 inline void logDebug(const std::string& m) { logMessage(LogLevel::Debug, m); }

@@ -85,11 +85,6 @@ void bindSampler(int unit, const Sampler& sampler) {
   glBindSampler(static_cast<GLuint>(unit), sampler.id());
 }
 
-void bindUniformBuffer(int binding, const Buffer& buffer) {
-  SPECULA_CHECK(buffer.valid() && binding >= 0);
-  glBindBufferBase(GL_UNIFORM_BUFFER, static_cast<GLuint>(binding), buffer.id());
-}
-
 void bindStorageBuffer(int binding, const Buffer& buffer) {
   SPECULA_CHECK(buffer.valid() && binding >= 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(binding), buffer.id());

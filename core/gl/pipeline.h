@@ -68,7 +68,6 @@ void useProgram(const Program& program);
 void bindVertexArray(const VertexArray& vertexArray);
 void bindTexture(int unit, const Texture& texture);
 void bindSampler(int unit, const Sampler& sampler);
-void bindUniformBuffer(int binding, const Buffer& buffer);
 void bindStorageBuffer(int binding, const Buffer& buffer);
 
 // Non-indexed triangles: `vertexCount` vertices from `firstVertex` of the bound vertex array

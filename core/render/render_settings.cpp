@@ -58,10 +58,6 @@ const char* toString(EnvMap map) {
   return "unknown";
 }
 
-std::optional<EnvMap> parseEnvMap(std::string_view text) {
-  return parseAmong(text, {EnvMap::Cube, EnvMap::Paraboloid});
-}
-
 const char* toString(EnvCorrection correction) {
   switch (correction) {
     case EnvCorrection::Off: return "off";
@@ -69,10 +65,6 @@ const char* toString(EnvCorrection correction) {
     case EnvCorrection::Box: return "box";
   }
   return "unknown";
-}
-
-std::optional<EnvCorrection> parseEnvCorrection(std::string_view text) {
-  return parseAmong(text, {EnvCorrection::Off, EnvCorrection::Distance, EnvCorrection::Box});
 }
 
 const char* toString(EnvUpdate update) {
@@ -84,20 +76,12 @@ const char* toString(EnvUpdate update) {
   return "unknown";
 }
 
-std::optional<EnvUpdate> parseEnvUpdate(std::string_view text) {
-  return parseAmong(text, {EnvUpdate::OnChange, EnvUpdate::EveryFrame, EnvUpdate::TimeSliced});
-}
-
 const char* toString(GlossFilter filter) {
   switch (filter) {
     case GlossFilter::Gaussian: return "gaussian";
     case GlossFilter::Uniform: return "uniform";
   }
   return "unknown";
-}
-
-std::optional<GlossFilter> parseGlossFilter(std::string_view text) {
-  return parseAmong(text, {GlossFilter::Gaussian, GlossFilter::Uniform});
 }
 
 }  // namespace specula

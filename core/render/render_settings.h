@@ -50,7 +50,6 @@ enum class EnvMap {
   Paraboloid,  // two paraboloids (front and back hemisphere): two renders per update
 };
 const char* toString(EnvMap map);  // "cube", "paraboloid"
-std::optional<EnvMap> parseEnvMap(std::string_view text);
 
 // How an environment map lookup finds the texel along the reflected ray (core/SHADING.md).
 enum class EnvCorrection {
@@ -61,7 +60,6 @@ enum class EnvCorrection {
              // (extras.specula.proxyBox); reflectors without one use Distance
 };
 const char* toString(EnvCorrection correction);  // "off", "distance", "box"
-std::optional<EnvCorrection> parseEnvCorrection(std::string_view text);
 
 // When the view-independent maps are regenerated.
 enum class EnvUpdate {
@@ -70,7 +68,6 @@ enum class EnvUpdate {
   TimeSliced,  // RenderSettings::envSlice faces (or paraboloid halves) per frame, round robin
 };
 const char* toString(EnvUpdate update);  // "on-change", "every-frame", "time-sliced"
-std::optional<EnvUpdate> parseEnvUpdate(std::string_view text);
 
 // How glossy reflectors (Object::roughness > 0) blur the reflection images (core/SHADING.md,
 // "Glossy lobe"; core/render/README.md, "Glossy reflections").
@@ -83,7 +80,6 @@ enum class GlossFilter {
   Uniform,
 };
 const char* toString(GlossFilter filter);  // "gaussian", "uniform"
-std::optional<GlossFilter> parseGlossFilter(std::string_view text);
 
 // Upper bound of maxDepth (the stencil method keeps recursion levels in 8 stencil bits).
 inline constexpr int kMaxReflectionDepth = 64;
