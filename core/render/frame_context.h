@@ -35,6 +35,14 @@ struct FrameContext {
   GlossFilter glossFilter = GlossFilter::Gaussian;
 };
 
+// The view's scissor in its target's texels (an area-scaled view's part sits at the map's
+// origin: TreeView::mapOffset).
+inline PixelRect scissorInTarget(const TreeView& view) {
+  const PixelRect& r = view.scissor;
+  return PixelRect{r.x0 - view.mapOffset.x, r.y0 - view.mapOffset.y, r.x1 - view.mapOffset.x,
+                   r.y1 - view.mapOffset.y};
+}
+
 // Blurs the map of tree node `child` (rendered into color/depth inside its view's scissor)
 // when its reflector is glossy and ctx.gloss is set (core/render/gloss_blur.h).
 inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
@@ -51,10 +59,8 @@ inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
     gloss.mirrorPlane = transformPlane(view.pass.viewMatrix, view.mirrorPlane);
   gloss.gridSize = glm::ivec2(view.gridWidth, view.gridHeight);
   gloss.gridOffset = view.mapOffset;
-  const PixelRect texels{view.scissor.x0 - view.mapOffset.x, view.scissor.y0 - view.mapOffset.y,
-                         view.scissor.x1 - view.mapOffset.x, view.scissor.y1 - view.mapOffset.y};
   const int pass = ctx.timeline.beginPass(PassKind::Gloss, child, node.reflector);
-  ctx.gloss->apply(color, depth, texels, gloss, sigma);
+  ctx.gloss->apply(color, depth, scissorInTarget(view), gloss, sigma);
   ctx.timeline.endPass(pass);
 }
 

@@ -12,14 +12,6 @@ namespace {
 
 void setScissor(const PixelRect& r) { gl::setScissor(r.x0, r.y0, r.width(), r.height()); }
 
-// The view's scissor in its target's texels (an area-scaled view's part sits at the map's
-// origin: TreeView::mapOffset).
-PixelRect scissorInTarget(const TreeView& view) {
-  const PixelRect& r = view.scissor;
-  return PixelRect{r.x0 - view.mapOffset.x, r.y0 - view.mapOffset.y, r.x1 - view.mapOffset.x,
-                   r.y1 - view.mapOffset.y};
-}
-
 // The view's grid and scissor on the bound target.
 void setViewAndScissor(const TreeView& view) {
   gl::setViewport(-view.mapOffset.x, -view.mapOffset.y, view.gridWidth, view.gridHeight);

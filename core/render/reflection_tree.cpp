@@ -369,13 +369,18 @@ bool fitsInMap(const PixelRect& scissor, const TreeSettings& settings) {
   return scissor.width() <= settings.mapWidth && scissor.height() <= settings.mapHeight;
 }
 
+// The maps' own grid against the screen's (1 at maps of screen size, smaller with --map-size).
+double mapScaleOf(const TreeSettings& settings) {
+  return std::min(static_cast<double>(settings.mapWidth) / settings.width,
+                  static_cast<double>(settings.mapHeight) / settings.height);
+}
+
 // Area-scaled maps: the step at which a planar child has the density of its parent's grid
 // (gridHeight rows, the screen's being settings.height), when that grid is coarser than the
 // map's own (a scaled sphere map, a glossy map at its lobe's grid): a finer child would hold
 // detail its parent cannot show. -1 otherwise.
 int parentStepFor(int gridHeight, const TreeSettings& settings) {
-  const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
-                              static_cast<double>(settings.mapHeight) / settings.height);
+  const double own = mapScaleOf(settings);
   const double parent = static_cast<double>(gridHeight) / settings.height;
   if (!(parent < own * 0.9999)) return -1;
   return std::clamp(static_cast<int>(std::ceil(-std::log2(parent) * kScaleStepsPerOctave - 1e-6)),
@@ -392,8 +397,7 @@ int scaleStepFor(const ReflectionTree& tree, int parent, int j, const Object& o,
   if (!settings.areaScaling || !settings.culling || o.roughness > 0.0f) return -1;
   if (const int coarse = parentStepFor(gridHeight, settings); coarse >= 0) return coarse;
   // The map's own scale against the screen's: only finer steps are worth a different grid.
-  const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
-                              static_cast<double>(settings.mapHeight) / settings.height);
+  const double own = mapScaleOf(settings);
   int finest = -1;
   for (int step = 0; step <= kMaxScaleStep && scaleOfStep(step) > own * 1.0001; ++step) {
     int w = 0, h = 0;
@@ -441,8 +445,7 @@ int glossStepFor(const Object& o, const glm::mat4& projection, int gridHeight,
   const double sigmaScreen = static_cast<double>(glossLobeSigma(o.roughness)) * 0.5 *
                              std::abs(static_cast<double>(projection[1][1])) * settings.height;
   if (!(sigmaScreen > kGlossSigmaTexels)) return parent;
-  const double own = std::min(static_cast<double>(settings.mapWidth) / settings.width,
-                              static_cast<double>(settings.mapHeight) / settings.height);
+  const double own = mapScaleOf(settings);
   const int step = std::clamp(
       static_cast<int>(std::floor(std::log2(sigmaScreen / kGlossSigmaTexels) * kScaleStepsPerOctave)),
       0, kMaxScaleStep);

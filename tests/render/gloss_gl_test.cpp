@@ -103,6 +103,15 @@ Scene stripedRoom(float roughness) {
   return s;
 }
 
+// The striped room with a ball resting on its floor: a contact, sharp in the reference.
+Scene ballOnStripedFloor(float roughness) {
+  Scene s = stripedRoom(roughness);
+  const int ball = test::addMaterial(s, glm::vec3(0.9f, 0.3f, 0.1f));
+  test::addSphere(s, {0.0f, 0.4f, -0.5f}, 0.4f, ball);
+  test::finish(s);
+  return s;
+}
+
 // Sum of squared horizontal neighbour differences over the pixels whose primary hit is the
 // floor in `mask`: the high-frequency energy a blur removes.
 double floorDetail(const Image& image, const ObjectReference& ref) {
@@ -220,10 +229,7 @@ TEST_F(GlossGlTest, PaperBGlossyFloorReaches30dBAgainstAConvergedReference) {
 TEST_F(GlossGlTest, DistanceAwareFilterKeepsContactSharperThanAUniformBlur) {
   // A ball resting on a rough floor: its reflection touches it sharply and blurs with the
   // distance behind the mirror, as the reference's lobe does; one width everywhere cannot.
-  Scene scene = stripedRoom(0.35f);
-  const int ball = test::addMaterial(scene, glm::vec3(0.9f, 0.3f, 0.1f));
-  test::addSphere(scene, {0.0f, 0.4f, -0.5f}, 0.4f, ball);
-  test::finish(scene);
+  const Scene scene = ballOnStripedFloor(0.35f);
   const int floor = findObject(scene, ReflectorClass::Planar);
   const View view = scene.cameraView(0);
   const ObjectReference ref = referenceOf(scene, view, 1, 512, floor);
@@ -244,10 +250,7 @@ TEST_F(GlossGlTest, AGlossyMapDrawsAtItsLobesGridWithFewerTexels) {
   // Area scaling (the default): a rough floor's map is drawn at the grid where its lobe spans 6
   // texels, fewer texels than the whole map. A ball touching the floor is the worst case (the
   // contact band is sharp in the reference): the coarser grid costs at most 3 dB there.
-  Scene scene = stripedRoom(0.4f);
-  const int ball = test::addMaterial(scene, glm::vec3(0.9f, 0.3f, 0.1f));
-  test::addSphere(scene, {0.0f, 0.4f, -0.5f}, 0.4f, ball);
-  test::finish(scene);
+  const Scene scene = ballOnStripedFloor(0.4f);
   const int floor = findObject(scene, ReflectorClass::Planar);
   const View view = scene.cameraView(0);
   const ObjectReference ref = referenceOf(scene, view, 1, 512, floor);
