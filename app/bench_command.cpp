@@ -292,6 +292,10 @@ int runBench(const BenchOptions& options) {
       row.psnr = comparison.masked ? comparison.masked->psnr : 0.0;
       row.rmse = comparison.masked ? comparison.masked->rmse : 0.0;
       row.reflectivePixels = comparison.masked ? static_cast<long long>(comparison.masked->pixels) : 0;
+      if (const auto& curved = measured->curvedComparison; curved && curved->masked) {
+        row.curvedPixels = static_cast<long long>(curved->masked->pixels);
+        if (row.curvedPixels > 0) row.curvedPsnr = curved->masked->psnr;
+      }
       row.reflectedSamples = reflectedSamples(reference.mask);
       row.texelEfficiency = texelEfficiency(row.texels, row.reflectedSamples);
       std::printf("%-11s %s: %.2f ms [%.2f, %.2f]%s, gpu %.2f ms, %d reflections, %.2f MB, "

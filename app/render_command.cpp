@@ -1,14 +1,15 @@
-// `specula render`: one headless frame of a scene to PNG or EXR, with the planar reflection
-// method, depth, map size and culling chosen on the command line, the reflection statistics
-// (--stats, --stats-json, with per-pass times: --stats-timing) and a frame-time loop for
-// benchmarks (--frames, the first frame and its shader compilation reported apart), which also
-// lets the curved reflectors' environment maps converge (--curved, --env, --env-size, ...).
+// `specula render`: a headless image of a scene to PNG or EXR, with every render setting from
+// the command line, the reflection statistics (--stats, --stats-json, with per-pass times:
+// --stats-timing) and a frame-time loop for benchmarks (--frames). The image written is the
+// converged one: the frames that curved interreflections need are drawn first, the first
+// frame and its shader compilation reported apart.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "app/cli_common.h"
@@ -59,88 +60,111 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-int runRender(const RenderOptions& given) {
-  // --settings FILE: its scene, size, time, camera and render settings, except where the
-  // command line gives the option itself.
-  RenderOptions options = given;
-  std::optional<SettingsFile> file;
-  const auto fromCli = [&](const char* option) { return !file || options.command->count(option) > 0; };
-  if (!options.settingsPath.empty()) {
-    auto read = readSettingsFile(options.settingsPath);
-    if (!read) {
-      std::fprintf(stderr, "specula: %s\n", read.error().message.c_str());
-      return kExitBadInput;
-    }
-    file = std::move(read).value();
-    if (options.view.scene.empty() && file->scene) options.view.scene = *file->scene;
-    if (!fromCli("--size"))
-      options.view.size = std::to_string(file->settings.width) + "x" + std::to_string(file->settings.height);
-    if (!fromCli("--time") && file->time) options.view.time = *file->time;
-  }
-  const auto size = parseSize(options.view.size);
-  if (!size) {
-    std::fprintf(stderr, "specula: %s\n", size.error().message.c_str());
-    return kExitBadInput;
-  }
-  // The settings file's render settings (or the defaults), then the options given here.
-  RenderSettings settings = file ? file->settings : RenderSettings{};
-  settings.width = size->width;
-  settings.height = size->height;
-  if (Status set = options.settings.apply(settings); !set) {
-    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
-    return kExitBadInput;
-  }
-  const bool autoTiming = options.statsTiming == "auto";  // chosen once the context is known
+// What a render needs once its options are checked: the scene, the view, the settings and
+// where the outputs go.
+struct RenderJob {
+  Scene scene;
+  View view;
+  RenderSettings settings;
+  std::string out;
   PassTiming passTiming = PassTiming::GpuTimestamps;
-  if (!autoTiming) {
+  bool autoTiming = true;  // passTiming chosen once the GL is known
+};
+
+// What the frames gave: the written image, the first frame apart (its shader compilation),
+// the frames that let the maps settle, then --frames timed frames.
+struct RenderRun {
+  Image image;
+  FrameStats first;     // the first frame's statistics (compile time and first-frame times)
+  FrameStats last;      // the written frame's
+  double firstMs = 0.0;
+  int settleFrames = 0;  // frames drawn until the maps settled, the first included
+  std::vector<double> frameMs, gpuMs;  // --frames
+  std::string glRenderer;
+  unsigned long long glErrors = 0;
+};
+
+// The settings file's scene, size and time where the command line does not give them.
+// Returns the file (empty without --settings) or an exit code.
+std::variant<std::optional<SettingsFile>, int> readSettingsFor(RenderOptions& options) {
+  if (options.settingsPath.empty()) return std::optional<SettingsFile>{};
+  auto read = readSettingsFile(options.settingsPath);
+  if (!read) {
+    std::fprintf(stderr, "specula: %s\n", read.error().message.c_str());
+    return kExitBadInput;
+  }
+  const auto fromCli = [&](const char* option) { return options.command->count(option) > 0; };
+  if (options.view.scene.empty() && read->scene) options.view.scene = *read->scene;
+  if (!fromCli("--size"))
+    options.view.size = std::to_string(read->settings.width) + "x" + std::to_string(read->settings.height);
+  if (!fromCli("--time") && read->time) options.view.time = *read->time;
+  return std::optional<SettingsFile>(std::move(read).value());
+}
+
+// Checks every option and output path before any work, then loads the scene and places the
+// view. Returns kExitOk with `job` filled, or the exit code after a one-line error.
+int prepareRender(const RenderOptions& given, RenderJob& job) {
+  RenderOptions options = given;
+  auto read = readSettingsFor(options);
+  if (const int* code = std::get_if<int>(&read)) return *code;
+  const std::optional<SettingsFile> file = std::get<0>(std::move(read));
+  const auto fail = [](const std::string& message) {
+    std::fprintf(stderr, "specula: %s\n", message.c_str());
+    return kExitBadInput;
+  };
+  const auto size = parseSize(options.view.size);
+  if (!size) return fail(size.error().message);
+  // The settings file's render settings (or the defaults), then the options given here.
+  job.settings = file ? file->settings : RenderSettings{};
+  job.settings.width = size->width;
+  job.settings.height = size->height;
+  if (Status set = options.settings.apply(job.settings); !set) return fail(set.error().message);
+  job.autoTiming = options.statsTiming == "auto";
+  if (!job.autoTiming) {
     const std::optional<PassTiming> parsed = parsePassTiming(options.statsTiming);
-    if (!parsed) {
-      std::fprintf(stderr,
-                   "specula: --stats-timing: expected auto, fenced or gpu-timestamps, got '%s'\n",
-                   options.statsTiming.c_str());
-      return kExitBadInput;
-    }
-    passTiming = *parsed;
+    if (!parsed)
+      return fail("--stats-timing: expected auto, fenced or gpu-timestamps, got '" +
+                  options.statsTiming + "'");
+    job.passTiming = *parsed;
   }
-  if (options.frames < 0 || options.frames > 100000) {
-    std::fprintf(stderr, "specula: --frames must be between 0 and 100000\n");
-    return kExitBadInput;
+  if (options.frames < 0 || options.frames > 100000)
+    return fail("--frames must be between 0 and 100000");
+  job.out = options.out.empty()
+                ? defaultOutput(options.view.scene.empty() ? defaultScenePath() : options.view.scene)
+                : options.out;
+  if (!isWritableImagePath(job.out))
+    return fail(job.out + ": unsupported output format (use .png or .exr)");
+  for (const std::string& path : {job.out, options.statsJson}) {
+    if (!path.empty() && fs::exists(path) && !options.force)
+      return fail(path + ": file exists; use --force to overwrite it");
   }
-  const std::string out =
-      options.out.empty()
-          ? defaultOutput(options.view.scene.empty() ? defaultScenePath() : options.view.scene)
-          : options.out;
-  if (!isWritableImagePath(out)) {
-    std::fprintf(stderr, "specula: %s: unsupported output format (use .png or .exr)\n",
-                 out.c_str());
-    return kExitBadInput;
-  }
-  for (const std::string& path : {out, options.statsJson}) {
-    if (!path.empty() && fs::exists(path) && !options.force) {
-      std::fprintf(stderr, "specula: %s: file exists; use --force to overwrite it\n", path.c_str());
-      return kExitBadInput;
-    }
-  }
-
-  const auto start = std::chrono::steady_clock::now();
   auto scene = loadSceneFor(options.view);
-  if (!scene) {
-    std::fprintf(stderr, "specula: %s\n", scene.error().message.c_str());
-    return kExitBadInput;
-  }
-  const bool fileView = file && file->view && !fromCli("--camera") && !fromCli("--look-at");
+  if (!scene) return fail(scene.error().message);
+  const bool fileView = file && file->view && options.command->count("--camera") == 0 &&
+                        options.command->count("--look-at") == 0;
   auto view = fileView ? Result<View>(*file->view) : viewFor(*scene, options.view, *size);
-  if (!view) {
-    std::fprintf(stderr, "specula: %s\n", view.error().message.c_str());
-    return kExitBadInput;
-  }
+  if (!view) return fail(view.error().message);
+  job.scene = std::move(scene).value();
+  job.view = *view;
+  return kExitOk;
+}
 
+void printFrameLine(const RenderOptions& options, int index, const FrameStats& stats) {
+  if (!options.stats || stats.curved == CurvedMethod::None) return;
+  std::printf("frame %-5d %s faces %d, %d maps completed (generation %d), %s %.3f ms\n", index,
+              toString(stats.envMap), stats.cubeFacesRendered, stats.envMapsCompleted,
+              stats.cubeGenerations, timeWord(stats), stats.gpuMs);
+}
+
+// The first frame (timed apart: it compiles the shaders), the frames until the maps settle,
+// then options.frames timed frames. Returns kExitOk or the exit code after an error.
+int drawFrames(const RenderOptions& options, RenderJob& job, RenderRun& run) {
   auto context = gl::Context::createHeadless();
   if (!context) {
     std::fprintf(stderr, "specula: %s\n", context.error().message.c_str());
     return kExitFailure;
   }
-  auto renderer = SceneRenderer::create(*scene);
+  auto renderer = SceneRenderer::create(job.scene);
   if (!renderer) {
     std::fprintf(stderr, "specula: %s\n", renderer.error().message.c_str());
     return kExitFailure;
@@ -149,114 +173,135 @@ int runRender(const RenderOptions& given) {
   // timestamps stamp the queueing of commands, not their execution), else GPU timestamps (the
   // GPU never stalls for them).
   const bool wantStats = options.stats || !options.statsJson.empty();
-  if (autoTiming && wantStats && isSoftwareRenderer((*context)->renderer()))
-    passTiming = PassTiming::Fenced;
-  (*renderer)->setPassTiming(passTiming);
-  const auto frameStart = std::chrono::steady_clock::now();
-  auto image = (*renderer)->render(*scene, *view, settings);
-  const auto frameEnd = std::chrono::steady_clock::now();
-  if (!image) {
-    std::fprintf(stderr, "specula: %s\n", image.error().message.c_str());
-    return kExitFailure;
-  }
-  FrameStats firstStats = (*renderer)->lastStats();
-  const auto printFrame = [&](int index, const FrameStats& stats) {
-    if (!options.stats || stats.curved == CurvedMethod::None) return;
-    std::printf("frame %-5d %s faces %d, %d maps completed (generation %d), %s %.3f ms\n", index,
-                toString(stats.envMap), stats.cubeFacesRendered, stats.envMapsCompleted,
-                stats.cubeGenerations, timeWord(stats), stats.gpuMs);
-  };
-  printFrame(0, firstStats);
-  const FrameStats frame0 = firstStats;  // its compile time is reported apart
-
-  // --frames: the same frame again N times (no read-back), for the median frame time.
-  std::vector<double> frameMs, gpuMs;
-  for (int i = 0; i < options.frames; ++i) {
+  if (job.autoTiming && wantStats && isSoftwareRenderer((*context)->renderer()))
+    job.passTiming = PassTiming::Fenced;
+  (*renderer)->setPassTiming(job.passTiming);
+  SceneRenderer& r = **renderer;
+  int index = 0;  // --stats: frame 0 is the first
+  const auto draw = [&]() -> bool {
     const auto t0 = std::chrono::steady_clock::now();
-    if (auto drawn = (*renderer)->draw(*scene, *view, settings); !drawn) {
+    if (Status drawn = r.draw(job.scene, job.view, job.settings); !drawn) {
       std::fprintf(stderr, "specula: %s\n", drawn.error().message.c_str());
+      return false;
+    }
+    run.frameMs.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    run.gpuMs.push_back(r.lastStats().gpuMs);
+    printFrameLine(options, index++, r.lastStats());
+    return true;
+  };
+  if (!draw()) return kExitFailure;
+  run.first = r.lastStats();
+  run.firstMs = run.frameMs.front();
+  // Curved interreflections build up one bounce per generation of the environment maps: the
+  // image is written once they have settled, as the viewer shows the scene after a moment.
+  const int bound = SceneRenderer::framesToSettle(job.scene, job.settings);
+  for (run.settleFrames = 1; !r.settled(); ++run.settleFrames) {
+    if (run.settleFrames >= bound) {
+      std::fprintf(stderr, "specula: internal error: environment maps not settled after %d frames\n",
+                   run.settleFrames);
       return kExitFailure;
     }
-    frameMs.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    gpuMs.push_back((*renderer)->lastStats().gpuMs);
-    printFrame(i + 1, (*renderer)->lastStats());
+    if (!draw()) return kExitFailure;
   }
-  // With --frames the last frame is written: curved reflections converge over frames (planar
-  // reflections give the same image every frame).
-  if (options.frames > 0) {
-    image = (*renderer)->readColor();
-    firstStats = (*renderer)->lastStats();
-  }
+  run.frameMs.clear();
+  run.gpuMs.clear();
+  for (int i = 0; i < options.frames; ++i)
+    if (!draw()) return kExitFailure;
+  run.image = r.readColor();
+  run.last = r.lastStats();
+  run.glRenderer = (*context)->renderer();
+  run.glErrors = (*context)->glErrorCount();
+  return kExitOk;
+}
 
+// The image, then the statistics file. Returns kExitOk or kExitFailure after an error.
+int writeOutputs(const RenderOptions& options, const RenderJob& job, const RenderRun& run) {
   WriteOptions write;
   write.overwrite = options.force;
-  if (auto written = writeImage(out, *image, write); !written) {
+  if (auto written = writeImage(job.out, run.image, write); !written) {
     std::fprintf(stderr, "specula: %s\n", written.error().message.c_str());
     return kExitFailure;
   }
   if (!options.statsJson.empty()) {
-    if (auto written = writeTextFile(options.statsJson, formatStatsJson(firstStats), options.force);
+    if (auto written = writeTextFile(options.statsJson, formatStatsJson(run.last), options.force);
         !written) {
       std::fprintf(stderr, "specula: %s\n", written.error().message.c_str());
       return kExitFailure;
     }
   }
+  return kExitOk;
+}
 
+void printCurvedLine(const RenderJob& job, const FrameStats& stats) {
+  const bool anyCurved = std::any_of(job.scene.objects.begin(), job.scene.objects.end(),
+                                     [](const Object& o) { return o.reflector == ReflectorClass::Curved; });
+  if (stats.curved == CurvedMethod::ViewDependent) {
+    int maps = 0;
+    for (const NodeStats& n : stats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
+    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%.0f degrees) in the "
+                "levels' maps\n",
+                stats.curvedReflectors, maps, static_cast<double>(stats.sphereFov));
+  } else if (stats.curved != CurvedMethod::None) {
+    std::printf("curved      %s, %s maps (%s), %d reflectors, %d faces of %dx%d per map, %zu "
+                "bytes; lookup %s: %d distance, %d box, %d off\n",
+                toString(stats.curved), toString(stats.envMap), toString(stats.envUpdate),
+                stats.curvedReflectors, stats.envFacesPerMap, stats.envSize, stats.envSize,
+                stats.cubeBytes, toString(stats.envCorrection), stats.distanceReflectors,
+                stats.proxyBoxReflectors, stats.directionReflectors);
+  } else if (anyCurved && job.settings.curved != CurvedMethod::None) {
+    std::printf("curved      R = 0 (%s needs --method reflection-tracing or traditional)\n",
+                toString(job.settings.curved));
+  }
+}
+
+void printSummary(const RenderOptions& options, const RenderJob& job, const RenderRun& run,
+                  double totalMs) {
+  const FrameStats& stats = run.last;
   std::size_t planar = 0, curved = 0;
-  for (const Object& o : scene->objects) {
+  for (const Object& o : job.scene.objects) {
     planar += o.reflector == ReflectorClass::Planar;
     curved += o.reflector == ReflectorClass::Curved;
   }
-  const auto ms = [](auto a, auto b) {
-    return std::chrono::duration<double, std::milli>(b - a).count();
-  };
-  std::printf("scene       %s\n", scene->sourcePath.c_str());
+  std::printf("scene       %s\n", job.scene.sourcePath.c_str());
   std::printf("objects     %zu (%zu triangles), %zu planar and %zu curved reflectors\n",
-              scene->objects.size(), scene->triangleCount(), planar, curved);
-  std::printf("image       %dx%d, frame %.1f ms (%d shader programs compiled in %.1f ms), "
-              "total %.1f ms\n",
-              size->width, size->height, ms(frameStart, frameEnd), frame0.programsCompiled,
-              frame0.compileMs, ms(start, frameEnd));
-  std::printf("method      %s, depth %d, culling %s, maps %dx%d\n", toString(settings.method),
-              firstStats.maxDepth, settings.culling ? "on" : "off", firstStats.mapWidth,
-              firstStats.mapHeight);
+              job.scene.objects.size(), job.scene.triangleCount(), planar, curved);
+  std::printf("image       %dx%d, first frame %.1f ms (%d shader programs compiled in %.1f ms), "
+              "%d frames until the maps settled, total %.1f ms\n",
+              job.settings.width, job.settings.height, run.firstMs, run.first.programsCompiled,
+              run.first.compileMs, run.settleFrames, totalMs);
+  std::printf("method      %s, depth %d, culling %s, maps %dx%d\n", toString(job.settings.method),
+              stats.maxDepth, job.settings.culling ? "on" : "off", stats.mapWidth, stats.mapHeight);
   std::printf("reflections %d rendered, %lld texels, %zu bytes of reflection textures\n",
-              firstStats.reflections, firstStats.texelsRendered, firstStats.textureBytes);
-  if (firstStats.curved == CurvedMethod::ViewDependent) {
-    int maps = 0;
-    for (const NodeStats& n : firstStats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
-    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%.0f degrees) in the "
-                "levels' maps\n",
-                firstStats.curvedReflectors, maps, static_cast<double>(firstStats.sphereFov));
-  } else if (firstStats.curved != CurvedMethod::None) {
-    std::printf("curved      %s, %s maps (%s), %d reflectors, %d faces of %dx%d per map, %d faces "
-                "this frame, %zu bytes\n",
-                toString(firstStats.curved), toString(firstStats.envMap),
-                toString(firstStats.envUpdate), firstStats.curvedReflectors,
-                firstStats.envFacesPerMap, firstStats.envSize, firstStats.envSize,
-                firstStats.cubeFacesRendered, firstStats.cubeBytes);
-  } else if (curved > 0 && settings.curved != CurvedMethod::None) {
-    std::printf("curved      R = 0 (%s needs --method reflection-tracing or traditional)\n",
-                toString(settings.curved));
-  }
+              stats.reflections, stats.texelsRendered, stats.textureBytes);
+  printCurvedLine(job, stats);
   if (options.frames > 0) {
-    // The first frame compiles the shader variants it needs: apart from the steady ones.
-    std::printf("frames      %d: median %.3f ms (min %.3f), %s median %.3f ms; the first "
-                "frame apart\n",
-                options.frames, median(frameMs), *std::min_element(frameMs.begin(), frameMs.end()),
-                timeWord(frame0), median(gpuMs));
+    std::printf("frames      %d after the maps settled: median %.3f ms (min %.3f), %s median "
+                "%.3f ms\n",
+                options.frames, median(run.frameMs),
+                *std::min_element(run.frameMs.begin(), run.frameMs.end()), timeWord(stats),
+                median(run.gpuMs));
     std::printf("first frame %.3f ms cpu, %s %.3f ms, %d shader programs compiled in %.1f ms\n",
-                frame0.cpuMs, timeWord(frame0), frame0.gpuMs, frame0.programsCompiled,
-                frame0.compileMs);
+                run.first.cpuMs, timeWord(run.first), run.first.gpuMs,
+                run.first.programsCompiled, run.first.compileMs);
   }
-  std::printf("gl          %s\n", (*context)->renderer().c_str());
-  if ((*context)->glErrorCount() > 0)
-    std::printf("gl errors   %llu (see the log above)\n",
-                static_cast<unsigned long long>((*context)->glErrorCount()));
-  if (options.stats) std::printf("%s", formatStatsText(firstStats).c_str());
-  std::printf("wrote       %s\n", out.c_str());
+  std::printf("gl          %s\n", run.glRenderer.c_str());
+  if (run.glErrors > 0) std::printf("gl errors   %llu (see the log above)\n", run.glErrors);
+  if (options.stats) std::printf("%s", formatStatsText(stats).c_str());
+  std::printf("wrote       %s\n", job.out.c_str());
   if (!options.statsJson.empty()) std::printf("stats       %s\n", options.statsJson.c_str());
+}
+
+int runRender(const RenderOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RenderJob job;
+  if (const int code = prepareRender(options, job); code != kExitOk) return code;
+  RenderRun run;
+  if (const int code = drawFrames(options, job, run); code != kExitOk) return code;
+  const double totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (const int code = writeOutputs(options, job, run); code != kExitOk) return code;
+  printSummary(options, job, run, totalMs);
   return kExitOk;
 }
 
@@ -286,9 +331,9 @@ Command addRenderCommand(CLI::App& app) {
                   "else gpu-timestamps")
       ->default_str("auto");
   cmd->add_option("--frames", options->frames,
-                  "Draw the frame N more times: prints the median frame time, lets curved "
-                  "interreflections converge (the last frame is written; --stats: one line per "
-                  "frame)")
+                  "After the frames curved interreflections need to settle (always drawn), draw "
+                  "N more: prints their median time; the last frame is written (--stats: one "
+                  "line per frame)")
       ->default_str("0");
   cmd->add_option("--settings", options->settingsPath,
                   "Settings file (a viewer screenshot's .json): scene, size, camera, time and "

@@ -232,12 +232,14 @@ void Viewer::mapsPanel() {
       mUi->separator();
       const auto& cubes = mTaps.cubes();
       const bool paraboloid = mStats.envMap == EnvMap::Paraboloid;
-      const bool distances = mStats.envCorrection != EnvCorrection::Off;
+      const bool distances = mStats.distanceReflectors + mStats.proxyBoxReflectors > 0;
       mUi->textf("%s maps %dx%d (%s), %s", paraboloid ? "paraboloid" : "cube", mStats.envSize,
                  mStats.envSize, toString(mStats.envUpdate),
                  bytesText(static_cast<double>(mStats.cubeBytes)).c_str());
-      mUi->textf("%d %s rendered this frame, lookup %s", mStats.cubeFacesRendered,
-                 paraboloid ? "halves" : "faces", toString(mStats.envCorrection));
+      mUi->textf("%d %s rendered this frame, lookup %s: %d distance, %d box, %d off",
+                 mStats.cubeFacesRendered, paraboloid ? "halves" : "faces",
+                 toString(mStats.envCorrection), mStats.distanceReflectors,
+                 mStats.proxyBoxReflectors, mStats.directionReflectors);
       if (cubes.empty()) mUi->text(mStats.curvedReflectors == 0 ? "no curved reflectors" : "maps not found");
       if (mEnvTex.size() < cubes.size()) mEnvTex.resize(cubes.size());
       for (std::size_t i = 0; i < std::min<std::size_t>(cubes.size(), 6); ++i) {

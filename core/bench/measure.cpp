@@ -2,6 +2,7 @@
 #include "core/bench/measure.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "core/gl/query.h"
 
@@ -39,11 +40,29 @@ Status timeFrames(const MeasureOptions& options, Draw&& draw, ReadColor&& readCo
 
 }  // namespace
 
+Image curvedReflectorMask(const Image& mask, const Scene& scene) {
+  Image out = mask;
+  for (int y = 0; y < mask.height(); ++y) {
+    for (int x = 0; x < mask.width(); ++x) {
+      glm::vec4& p = out.at(x, y);
+      const int object = static_cast<int>(std::lround(p.r)) - 1;
+      const bool curved = object >= 0 && object < static_cast<int>(scene.objects.size()) &&
+                          scene.objects[static_cast<std::size_t>(object)].reflector ==
+                              ReflectorClass::Curved;
+      if (!curved) p.b = 0.0f;
+    }
+  }
+  return out;
+}
+
 Result<Measurement> measureConfiguration(SceneRenderer& renderer, const Scene& scene,
                                          const View& view, const RenderSettings& settings,
                                          const CachedReference* reference,
                                          const MeasureOptions& options) {
   Measurement m;
+  // Timed from where a user's frames are: the maps' interreflections settled.
+  if (Result<int> settled = renderer.drawSettled(scene, view, settings); !settled)
+    return settled.error();
   const auto draw = [&](double& gpuMs) {
     Status drawn = renderer.draw(scene, view, settings);
     if (drawn) gpuMs = renderer.lastStats().gpuMs;
@@ -57,6 +76,10 @@ Result<Measurement> measureConfiguration(SceneRenderer& renderer, const Scene& s
     auto comparison = compareImages(m.image, reference->image, &reference->mask);
     if (!comparison) return comparison.error();
     m.comparison = std::move(comparison).value();
+    const Image curved = curvedReflectorMask(reference->mask, scene);
+    auto curvedComparison = compareImages(m.image, reference->image, &curved);
+    if (!curvedComparison) return curvedComparison.error();
+    m.curvedComparison = std::move(curvedComparison).value();
   }
   return m;
 }

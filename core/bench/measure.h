@@ -46,14 +46,22 @@ struct Measurement {
   RenderPlan plan;            // planRender() for these settings, what the renderer allocates by
   Image image;                // the last frame
   std::optional<Comparison> comparison;  // against the reference, when one was given
+  // The same over the curved reflectors' pixels alone (masked empty when none is seen).
+  std::optional<Comparison> curvedComparison;
   std::int64_t nonFinitePixels = 0;      // in the last frame
   int nonFiniteFrames = 0;               // frames with a NaN or Inf pixel (checkEveryFrame: all
                                          // frames read, else the last one only)
   std::uint64_t glErrors = 0;            // with MeasureOptions::context
 };
 
-// Draws options.warmup + options.frames frames of `scene` (at its current time) from `view`.
-// `reference`: compared with the last frame on the reference's reflective pixels (its mask).
+// The reference mask (ReferenceMask::toImage(): R = the hit reflector's object index + 1)
+// narrowed to the pixels whose primary ray hit a curved reflector of `scene`.
+Image curvedReflectorMask(const Image& mask, const Scene& scene);
+
+// Draws `scene` (at its current time) from `view` until its maps settle
+// (SceneRenderer::drawSettled), then options.warmup + options.frames frames.
+// `reference`: compared with the last frame on the reference's reflective pixels (its mask),
+// and on its curved reflectors' pixels alone.
 // Errors: a failed draw() (its error) or a reference of another size; the GL errors up to the
 // failure are not returned with it (count them around the call where they matter).
 Result<Measurement> measureConfiguration(SceneRenderer& renderer, const Scene& scene,

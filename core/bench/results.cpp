@@ -121,7 +121,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       "cpu_ms_median,cpu_ms_min,cpu_ms_max,cpu_ms_q1,cpu_ms_q3,"
       "gpu_ms_median,gpu_ms_min,gpu_ms_max,reflections,cube_faces,texels,texture_bytes,"
       "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto,reflected_samples,"
-      "texel_efficiency,x_plain\n";
+      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n";
   for (const BenchRow& r : rows) {
     const std::vector<std::string> fields = {
         kindName(r.kind), r.scene, r.config, r.method, r.curved, r.culling ? "on" : "off",
@@ -133,7 +133,9 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
         number(r.traditionalBytes, "%.0f"), number(r.psnr), number(r.rmse, "%.5g"),
         std::to_string(r.reflectivePixels), r.pareto ? "1" : "0",
         std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f"),
-        std::isfinite(r.plainRatio) ? number(r.plainRatio, "%.4g") : std::string()};
+        std::isfinite(r.plainRatio) ? number(r.plainRatio, "%.4g") : std::string(),
+        std::isfinite(r.curvedPsnr) ? number(r.curvedPsnr) : std::string(),
+        std::to_string(r.curvedPixels)};
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv += ',';
       csv += csvField(fields[i]);
@@ -166,7 +168,8 @@ std::string formatJson(const std::vector<BenchRow>& rows, const std::string& not
                     {"traditionalBytes", num(r.traditionalBytes)}, {"psnr", num(r.psnr)},
                     {"rmse", num(r.rmse)}, {"reflectivePixels", r.reflectivePixels},
                     {"pareto", r.pareto}, {"reflectedSamples", r.reflectedSamples},
-                    {"texelEfficiency", num(r.texelEfficiency)}, {"xPlain", num(r.plainRatio)}});
+                    {"texelEfficiency", num(r.texelEfficiency)}, {"xPlain", num(r.plainRatio)},
+                    {"psnrCurved", num(r.curvedPsnr)}, {"curvedPixels", r.curvedPixels}});
   }
   json root{{"format", "specula-bench"}, {"version", 2}, {"note", note}};
   if (!gl.empty()) root["gl"] = gl;
@@ -230,8 +233,8 @@ std::string formatPaperTable(const std::vector<BenchRow>& rows) {
 std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
   std::string table =
       "| scene | config | frame ms median [min, max] | x plain | gpu ms | reflections | texels | "
-      "memory MB | PSNR dB | RMSE | Pareto | texel efficiency |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "memory MB | PSNR dB | curved PSNR dB | RMSE | Pareto | texel efficiency |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchRow& r : rows) {
     const bool reference = r.kind == RowKind::Reference, plain = r.kind == RowKind::Plain;
     table += "| " + r.scene + " | " + r.config + " | " + number(r.cpuMs.median, "%.2f") + " [" +
@@ -241,6 +244,10 @@ std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
              " | " + std::to_string(r.reflections) + " | " + std::to_string(r.texels) + " | " +
              number(megabytes(r.textureBytes), "%.2f") + " | " +
              (reference ? std::string("(exact)") : plain ? std::string("-") : number(r.psnr, "%.2f")) +
+             " | " +
+             (reference ? std::string("(exact)")
+              : plain || !std::isfinite(r.curvedPsnr) ? std::string("-")
+                                                      : number(r.curvedPsnr, "%.2f")) +
              " | " + (plain ? std::string("-") : number(r.rmse, "%.4f")) + " | " +
              (r.pareto ? "yes" : "") + " | " +
              (reference || plain ? std::string("-") : number(r.texelEfficiency, "%.2f")) +

@@ -49,6 +49,9 @@ struct BenchRow {
   double psnr = 0.0;          // reflective pixels against the reference, dB (NaN: not compared,
   double rmse = 0.0;          // the plain row)
   long long reflectivePixels = 0;
+  // The same over the pixels that show a curved reflector (NaN: none, or not compared).
+  double curvedPsnr = NAN;
+  long long curvedPixels = 0;
   bool pareto = false;        // on the Pareto front of its scene (see markPareto)
   // The reflected rays the reference needs for one sample per pixel (reflectedSamples() of
   // its mask) and texels / that (core/render/README.md, "Area-scaled maps"); 0 for the

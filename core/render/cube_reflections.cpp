@@ -12,21 +12,12 @@
 #include "core/gl/pipeline.h"
 #include "core/render/frame_context.h"
 #include "core/render/gloss_blur.h"
+#include "core/render/env_correction.h"
 #include "core/render/paraboloid.h"
 #include "core/render/reflection_tree.h"
 
 namespace specula {
 namespace {
-
-// World bounding sphere of an object (the centre the cube map is rendered from).
-void boundingSphere(const Scene& scene, const Object& o, glm::vec3& centre, float& radius) {
-  const Mesh& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)];
-  const glm::vec3 c = 0.5f * (mesh.boundsMin + mesh.boundsMax);
-  const glm::mat3 m(o.world);
-  const float scale = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
-  centre = glm::vec3(o.world * glm::vec4(c, 1.0f));
-  radius = 0.5f * glm::length(mesh.boundsMax - mesh.boundsMin) * scale;
-}
 
 // Whether the reflector encloses its map's centre like the inside of a mirror sphere: the
 // centre lies in front of (on the normal side of) at least 90% of its triangles by area. Such a
@@ -77,7 +68,7 @@ void cullOutsideHalf(const Scene& scene, ReflectionTree& tree, int size, float c
   std::vector<glm::vec3> centres(scene.objects.size());
   std::vector<float> radii(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    boundingSphere(scene, scene.objects[i], centres[i], radii[i]);
+    objectBoundingSphere(scene, scene.objects[i], centres[i], radii[i]);
     radii[i] = radii[i] * 1.001f + 1e-30f;  // never cull what rasterisation would still draw
   }
   for (std::size_t n = 1; n < tree.nodes.size(); ++n) {  // parents before children
@@ -118,6 +109,15 @@ struct Hasher {
     bytes(&v, sizeof(v));
   }
 };
+
+// The lookup of curved reflector `object`: the given choice, else chosen now.
+CorrectionChoice correctionOf(const Scene& scene, int object, const CubeSettings& settings) {
+  if (settings.lookups) {
+    for (const CurvedLookup& l : *settings.lookups)
+      if (l.object == object) return l.choice;
+  }
+  return chooseCorrection(scene, object, settings.correction, settings.envSize, settings.map);
+}
 
 }  // namespace
 
@@ -207,6 +207,8 @@ void CubeReflections::release() {
   mGenerations = 0;
   mFacesRendered = 0;
   mBoxReflectors = 0;
+  mDistanceReflectors = 0;
+  mDistances = false;
   mMapsCompleted = 0;
 }
 
@@ -241,7 +243,7 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
   const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
   glm::vec3 centre;
   float radius = 0.0f;
-  boundingSphere(scene, reflector, centre, radius);
+  objectBoundingSphere(scene, reflector, centre, radius);
   // Inside the bounding sphere only the reflector itself could be seen (hidden, or around the
   // centre when it encloses it).
   const float znear = std::max(0.01f * radius, 1e-30f);
@@ -286,7 +288,7 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
   // distance from the centre, 0 for the background (infinitely far). Off keeps the paper's
   // maps as they were, alpha 1. The main view and the other methods write alpha 1 again,
   // however this ends.
-  const bool distances = settings.correction != EnvCorrection::Off;
+  const bool distances = mDistances;
   struct ResetDistanceOutput {
     ForwardPass& pass;
     ~ResetDistanceOutput() { pass.setDistanceOutput(std::nullopt); }
@@ -382,28 +384,24 @@ Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, cons
 
   // Where each map is looked up from, and how (transforms may have changed since last frame).
   mBoxReflectors = 0;
+  mDistanceReflectors = 0;
   for (Entry& e : mEntries) {
     const Object& reflector = scene.objects[static_cast<std::size_t>(e.object)];
-    boundingSphere(scene, reflector, e.env.centre, e.env.radius);
+    objectBoundingSphere(scene, reflector, e.env.centre, e.env.radius);
     e.enclosing = enclosesCentre(scene, reflector, e.env.centre);
-    e.env.correction = settings.correction;
+    const CorrectionChoice choice = correctionOf(scene, e.object, settings);
+    e.env.correction = choice.correction;
+    if (choice.correction == EnvCorrection::Box) {
+      e.env.box = *reflector.proxyBox;
+      ++mBoxReflectors;
+    }
+    mDistanceReflectors += choice.correction == EnvCorrection::Distance;
     e.env.lod = 0.0f;
-    if (mMipmapped) {
-      // Radians per texel at the base level: a cube face spans pi/2 over N texels; a paraboloid
-      // half about 3/N (2/N at the rim, 4/N at the pole).
-      const float n = static_cast<float>(std::max(mEnvSize, 1));
-      const float texelAngle = mMap == EnvMap::Paraboloid ? 3.0f / n : 1.5707963f / n;
-      e.env.lod = envGlossLod(glossLobeSigma(reflector.roughness), texelAngle);
-    }
-    if (settings.correction == EnvCorrection::Box) {
-      if (reflector.proxyBox) {
-        e.env.box = *reflector.proxyBox;
-        ++mBoxReflectors;
-      } else {
-        e.env.correction = EnvCorrection::Distance;
-      }
-    }
+    if (mMipmapped)
+      e.env.lod = envGlossLod(glossLobeSigma(reflector.roughness), envTexelAngle(mEnvSize, mMap));
   }
+  // Corrected lookups need every map's distances (a face looks the others up too).
+  mDistances = mBoxReflectors + mDistanceReflectors > 0;
 
   // Anything visible changed: regenerate for maxDepth generations from what is there.
   Hasher h;
@@ -418,6 +416,7 @@ Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, cons
     if (e.env.correction == EnvCorrection::Box) h.value(e.env.box);
   }
   h.value(settings.map);
+  h.value(mDistances);
   if (h.h != mStateHash || !same) {
     mStateHash = h.h;
     mPending = settings.maxDepth;

@@ -25,6 +25,7 @@
 #include "core/render/gpu_scene.h"
 #include "core/render/gpu_timeline.h"
 #include "core/render/planar_tracer.h"
+#include "core/render/render_plan.h"
 #include "core/render/render_settings.h"
 #include "core/render/render_target.h"
 #include "core/scene/scene.h"
@@ -39,9 +40,12 @@ struct CubeSettings {
   // then, when this is on, drop what is wholly outside the half by bounding spheres.
   bool culling = true;
   int maxReflections = 4096;  // per face tree
-  // How the maps are looked up (ForwardPass EnvLookup); Box falls back to Distance for a
-  // reflector without a proxy box. When not Off, the maps store inverse distances in alpha.
+  // How the maps are looked up (ForwardPass EnvLookup), per reflector by chooseCorrection()
+  // (core/render/env_correction.h): `lookups` holds the choices (the render plan's), or, when
+  // null or missing a reflector, they are made here. When any reflector's is not Off, the maps
+  // store inverse distances in alpha.
   EnvCorrection correction = EnvCorrection::Off;
+  const std::vector<CurvedLookup>* lookups = nullptr;
   EnvMap map = EnvMap::Cube;
   EnvUpdate update = EnvUpdate::OnChange;
   int slice = 2;  // faces per frame when time-sliced, >= 1
@@ -77,10 +81,14 @@ class CubeReflections {
 
   int reflectors() const { return static_cast<int>(mEntries.size()); }
   int boxReflectors() const { return mBoxReflectors; }  // looked up through their proxy box
+  int distanceReflectors() const { return mDistanceReflectors; }  // through distance impostors
   int facesRendered() const { return mFacesRendered; }
-  int mipsGenerated() const { return mMipsGenerated; }  // maps prefiltered by the last update()  // by the last update()
+  int mipsGenerated() const { return mMipsGenerated; }  // maps prefiltered by the last update()
   int mapsCompleted() const { return mMapsCompleted; }  // maps swapped by the last update()
   int generations() const { return mGenerations; }      // completed since the last change
+  // Every generation the last change needs is done: the maps hold every bounce of the depth
+  // (EveryFrame goes on regenerating the same maps). True without maps.
+  bool settled() const { return mPending == 0; }
   // Faces per map of the current parameterization: 6 (cube) or 2 (paraboloid halves).
   int facesPerMap() const { return mMap == EnvMap::Paraboloid ? 2 : gl::kCubeFaces; }
   // Two maps per curved reflector (cube: 6 N^2 texels; paraboloid: 2 N^2) plus the face
@@ -120,6 +128,8 @@ class CubeReflections {
   int mGenerations = 0;
   int mFacesRendered = 0;
   int mBoxReflectors = 0;
+  int mDistanceReflectors = 0;
+  bool mDistances = false;  // the faces write inverse distances to alpha
   int mMapsCompleted = 0;
   int mMipsGenerated = 0;
 };

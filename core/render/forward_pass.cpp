@@ -54,7 +54,9 @@ int correctionMacro(EnvCorrection correction) {
     case EnvCorrection::Off: return 0;
     case EnvCorrection::Distance: return 1;
     case EnvCorrection::Box: return 2;
+    case EnvCorrection::Auto: break;  // chooseCorrection() resolves it before any draw
   }
+  SPECULA_CHECK_MSG(false, "an unresolved environment correction reached the forward pass");
   return 0;
 }
 

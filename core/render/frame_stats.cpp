@@ -326,10 +326,8 @@ std::string formatStatsText(const FrameStats& stats) {
                   stats.cubeGpuMs, timeWord(stats));
     out << line << "            " << toString(stats.envMap) << " memory " << stats.cubeBytes
         << " bytes (" << bytesText(static_cast<double>(stats.cubeBytes)) << "), lookup "
-        << toString(stats.envCorrection);
-    if (stats.envCorrection == EnvCorrection::Box)
-      out << " (" << stats.proxyBoxReflectors << " with a proxy box, the others distance)";
-    out << "\n";
+        << toString(stats.envCorrection) << ": " << stats.distanceReflectors << " distance, "
+        << stats.proxyBoxReflectors << " box, " << stats.directionReflectors << " off\n";
   }
   if (stats.gloss) {
     std::snprintf(line, sizeof line,
@@ -397,6 +395,8 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["glossBytes"] = stats.glossBytes;
   j["envCorrection"] = toString(stats.envCorrection);
   j["proxyBoxReflectors"] = stats.proxyBoxReflectors;
+  j["distanceReflectors"] = stats.distanceReflectors;
+  j["directionReflectors"] = stats.directionReflectors;
   j["plannedLevels"] = stats.plannedLevels;
   j["mapLevels"] = stats.mapLevels;
   j["lod"] = stats.lod;

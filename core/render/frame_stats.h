@@ -99,8 +99,12 @@ struct FrameStats {
   int glossMaps = 0;
   long long glossTexels = 0;
   std::size_t glossBytes = 0;
-  EnvCorrection envCorrection = EnvCorrection::Off;  // how the cube maps were looked up
-  int proxyBoxReflectors = 0;  // Box: reflectors with a proxy box (the others use Distance)
+  EnvCorrection envCorrection = EnvCorrection::Off;  // the lookup asked for (may be Auto)
+  // What each reflector's lookup became (env_correction.h): through its proxy box, through
+  // distance impostors, by direction alone.
+  int proxyBoxReflectors = 0;
+  int distanceReflectors = 0;
+  int directionReflectors = 0;
   // Reflection-map levels the render plan asked for (core/render/render_plan.h) and those the
   // reflection tracer holds after this frame (0 for the other methods).
   int plannedLevels = 0;

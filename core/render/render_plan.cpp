@@ -88,6 +88,14 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
         static_cast<std::size_t>(settings.envSize) * static_cast<std::size_t>(settings.envSize);
     const std::size_t perMap = (settings.envMap == EnvMap::Cube ? 6 : 2) * face * 8;  // RGBA16F
     plan.envBytes = static_cast<std::size_t>(plan.envMaps) * 2 * perMap;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const Object& o = scene.objects[i];
+      if (!traceableCurved(scene, o)) continue;
+      const int object = static_cast<int>(i);
+      plan.lookups.push_back({object, objectName(scene, o),
+                              chooseCorrection(scene, object, settings.envCorrection,
+                                               settings.envSize, settings.envMap)});
+    }
   }
   if (settings.gloss && plan.glossyReflectors > 0 && !stencil) {
     plan.glossFilter = true;
@@ -110,6 +118,10 @@ std::string formatPlanText(const RenderPlan& plan) {
   std::snprintf(line, sizeof line, "            environment maps: %d, %zu bytes\n", plan.envMaps,
                 plan.envBytes);
   out += line;
+  for (const CurvedLookup& l : plan.lookups) {
+    out += "            lookup [" + std::to_string(l.object) + "] " + l.name + ": " +
+           toString(l.choice.correction) + " (" + l.choice.reason + ")\n";
+  }
   std::snprintf(line, sizeof line, "            gloss filter: %s, %zu bytes\n",
                 plan.glossFilter ? "yes" : "no", plan.glossBytes);
   out += line;

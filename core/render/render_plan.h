@@ -11,10 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "core/render/env_correction.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
 
 namespace specula {
+
+// How a curved reflector's environment map is looked up, and why (env_correction.h).
+struct CurvedLookup {
+  int object = -1;  // index into Scene::objects
+  std::string name;
+  CorrectionChoice choice;
+};
 
 struct RenderPlan {
   int depth = 0;         // the effective recursion depth
@@ -30,8 +38,10 @@ struct RenderPlan {
   // when anything is traced, else 0; the stencil and traditional methods allocate per frame.
   int mapLevels = 0;
   int mapWidth = 0, mapHeight = 0;
-  // View-independent environment maps: one (double-buffered) per curved reflector.
+  // View-independent environment maps: one (double-buffered) per curved reflector, each looked
+  // up as `lookups` says.
   int envMaps = 0;
+  std::vector<CurvedLookup> lookups;
   bool glossFilter = false;  // a glossy reflector is traced: the filter's intermediate exists
   bool animated = false;     // the scene has animations: maps may regenerate every frame
   // Bytes: planar maps (colour + depth per level), environment maps (estimate: two buffers of

@@ -63,6 +63,7 @@ const char* toString(EnvCorrection correction) {
     case EnvCorrection::Off: return "off";
     case EnvCorrection::Distance: return "distance";
     case EnvCorrection::Box: return "box";
+    case EnvCorrection::Auto: return "auto";
   }
   return "unknown";
 }

@@ -58,8 +58,11 @@ enum class EnvCorrection {
              // lookup walks the reflected ray to where it meets that distance
   Box,       // parallax-corrected: the ray is intersected with the reflector's proxy box
              // (extras.specula.proxyBox); reflectors without one use Distance
+  Auto,      // per reflector, what its surroundings need (core/render/env_correction.h): Box
+             // with a proxy box, Off where the nearest geometry is under a texel of parallax
+             // away, else Distance
 };
-const char* toString(EnvCorrection correction);  // "off", "distance", "box"
+const char* toString(EnvCorrection correction);  // "off", "distance", "box", "auto"
 
 // When the view-independent maps are regenerated.
 enum class EnvUpdate {
@@ -120,7 +123,7 @@ struct RenderSettings {
   // (1..GL_MAX_TEXTURE_SIZE), lookup correction, and update mode.
   EnvMap envMap = EnvMap::Cube;
   int envSize = 256;
-  EnvCorrection envCorrection = EnvCorrection::Off;
+  EnvCorrection envCorrection = EnvCorrection::Auto;
   EnvUpdate envUpdate = EnvUpdate::OnChange;
   int envSlice = 2;  // EnvUpdate::TimeSliced: faces (or paraboloid halves) per frame, >= 1
   // Glossy reflections: filter the maps of reflectors with roughness > 0 (off: every

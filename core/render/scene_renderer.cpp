@@ -95,6 +95,129 @@ void SceneRenderer::mapSizeFor(int width, int height, int mapSize, int& mapWidth
   mapHeight = std::max(1, static_cast<int>(std::lround(height * scale)));
 }
 
+namespace {
+
+// The reflection tree's settings for a frame of `settings` at `depth`.
+TreeSettings treeSettingsFor(const RenderSettings& settings, int depth) {
+  TreeSettings t;
+  t.width = settings.width;
+  t.height = settings.height;
+  const bool stencil = settings.method == ReflectionMethod::Stencil;
+  if (stencil) {  // no maps: every level draws into the screen's own pixels
+    t.mapWidth = settings.width;
+    t.mapHeight = settings.height;
+  } else {
+    SceneRenderer::mapSizeFor(settings.width, settings.height, settings.mapSize, t.mapWidth,
+                              t.mapHeight);
+  }
+  t.maxDepth = depth;
+  t.culling = settings.culling;
+  t.maxReflections = settings.maxReflections;
+  // View-dependent curved maps live in the levels' maps: reflection tracing and traditional
+  // (the stencil method has no maps; its curved reflectors keep R = 0).
+  t.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
+  t.sphereFov = settings.sphereFov;
+  t.cutoff = settings.cutoff;
+  // The traditional method keeps whole textures; the stencil method has no maps.
+  t.areaScaling = settings.areaScaling && settings.method == ReflectionMethod::ReflectionTracing;
+  t.gloss = settings.gloss;
+  return t;
+}
+
+// Whether a reflector the frame traces is glossy (perfect mirrors pay nothing for the filter).
+bool tracesGlossy(const Scene& scene, const ReflectionTree& tree, const RenderSettings& settings) {
+  if (!settings.gloss || settings.method == ReflectionMethod::Stencil) return false;
+  return std::any_of(tree.nodes.begin(), tree.nodes.end(), [&](const ReflectionNode& n) {
+    return n.status == NodeStatus::Rendered && n.reflector >= 0 &&
+           scene.objects[static_cast<std::size_t>(n.reflector)].roughness > 0.0f;
+  });
+}
+
+}  // namespace
+
+const RenderPlan& SceneRenderer::planFor(const Scene& scene, std::uint64_t sceneHash,
+                                         const RenderSettings& settings) {
+  // The plan depends on the scene's state and the settings only: recomputed when either changed
+  // (it tests every reflector's vertices against every planar reflector's plane).
+  if (!mPlan || sceneHash != mPlanKey || settings != mPlanSettings) {
+    mPlan = planRender(scene, settings);
+    mPlanKey = sceneHash;
+    mPlanSettings = settings;
+  }
+  return *mPlan;
+}
+
+Status SceneRenderer::prepareMethod(const ReflectionTree& tree, const RenderPlan& plan,
+                                    const RenderSettings& settings) {
+  Status status = Ok{};
+  if (settings.method != ReflectionMethod::ReflectionTracing) {
+    status = mTracer.prepare(0, 0, 0);
+  } else {
+    // The plan's levels (no more than any chain of reflectors reaches), grown if this frame's
+    // tree goes deeper (it never should: the plan is conservative).
+    int levels = plan.mapLevels;
+    for (const ReflectionNode& n : tree.nodes) {
+      if (n.status == NodeStatus::Rendered && !n.children.empty()) {
+        for (int c : n.children)
+          if (tree.nodes[static_cast<std::size_t>(c)].status == NodeStatus::Rendered)
+            levels = std::max(levels, n.level + 1);
+      }
+    }
+    status = mTracer.prepare(levels, tree.settings.mapWidth, tree.settings.mapHeight);
+  }
+  if (!status) return status;
+  if (settings.method != ReflectionMethod::Traditional) mTraditional.release();
+  if (settings.method == ReflectionMethod::Stencil && !mStencil) {
+    Result<StencilReflections> created = StencilReflections::create();
+    if (!created) return created.error();
+    mStencil = std::move(created).value();
+  }
+  return Ok{};
+}
+
+Status SceneRenderer::prepareGloss(bool glossy, int mapWidth, int mapHeight) {
+  if (!glossy) {
+    if (mGloss) mGloss->release();
+    return Ok{};
+  }
+  if (!mGloss) {
+    Result<GlossBlur> created = GlossBlur::create();
+    if (!created) return created.error();
+    mGloss = std::move(created).value();
+  }
+  Status status = mGloss->prepare(mapWidth, mapHeight);
+  if (!status) return status;
+  mGloss->resetStats();
+  return Ok{};
+}
+
+Status SceneRenderer::updateCurved(const Scene& scene, std::uint64_t sceneHash,
+                                   const RenderPlan& plan, const RenderSettings& settings,
+                                   FrameContext& ctx, int& cubeStart, int& cubeEnd) {
+  const bool cubes = settings.curved == CurvedMethod::ViewIndependent &&
+                     settings.method != ReflectionMethod::Stencil;
+  if (!cubes) {
+    mCubes.release();
+    return Ok{};
+  }
+  cubeStart = mTimeline.mark();
+  const CubeSettings cubeSettings{.envSize = settings.envSize,
+                                  .maxDepth = plan.depth,
+                                  .culling = settings.culling,
+                                  .maxReflections = settings.maxReflections,
+                                  .correction = settings.envCorrection,
+                                  .lookups = &plan.lookups,
+                                  .map = settings.envMap,
+                                  .update = settings.envUpdate,
+                                  .slice = settings.envSlice,
+                                  .gloss = settings.gloss};
+  Status status = mCubes.update(scene, sceneHash, *mGpu, mForward, mTimeline, cubeSettings);
+  if (!status) return status;
+  cubeEnd = mTimeline.mark();
+  ctx.curved = &mCubes.inputs();
+  return Ok{};
+}
+
 Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSettings& settings) {
   const auto frameStart = std::chrono::steady_clock::now();
   const int depth = settings.effectiveDepth(scene.defaultDepth);
@@ -109,86 +232,18 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   mGpu->updateLights(scene.placedLights());
 
   // The reflection tree, then the method that renders it.
-  TreeSettings treeSettings;
-  treeSettings.width = settings.width;
-  treeSettings.height = settings.height;
-  if (stencil) {  // no maps: every level draws into the screen's own pixels
-    treeSettings.mapWidth = settings.width;
-    treeSettings.mapHeight = settings.height;
-  } else {
-    mapSizeFor(settings.width, settings.height, settings.mapSize, treeSettings.mapWidth,
-               treeSettings.mapHeight);
-  }
-  treeSettings.maxDepth = depth;
-  treeSettings.culling = settings.culling;
-  treeSettings.maxReflections = settings.maxReflections;
-  // View-dependent curved maps live in the levels' maps: reflection tracing and traditional
-  // (the stencil method has no maps; its curved reflectors keep R = 0).
-  treeSettings.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
-  treeSettings.sphereFov = settings.sphereFov;
-  treeSettings.cutoff = settings.cutoff;
-  // The traditional method keeps whole textures; the stencil method has no maps.
-  treeSettings.areaScaling =
-      settings.areaScaling && settings.method == ReflectionMethod::ReflectionTracing;
+  TreeSettings treeSettings = treeSettingsFor(settings, depth);
   treeSettings.scaleHistory = &mScaleHistory;
-  treeSettings.gloss = settings.gloss;
   const auto treeStart = std::chrono::steady_clock::now();
-  // The plan depends on the scene's state and the settings only: recomputed when either changed
-  // (it tests every reflector's vertices against every planar reflector's plane).
-  const std::uint64_t planKey = sceneStateHash(scene);
-  if (!mPlan || planKey != mPlanKey || settings != mPlanSettings) {
-    mPlan = planRender(scene, settings);
-    mPlanKey = planKey;
-    mPlanSettings = settings;
-  }
-  const RenderPlan& plan = *mPlan;
+  const std::uint64_t sceneHash = sceneStateHash(scene);
+  const RenderPlan& plan = planFor(scene, sceneHash, settings);
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   mScaleHistory = treeSettings.areaScaling ? scaleHistoryOf(tree) : ScaleHistory{};
   const double treeMs = millisecondsSince(treeStart);
-
-  if (settings.method != ReflectionMethod::ReflectionTracing) {
-    status = mTracer.prepare(0, 0, 0);
-  } else {
-    // The plan's levels (no more than any chain of reflectors reaches), grown if this frame's
-    // tree goes deeper (it never should: the plan is conservative).
-    int levels = plan.mapLevels;
-    for (const ReflectionNode& n : tree.nodes) {
-      if (n.status == NodeStatus::Rendered && !n.children.empty()) {
-        for (int c : n.children)
-          if (tree.nodes[static_cast<std::size_t>(c)].status == NodeStatus::Rendered)
-            levels = std::max(levels, n.level + 1);
-      }
-    }
-    status = mTracer.prepare(levels, treeSettings.mapWidth, treeSettings.mapHeight);
-  }
-  if (!status) return status;
-  if (settings.method != ReflectionMethod::Traditional) mTraditional.release();
-  if (stencil && !mStencil) {
-    Result<StencilReflections> created = StencilReflections::create();
-    if (!created) return created.error();
-    mStencil = std::move(created).value();
-  }
-
-  // Glossy reflections: only when a traced reflector is glossy (perfect mirrors pay nothing).
-  bool glossy = false;
-  if (settings.gloss && !stencil) {
-    for (const ReflectionNode& n : tree.nodes) {
-      glossy |= n.status == NodeStatus::Rendered && n.reflector >= 0 &&
-                scene.objects[static_cast<std::size_t>(n.reflector)].roughness > 0.0f;
-    }
-  }
-  if (glossy) {
-    if (!mGloss) {
-      Result<GlossBlur> created = GlossBlur::create();
-      if (!created) return created.error();
-      mGloss = std::move(created).value();
-    }
-    status = mGloss->prepare(treeSettings.mapWidth, treeSettings.mapHeight);
-    if (!status) return status;
-    mGloss->resetStats();
-  } else if (mGloss) {
-    mGloss->release();
-  }
+  if (status = prepareMethod(tree, plan, settings); !status) return status;
+  const bool glossy = tracesGlossy(scene, tree, settings);
+  if (status = prepareGloss(glossy, treeSettings.mapWidth, treeSettings.mapHeight); !status)
+    return status;
 
   mForward.setLod(LodOptions{settings.lod, settings.lodPixels});
   mForward.resetCounts();
@@ -201,22 +256,10 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     ctx.glossFilter = settings.glossFilter;
   }
   const int frameMark = mTimeline.mark();
-  // Curved reflectors' cube maps, before the main view (paper Fig. 6).
-  const bool cubes = settings.curved == CurvedMethod::ViewIndependent && !stencil;
+  // Curved reflectors' environment maps, before the main view (paper Fig. 6).
   int cubeStart = -1, cubeEnd = -1;
-  if (cubes) {
-    cubeStart = mTimeline.mark();
-    status = mCubes.update(scene, planKey, *mGpu, mForward, mTimeline,
-                           CubeSettings{settings.envSize, depth, settings.culling,
-                                        settings.maxReflections, settings.envCorrection,
-                                        settings.envMap, settings.envUpdate, settings.envSlice,
-                                        settings.gloss});
-    if (!status) return status;
-    cubeEnd = mTimeline.mark();
-    ctx.curved = &mCubes.inputs();
-  } else {
-    mCubes.release();
-  }
+  status = updateCurved(scene, sceneHash, plan, settings, ctx, cubeStart, cubeEnd);
+  if (!status) return status;
   const int mainPass = mTimeline.beginPass(PassKind::MainView, 0);
   switch (settings.method) {
     case ReflectionMethod::ReflectionTracing: mTracer.render(ctx, screen); break;
@@ -236,6 +279,16 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   for (std::size_t i = 0; i < marks.size(); ++i) {
     if (marks[i].first >= 0) stats.nodes[i].gpuMs = mTimeline.milliseconds(marks[i].first, marks[i].second);
   }
+  stats.treeMs = treeMs;
+  fillStats(scene, plan, settings, ctx.curved != nullptr, glossy, cubeStart, cubeEnd, stats);
+  stats.cpuMs = millisecondsSince(frameStart);
+  mStats = std::move(stats);
+  return Ok{};
+}
+
+void SceneRenderer::fillStats(const Scene& scene, const RenderPlan& plan,
+                              const RenderSettings& settings, bool cubes, bool glossy,
+                              int cubeStart, int cubeEnd, FrameStats& stats) const {
   stats.gpuMs = stats.nodes[0].gpuMs;
   stats.passTiming = mTimeline.timing();
   stats.passes = passStatsOf(scene, mTimeline);
@@ -261,6 +314,9 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     stats.envMipsGenerated = mCubes.mipsGenerated();
     stats.envCorrection = settings.envCorrection;
     stats.proxyBoxReflectors = mCubes.boxReflectors();
+    stats.distanceReflectors = mCubes.distanceReflectors();
+    stats.directionReflectors =
+        mCubes.reflectors() - mCubes.boxReflectors() - mCubes.distanceReflectors();
   }
   if (glossy) {
     stats.gloss = true;
@@ -279,14 +335,32 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   // Reflection tracing holds the plan's levels, not the depth setting's.
   if (settings.method == ReflectionMethod::ReflectionTracing) stats.predictedTextureBytes = plan.mapBytes;
   stats.mapLevels = settings.method == ReflectionMethod::ReflectionTracing ? mTracer.levels() : 0;
-  stats.treeMs = treeMs;
-  stats.cpuMs = millisecondsSince(frameStart);
-  mStats = std::move(stats);
-  return Ok{};
 }
 
 Image SceneRenderer::readColor() const {
   return mLastTarget != nullptr ? mLastTarget->readColor() : Image();
+}
+
+int SceneRenderer::framesToSettle(const Scene& scene, const RenderSettings& settings) {
+  const long long depth = std::max(settings.effectiveDepth(scene.defaultDepth), 0);
+  const long long faces = 6LL * static_cast<long long>(scene.objects.size());
+  const long long slice = std::max(settings.envSlice, 1);
+  const long long perGeneration =
+      settings.envUpdate == EnvUpdate::TimeSliced ? (faces + slice - 1) / slice : 1;
+  return static_cast<int>(std::min<long long>(2 + (depth + 1) * perGeneration, 1 << 30));
+}
+
+Result<int> SceneRenderer::drawSettled(const Scene& scene, const View& view,
+                                       const RenderSettings& settings) {
+  const int bound = framesToSettle(scene, settings);
+  for (int frame = 1;; ++frame) {
+    if (Status drawn = draw(scene, view, settings); !drawn) return drawn.error();
+    if (settled()) return frame;
+    if (frame >= bound) {
+      return makeError("internal error: environment maps not settled after " +
+                       std::to_string(frame) + " frames");
+    }
+  }
 }
 
 Result<Image> SceneRenderer::render(const Scene& scene, const View& view, const RenderSettings& settings) {

@@ -50,6 +50,19 @@ class SceneRenderer {
   Status draw(const Scene& scene, const View& view, const RenderSettings& settings);
   Image readColor() const;
 
+  // Whether the next draw() of the same scene, view and settings gives the last one's image:
+  // nothing that builds up over frames (the environment maps' interreflections, one bounce
+  // per generation) is still pending.
+  bool settled() const { return mCubes.settled(); }
+  // draw() until settled(): the converged frame, as a viewer shows it after a moment. Returns
+  // the frames drawn (at least 1). Fails as draw() does, or when the maps do not settle within
+  // the frames their generations need (an internal error).
+  Result<int> drawSettled(const Scene& scene, const View& view, const RenderSettings& settings);
+  // The most frames draw() needs from a change until settled(): the first, which may finish a
+  // partial generation, and then each generation the depth needs, at most every face of every
+  // map (settings.envSlice faces per frame when time-sliced).
+  static int framesToSettle(const Scene& scene, const RenderSettings& settings);
+
   // The statistics of the last successful draw() or render().
   const FrameStats& lastStats() const { return mStats; }
   // How the statistics' times are measured from the next draw() on (core/render/
@@ -67,6 +80,19 @@ class SceneRenderer {
 
  private:
   SceneRenderer() = default;
+  // The steps of draw(): the plan (cached), the planar method's maps, the gloss filter, the
+  // curved reflectors' environment maps (before the main view), and the statistics.
+  const RenderPlan& planFor(const Scene& scene, std::uint64_t sceneHash,
+                            const RenderSettings& settings);
+  Status prepareMethod(const ReflectionTree& tree, const RenderPlan& plan,
+                       const RenderSettings& settings);
+  Status prepareGloss(bool glossy, int mapWidth, int mapHeight);
+  Status updateCurved(const Scene& scene, std::uint64_t sceneHash, const RenderPlan& plan,
+                      const RenderSettings& settings, FrameContext& ctx, int& cubeStart,
+                      int& cubeEnd);
+  void fillStats(const Scene& scene, const RenderPlan& plan, const RenderSettings& settings,
+                 bool cubes, bool glossy, int cubeStart, int cubeEnd, FrameStats& stats) const;
+
   std::unique_ptr<GpuScene> mGpu;
   ForwardPass mForward;
   std::optional<StencilReflections> mStencil;  // built on first use

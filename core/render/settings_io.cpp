@@ -98,10 +98,12 @@ const std::vector<SettingField>& fieldTable() {
        .help = "environment map face (or paraboloid) size in texels", .kind = SettingKind::Int,
        .min = 1, .max = kMaxImageSize, .intMember = &RenderSettings::envSize},
       {.key = "envCorrection", .name = "distance-correction", .label = "Env correction",
-       .help = "environment lookups: off (direction only), distance (distance impostors) or box "
-               "(the reflector's proxy box)",
+       .help = "environment lookups: off (direction only), distance (distance impostors), box "
+               "(the reflector's proxy box) or auto (per reflector, what its surroundings need: "
+               "box with a proxy box, off where all else is far, else distance)",
        .kind = SettingKind::Enum,
-       .choices = choicesOf({EnvCorrection::Off, EnvCorrection::Distance, EnvCorrection::Box}),
+       .choices = choicesOf({EnvCorrection::Off, EnvCorrection::Distance, EnvCorrection::Box,
+                             EnvCorrection::Auto}),
        .getIndex = &enumIndex<EnvCorrection, &RenderSettings::envCorrection>,
        .setIndex = &setEnumIndex<EnvCorrection, &RenderSettings::envCorrection>},
       {.key = "envUpdate", .name = "env-update", .label = "Env update",

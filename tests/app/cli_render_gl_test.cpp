@@ -170,7 +170,8 @@ TEST(CliRender, ReflectionOptionsAndStatsTree) {
                                "--size", "64x48", "--no-culling", "--map-size", "32", "--frames", "2"});
   ASSERT_EQ(off.exitCode, 0) << off.err;
   EXPECT_NE(off.out.find("culling off, maps 32x24"), std::string::npos) << off.out;
-  EXPECT_NE(off.out.find("frames      2: median"), std::string::npos) << off.out;
+  EXPECT_NE(off.out.find("frames      2 after the maps settled: median"), std::string::npos)
+      << off.out;
 }
 
 TEST(CliRender, DistanceCorrectionOptionReachesTheCubeLookups) {
@@ -180,8 +181,7 @@ TEST(CliRender, DistanceCorrectionOptionReachesTheCubeLookups) {
                              "--size", "64x48", "--env-size", "32", "--distance-correction", "box",
                              "--stats", "--stats-json", json});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("lookup box (1 with a proxy box, the others distance)"), std::string::npos)
-      << r.out;
+  EXPECT_NE(r.out.find("lookup box: 0 distance, 1 box, 0 off"), std::string::npos) << r.out;
   std::ifstream in(json);
   const nlohmann::json stats = nlohmann::json::parse(in);
   EXPECT_EQ(stats["envCorrection"], "box");
@@ -240,23 +240,25 @@ TEST(CliRender, StatsSayWhichPassTimingAndReportTheFirstFrameApart) {
   EXPECT_EQ(stats["programsCompiled"], 0);
   ASSERT_TRUE(stats["passes"].is_array());
   EXPECT_EQ(stats["passes"][0]["kind"], "main-view");  // the cube map settled after 2 frames
-  EXPECT_NE(r.out.find("frames      2: median"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames      2 after the maps settled: median"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("first frame "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find(" 0 shader programs compiled"), std::string::npos) << r.out;
 
-  // Either kind on request, whatever the renderer.
+  // Either kind on request, whatever the renderer. Every frame regenerates the map, so the
+  // written (settled) frame's statistics have the faces' passes too.
   for (const char* timing : {"fenced", "gpu-timestamps"}) {
     SCOPED_TRACE(timing);
     const std::string file = dir + "/" + timing + ".json";
     r = runSpecula({"render", sceneAsset("paper_a"), "--out", dir + "/" + timing + ".png",
                     "--size", "64x48", "--env-size", "16", "--stats", "--stats-json", file,
-                    "--stats-timing", timing});
+                    "--stats-timing", timing, "--env-update", "every-frame"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream timed(file);
     const nlohmann::json j = nlohmann::json::parse(timed);
     EXPECT_EQ(j["passTiming"], timing);
-    EXPECT_GT(j["programsCompiled"].get<int>(), 0);  // a single frame: the first
-    // The main view, six cube faces (the first frame), each reflection of the main tree and
+    EXPECT_EQ(j["programsCompiled"].get<int>(), 0);  // the first frame compiled them
+    // The main view, six cube faces, each reflection of the main tree and
     // those inside the faces; no gloss filter or mip chain (perfect mirrors).
     int main = 0, faces = 0, reflections = 0, other = 0;
     for (const nlohmann::json& p : j["passes"]) {
@@ -271,9 +273,38 @@ TEST(CliRender, StatsSayWhichPassTimingAndReportTheFirstFrameApart) {
     EXPECT_EQ(faces, j["cubeFacesRendered"]);
     EXPECT_EQ(reflections, j["reflections"]);
     EXPECT_EQ(other, 0);
-    // The first frame renders the sphere's six faces, each timed.
+    // The sphere's six faces, each timed.
     EXPECT_NE(r.out.find("env map mirror_sphere (object 16): +X "), std::string::npos) << r.out;
   }
+}
+
+// Where a curved reflector sees a planar mirror (the default scene), its map holds the mirror's
+// reflection only from its second generation on: the image written is the settled one, the
+// same as after any number of further frames.
+TEST(CliRender, WritesTheConvergedImageWithoutFrames) {
+  const std::string dir = test::freshTestDir();
+  const auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", sceneAsset("default"), "--out", dir + "/" + name,
+                                     "--size", "96x72", "--env-size", "32", "--stats-json",
+                                     dir + "/" + name + ".json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = runSpecula(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return r;
+  };
+  const auto once = render("once.exr", {});
+  EXPECT_NE(once.out.find("3 frames until the maps settled"), std::string::npos) << once.out;
+  render("more.exr", {"--frames", "4"});
+  auto a = readImage(dir + "/once.exr");
+  auto b = readImage(dir + "/more.exr");
+  ASSERT_TRUE(a && b);
+  long long differing = 0;
+  for (int y = 0; y < a->height(); ++y)
+    for (int x = 0; x < a->width(); ++x) differing += a->at(x, y) != b->at(x, y);
+  EXPECT_EQ(differing, 0);
+  std::ifstream in(dir + "/once.exr.json");
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  EXPECT_EQ(stats["cubeGenerations"], stats["maxDepth"]);
 }
 
 TEST(CliRender, ParaboloidMapsTimeSlicedPrintHalvesPerFrame) {
