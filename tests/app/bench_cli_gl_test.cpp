@@ -84,7 +84,7 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   const std::string text = csvText.str();
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 4);
   EXPECT_NE(text.find("method=traditional curved=view-dependent"), std::string::npos) << text;
-  EXPECT_NE(text.find(",x_plain\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",x_plain,psnr_curved_db,curved_pixels\n"), std::string::npos) << text;
   EXPECT_NE(text.find("\nplain,paper_c,plain,"), std::string::npos) << text;
   std::ifstream md(out + "/bench.md");
   std::stringstream mdText;

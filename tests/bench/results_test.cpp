@@ -74,8 +74,9 @@ TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   rows[0].reflectedSamples = 2000;
   rows[0].texelEfficiency = 1.5;
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain\n"), std::string::npos);
-  EXPECT_NE(csv.find(",2000,1.500,\n"), std::string::npos);  // no plain row: x_plain empty
+  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n"),
+            std::string::npos);
+  EXPECT_NE(csv.find(",2000,1.500,,,0\n"), std::string::npos);  // no plain row: x_plain empty
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
   EXPECT_EQ(json["rows"][0]["reflectedSamples"], 2000);
   EXPECT_DOUBLE_EQ(json["rows"][0]["texelEfficiency"].get<double>(), 1.5);
@@ -131,16 +132,18 @@ TEST(BenchPlain, RatioIsAColumnInCsvJsonAndMarkdown) {
   std::vector<BenchRow> rows = rowsWithPlain();
   setPlainRatios(rows);
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find(",texel_efficiency,x_plain\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n"), std::string::npos)
+      << csv;
   std::vector<std::string> lines;
   for (std::size_t at = 0, next; (next = csv.find('\n', at)) != std::string::npos; at = next + 1)
     lines.push_back(csv.substr(at, next - at));
   ASSERT_EQ(lines.size(), 1 + rows.size());
   EXPECT_EQ(lines[1].substr(0, 14), "plain,a,plain,");
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 2), ",1");
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 2), ",3");
-  EXPECT_EQ(lines[3].substr(lines[3].size() - 3), ",25");
-  EXPECT_EQ(lines[4].back(), ',');  // no ratio: an empty field
+  // x_plain, then psnr_curved_db (empty: not compared) and curved_pixels.
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",1,,0");
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 5), ",3,,0");
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 6), ",25,,0");
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 4), ",,,0");  // no ratio: an empty field
   const auto header = std::count(lines[0].begin(), lines[0].end(), ',');
   for (const std::string& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), header);
 

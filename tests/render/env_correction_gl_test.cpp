@@ -152,14 +152,22 @@ TEST_F(EnvCorrectionGlTest, StatsSayWhichLookupWasUsed) {
   EXPECT_EQ(stats.envCorrection, EnvCorrection::Box);
   EXPECT_EQ(stats.proxyBoxReflectors, 1);
   const std::string text = formatStatsText(stats);
-  EXPECT_NE(text.find("lookup box (1 with a proxy box, the others distance)"), std::string::npos) << text;
+  EXPECT_NE(text.find("lookup box: 0 distance, 1 box, 0 off"), std::string::npos) << text;
   const std::string json = formatStatsJson(stats);
   EXPECT_NE(json.find("\"envCorrection\": \"box\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"proxyBoxReflectors\": 1"), std::string::npos) << json;
 
   ASSERT_TRUE((*renderer)->render(scene, scene.cameraView(0), settingsFor(EnvCorrection::Off, 2, 32)).ok());
-  EXPECT_NE(formatStatsText((*renderer)->lastStats()).find("lookup off\n"), std::string::npos);
+  EXPECT_NE(formatStatsText((*renderer)->lastStats()).find("lookup off: 0 distance, 0 box, 1 off\n"),
+            std::string::npos);
   EXPECT_EQ((*renderer)->lastStats().proxyBoxReflectors, 0);
+
+  // Auto: the ball has a proxy box, so it is looked up through it.
+  ASSERT_TRUE((*renderer)->render(scene, scene.cameraView(0), settingsFor(EnvCorrection::Auto, 2, 32)).ok());
+  EXPECT_EQ((*renderer)->lastStats().envCorrection, EnvCorrection::Auto);
+  EXPECT_EQ((*renderer)->lastStats().proxyBoxReflectors, 1);
+  EXPECT_NE(formatStatsText((*renderer)->lastStats()).find("lookup auto: 0 distance, 1 box, 0 off\n"),
+            std::string::npos);
 }
 
 // The maps hold distances only when correcting, and the faces look other reflectors' maps up
