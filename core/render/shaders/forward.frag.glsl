@@ -167,21 +167,29 @@ layout(binding = 3) uniform samplerCube uReflectionCube;
 vec4 envFetchLod(vec3 dirFromCentre, float lod) {
   return textureLod(uReflectionCube, dirFromCentre, lod);
 }
+// The 2x2 texels that bilinear filtering reads for a direction: one channel each (comp must be
+// a constant), in textureGather's order.
+#define ENV_GATHER(dirFromCentre, comp) textureGather(uReflectionCube, dirFromCentre, comp)
 #else
 // Both halves of the dual-paraboloid map (core/render/paraboloid.h) side by side, 2N x N.
 layout(binding = 4) uniform sampler2D uReflectionParaboloid;
 // The half by the sign of y, uv = (x, z) / (1 + y) or (x, -z) / (1 - y), scaled into the
 // half's oversized square (the rim lies PARABOLOID_BORDER texels inside its edge, so bilinear
 // filtering at the rim never reads the other half).
-vec4 envFetchLod(vec3 dirFromCentre, float lod) {
+vec2 paraboloidUv(vec3 dirFromCentre) {
   vec3 d = normalize(dirFromCentre);
   float size = float(textureSize(uReflectionParaboloid, 0).y);
   float inner = 1.0 - 2.0 * PARABOLOID_BORDER / size;  // 1 / s
   bool up = d.y >= 0.0;
   vec2 uv = up ? vec2(d.x, d.z) / (1.0 + d.y) : vec2(d.x, -d.z) / (1.0 - d.y);
   vec2 st = 0.5 + 0.5 * inner * uv;
-  return textureLod(uReflectionParaboloid, vec2((st.x + (up ? 0.0 : 1.0)) * 0.5, st.y), lod);
+  return vec2((st.x + (up ? 0.0 : 1.0)) * 0.5, st.y);
 }
+vec4 envFetchLod(vec3 dirFromCentre, float lod) {
+  return textureLod(uReflectionParaboloid, paraboloidUv(dirFromCentre), lod);
+}
+#define ENV_GATHER(dirFromCentre, comp) \
+  textureGather(uReflectionParaboloid, paraboloidUv(dirFromCentre), comp)
 #endif
 vec4 envFetch(vec3 dirFromCentre) { return envFetchLod(dirFromCentre, 0.0); }
 
@@ -191,7 +199,8 @@ vec4 envFetch(vec3 dirFromCentre) { return envFetchLod(dirFromCentre, 0.0); }
 // s in [0, 1] with t = L s / (1 - s), L = |xr|: then 1 / |p| falls linearly in s along a radial
 // ray, so the gap g(s) = 1 / |p| - stored(p / |p|) is nearly linear and the secant converges
 // fast. g > 0 in front of the stored surface, g < 0 behind it; s = 1 is the direction r at
-// infinity, where g = -stored(r). Returns the direction from the centre to the hit.
+// infinity, where g = -stored(r). Returns the direction from the centre to the hit (xyz) and
+// the ray's inverse distance 1 / |p| there (w; -1 where the lookup is not a crossing).
 const int ENV_LINEAR_STEPS = 12;
 const int ENV_SECANT_STEPS = 8;
 
@@ -210,14 +219,14 @@ float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir) {
   return 1.0 / len - envFetch(dir).a;
 }
 
-vec3 envDirection(vec3 x, vec3 r) {
+vec4 envCrossing(vec3 x, vec3 r) {
   float radius = max(uEnvCentre.w, 1e-30);
   vec3 xr = (x - uEnvCentre.xyz) / radius;
   float l = length(xr);
-  if (!(l > 1e-4)) return r;  // at the centre the map is exact
+  if (!(l > 1e-4)) return vec4(r, -1.0);  // at the centre the map is exact
   vec3 dir0 = xr / l;
   float g0 = 1.0 / l - envFetch(dir0).a;
-  if (!(g0 > 0.0)) return dir0;  // x itself is at or behind the stored surface: the hit is x
+  if (!(g0 > 0.0)) return vec4(dir0, -1.0);  // x at or behind the stored surface: the hit is x
   // Linear search for the first sample behind the stored surface...
   float a = 0.0, ga = g0, b = 1.0, gb = 0.0;
   vec3 dir = r;
@@ -234,7 +243,7 @@ vec3 envDirection(vec3 x, vec3 r) {
       ga = g;
     }
   }
-  if (!found) return r;  // nothing stored along the ray (the background): at infinity
+  if (!found) return vec4(r, 0.0);  // nothing stored along the ray (the background): at infinity
   // ...then false position (Illinois) on the bracket a (in front) .. b (behind).
   int side = 0;
   for (int k = 0; k < ENV_SECANT_STEPS; ++k) {
@@ -252,8 +261,34 @@ vec3 envDirection(vec3 x, vec3 r) {
       side = 1;
     }
   }
-  envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir);
-  return dir;
+  float g = envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir);
+  return vec4(dir, g + envFetch(dir).a);
+}
+
+// Depth discontinuities of the map: where the 2x2 texels that filtering reads hold both a near
+// and a far surface (inverse distances apart by more than ENV_EDGE_RATIO), filtered alpha ramps
+// across one texel between them and the search lands on that ramp whenever the ray passes
+// behind the near surface's silhouette as seen from the centre (the pedestal's rim under a
+// ball: the ray goes on to the pedestal's side, which the centre never sees). Filtered colour
+// there blends near and far by where in the texel the ray happened to cross: a ragged band
+// along the texel grid. A crossing more than ENV_EDGE_BEHIND (relative distance) behind the
+// near texels missed them: only the far texels are used; otherwise only the near ones.
+const float ENV_EDGE_RATIO = 0.75;
+const float ENV_EDGE_BEHIND = 0.1;
+
+vec3 envCorrectedRadiance(vec3 x, vec3 r) {
+  vec4 hit = envCrossing(x, r);
+  if (hit.w < 0.0 || uEnvLod > 0.0) return envFetchLod(hit.xyz, uEnvLod).rgb;
+  vec4 alpha = ENV_GATHER(hit.xyz, 3);
+  float hi = max(max(alpha.x, alpha.y), max(alpha.z, alpha.w));
+  float lo = min(min(alpha.x, alpha.y), min(alpha.z, alpha.w));
+  if (!(lo < ENV_EDGE_RATIO * hi)) return envFetch(hit.xyz).rgb;
+  float mid = 0.5 * (hi + lo);
+  bool missedNear = hit.w < hi * (1.0 - ENV_EDGE_BEHIND);
+  vec4 w = missedNear ? vec4(lessThan(alpha, vec4(mid))) : vec4(greaterThanEqual(alpha, vec4(mid)));
+  vec3 sum = vec3(dot(ENV_GATHER(hit.xyz, 0), w), dot(ENV_GATHER(hit.xyz, 1), w),
+                  dot(ENV_GATHER(hit.xyz, 2), w));
+  return sum / dot(w, vec4(1.0));
 }
 #elif ENV_CORRECTION == 2
 uniform vec3 uEnvBoxMin;  // the proxy box (world)
@@ -275,6 +310,9 @@ vec3 envDirection(vec3 x, vec3 r) {
 }
 #else
 vec3 envDirection(vec3 x, vec3 r) { return r; }  // the paper's lookup
+#endif
+#if ENV_CORRECTION != 1
+vec3 envCorrectedRadiance(vec3 x, vec3 r) { return envFetchLod(envDirection(x, r), uEnvLod).rgb; }
 #endif
 #endif
 
@@ -316,7 +354,7 @@ vec3 reflectedRadiance(vec3 x, vec3 n) {
 #elif LOOKUP == 5
   return sphereMapRadiance(reflect(normalize(x - uEye), n));
 #else
-  return envFetchLod(envDirection(x, reflect(normalize(x - uEye), n)), uEnvLod).rgb;
+  return envCorrectedRadiance(x, reflect(normalize(x - uEye), n));
 #endif
 }
 #endif
