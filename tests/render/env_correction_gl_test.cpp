@@ -1,12 +1,13 @@
 // Corrected environment lookups of curved reflectors ("beyond the paper"): distance
 // impostors and box-projected lookups against the reference ray tracer on the reflective
 // pixels, the inverse distances stored in the maps' alpha (only when correcting), alpha 1 in
-// the main view, the statistics, and no NaN where rays point inwards (camera inside a mirror
-// sphere), graze or start behind the stored surface.
+// the main view, the statistics, the band where a ball touches a pedestal, and no NaN where rays
+// point inwards (camera inside a mirror sphere), graze or start behind the stored surface.
 //
-// Sections: helpers · accuracy · what the maps store · robustness.
+// Sections: helpers · accuracy · contacts · what the maps store · robustness.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -183,6 +184,66 @@ TEST_F(EnvCorrectionGlTest, ChangingTheLookupOrTheProxyBoxRegeneratesTheMaps) {
     if (o.proxyBox) o.proxyBox->max.y += 0.5f;
   EXPECT_EQ(faces(EnvCorrection::Box), 6);
   EXPECT_EQ(faces(EnvCorrection::Box), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Contacts
+
+// A mirror ball (r 0.5) resting on a box pedestal (half-width 0.25) whose top is white and
+// whose sides are the floor's colour; unlit, so the pedestal's sides, which the map's centre
+// never sees, have exactly the floor's radiance.
+Scene ballOnPedestalScene() {
+  Scene s;
+  s.background = glm::vec3(0.2f, 0.3f, 0.45f);
+  const int floor = test::addMaterial(s, glm::vec3(0.35f, 0.2f, 0.1f), 0.0f, 1.0f, true);
+  const int top = test::addMaterial(s, glm::vec3(0.9f, 0.9f, 0.85f), 0.0f, 1.0f, true);
+  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
+  const float h = 0.6f, w = 0.25f;
+  test::addQuad(s, 30.0f, 30.0f, floor, test::facing({0, 0, 0}, {0, 1, 0}));
+  test::addQuad(s, w, w, top, test::facing({0, h, 0}, {0, 1, 0}));
+  for (const glm::vec3 n : {glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0), glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)})
+    test::addQuad(s, w, 0.5f * h, floor, test::facing(n * w + glm::vec3(0, 0.5f * h, 0), n));
+  test::addSphere(s, {0, h + 0.5f, 0}, 0.5f, mirror, 64, 128);
+  test::addCamera(s, {0.4f, 1.0f, 2.4f}, {0, h + 0.4f, 0}, 0.6f, 0.01f);
+  test::finish(s);
+  return s;
+}
+
+// The reference's reflective pixels (the ball alone here) in the lowest 30 % of their rows: the
+// part of the ball's image around its contact with the pedestal.
+Image lowerBandOf(const Image& mask) {
+  int first = mask.height(), last = -1;
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x)
+      if (mask.at(x, y).b > 0.5f) {
+        first = std::min(first, y);
+        last = std::max(last, y);
+      }
+  Image band = mask;
+  const int from = last - (last - first) * 3 / 10;
+  for (int y = 0; y < mask.height(); ++y)
+    for (int x = 0; x < mask.width(); ++x)
+      if (y < from) band.at(x, y).b = 0.0f;
+  return band;
+}
+
+// Rays from the ball's lower part pass just under the pedestal's rim as seen from the map's
+// centre: the search lands on the rim's depth discontinuity. Filtered colour there blended the
+// white top into the band along the texel grid (measured 20.0 dB in the band); the far layer
+// alone gives the floor that the rays really reach (measured 27.9 dB).
+TEST_F(EnvCorrectionGlTest, TheBandWhereABallTouchesAPedestalShowsNoNearFarBlend) {
+  const Scene scene = ballOnPedestalScene();
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  constexpr int kSize = 96;
+  RenderSettings settings = settingsFor(EnvCorrection::Distance, 2, 128);
+  settings.width = settings.height = kSize;
+  const Image image = renderFrames(**renderer, scene, view, settings, 3);
+  test::Reference ref = test::renderReference(scene, view, kSize, kSize, 2);
+  ref.mask = lowerBandOf(ref.mask);
+  const double band = test::reflectivePsnr(image, ref, "ball_on_pedestal_band", 99.0);
+  EXPECT_GE(band, 25.0);
 }
 
 // ---------------------------------------------------------------------------------------------

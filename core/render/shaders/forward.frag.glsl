@@ -274,7 +274,7 @@ vec4 envCrossing(vec3 x, vec3 r) {
 // along the texel grid. A crossing more than ENV_EDGE_BEHIND (relative distance) behind the
 // near texels missed them: only the far texels are used; otherwise only the near ones.
 const float ENV_EDGE_RATIO = 0.75;
-const float ENV_EDGE_BEHIND = 0.1;
+const float ENV_EDGE_BEHIND = 0.02;
 
 vec3 envCorrectedRadiance(vec3 x, vec3 r) {
   vec4 hit = envCrossing(x, r);
