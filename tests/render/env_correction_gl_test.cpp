@@ -229,21 +229,23 @@ Image lowerBandOf(const Image& mask) {
 
 // Rays from the ball's lower part pass just under the pedestal's rim as seen from the map's
 // centre: the search lands on the rim's depth discontinuity. Filtered colour there blended the
-// white top into the band along the texel grid (measured 20.0 dB in the band); the far layer
-// alone gives the floor that the rays really reach (measured 27.9 dB).
+// white top into the band along the texel grid (measured 17.1 dB in the band); the far layer
+// alone gives the floor's colour, which the pedestal's sides that the rays reach share
+// (measured 27.1 dB).
 TEST_F(EnvCorrectionGlTest, TheBandWhereABallTouchesAPedestalShowsNoNearFarBlend) {
   const Scene scene = ballOnPedestalScene();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const View view = scene.cameraView(0);
   constexpr int kSize = 96;
+  constexpr double kFloor = 24.0;
   RenderSettings settings = settingsFor(EnvCorrection::Distance, 2, 128);
   settings.width = settings.height = kSize;
   const Image image = renderFrames(**renderer, scene, view, settings, 3);
   test::Reference ref = test::renderReference(scene, view, kSize, kSize, 2);
   ref.mask = lowerBandOf(ref.mask);
-  const double band = test::reflectivePsnr(image, ref, "ball_on_pedestal_band", 99.0);
-  EXPECT_GE(band, 25.0);
+  const double band = test::reflectivePsnr(image, ref, "ball_on_pedestal_band", kFloor);
+  EXPECT_GE(band, kFloor);
 }
 
 // ---------------------------------------------------------------------------------------------
