@@ -226,9 +226,9 @@ int runRender(const RenderOptions& given) {
   if (firstStats.curved == CurvedMethod::ViewDependent) {
     int maps = 0;
     for (const NodeStats& n : firstStats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
-    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%.0f degrees) in the "
-                "levels' maps\n",
-                firstStats.curvedReflectors, maps, static_cast<double>(firstStats.sphereFov));
+    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%s) in the levels' "
+                "maps\n",
+                firstStats.curvedReflectors, maps, sphereProjectionText(firstStats).c_str());
   } else if (firstStats.curved != CurvedMethod::None) {
     std::printf("curved      %s, %s maps (%s), %d reflectors, %d faces of %dx%d per map, %d faces "
                 "this frame, %zu bytes\n",

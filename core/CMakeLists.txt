@@ -16,11 +16,12 @@ target_link_libraries(specula_core
 # branch of each file's compile-time variants (core/render/forward_pass.h, ForwardVariant).
 specula_embed_shaders(specula_core FUNCTION renderShaderFiles
   DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders
-  FILES forward.vert.glsl forward.tesc.glsl forward.tese.glsl forward.frag.glsl
+  FILES forward.vert.glsl forward.tesc.glsl forward.tese.glsl forward.geom.glsl forward.frag.glsl
         fullscreen.vert.glsl fill.frag.glsl gloss_blur.frag.glsl plain.vert.glsl plain.frag.glsl
-  DEFINES PARABOLOID_BORDER=2.0 TOLERANCE=0.25 COS_FINITE=-0.866
+  DEFINES PARABOLOID_BORDER=2.0 TOLERANCE=0.25 COS_FINITE=-0.866 DROP_TEXELS=2.0
   VARIANTS
-    "forward.vert.glsl:PARABOLOID=0" "forward.vert.glsl:PARABOLOID=1"
+    "forward.vert.glsl:PARABOLOID=0" "forward.vert.glsl:PARABOLOID=1" "forward.vert.glsl:BALL=1"
+    "forward.tesc.glsl:BALL=1" "forward.tese.glsl:BALL=1"
     "forward.frag.glsl:LOOKUP=0"
     "forward.frag.glsl:LOOKUP=1,BASE_COLOR_TEXTURE=1,EMISSIVE_TEXTURE=1,VERTEX_COLOR=1,DIFFUSE=1,LIGHTS=1"
     "forward.frag.glsl:LOOKUP=2,DIFFUSE=1"
@@ -31,6 +32,7 @@ specula_embed_shaders(specula_core FUNCTION renderShaderFiles
     "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=1"
     "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=2,DISTANCE_OUTPUT=1"
     "forward.frag.glsl:LOOKUP=5,VERTEX_COLOR=1"
+    "forward.frag.glsl:LOOKUP=6,DIFFUSE=1"
     "forward.frag.glsl:COMPOSE=1,DIFFUSE=1,LIGHTS=1,BASE_COLOR_TEXTURE=1"
     "forward.frag.glsl:UNLIT=1,COMPOSE=1"
     "forward.frag.glsl:UNLIT=1,DISTANCE_OUTPUT=1,BASE_COLOR_TEXTURE=1"

@@ -22,9 +22,12 @@ namespace {
 
 // Paraboloid tessellation (forward.tesc.glsl): an edge is split until the projections of its
 // points lie within kParaboloidTolerance texels of its segments' straight images, measured
-// where the projection is bounded: within 150 degrees of the half's axis (cos = -0.866).
+// where the projection is bounded: within 150 degrees of the half's axis (cos = -0.866). Ball
+// sphere maps are split the same way; their geometry stage (forward.geom.glsl) drops the
+// triangles still bent by more than kBallDropTexels where the split is capped.
 constexpr float kParaboloidTolerance = 0.25f;
 constexpr float kParaboloidCosFinite = -0.866f;
+constexpr float kBallDropTexels = 2.0f;
 
 // Texture unit of each material texture and of the reflection map (the layout(binding) above).
 constexpr int kBaseColorUnit = 0;
@@ -45,6 +48,7 @@ int lookupMacro(ReflectionLookup lookup) {
     case ReflectionLookup::CubeMap: return 3;
     case ReflectionLookup::Paraboloid: return 4;
     case ReflectionLookup::SphereMap: return 5;
+    case ReflectionLookup::SphereBall: return 6;
   }
   return 0;
 }
@@ -84,7 +88,8 @@ std::uint64_t ForwardVariant::key() const {
   k |= static_cast<std::uint64_t>(correctionMacro(correction)) << 3;         // 2 bits
   k |= static_cast<std::uint64_t>(lightLayout) << 32;
   const bool bits[] = {baseColorTexture, emissiveTexture, vertexColor, unlit, diffuse,
-                       lights,           distanceOutput,  compose,     paraboloid};
+                       lights,           distanceOutput,  compose,     paraboloid,
+                       ball};
   for (std::size_t i = 0; i < std::size(bits); ++i) {
     if (bits[i]) k |= std::uint64_t{1} << (5 + i);
   }
@@ -117,12 +122,13 @@ std::string ForwardVariant::defines() const {
   define("DISTANCE_OUTPUT", distanceOutput);
   define("COMPOSE", compose);
   define("PARABOLOID", paraboloid);
+  define("BALL", ball);
   return d;
 }
 
 std::string ForwardVariant::name() const {
   static const char* const kLookups[] = {"none", "texel", "scaled", "cube", "paraboloid-map",
-                                         "sphere"};
+                                         "sphere", "ball"};
   std::string n = kLookups[lookupMacro(lookup)];
   if (correction != EnvCorrection::Off) n += std::string("+") + toString(correction);
   const std::pair<bool, const char*> bits[] = {
@@ -130,7 +136,7 @@ std::string ForwardVariant::name() const {
       {vertexColor, "vertex-colour"},     {unlit, "unlit"},
       {diffuse, "diffuse"},               {lights, "lights"},
       {distanceOutput, "distance"},       {compose, "compose"},
-      {paraboloid, "tessellated"}};
+      {paraboloid, "tessellated"},        {ball, "ball-tessellated"}};
   for (const auto& [on, label] : bits) {
     if (on) n += std::string(" ") + label;
   }
@@ -139,7 +145,7 @@ std::string ForwardVariant::name() const {
 
 ForwardVariant forwardVariantOf(const Scene& scene, const Object& object, ReflectionLookup lookup,
                                 EnvCorrection correction, int lightCount, bool distanceOutput,
-                                bool compose, bool paraboloid) {
+                                bool compose, bool paraboloid, bool ball) {
   const Mesh& mesh = scene.meshes[static_cast<std::size_t>(object.mesh)];
   const Material& material = scene.materialOf(mesh);
   ForwardVariant v;
@@ -148,6 +154,7 @@ ForwardVariant forwardVariantOf(const Scene& scene, const Object& object, Reflec
   v.distanceOutput = distanceOutput;
   v.compose = compose;
   v.paraboloid = paraboloid;
+  v.ball = ball;
   if (material.unlit) {
     v.unlit = true;
     return v;
@@ -199,9 +206,10 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.envLod = p.uniformLocation("uEnvLod");
   loc.view = p.uniformLocation("uView");
   loc.paraboloidExtent = p.uniformLocation("uParaboloidExtent");
-  loc.paraboloidNear = p.uniformLocation("uParaboloidNear");
-  loc.paraboloidCosWidest = p.uniformLocation("uParaboloidCosWidest");
-  loc.paraboloidTexelsPerUv = p.uniformLocation("uParaboloidTexelsPerUv");
+  loc.tessNear = p.uniformLocation("uTessNear");
+  loc.tessCosWidest = p.uniformLocation("uTessCosWidest");
+  loc.tessTexelsPerUnit = p.uniformLocation("uTessTexelsPerUnit");
+  loc.ballScale = p.uniformLocation("uBallScale");
   return loc;
 }
 
@@ -236,12 +244,16 @@ ForwardPass::VariantProgram* ForwardPass::programFor(const ForwardVariant& varia
   std::vector<gl::ShaderFileStage> stages = {
       {gl::ShaderStage::Vertex, "forward.vert.glsl", defines},
       {gl::ShaderStage::Fragment, "forward.frag.glsl", defines}};
-  if (variant.paraboloid) {
+  if (variant.paraboloid || variant.ball) {
     const std::string segment = "#define TOLERANCE " + std::to_string(kParaboloidTolerance) +
                                 "\n#define COS_FINITE " + std::to_string(kParaboloidCosFinite) +
                                 "\n";
     stages.push_back({gl::ShaderStage::TessControl, "forward.tesc.glsl", defines + segment});
     stages.push_back({gl::ShaderStage::TessEvaluation, "forward.tese.glsl", defines});
+  }
+  if (variant.ball) {
+    stages.push_back({gl::ShaderStage::Geometry, "forward.geom.glsl",
+                      defines + "#define DROP_TEXELS " + std::to_string(kBallDropTexels) + "\n"});
   }
   Result<gl::Program> program = gl::Program::build(name, files, stages);
   mCounts.compileMs += millisecondsSince(start);
@@ -279,7 +291,9 @@ void ForwardPass::draw(const GpuScene& gpu, const Scene& scene, const PassView& 
 void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView& view,
                         const PassState& passState) {
   SPECULA_CHECK(mOutput == Output::Compose || !passState.composeReflection);
+  SPECULA_CHECK(!(view.paraboloid && view.ball));
   mParaboloid = view.paraboloid.has_value();
+  mBall = view.ball.has_value();
   mView = view;
   mLightCount = gpu.lightCount();
   mLights = &gpu.lights();
@@ -299,7 +313,7 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
 
   gl::PipelineState state;  // reversed-Z depth test (Greater), zero-to-one clip space
   state.clipDistance0 = view.clipPlane.has_value();
-  state.clipDistance1 = mParaboloid;  // the other hemisphere
+  state.clipDistance1 = mParaboloid || mBall;  // the other hemisphere, the ball's rim cone
   state.scissorTest = passState.scissor;
   state.stencil = passState.stencil;
   state.colorWrite = passState.colorWrite;
@@ -328,9 +342,15 @@ void ForwardPass::usePassProgram(VariantProgram& program) {
   if (mView.paraboloid) {
     p.set(loc.view, mView.viewMatrix);
     p.set(loc.paraboloidExtent, mView.paraboloid->extent);
-    p.set(loc.paraboloidNear, mView.paraboloid->znear);
-    p.set(loc.paraboloidCosWidest, mView.paraboloid->cosWidest);
-    p.set(loc.paraboloidTexelsPerUv, mView.paraboloid->texelsPerUv);
+    p.set(loc.tessNear, mView.paraboloid->znear);
+    p.set(loc.tessCosWidest, mView.paraboloid->cosWidest);
+    p.set(loc.tessTexelsPerUnit, mView.paraboloid->texelsPerUv);
+  } else if (mView.ball) {
+    p.set(loc.view, mView.viewMatrix);
+    p.set(loc.ballScale, mView.ball->scale);
+    p.set(loc.tessNear, mView.ball->znear);
+    p.set(loc.tessCosWidest, mView.ball->cosWidest);
+    p.set(loc.tessTexelsPerUnit, mView.ball->texelsPerUnit);
   }
   p.set(loc.clipPlane, mView.clipPlane.value_or(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   p.set(loc.eye, mView.eye);
@@ -393,6 +413,7 @@ void ForwardPass::setReflectionUniforms(const VariantProgram& program,
       setEnvLookup(program, reflection.env);
       break;
     case ReflectionLookup::SphereMap:
+    case ReflectionLookup::SphereBall:
       gl::bindTexture(kReflectionUnit, *reflection.map);
       p.set(program.loc.sphereViewProj, reflection.sphereViewProj);
       p.set(program.loc.sphereWindow, reflection.sphereWindow);
@@ -427,7 +448,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   ForwardVariant variant = forwardVariantOf(
       scene, object, usableLookup(reflection), reflection.env.correction, mLightCount,
       mDistanceOutput.has_value() && mOutput == Output::Radiance, mOutput == Output::Compose,
-      mParaboloid);
+      mParaboloid, mBall);
   if (variant.lights) variant.lightLayout = mLightLayout;
   VariantProgram* program = programFor(variant);
   if (program == nullptr) return false;
@@ -473,7 +494,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
   const int indexCount = level == 0 ? range.indexCount
                                     : static_cast<int>(range.levels[level].indexCount);
   const std::size_t firstIndex = level == 0 ? range.firstIndex : range.levels[level].firstIndex;
-  if (mParaboloid) {
+  if (mParaboloid || mBall) {
     gl::drawTrianglePatches(indexCount, firstIndex, range.baseVertex);
   } else {
     gl::drawTriangles(indexCount, firstIndex, range.baseVertex);

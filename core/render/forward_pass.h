@@ -18,6 +18,7 @@
 #include "core/gl/pipeline.h"
 #include "core/gl/program.h"
 #include "core/gl/texture.h"
+#include "core/render/ball_map.h"
 #include "core/render/gpu_scene.h"
 #include "core/render/render_settings.h"
 #include "core/render/paraboloid.h"
@@ -41,6 +42,10 @@ struct PassView {
   // -Z axis, clipping the other hemisphere. clipPlane still applies (mirror views use it as
   // their near plane: no oblique projection exists for a paraboloid).
   std::optional<ParaboloidProjection> paraboloid;
+  // Set: a view-dependent ball sphere map (core/render/ball_map.h) instead of `projection`,
+  // tessellated like a paraboloid half, with a geometry stage that drops what is torn across
+  // the disk's rim; clipPlane applies as there. Never together with `paraboloid`.
+  std::optional<BallProjection> ball;
   // Recursion level of the view: 0 = the main view; L = a reflection seen in a level L-1 view
   // (a curved reflector's environment-map face counts as level 1). Level 0 always draws full
   // detail; deeper views may draw simplified meshes (ForwardPass::setLod).
@@ -71,6 +76,7 @@ enum class ReflectionLookup {
   Scaled,      // R = bilinear lookup at the pixel centre in normalised coordinates (smaller map)
   CubeMap,     // R = the cube map in the mirror direction reflect(-v, n), n the shading normal
   SphereMap,   // R = the map at the mirror direction projected by sphereViewProj (view-dependent)
+  SphereBall,  // R = the ball sphere map at the mirror direction (view-dependent, ball_map.h)
   Paraboloid,  // R = the dual-paraboloid map (`map`, 2N x N) in the mirror direction
 };
 
@@ -100,9 +106,10 @@ struct ReflectionInput {
   glm::vec2 mapScale{1.0f};
   glm::vec2 mapOffset{0.0f};
   // SphereMap lookups: the sphere-map view's projection * view; a direction d (w = 0) lands
-  // at its clip position, directions outside the map clamp to its border.
+  // at its clip position, directions outside the map clamp to its border. SphereBall lookups:
+  // the map's view matrix with its x and y rows scaled by BallProjection::scale.
   glm::mat4 sphereViewProj{1.0f};
-  // SphereMap lookups: the used part of `map` (xy, 1 = all of it; area-scaled maps) and half a
+  // SphereMap and SphereBall lookups: the used part of `map` (xy, 1 = all of it; area-scaled maps) and half a
   // texel of that part in uv (zw): the lookup is clamped inside it.
   glm::vec4 sphereWindow{1.0f, 1.0f, 0.0f, 0.0f};
 };
@@ -123,6 +130,7 @@ struct ForwardVariant {
   bool distanceOutput = false;  // ForwardPass::setDistanceOutput
   bool compose = false;         // ForwardPass::Output::Compose (no lookup)
   bool paraboloid = false;      // the tessellated paraboloid projection (PassView::paraboloid)
+  bool ball = false;            // the tessellated ball projection (PassView::ball)
   // With lights: the scene's lights as constants (lightLayoutOf), 0 = read from their buffer.
   std::uint32_t lightLayout = 0;
 
@@ -144,10 +152,10 @@ inline constexpr int kMaxCompiledLights = 8;
 std::uint32_t lightLayoutOf(const std::vector<GpuLight>& lights);
 
 // The variant `object` of `scene` is drawn with: R from `lookup` (with `correction`), in a
-// pass that has `lightCount` lights and the given output options.
+// pass that has `lightCount` lights and the given output options and projection.
 ForwardVariant forwardVariantOf(const Scene& scene, const Object& object, ReflectionLookup lookup,
                                 EnvCorrection correction, int lightCount, bool distanceOutput,
-                                bool compose, bool paraboloid);
+                                bool compose, bool paraboloid, bool ball = false);
 
 // Fixed-function choices of one pass beyond the defaults (reversed-Z Greater depth test and
 // write, face culling and winding per object).
@@ -217,7 +225,7 @@ class ForwardPass {
     int doubleSided, reflectivity, tint;
     int reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
     int envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
-    int view, paraboloidExtent, paraboloidNear, paraboloidCosWidest, paraboloidTexelsPerUv;
+    int view, paraboloidExtent, tessNear, tessCosWidest, tessTexelsPerUnit, ballScale;
   };
   // One compiled variant and the pass whose uniforms it holds (ForwardPass::mPassSerial).
   struct VariantProgram {
@@ -257,7 +265,8 @@ class ForwardPass {
   const std::vector<GpuLight>* mLights = nullptr;
   glm::vec3 mAmbient{0.0f};
   const VariantProgram* mBound = nullptr;
-  bool mParaboloid = false;
+  bool mParaboloid = false;  // a paraboloid half: tessellated
+  bool mBall = false;        // a ball sphere map: tessellated, with the geometry stage
   gl::PipelineState mApplied;
   bool mMirrored = false;
   bool mBegun = false;

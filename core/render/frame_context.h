@@ -93,8 +93,17 @@ inline ReflectionInput mapInput(const ReflectionTree& tree, int child, const gl:
   const ReflectionNode& node = tree.nodes[static_cast<std::size_t>(child)];
   if (node.curved) {
     const TreeView& view = tree.viewOf(child);
-    input.lookup = ReflectionLookup::SphereMap;
-    input.sphereViewProj = view.pass.projection * view.pass.viewMatrix;
+    if (view.pass.ball) {
+      // Only the rotation matters (directions, w = 0); the rows carry the disk's scale.
+      input.lookup = ReflectionLookup::SphereBall;
+      glm::mat4 scale(1.0f);
+      scale[0][0] = view.pass.ball->scale.x;
+      scale[1][1] = view.pass.ball->scale.y;
+      input.sphereViewProj = scale * view.pass.viewMatrix;
+    } else {
+      input.lookup = ReflectionLookup::SphereMap;
+      input.sphereViewProj = view.pass.projection * view.pass.viewMatrix;
+    }
     input.sphereWindow = glm::vec4(
         static_cast<float>(view.gridWidth) / static_cast<float>(mapWidth),
         static_cast<float>(view.gridHeight) / static_cast<float>(mapHeight),

@@ -227,6 +227,7 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
   if (s.viewDependent) {
     stats.curved = CurvedMethod::ViewDependent;
     stats.curvedReflectors = static_cast<int>(tree.curvedReflectors.size());
+    stats.sphereProjection = s.sphereProjection;
     stats.sphereFov = s.sphereFov;
   }
   stats.nodes.reserve(tree.nodes.size());
@@ -274,6 +275,13 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
   return stats;
 }
 
+std::string sphereProjectionText(const FrameStats& stats) {
+  if (stats.sphereProjection == SphereProjection::Ball) return "ball";
+  char text[64];
+  std::snprintf(text, sizeof text, "perspective, %.0f degrees", static_cast<double>(stats.sphereFov));
+  return text;
+}
+
 std::string formatStatsText(const FrameStats& stats) {
   std::ostringstream out;
   char line[512];
@@ -312,9 +320,9 @@ std::string formatStatsText(const FrameStats& stats) {
     int maps = 0;
     for (const NodeStats& n : stats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
     std::snprintf(line, sizeof line,
-                  "curved      view-dependent: %d reflectors, %d sphere maps (%.0f degrees) in "
-                  "the levels' maps\n",
-                  stats.curvedReflectors, maps, static_cast<double>(stats.sphereFov));
+                  "curved      view-dependent: %d reflectors, %d sphere maps (%s) in the "
+                  "levels' maps\n",
+                  stats.curvedReflectors, maps, sphereProjectionText(stats).c_str());
     out << line;
   } else if (stats.curved != CurvedMethod::None) {
     std::snprintf(line, sizeof line,
@@ -379,6 +387,7 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["traditionalWorstCaseBytes"] = stats.traditionalWorstCaseBytes;
   j["curved"] = toString(stats.curved);
   j["curvedReflectors"] = stats.curvedReflectors;
+  j["sphereProjection"] = toString(stats.sphereProjection);
   j["sphereFov"] = stats.sphereFov;
   j["envSize"] = stats.envSize;
   j["envMap"] = toString(stats.envMap);

@@ -78,7 +78,10 @@ struct FrameStats {
   CurvedMethod curved = CurvedMethod::None;
   // The cube* names count either kind of environment map (whichever RenderSettings::envMap is).
   int curvedReflectors = 0;    // curved reflectors with an environment map (view-dependent: traceable)
-  float sphereFov = 0.0f;      // view-dependent: the sphere maps' field of view, degrees
+  // View-dependent: the sphere maps' projection and, for a perspective one, its field of view
+  // in degrees.
+  SphereProjection sphereProjection = SphereProjection::Ball;
+  float sphereFov = 0.0f;
   EnvMap envMap = EnvMap::Cube;
   EnvUpdate envUpdate = EnvUpdate::OnChange;
   int envSize = 0;             // cube map face (paraboloid half) size
@@ -147,6 +150,9 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
 // The tree indented by level with a summary (reflections per level, texels, memory, times).
 // Culled nodes are listed under their parent, grouped by reason.
 std::string formatStatsText(const FrameStats& stats);
+// How the view-dependent sphere maps are projected, for the text outputs: "ball" or
+// "perspective, 150 degrees".
+std::string sphereProjectionText(const FrameStats& stats);
 // The same as JSON (every node), for --stats-json.
 std::string formatStatsJson(const FrameStats& stats);
 

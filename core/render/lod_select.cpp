@@ -11,9 +11,14 @@ float pixelsPerWorldUnit(const PassView& view, int gridWidth, int gridHeight,
                          const glm::vec3& centre, float radius) {
   constexpr float kInfinity = std::numeric_limits<float>::infinity();
   const glm::vec3 c = glm::vec3(view.viewMatrix * glm::vec4(centre, 1.0f));
-  if (view.paraboloid) {
+  if (view.paraboloid || view.ball) {
+    // Texels per radian: 1/2 of texelsPerUv at a paraboloid's or ball's centre, growing
+    // towards the rim (the ball's tangential scale without bound): twice the centre's value,
+    // as the paraboloid has it over the part it draws.
+    const float texelsPerUnit =
+        view.paraboloid ? view.paraboloid->texelsPerUv : view.ball->texelsPerUnit;
     const float distance = glm::length(c) - radius;
-    return distance > 0.0f ? view.paraboloid->texelsPerUv / distance : kInfinity;
+    return distance > 0.0f ? texelsPerUnit / distance : kInfinity;
   }
   const glm::mat4& p = view.projection;
   // Pixels per unit of x and y at view depth 1 (perspective) or anywhere (orthographic): the

@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/render/ball_map.h"
 #include "core/render/gloss_blur.h"
 #include "core/render/projection.h"
 
@@ -170,7 +171,9 @@ bool facesView(const TreeView& view, const glm::vec3& n, float d) {
 // The reflector's visible part in `view`: its triangles clipped to the frustum, in pixels of a
 // gridWidth x gridHeight grid: the bounds within the view's scissor (empty when nothing is
 // left) and the clipped polygons' projected area (their sum: an upper bound of their union),
-// at most the bounds' area.
+// at most the bounds' area. A ball-map view (pass.ball) projects non-linearly: whatever is left
+// after the clipping is bounded by the image of the reflector's bounding sphere
+// (ballSphereBounds), its area by that box's.
 // In a mirrored view the mirror plane is moved forward by a margin far above float rounding
 // at the reflector's coordinates (`sphere`), so that a reflector merely touching the mirror
 // (sharing an edge, or coplanar) clips to nothing rather than to a sliver of rounding error.
@@ -191,9 +194,14 @@ ClippedShape clippedShape(const std::vector<glm::vec3>& triangles, const Sphere&
   std::vector<glm::vec3> points;
   double area = 0.0;
   bool areaKnown = true;
+  const bool ball = view.pass.ball.has_value();
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
     std::vector<glm::vec3> clipped =
         clipPolygon({triangles[t], triangles[t + 1], triangles[t + 2]}, planes);
+    if (ball) {
+      points.insert(points.end(), clipped.begin(), clipped.end());
+      continue;
+    }
     // Shoelace formula over the projected polygon, in grid pixels.
     double twice = 0.0;
     glm::dvec2 previous(0.0);
@@ -208,6 +216,13 @@ ClippedShape clippedShape(const std::vector<glm::vec3>& triangles, const Sphere&
     points.insert(points.end(), clipped.begin(), clipped.end());
   }
   if (points.empty()) return {};
+  if (ball) {
+    const glm::vec3 centre(view.pass.viewMatrix * glm::vec4(sphere.centre, 1.0f));
+    const PixelRect bounds =
+        ballSphereBounds(centre, sphere.radius, *view.pass.ball, gridWidth, gridHeight)
+            .intersect(view.scissor);
+    return {bounds, static_cast<double>(bounds.area())};
+  }
   ClippedShape shape;
   shape.bounds = screenBounds(points, viewProj, gridWidth, gridHeight).intersect(view.scissor);
   const double rectArea = static_cast<double>(shape.bounds.area());
@@ -241,6 +256,16 @@ TreeView mirrorView(const TreeView& parent, const glm::vec3& n, float d, const g
   child.pass.mirrored = !parent.pass.mirrored;
   child.forward = glm::reflect(parent.forward, n);
   child.perspective = parent.perspective;
+  if (parent.pass.ball) {
+    // Inside a ball map the mirrored view keeps its mapping (a function of the direction from
+    // the map's centre, so texel for texel with the parent); no oblique ball exists, so the
+    // mirror is a clip plane, as in a paraboloid half.
+    child.pass.ball = parent.pass.ball;
+    child.pass.projection = parent.pass.projection;
+    child.pass.clipPlane = planeFromNormalDistance(n, d);
+    child.oblique = false;
+    return child;
+  }
 
   const glm::vec4 worldPlane = planeFromNormalDistance(n, d);
   const glm::vec4 viewPlane = transformPlane(child.pass.viewMatrix, worldPlane);
@@ -324,6 +349,23 @@ TreeView sphereMapView(const glm::vec3& centre, float radius, const glm::vec3& e
   view.lens = lens;
   view.aspect = aspect;
   view.pass.projection = projectionMatrix(lens, aspect);
+  return view;
+}
+
+TreeView ballMapView(const glm::vec3& centre, float radius, const glm::vec3& eye,
+                     const glm::vec3& fallbackForward, int gridWidth, int gridHeight) {
+  const float aspect = static_cast<float>(std::max(gridWidth, 1)) /
+                       static_cast<float>(std::max(gridHeight, 1));
+  TreeView view = sphereMapView(centre, radius, eye, fallbackForward, 90.0f, aspect);
+  const float distance = glm::length(eye - centre);
+  const BallProjection ball = ballProjection(gridWidth, gridHeight, radius,
+                                             std::isfinite(distance) ? distance : 0.0f,
+                                             view.lens.znear);
+  view.pass.ball = ball;
+  // The linear stand-in (TreeView::sphereMap): focal length 1/2 of the disk's radius, the
+  // ball's density at its centre (|dq/dphi| = 1/2).
+  view.lens.yfov = 2.0f * std::atan(2.0f / ball.scale.y);
+  view.pass.projection = projectionMatrix(view.lens, aspect);
   return view;
 }
 
@@ -480,6 +522,33 @@ int sphereStepFor(const ReflectionTree& tree, int parent, int j, const Object& o
   return coarsest;
 }
 
+// The sphere-map view of a curved reflector (bounding sphere `sphere`) seen in `parent`, at
+// area-scale step `step` of the map (-1: the whole map): the whole grid, since it is looked up
+// by direction, not texel for pixel.
+TreeView curvedMapView(const Sphere& sphere, const TreeView& parent, int step,
+                       const TreeSettings& settings) {
+  const double scale = step >= 0 ? scaleOfStep(step) : 1.0;
+  const int width = std::max(1, static_cast<int>(std::lround(scale * settings.mapWidth)));
+  const int height = std::max(1, static_cast<int>(std::lround(scale * settings.mapHeight)));
+  TreeView map;
+  if (settings.sphereProjection == SphereProjection::Ball) {
+    map = ballMapView(sphere.centre, sphere.radius, parent.pass.eye, parent.forward, width,
+                      height);
+    // No frustum: the map sees every direction but the cut cone behind the reflector.
+  } else {
+    map = sphereMapView(sphere.centre, sphere.radius, parent.pass.eye, parent.forward,
+                        settings.sphereFov,
+                        static_cast<float>(settings.mapWidth) /
+                            static_cast<float>(settings.mapHeight));
+    map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
+                                glm::vec2(1.0f), false);
+  }
+  map.gridWidth = width;
+  map.gridHeight = height;
+  map.scissor = PixelRect{0, 0, width, height};
+  return map;
+}
+
 }  // namespace
 
 ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
@@ -582,13 +651,6 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
         } else if (traced >= settings.maxReflections) {
           child.reason = CullReason::Budget;
         } else if (curved) {
-          // The whole sphere map: it is looked up by direction, not texel for pixel.
-          const Sphere& sphere = spheres[static_cast<std::size_t>(j)];
-          TreeView map = sphereMapView(sphere.centre, sphere.radius, parentView.pass.eye,
-                                       parentView.forward,
-                                       settings.sphereFov,
-                                       static_cast<float>(settings.mapWidth) /
-                                           static_cast<float>(settings.mapHeight));
           // The screen pixels that show this ball: its screen area in a planar or main view;
           // inside a sphere map (whose grid is not the screen's) its share of that map times
           // the area of the ball showing the map.
@@ -600,13 +662,9 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                      tree.nodes[static_cast<std::size_t>(index)].screenArea))
                   : static_cast<double>(child.screenArea);
           child.scaleStep = sphereStepFor(tree, index, j, o, seenPixels, settings);
-          const double scale = child.scaleStep >= 0 ? scaleOfStep(child.scaleStep) : 1.0;
-          map.gridWidth = std::max(1, static_cast<int>(std::lround(scale * settings.mapWidth)));
-          map.gridHeight = std::max(1, static_cast<int>(std::lround(scale * settings.mapHeight)));
-          map.scissor = PixelRect{0, 0, map.gridWidth, map.gridHeight};
+          TreeView map = curvedMapView(spheres[static_cast<std::size_t>(j)], parentView,
+                                       child.scaleStep, settings);
           map.pass.level = level + 1;  // LOD (ForwardPass::setLod)
-          map.frustum = frustumPlanes(map.pass.projection * map.pass.viewMatrix, glm::vec2(-1.0f),
-                                      glm::vec2(1.0f), false);
           child.status = NodeStatus::Rendered;
           child.view = static_cast<int>(tree.views.size());
           tree.views.push_back(std::move(map));
@@ -632,10 +690,12 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                                  settings.mapWidth, settings.mapHeight)
                                    : PixelRect{0, 0, settings.mapWidth, settings.mapHeight};
           }
-          glm::vec2 ndcMin, ndcMax;
-          rectToNdc(mirrored.scissor, mirrored.gridWidth, mirrored.gridHeight, ndcMin, ndcMax);
-          mirrored.frustum =
-              frustumPlanes(mirrored.pass.projection * mirrored.pass.viewMatrix, ndcMin, ndcMax);
+          if (!mirrored.pass.ball) {  // a ball map's mirrored views are bounded by the mirror only
+            glm::vec2 ndcMin, ndcMax;
+            rectToNdc(mirrored.scissor, mirrored.gridWidth, mirrored.gridHeight, ndcMin, ndcMax);
+            mirrored.frustum =
+                frustumPlanes(mirrored.pass.projection * mirrored.pass.viewMatrix, ndcMin, ndcMax);
+          }
           mirrored.mirror = true;
           mirrored.mirrorPlane = planeFromNormalDistance(o.planeNormal, o.planeDistance);
           mirrored.frustum.push_back(mirrored.mirrorPlane);

@@ -67,9 +67,10 @@ struct TreeSettings {
   bool culling = true;
   int maxReflections = 4096;
   // View-dependent curved reflections (RenderSettings::curved == ViewDependent): curved
-  // reflectors are traced with sphere-map views of sphereFov degrees across the smaller map
-  // dimension.
+  // reflectors are traced with sphere-map views, ball maps (ballMapView) or perspectives of
+  // sphereFov degrees across the smaller map dimension (sphereMapView).
   bool viewDependent = false;
+  SphereProjection sphereProjection = SphereProjection::Ball;
   float sphereFov = 150.0f;
   // The contribution cut-off (RenderSettings::cutoff): a reflection whose
   // ReflectionNode::contribution() is below this many pixels is culled with its subtree
@@ -109,7 +110,13 @@ struct TreeView {
   bool mirror = false;
   glm::vec4 mirrorPlane{0.0f};
   // A curved reflector's sphere-map view (view-dependent method): the reflector is looked up
-  // with pass.projection * pass.viewMatrix applied to the reflected direction (w = 0).
+  // with pass.projection * pass.viewMatrix applied to the reflected direction (w = 0), or
+  // with pass.ball's mapping after pass.viewMatrix (a ball map).
+  // Views with pass.ball (ball maps and the mirrored views inside them) have no linear
+  // projection: their frustum is empty (nothing culled but by mirror planes), and what they
+  // see is bounded by its bounding sphere's image (ballSphereBounds). pass.projection is a
+  // perspective of the
+  // ball's density at its centre, for what measures a map linearly (the gloss filter).
   bool sphereMap = false;
   std::vector<int> plain;  // objects drawn with R = 0 (everything visible but traced children)
   int drawnObjects = 0;    // plain plus traced children
@@ -192,6 +199,12 @@ TreeView mirrorView(const TreeView& parent, const glm::vec3& n, float d, const g
 // the bounding sphere. An eye at the centre looks along `fallbackForward`'s reverse.
 TreeView sphereMapView(const glm::vec3& centre, float radius, const glm::vec3& eye,
                        const glm::vec3& fallbackForward, float fovDegrees, float aspect);
+
+// The ball-map view of the same reflector (RenderSettings::sphereProjection == Ball;
+// core/render/ball_map.h) for a grid of gridWidth x gridHeight texels: the same view matrix
+// and near plane as sphereMapView's, pass.ball set, its cut cone from the eye's distance.
+TreeView ballMapView(const glm::vec3& centre, float radius, const glm::vec3& eye,
+                     const glm::vec3& fallbackForward, int gridWidth, int gridHeight);
 
 // The worst-case reflection count of `planar` reflectors to `depth` with no culling (every
 // reflector sees every other): planar * sum_{k < depth} (planar - 1)^k, saturated at 2^62.

@@ -50,6 +50,14 @@ std::optional<CurvedMethod> parseCurvedMethod(std::string_view text) {
                            CurvedMethod::ViewIndependent});
 }
 
+const char* toString(SphereProjection projection) {
+  switch (projection) {
+    case SphereProjection::Ball: return "ball";
+    case SphereProjection::Perspective: return "perspective";
+  }
+  return "unknown";
+}
+
 const char* toString(EnvMap map) {
   switch (map) {
     case EnvMap::Cube: return "cube";

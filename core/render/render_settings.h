@@ -44,6 +44,18 @@ enum class CurvedMethod {
 const char* toString(CurvedMethod method);
 std::optional<CurvedMethod> parseCurvedMethod(std::string_view text);
 
+// How a view-dependent sphere map is projected (core/render/README.md, "View-dependent sphere
+// maps").
+enum class SphereProjection {
+  // The mirror-ball mapping towards the eye (core/render/ball_map.h): the whole visible disk
+  // of the reflector is covered, with texels spread evenly over it. Rendered tessellated.
+  Ball,
+  // The paper's: one wide perspective of RenderSettings::sphereFov degrees; covers the normals
+  // within sphereFov / 4 of the axis to the eye only, the rim takes the border texels.
+  Perspective,
+};
+const char* toString(SphereProjection projection);  // "ball", "perspective"
+
 // The parameterization of the view-independent environment maps.
 enum class EnvMap {
   Cube,        // six 90-degree faces (seamless cube filtering)
@@ -114,7 +126,9 @@ struct RenderSettings {
   // curved reflectors keep R = 0 whatever this says). The default of every command and the
   // viewer.
   CurvedMethod curved = CurvedMethod::ViewIndependent;
-  // View-dependent: the field of view of each approximate sphere map, degrees (1..170).
+  // View-dependent: how each sphere map is projected, and the field of view of a perspective
+  // one, degrees (1..170; the ball projection covers every direction).
+  SphereProjection sphereProjection = SphereProjection::Ball;
   float sphereFov = 150.0f;
   // View-independent: parameterization, face (or paraboloid) size in texels
   // (1..GL_MAX_TEXTURE_SIZE), lookup correction, and update mode.

@@ -125,6 +125,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   // View-dependent curved maps live in the levels' maps: reflection tracing and traditional
   // (the stencil method has no maps; its curved reflectors keep R = 0).
   treeSettings.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
+  treeSettings.sphereProjection = settings.sphereProjection;
   treeSettings.sphereFov = settings.sphereFov;
   treeSettings.cutoff = settings.cutoff;
   // The traditional method keeps whole textures; the stencil method has no maps.

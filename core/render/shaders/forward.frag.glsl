@@ -6,7 +6,8 @@
 //
 // Variant macros (0 or absent = off):
 //   LOOKUP           where R comes from: 0 none (R = 0), 1 texel for pixel, 2 scaled, 3 cube
-//                    map, 4 dual-paraboloid map, 5 view-dependent sphere map
+//                    map, 4 dual-paraboloid map, 5 view-dependent sphere map (perspective),
+//                    6 view-dependent sphere map (ball, core/render/ball_map.h)
 //   ENV_CORRECTION   LOOKUP 3 and 4: 0 the mirror direction, 1 distance impostor, 2 proxy box
 //   BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE, VERTEX_COLOR   the material's inputs
 //   UNLIT            KHR_materials_unlit: A only
@@ -280,7 +281,7 @@ vec3 envDirection(vec3 x, vec3 r) { return r; }  // the paper's lookup
 
 // ---- Reflection lookups: R, the radiance arriving along the mirror direction from the
 // reflection map of this recursion level -------------------------------------------------------
-#if LOOKUP == 1 || LOOKUP == 2 || LOOKUP == 5
+#if LOOKUP == 1 || LOOKUP == 2 || LOOKUP == 5 || LOOKUP == 6
 layout(binding = 2) uniform sampler2D uReflectionMap;
 #endif
 #if LOOKUP == 2
@@ -289,21 +290,36 @@ layout(binding = 2) uniform sampler2D uReflectionMap;
 uniform vec2 uReflectionTexel;
 uniform vec2 uReflectionOffset;
 #endif
-#if LOOKUP == 5
-// The view-dependent sphere map (a wide perspective render from the reflector's centre towards
-// the eye): the mirror direction's clip position under uSphereViewProj, clamped to the map.
+#if LOOKUP == 5 || LOOKUP == 6
+// The view-dependent sphere map, rendered from the reflector's centre towards the eye.
+// LOOKUP 5, a wide perspective: the mirror direction's clip position under uSphereViewProj
+// (projection * view), clamped to the map. LOOKUP 6, the ball: uSphereViewProj is the map's
+// view rotation with its x and y rows scaled by BallProjection::scale.
 uniform mat4 uSphereViewProj;
 // The part of the map the sphere map was drawn into (xy, area-scaled maps) and half a texel of
 // that part in uv (zw): lookups stay inside that part.
 uniform vec4 uSphereWindow;
+vec3 sphereMapTexel(vec2 ndc) {
+  vec2 uv = clamp(0.5 * ndc + 0.5, uSphereWindow.zw, 1.0 - uSphereWindow.zw) * uSphereWindow.xy;
+  return texture(uReflectionMap, uv).rgb;
+}
+#endif
+#if LOOKUP == 6
+// ball_map.h ballDisk for the unit direction m = V d: q = m.xy / sqrt(2 (1 - m.z)) (the rows'
+// scale rides along in m.xy). Every direction lands inside the disk; only +Z, which the
+// reflector never shows, is singular.
+vec3 sphereBallRadiance(vec3 direction) {
+  vec3 m = mat3(uSphereViewProj) * normalize(direction);
+  return sphereMapTexel(m.xy / sqrt(max(2.0 * (1.0 - m.z), 1e-12)));
+}
+#endif
+#if LOOKUP == 5
 vec3 sphereMapRadiance(vec3 direction) {
   vec4 clip = uSphereViewProj * vec4(direction, 0.0);
   float extent = max(abs(clip.x), abs(clip.y));
   // In front of the map's eye: the perspective divide; beside or behind it: the border texel
   // in the direction's image-plane direction.
-  vec2 ndc = clip.w > 1e-6 * extent ? clip.xy / clip.w : clip.xy / max(extent, 1e-30);
-  vec2 uv = clamp(0.5 * ndc + 0.5, uSphereWindow.zw, 1.0 - uSphereWindow.zw) * uSphereWindow.xy;
-  return texture(uReflectionMap, uv).rgb;
+  return sphereMapTexel(clip.w > 1e-6 * extent ? clip.xy / clip.w : clip.xy / max(extent, 1e-30));
 }
 #endif
 
@@ -315,6 +331,8 @@ vec3 reflectedRadiance(vec3 x, vec3 n) {
   return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel + uReflectionOffset).rgb;
 #elif LOOKUP == 5
   return sphereMapRadiance(reflect(normalize(x - uEye), n));
+#elif LOOKUP == 6
+  return sphereBallRadiance(reflect(normalize(x - uEye), n));
 #else
   return envFetchLod(envDirection(x, reflect(normalize(x - uEye), n)), uEnvLod).rgb;
 #endif

@@ -1,13 +1,14 @@
 #version 450 core
-// Paraboloid tessellation control (core/render/paraboloid.h, core/SHADING.md "Paraboloid
-// maps"): a straight edge's image on a paraboloid is a circular arc, so each edge is split by
-// how far its image strays from a straight one (forward_pass.cpp: kParaboloidTolerance, the
-// TOLERANCE and COS_FINITE the program defines).
+// Tessellation control of the non-linear projections: paraboloid halves (core/render/
+// paraboloid.h, core/SHADING.md "Paraboloid maps") and, with BALL, the view-dependent ball
+// sphere maps (core/render/ball_map.h). A straight edge's image is a curve (on a paraboloid a
+// circular arc), so each edge is split by how far its image strays from a straight one
+// (forward_pass.cpp: kParaboloidTolerance, the TOLERANCE and COS_FINITE the program defines).
 layout(vertices = 3) out;
 
-uniform mat4 uView;  // world -> view of the half (mirrored in planar reflections)
-uniform float uParaboloidCosWidest;
-uniform float uParaboloidTexelsPerUv;
+uniform mat4 uView;  // world -> view of the half or map (mirrored in planar reflections)
+uniform float uTessCosWidest;      // PassView: ParaboloidProjection or BallProjection cosWidest
+uniform float uTessTexelsPerUnit;  // texels per unit of uv (paraboloid) or q (ball)
 
 in vec3 vWorldPosition[];
 in vec3 vWorldNormal[];
@@ -20,13 +21,22 @@ out vec2 tcUv0[];
 out vec2 tcUv1[];
 out vec4 tcColor[];
 
-// Inside the other hemisphere's cone (convex: under 90 degrees wide), which is clipped?
-bool outside(vec3 p) { return -p.z < uParaboloidCosWidest * length(p); }
+// Inside the clipped cone around +Z (convex: under 90 degrees wide): the other hemisphere of
+// a paraboloid half, the singular direction of a ball map.
+bool outside(vec3 p) { return -p.z < uTessCosWidest * length(p); }
 
-vec2 paraboloidUv(vec3 p) {
+#ifdef BALL
+// ball_map.h ballDisk: q = p.xy / sqrt(2 |p| (|p| - z)).
+vec2 projectedUv(vec3 p) {
+  float d = length(p);
+  return p.xy / sqrt(max(2.0 * d * (d - p.z), 1e-12 * d * d + 1e-30));
+}
+#else
+vec2 projectedUv(vec3 p) {
   float d = length(p);
   return p.xy / max(d - p.z, 1e-6 * d + 1e-30);
 }
+#endif
 
 // Segments for the edge a-b, both ends within the bounded part of the projection: the
 // projections of its points at 1/4, 1/2 and 3/4 must lie within TOLERANCE texels of where the
@@ -34,21 +44,26 @@ vec2 paraboloidUv(vec3 p) {
 // a smooth circular arc), so n = ceil(sqrt(e / TOLERANCE)); three probes, since one at the
 // middle misses an edge symmetric about its point closest to the eye.
 float segments(vec3 a, vec3 b) {
-  vec2 ua = paraboloidUv(a), ub = paraboloidUv(b);
+  vec2 ua = projectedUv(a), ub = projectedUv(b);
   float error = 0.0;
   for (int i = 1; i <= 3; ++i) {
     float q = 0.25 * float(i);
-    error = max(error, length(paraboloidUv(mix(a, b, q)) - mix(ua, ub, q)));
+    error = max(error, length(projectedUv(mix(a, b, q)) - mix(ua, ub, q)));
   }
-  return ceil(sqrt(error * uParaboloidTexelsPerUv / TOLERANCE));
+  return ceil(sqrt(error * uTessTexelsPerUnit / TOLERANCE));
 }
 
+#ifdef BALL
+// The ball's image is bounded everywhere (|q| <= 1); only the clipped cone is left out.
+bool bounded(vec3 p) { return !outside(p); }
+#else
 bool bounded(vec3 p) { return -p.z >= COS_FINITE * length(p); }
+#endif
 
 // Segments for the edge a-b (view space, eye at the origin); the GL limit is at least 64. The
-// projection is bounded within COS_FINITE of the half's axis (150 degrees): an edge reaching
-// beyond is measured on its part within (found by bisection), whose n segments become n / t
-// over the edge, t its fraction.
+// paraboloid is bounded within COS_FINITE of the half's axis (150 degrees), the ball outside
+// its clipped cone: an edge reaching beyond is measured on its part within (found by
+// bisection), whose n segments become n / t over the edge, t its fraction.
 float edgeLevel(vec3 a, vec3 b) {
   if (outside(a) && outside(b)) return 1.0;  // clipped whole
   bool boundedA = bounded(a), boundedB = bounded(b);

@@ -1,14 +1,26 @@
 #version 450 core
-// Paraboloid tessellation evaluation: projects onto the half's paraboloid, uv = (x, y) / (|p| -
-// z) scaled so that the oversized square [-s, s]^2 fills the viewport; depth znear / |p|
-// (reversed Z, by distance). gl_ClipDistance[1] keeps what lies within the widest angle.
+// Tessellation evaluation of the non-linear projections. Paraboloid halves: uv = (x, y) /
+// (|p| - z) scaled so that the oversized square [-s, s]^2 fills the viewport. BALL (ball
+// sphere maps, core/render/ball_map.h): q = (x, y) / sqrt(2 |p| (|p| - z)) times the disk's
+// scale; the geometry stage (forward.geom.glsl) then drops what is torn across the rim, so the
+// outputs take its input names. Depth znear / |p| (reversed Z, by distance).
+// gl_ClipDistance[1] keeps what lies within the widest angle.
 layout(triangles, equal_spacing, ccw) in;
 
 uniform mat4 uView;
 uniform vec4 uClipPlane;
+uniform float uTessNear;
+uniform float uTessCosWidest;
+#ifdef BALL
+uniform vec2 uBallScale;  // BallProjection::scale
+#define vWorldPosition teWorldPosition
+#define vWorldNormal teWorldNormal
+#define vUv0 teUv0
+#define vUv1 teUv1
+#define vColor teColor
+#else
 uniform float uParaboloidExtent;  // s
-uniform float uParaboloidNear;
-uniform float uParaboloidCosWidest;
+#endif
 
 in vec3 tcWorldPosition[];
 in vec3 tcWorldNormal[];
@@ -35,9 +47,14 @@ void main() {
   vColor = b.x * tcColor[0] + b.y * tcColor[1] + b.z * tcColor[2];
   vec3 p = (uView * vec4(world, 1.0)).xyz;
   float dist = length(p);
-  // Towards the other pole |p| - z goes to 0: such vertices are clipped (ClipDistance[1]).
+  // Towards +Z |p| - z goes to 0: such vertices are clipped (ClipDistance[1]).
+#ifdef BALL
+  vec2 q = p.xy / sqrt(max(2.0 * dist * (dist - p.z), 1e-12 * dist * dist + 1e-30));
+  gl_Position = vec4(q * uBallScale, uTessNear / max(dist, 1e-30), 1.0);
+#else
   vec2 uv = p.xy / max(dist - p.z, 1e-6 * dist + 1e-30);
-  gl_Position = vec4(uv / uParaboloidExtent, uParaboloidNear / max(dist, 1e-30), 1.0);
+  gl_Position = vec4(uv / uParaboloidExtent, uTessNear / max(dist, 1e-30), 1.0);
+#endif
   gl_ClipDistance[0] = dot(uClipPlane, vec4(world, 1.0));
-  gl_ClipDistance[1] = -p.z - uParaboloidCosWidest * dist;
+  gl_ClipDistance[1] = -p.z - uTessCosWidest * dist;
 }

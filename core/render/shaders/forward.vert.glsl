@@ -1,7 +1,8 @@
 #version 450 core
 // Forward vertex stage (core/render/forward_pass.h): world position, world normal, uvs and
 // colour; gl_ClipDistance[0] for mirror views (ignored while GL_CLIP_DISTANCE0 is disabled).
-// PARABOLOID: the tessellation stages project instead, so this stage only passes attributes on.
+// PARABOLOID or BALL: the tessellation stages project instead, so this stage only passes
+// attributes on.
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv0;
@@ -13,7 +14,7 @@ uniform mat3 uNormalMatrix;  // inverse-transpose of mat3(uWorld)
 uniform mat4 uViewProj;      // world -> clip (reversed Z)
 uniform vec4 uClipPlane;     // world-space plane; keeps dot(uClipPlane, vec4(x, 1)) >= 0
 
-#ifndef PARABOLOID
+#if !defined(PARABOLOID) && !defined(BALL)
 out gl_PerVertex {
   vec4 gl_Position;
   float gl_ClipDistance[1];
@@ -32,7 +33,7 @@ void main() {
   vUv0 = aUv0;
   vUv1 = aUv1;
   vColor = aColor;
-#ifndef PARABOLOID
+#if !defined(PARABOLOID) && !defined(BALL)
   gl_Position = uViewProj * world;
   gl_ClipDistance[0] = dot(uClipPlane, world);
 #endif
