@@ -39,7 +39,7 @@ View someView() {
 
 TEST(SettingsIo, TableCoversTheKnownFieldsWithUniqueKeysAndNames) {
   for (const char* key : {"width", "height", "method", "maxDepth", "mapSize", "culling", "maxReflections",
-                          "curved", "sphereFov", "envMap", "envSize", "envCorrection", "envUpdate",
+                          "curved", "sphereProjection", "sphereFov", "envMap", "envSize", "envCorrection", "envUpdate",
                           "envSlice", "gloss", "glossFilter", "cutoff", "areaScaling", "lod", "lodPixels"})
     EXPECT_NE(findSettingField(key), nullptr) << key;
   EXPECT_EQ(findSettingField("depth"), findSettingField("maxDepth"));

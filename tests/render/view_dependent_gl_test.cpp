@@ -1,12 +1,15 @@
-// Curved reflectors by the view-dependent method (the paper's Fig. 5): one wide
-// field-of-view sphere map per view that sees a curved reflector, in the levels' maps, against
-// the reference ray tracer on reflective pixels; the objref rule in pixels; curved and planar
-// reflections mixed; the traditional method agreeing with reflection tracing; memory as for
-// planar reflections.
+// Curved reflectors by the view-dependent method (the paper's Fig. 5): one sphere map per view
+// that sees a curved reflector, in the levels' maps, against the reference ray tracer on
+// reflective pixels; the ball projection against the paper's perspective; the objref rule in
+// pixels; curved and planar reflections mixed; the traditional method agreeing with reflection
+// tracing; memory as for planar reflections.
 //
-// Sections: accuracy · recursion · mixing with planar reflectors · memory.
+// Sections: accuracy · ball against perspective · recursion · mixing with planar reflectors ·
+// memory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -80,8 +83,9 @@ TEST_F(ViewDependentGlTest, AWiderFieldOfViewCoversMoreOfTheRim) {
   ASSERT_TRUE(renderer.ok());
   const test::Reference ref = test::renderReference(scene, view, kWidth, kHeight, 1);
   RenderSettings narrow = viewDependent(1);
+  narrow.sphereProjection = SphereProjection::Perspective;
   narrow.sphereFov = 60.0f;
-  RenderSettings wide = viewDependent(1);
+  RenderSettings wide = narrow;
   wide.sphereFov = 150.0f;
   auto a = (*renderer)->render(scene, view, narrow);
   auto b = (*renderer)->render(scene, view, wide);
@@ -93,6 +97,103 @@ TEST_F(ViewDependentGlTest, AWiderFieldOfViewCoversMoreOfTheRim) {
   auto rejected = (*renderer)->render(scene, view, invalid);
   ASSERT_FALSE(rejected.ok());
   EXPECT_NE(rejected.error().message.find("field of view"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ball against perspective
+
+// A 0.5 m mirror ball at the origin seen from `radii` of its radius, the view framing it with
+// room to spare, in `environment`'s surroundings.
+Scene ballFrom(float radii, void (*environment)(Scene&)) {
+  Scene s;
+  environment(s);
+  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
+  test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 64, 128);
+  const glm::vec3 eye = glm::normalize(glm::vec3(0.3f, 0.4f, 2.2f)) * (0.5f * radii);
+  test::addCamera(s, eye, {0, 0, 0}, 3.0f * std::asin(1.0f / radii), 0.01f);
+  test::finish(s);
+  return s;
+}
+
+// Every direction from the origin has its own colour: an unlit inward sphere far away whose
+// vertex colours are 0.5 + 0.5 * direction, on a magenta background no direction has.
+void directionColouredEnvironment(Scene& s) {
+  s.background = glm::vec3(1.0f, 0.0f, 1.0f);
+  const int unlit = test::addMaterial(s, glm::vec3(1.0f), 0.0f, 1.0f, true);
+  test::addSphere(s, {0, 0, 0}, 60.0f, unlit, 48, 96, true);
+  Mesh& sky = s.meshes.back();
+  sky.colors.clear();
+  for (const glm::vec3& p : sky.positions) sky.colors.emplace_back(0.5f + 0.5f * glm::normalize(p), 1.0f);
+}
+
+RenderSettings withProjection(SphereProjection projection) {
+  RenderSettings s = viewDependent(1);
+  s.sphereProjection = projection;
+  return s;
+}
+
+TEST_F(ViewDependentGlTest, BallMapsBeatThePerspectiveOnTheWholeBallAtEveryDistance) {
+  // The perspective (150 degrees) covers the normals within 37.5 degrees of the axis to the
+  // eye: 37 % of the ball's disk; the rest takes its border texels. The ball projection covers
+  // the whole disk. Measured at 160x120: ball 33.9 / 33.5 / 32.1 dB, perspective 21.2 / 20.5 /
+  // 20.2 dB at 2.5, 4 and 10 radii.
+  for (float radii : {2.5f, 4.0f, 10.0f}) {
+    const Scene scene = ballFrom(radii, test::addFarEnvironment);
+    const View view = scene.cameraView(0);
+    auto renderer = SceneRenderer::create(scene);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    const test::Reference ref = test::renderReference(scene, view, kWidth, kHeight, 1);
+    const std::string name = "view_dependent_" + std::to_string(static_cast<int>(radii * 10));
+    auto ball = (*renderer)->render(scene, view, withProjection(SphereProjection::Ball));
+    auto perspective =
+        (*renderer)->render(scene, view, withProjection(SphereProjection::Perspective));
+    ASSERT_TRUE(ball.ok() && perspective.ok());
+    const double ballPsnr = test::reflectivePsnr(*ball, ref, name + "_ball", 28.0);
+    const double perspectivePsnr = test::reflectivePsnr(*perspective, ref, name + "_perspective", 0.0);
+    EXPECT_GE(ballPsnr, 28.0) << radii;
+    EXPECT_GT(ballPsnr, perspectivePsnr + 6.0) << radii;
+  }
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+// The pixels of the reflector (the reference's mask) whose colour is more than `tolerance` off
+// the reference in some channel.
+int pixelsOff(const Image& raster, const test::Reference& ref, float tolerance) {
+  int off = 0;
+  for (int y = 0; y < raster.height(); ++y)
+    for (int x = 0; x < raster.width(); ++x) {
+      if (!(ref.mask.at(x, y).b > 0.5f)) continue;
+      const glm::vec4 d = glm::abs(raster.at(x, y) - ref.image.at(x, y));
+      off += std::max({d.r, d.g, d.b}) > tolerance;
+    }
+  return off;
+}
+
+TEST_F(ViewDependentGlTest, NoPixelOfTheBallLooksUpOutsideItsBallMap) {
+  // In an environment where every direction has its own colour, each pixel of the ball shows
+  // the colour of its own mirror direction (up to the parallax of a 60 m sky seen from 0.5 m
+  // off the centre, and texel filtering): none takes a border texel, the background of an
+  // unrendered texel or what a torn triangle smeared across the disk.
+  for (float radii : {2.5f, 10.0f}) {
+    const Scene scene = ballFrom(radii, directionColouredEnvironment);
+    const View view = scene.cameraView(0);
+    auto renderer = SceneRenderer::create(scene);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    const test::Reference ref = test::renderReference(scene, view, kWidth, kHeight, 1);
+    auto ball = (*renderer)->render(scene, view, withProjection(SphereProjection::Ball));
+    auto perspective =
+        (*renderer)->render(scene, view, withProjection(SphereProjection::Perspective));
+    ASSERT_TRUE(ball.ok() && perspective.ok());
+    const std::string name = "view_dependent_directions_" + std::to_string(static_cast<int>(radii * 10));
+    const int ballOff = pixelsOff(*ball, ref, 0.1f);
+    const int perspectiveOff = pixelsOff(*perspective, ref, 0.1f);
+    if (ballOff > 0) {
+      test::reflectivePsnr(*ball, ref, name + "_ball", 1e9);  // writes the images
+    }
+    EXPECT_EQ(ballOff, 0) << radii;
+    EXPECT_GT(perspectiveOff, 100) << radii;  // the rim of the perspective map
+  }
+  EXPECT_EQ(newGlErrors(), 0u);
 }
 
 // ---------------------------------------------------------------------------------------------
