@@ -135,8 +135,8 @@ RenderSettings withProjection(SphereProjection projection) {
 TEST_F(ViewDependentGlTest, BallMapsBeatThePerspectiveOnTheWholeBallAtEveryDistance) {
   // The perspective (150 degrees) covers the normals within 37.5 degrees of the axis to the
   // eye: 37 % of the ball's disk; the rest takes its border texels. The ball projection covers
-  // the whole disk. Measured at 160x120: ball 33.9 / 33.5 / 32.1 dB, perspective 21.2 / 20.5 /
-  // 20.2 dB at 2.5, 4 and 10 radii.
+  // the whole disk. Measured at 160x120: ball 33.5 / 33.8 / 33.8 dB, perspective 21.9 / 21.3 /
+  // 20.7 dB at 2.5, 4 and 10 radii.
   for (float radii : {2.5f, 4.0f, 10.0f}) {
     const Scene scene = ballFrom(radii, test::addFarEnvironment);
     const View view = scene.cameraView(0);
