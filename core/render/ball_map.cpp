@@ -11,7 +11,10 @@ namespace specula {
 glm::vec2 ballDisk(const glm::vec3& direction) {
   const float len = glm::length(direction);
   // 2 |p| (|p| - z) = 2 (1 - d.z) |p|^2; its root is 0 only at +Z, where the rim has no point.
-  const float denominator = std::sqrt(std::max(2.0f * len * (len - direction.z), 0.0f));
+  // Towards +Z, |p| - z cancels: (x^2 + y^2) / (|p| + z) keeps its digits (and |q| <= 1).
+  const float lateral2 = direction.x * direction.x + direction.y * direction.y;
+  const float away = direction.z > 0.0f ? lateral2 / (len + direction.z) : len - direction.z;
+  const float denominator = std::sqrt(std::max(2.0f * len * away, 0.0f));
   if (!(denominator > 1e-30f * len)) return glm::vec2(1.0f, 0.0f);
   return glm::vec2(direction.x, direction.y) / denominator;
 }

@@ -33,10 +33,13 @@ out vec2 vUv0;
 out vec2 vUv1;
 out vec4 vColor;
 
+// |p| - z without its cancellation towards +Z (ball_map.cpp ballDisk).
+float ballAway(vec3 p, float d) { return p.z > 0.0 ? dot(p.xy, p.xy) / (d + p.z) : d - p.z; }
+
 // ball_map.h ballDisk.
 vec2 ballDisk(vec3 p) {
   float d = length(p);
-  return p.xy / sqrt(max(2.0 * d * (d - p.z), 1e-12 * d * d + 1e-30));
+  return p.xy / sqrt(max(2.0 * d * ballAway(p, d), 1e-12 * d * d + 1e-30));
 }
 
 // Does the edge a-b (view space) project within DROP_TEXELS of its straight image? Probed at

@@ -26,10 +26,12 @@ out vec4 tcColor[];
 bool outside(vec3 p) { return -p.z < uTessCosWidest * length(p); }
 
 #ifdef BALL
+// |p| - z without its cancellation towards +Z (ball_map.cpp ballDisk).
+float ballAway(vec3 p, float d) { return p.z > 0.0 ? dot(p.xy, p.xy) / (d + p.z) : d - p.z; }
 // ball_map.h ballDisk: q = p.xy / sqrt(2 |p| (|p| - z)).
 vec2 projectedUv(vec3 p) {
   float d = length(p);
-  return p.xy / sqrt(max(2.0 * d * (d - p.z), 1e-12 * d * d + 1e-30));
+  return p.xy / sqrt(max(2.0 * d * ballAway(p, d), 1e-12 * d * d + 1e-30));
 }
 #else
 vec2 projectedUv(vec3 p) {

@@ -49,7 +49,9 @@ void main() {
   float dist = length(p);
   // Towards +Z |p| - z goes to 0: such vertices are clipped (ClipDistance[1]).
 #ifdef BALL
-  vec2 q = p.xy / sqrt(max(2.0 * dist * (dist - p.z), 1e-12 * dist * dist + 1e-30));
+  // dist - z without its cancellation towards +Z (ball_map.cpp ballDisk).
+  float away = p.z > 0.0 ? dot(p.xy, p.xy) / (dist + p.z) : dist - p.z;
+  vec2 q = p.xy / sqrt(max(2.0 * dist * away, 1e-12 * dist * dist + 1e-30));
   gl_Position = vec4(q * uBallScale, uTessNear / max(dist, 1e-30), 1.0);
 #else
   vec2 uv = p.xy / max(dist - p.z, 1e-6 * dist + 1e-30);
