@@ -239,9 +239,9 @@ void printCurvedLine(const RenderJob& job, const FrameStats& stats) {
   if (stats.curved == CurvedMethod::ViewDependent) {
     int maps = 0;
     for (const NodeStats& n : stats.nodes) maps += n.curved && n.status == NodeStatus::Rendered;
-    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%.0f degrees) in the "
-                "levels' maps\n",
-                stats.curvedReflectors, maps, static_cast<double>(stats.sphereFov));
+    std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%s) in the levels' "
+                "maps\n",
+                stats.curvedReflectors, maps, sphereProjectionText(stats).c_str());
   } else if (stats.curved != CurvedMethod::None) {
     std::printf("curved      %s, %s maps (%s), %d reflectors, %d faces of %dx%d per map, %zu "
                 "bytes; lookup %s: %d distance, %d box, %d off\n",

@@ -116,6 +116,7 @@ TreeSettings treeSettingsFor(const RenderSettings& settings, int depth) {
   // View-dependent curved maps live in the levels' maps: reflection tracing and traditional
   // (the stencil method has no maps; its curved reflectors keep R = 0).
   t.viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
+  t.sphereProjection = settings.sphereProjection;
   t.sphereFov = settings.sphereFov;
   t.cutoff = settings.cutoff;
   // The traditional method keeps whole textures; the stencil method has no maps.
