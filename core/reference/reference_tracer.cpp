@@ -1,7 +1,7 @@
 // The Embree reference ray tracer (see reference_tracer.h). Shading follows core/SHADING.md
 // line by line; where this file and that document disagree, this file has a bug.
 //
-// Sections: geometry preparation · Embree scene · texture sampling · shading · tracing ·
+// Sections: geometry preparation · Embree scene · texture level of detail · shading · tracing ·
 // the image loop · mask.
 #include "core/reference/reference_tracer.h"
 
@@ -17,6 +17,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/base/check.h"
+#include "core/reference/texture_sampling.h"
 #include "core/render/render_settings.h"
 
 namespace specula {
@@ -67,29 +68,14 @@ std::uint32_t hashPixel(int x, int y, int sample) {
   return h;
 }
 
-// An image decoded to linear once (sRGB RGB, linear alpha), so a lookup costs no pow().
-struct LinearImage {
-  int width = 0;
-  int height = 0;
-  std::vector<glm::vec4> texels;
+// A ray cone (Akenine-Moller et al., "Texture Level of Detail Strategies for Real-Time Ray
+// Tracing", Ray Tracing Gems, 2019, ch. 20): the width of a pixel's footprint across the ray
+// and how fast it grows with distance. It chooses texture mip levels as GL's derivatives do.
+struct RayCone {
+  float width = 0.0f;   // world units, at the ray's origin
+  float spread = 0.0f;  // radians: width gained per unit of distance
+  RayCone at(float distance) const { return {width + spread * distance, spread}; }
 };
-
-LinearImage decode(const ImageData& img) {
-  LinearImage out;
-  if (img.width <= 0 || img.height <= 0 ||
-      img.rgba.size() != static_cast<std::size_t>(img.width) * img.height * 4)
-    return out;
-  float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = srgbToLinear(static_cast<float>(i) / 255.0f);
-  out.width = img.width;
-  out.height = img.height;
-  out.texels.resize(static_cast<std::size_t>(img.width) * img.height);
-  for (std::size_t i = 0; i < out.texels.size(); ++i) {
-    const std::uint8_t* p = &img.rgba[i * 4];
-    out.texels[i] = glm::vec4(table[p[0]], table[p[1]], table[p[2]], static_cast<float>(p[3]) / 255.0f);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -101,19 +87,22 @@ struct ReferenceTracer::Impl {
   std::vector<PlacedLight> lights;
   float sceneRadius = 1.0f;
   double buildSeconds = 0.0;
-  std::vector<LinearImage> images;  // Scene::images decoded to linear
+  std::vector<TracedTexture> images;  // Scene::images decoded, with mip chains where sampled so
 
   ~Impl() {
     if (rtcScene) rtcReleaseScene(rtcScene);
     if (device) rtcReleaseDevice(device);
   }
 
-  glm::vec3 trace(const glm::vec3& origin, const glm::vec3& dir, int depth, Rng& rng,
-                  int glossSamples, std::uint64_t& rays, int& deepest, int bounce,
+  glm::vec3 trace(const glm::vec3& origin, const glm::vec3& dir, RayCone cone, int depth,
+                  Rng& rng, int glossSamples, std::uint64_t& rays, int& deepest, int bounce,
                   float tnear, float tfar, int* firstObject) const;
+  // `cone` is the ray's cone at the hit point p.
   glm::vec3 shade(const TracedObject& o, unsigned prim, float u, float v, const glm::vec3& p,
-                  const glm::vec3& dir, int depth, Rng& rng, int glossSamples,
+                  const glm::vec3& dir, RayCone cone, int depth, Rng& rng, int glossSamples,
                   std::uint64_t& rays, int& deepest, int bounce) const;
+  glm::vec4 texture(const TracedObject& o, const TextureRef& ref, const glm::mat3& transform,
+                    unsigned prim, float u, float v, const glm::vec3& dir, float coneWidth) const;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -158,8 +147,14 @@ Result<std::unique_ptr<ReferenceTracer>> ReferenceTracer::create(const Scene& sc
   scene.worldBounds(lo, hi);
   impl->sceneRadius = std::max(0.5f * glm::length(hi - lo), 1e-30f);
   impl->lights = scene.placedLights();
+  std::vector<bool> mipmapped(scene.images.size(), false);
+  for (const Material& m : scene.materials)
+    for (const TextureRef* ref : {&m.baseColorTexture, &m.emissiveTexture})
+      if (ref->usesMipmaps() && static_cast<std::size_t>(ref->image) < mipmapped.size())
+        mipmapped[static_cast<std::size_t>(ref->image)] = true;
   impl->images.reserve(scene.images.size());
-  for (const ImageData& image : scene.images) impl->images.push_back(decode(image));
+  for (std::size_t i = 0; i < scene.images.size(); ++i)
+    impl->images.push_back(makeTracedTexture(scene.images[i], mipmapped[i]));
 
   impl->objects.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -223,46 +218,9 @@ Result<std::unique_ptr<ReferenceTracer>> ReferenceTracer::create(const Scene& sc
 }
 
 // ---------------------------------------------------------------------------------------------
-// Texture sampling: what GL does with an SRGB8_ALPHA8 texture, GL_LINEAR, no mipmaps.
+// Texture level of detail: GL's lambda from the ray cone (texture_sampling.h samples).
 
 namespace {
-
-int wrapIndex(int i, int n, Wrap mode) {
-  switch (mode) {
-    case Wrap::ClampToEdge: return std::clamp(i, 0, n - 1);
-    case Wrap::MirroredRepeat: {
-      const int period = 2 * n;
-      int m = i % period;
-      if (m < 0) m += period;
-      return m < n ? m : period - 1 - m;
-    }
-    case Wrap::Repeat: break;
-  }
-  int m = i % n;
-  return m < 0 ? m + n : m;
-}
-
-glm::vec4 sampleTexture(const std::vector<LinearImage>& images, const TextureRef& ref,
-                        const glm::mat3& transform, const glm::vec2& uv) {
-  if (!ref.valid() || ref.image >= static_cast<int>(images.size())) return glm::vec4(1.0f);
-  const LinearImage& img = images[static_cast<std::size_t>(ref.image)];
-  if (img.width <= 0 || img.height <= 0) return glm::vec4(1.0f);
-  const glm::vec2 t = glm::vec2(transform * glm::vec3(uv, 1.0f));
-  // GL: texel centres at (i + 0.5) / size; uv (0, 0) is the first texel of the first row.
-  const float fx = t.x * static_cast<float>(img.width) - 0.5f;
-  const float fy = t.y * static_cast<float>(img.height) - 0.5f;
-  const float x0f = std::floor(fx), y0f = std::floor(fy);
-  const float ax = fx - x0f, ay = fy - y0f;
-  const int x0 = static_cast<int>(x0f), y0 = static_cast<int>(y0f);
-  const int xa = wrapIndex(x0, img.width, ref.wrapS), xb = wrapIndex(x0 + 1, img.width, ref.wrapS);
-  const int ya = wrapIndex(y0, img.height, ref.wrapT), yb = wrapIndex(y0 + 1, img.height, ref.wrapT);
-  const auto at = [&](int x, int y) {
-    return img.texels[static_cast<std::size_t>(y) * img.width + x];
-  };
-  const glm::vec4 top = glm::mix(at(xa, ya), at(xb, ya), ax);
-  const glm::vec4 bottom = glm::mix(at(xa, yb), at(xb, yb), ax);
-  return glm::mix(top, bottom, ay);
-}
 
 glm::vec2 uvFor(const Mesh& mesh, const TextureRef& ref, unsigned i0, unsigned i1, unsigned i2,
                 float u, float v) {
@@ -270,6 +228,45 @@ glm::vec2 uvFor(const Mesh& mesh, const TextureRef& ref, unsigned i0, unsigned i
   const auto& uvs = set == 1 ? mesh.uv1 : mesh.uv0;
   if (uvs.empty()) return glm::vec2(0.0f);
   return (1.0f - u - v) * uvs[i0] + u * uvs[i1] + v * uvs[i2];
+}
+
+// GL's lambda for a cone of `width` meeting the triangle's plane (unit normal `faceUnit`)
+// along `dir` (Ray Tracing Gems ch. 20, eq. 34): log2 of the footprint's long axis,
+// width / |n . d|, in level-0 texels, at the triangle's texel density sqrt(texel area / world
+// area). -infinity (magnification) for a zero width or a triangle without texel area.
+float textureLod(const Mesh& mesh, const glm::vec3 (&positions)[3], const TextureRef& ref,
+                 const glm::mat3& transform, const unsigned (&idx)[3], const LinearImage& base,
+                 const glm::vec3& faceUnit, const glm::vec3& dir, float width) {
+  const int set = ref.transform.texCoord >= 0 ? ref.transform.texCoord : ref.texCoord;
+  const auto& uvs = set == 1 ? mesh.uv1 : mesh.uv0;
+  if (uvs.empty() || !(width > 0.0f)) return -std::numeric_limits<float>::infinity();
+  glm::vec2 t[3];
+  for (int k = 0; k < 3; ++k) t[k] = glm::vec2(transform * glm::vec3(uvs[idx[k]], 1.0f));
+  const glm::vec2 e1 = t[1] - t[0], e2 = t[2] - t[0];
+  const float texelArea = static_cast<float>(base.width) * static_cast<float>(base.height) *
+                          std::abs(e1.x * e2.y - e1.y * e2.x);
+  const float worldArea = glm::length(glm::cross(positions[1] - positions[0], positions[2] - positions[0]));
+  if (!(texelArea > 0.0f) || !(worldArea > 0.0f)) return -std::numeric_limits<float>::infinity();
+  const float cosine = std::max(std::abs(glm::dot(faceUnit, dir)), 1e-6f);
+  return 0.5f * std::log2(texelArea / worldArea) + std::log2(width / cosine);
+}
+
+// The surface's signed curvature across a triangle from its vertex normals: the mean over the
+// edges of (n_j - n_i) . (p_j - p_i) / |p_j - p_i|^2, which is exactly 1 / r on a sphere of
+// radius r (> 0 convex, < 0 concave). An estimate: the tracer knows no curvature beyond these.
+float curvature(const glm::vec3 (&p)[3], const glm::vec3 (&n)[3]) {
+  float sum = 0.0f;
+  int edges = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const glm::vec3 dp = p[j] - p[i];
+    const float len2 = glm::dot(dp, dp);
+    const float ni = glm::length(n[i]), nj = glm::length(n[j]);
+    if (!(len2 > 0.0f) || !(ni > 0.0f) || !(nj > 0.0f)) continue;
+    sum += glm::dot(n[j] / nj - n[i] / ni, dp) / len2;
+    ++edges;
+  }
+  return edges > 0 ? sum / static_cast<float>(edges) : 0.0f;
 }
 
 // A direction in the Phong lobe of core/SHADING.md "Glossy lobe" around `axis`.
@@ -291,27 +288,48 @@ glm::vec3 sampleLobe(const glm::vec3& axis, float roughness, Rng& rng) {
 // ---------------------------------------------------------------------------------------------
 // Shading
 
+glm::vec4 ReferenceTracer::Impl::texture(const TracedObject& o, const TextureRef& ref,
+                                         const glm::mat3& transform, unsigned prim, float u,
+                                         float v, const glm::vec3& dir, float coneWidth) const {
+  if (!ref.valid() || ref.image >= static_cast<int>(images.size())) return glm::vec4(1.0f);
+  const TracedTexture& tex = images[static_cast<std::size_t>(ref.image)];
+  if (tex.levels.empty()) return glm::vec4(1.0f);
+  const Mesh& mesh = *o.mesh;
+  const unsigned idx[3] = {mesh.indices[3 * prim], mesh.indices[3 * prim + 1],
+                           mesh.indices[3 * prim + 2]};
+  const glm::vec3 positions[3] = {o.positions[idx[0]], o.positions[idx[1]], o.positions[idx[2]]};
+  const glm::vec3 face = glm::cross(positions[1] - positions[0], positions[2] - positions[0]);
+  const float faceLength = glm::length(face);
+  // Only minification needs the footprint: a sampler without one skips the arithmetic.
+  const bool needsLod = ref.magFilter != ref.minFilter || ref.mipmap != MipmapFilter::None;
+  const float lambda = needsLod && faceLength > 0.0f
+                           ? textureLod(mesh, positions, ref, transform, idx, tex.levels[0],
+                                        face / faceLength, dir, coneWidth)
+                           : -std::numeric_limits<float>::infinity();
+  const glm::vec2 uv = glm::vec2(transform * glm::vec3(uvFor(mesh, ref, idx[0], idx[1], idx[2], u, v), 1.0f));
+  return sampleTexture(tex, ref, uv, lambda);
+}
+
 glm::vec3 ReferenceTracer::Impl::shade(const TracedObject& o, unsigned prim, float u, float v,
-                                       const glm::vec3& p, const glm::vec3& dir, int depth,
-                                       Rng& rng, int glossSamples, std::uint64_t& rays,
-                                       int& deepest, int bounce) const {
+                                       const glm::vec3& p, const glm::vec3& dir, RayCone cone,
+                                       int depth, Rng& rng, int glossSamples,
+                                       std::uint64_t& rays, int& deepest, int bounce) const {
   const Mesh& mesh = *o.mesh;
   const Material& m = *o.material;
   const unsigned i0 = mesh.indices[3 * prim], i1 = mesh.indices[3 * prim + 1],
                  i2 = mesh.indices[3 * prim + 2];
   const float w = 1.0f - u - v;
 
-  glm::vec4 albedo = m.baseColorFactor *
-                     sampleTexture(images, m.baseColorTexture, o.baseColorTransform,
-                                   uvFor(mesh, m.baseColorTexture, i0, i1, i2, u, v));
+  glm::vec4 albedo = m.baseColorFactor * texture(o, m.baseColorTexture, o.baseColorTransform,
+                                                 prim, u, v, dir, std::abs(cone.width));
   if (!mesh.colors.empty()) albedo *= w * mesh.colors[i0] + u * mesh.colors[i1] + v * mesh.colors[i2];
   const glm::vec3 a = glm::vec3(albedo);
   if (m.unlit) return a;
 
   glm::vec3 emission = m.emissiveFactor * m.emissiveStrength;
   if (m.emissiveTexture.valid())
-    emission *= glm::vec3(sampleTexture(images, m.emissiveTexture, o.emissiveTransform,
-                                        uvFor(mesh, m.emissiveTexture, i0, i1, i2, u, v)));
+    emission *= glm::vec3(texture(o, m.emissiveTexture, o.emissiveTransform, prim, u, v, dir,
+                                  std::abs(cone.width)));
 
   const glm::vec3& pa = o.positions[i0];
   const glm::vec3 face = o.winding * glm::cross(o.positions[i1] - pa, o.positions[i2] - pa);
@@ -367,6 +385,15 @@ glm::vec3 ReferenceTracer::Impl::shade(const TracedObject& o, unsigned prim, flo
   const glm::vec3 faceUnit = faceLength > 0.0f ? face / faceLength : n;
   const float magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1e-3f * sceneRadius});
   const float eps = 2e-5f * magnitude;
+  // The reflected cone starts with the footprint here; a planar mirror keeps its spread (the
+  // unfolded view goes on growing as the mirrored camera's), a curved one turns neighbouring
+  // rays apart by twice the normal's turn across the footprint (Ray Tracing Gems ch. 20).
+  RayCone reflectedCone{cone.width, cone.spread};
+  if (o.reflector == ReflectorClass::Curved) {
+    const glm::vec3 ps[3] = {o.positions[i0], o.positions[i1], o.positions[i2]};
+    const glm::vec3 ns[3] = {o.normals[i0], o.normals[i1], o.normals[i2]};
+    reflectedCone.spread += 2.0f * curvature(ps, ns) * std::abs(cone.width);
+  }
 
   glm::vec3 reflected(0.0f);
   const bool glossy = o.roughness > 0.0f && glossSamples > 0;
@@ -376,8 +403,8 @@ glm::vec3 ReferenceTracer::Impl::shade(const TracedObject& o, unsigned prim, flo
     // A lobe sample under the surface falls back to the mirror direction.
     if (glm::dot(r, mirrorNormal) <= 0.0f) r = mirrored;
     const glm::vec3 origin = p + (glm::dot(faceUnit, r) >= 0.0f ? eps : -eps) * faceUnit;
-    reflected += trace(origin, r, depth - 1, rng, glossSamples, rays, deepest, bounce + 1, 0.0f,
-                       std::numeric_limits<float>::infinity(), nullptr);
+    reflected += trace(origin, r, reflectedCone, depth - 1, rng, glossSamples, rays, deepest,
+                       bounce + 1, 0.0f, std::numeric_limits<float>::infinity(), nullptr);
   }
   reflected /= static_cast<float>(samples);
   return radiance + o.reflectivity * o.tint * a * reflected;
@@ -386,10 +413,10 @@ glm::vec3 ReferenceTracer::Impl::shade(const TracedObject& o, unsigned prim, flo
 // ---------------------------------------------------------------------------------------------
 // Tracing
 
-glm::vec3 ReferenceTracer::Impl::trace(const glm::vec3& origin, const glm::vec3& dir, int depth,
-                                       Rng& rng, int glossSamples, std::uint64_t& rays,
-                                       int& deepest, int bounce, float tnear, float tfar,
-                                       int* firstObject) const {
+glm::vec3 ReferenceTracer::Impl::trace(const glm::vec3& origin, const glm::vec3& dir,
+                                       RayCone cone, int depth, Rng& rng, int glossSamples,
+                                       std::uint64_t& rays, int& deepest, int bounce, float tnear,
+                                       float tfar, int* firstObject) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -415,8 +442,8 @@ glm::vec3 ReferenceTracer::Impl::trace(const glm::vec3& origin, const glm::vec3&
   const TracedObject& o = objects[rh.hit.geomID];
   if (firstObject) *firstObject = o.reflector != ReflectorClass::None ? o.object : -1;
   const glm::vec3 p = origin + rh.ray.tfar * dir;
-  return shade(o, rh.hit.primID, rh.hit.u, rh.hit.v, p, dir, depth, rng, glossSamples, rays,
-               deepest, bounce);
+  return shade(o, rh.hit.primID, rh.hit.u, rh.hit.v, p, dir, cone.at(rh.ray.tfar), depth, rng,
+               glossSamples, rays, deepest, bounce);
 }
 
 glm::vec3 ReferenceTracer::trace(const glm::vec3& origin, const glm::vec3& direction,
@@ -424,9 +451,26 @@ glm::vec3 ReferenceTracer::trace(const glm::vec3& origin, const glm::vec3& direc
   Rng rng(1u);
   std::uint64_t rays = 0;
   int deepest = 0;
-  return mImpl->trace(origin, direction, depth, rng, 16, rays, deepest, 0, 0.0f,
+  return mImpl->trace(origin, direction, RayCone{}, depth, rng, 16, rays, deepest, 0, 0.0f,
                       std::numeric_limits<float>::infinity(), nullptr);
 }
+
+namespace {
+
+// The primary ray's cone: a pixel's angular size, atan(2 tan(yfov / 2) / height) on the view
+// axis (Ray Tracing Gems ch. 20, eq. 30), times cos(theta) off it, where a pixel of the flat
+// image plane subtends less; the width grows from the eye, so at the near-plane origin it is
+// already spread * |origin - eye|. Orthographic: a constant width of one pixel.
+RayCone primaryCone(const View& view, int height, const glm::vec3& origin, const glm::vec3& dir,
+                    const glm::vec3& eye, const glm::vec3& forward) {
+  const Camera& c = view.camera;
+  const float h = static_cast<float>(height);
+  if (!c.perspective) return {2.0f * c.ymag / h, 0.0f};
+  const float spread = std::atan(2.0f * std::tan(0.5f * c.yfov) / h) * std::max(glm::dot(dir, forward), 0.0f);
+  return {spread * glm::length(origin - eye), spread};
+}
+
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // The image loop
@@ -474,6 +518,7 @@ Result<ReferenceResult> ReferenceTracer::render(const View& view,
   // Perspective depth limit: zfar is a view-space depth, so along a ray it is zfar / cos.
   const Camera& cam = view.camera;
   const glm::vec3 forward = -glm::vec3(glm::inverse(view.viewMatrix)[2]);
+  const glm::vec3 eye = glm::vec3(glm::inverse(view.viewMatrix)[3]);
   std::atomic<std::uint64_t> rays{0};
   std::atomic<int> rowsDone{0};
   std::atomic<bool> cancelled{false};
@@ -557,10 +602,11 @@ Result<ReferenceResult> ReferenceTracer::render(const View& view,
             const TracedObject& o = mImpl->objects[geom];
             if (s == 0) first[lane] = o.reflector != ReflectorClass::None ? o.object : -1;
             const glm::vec3 p = origins[lane] + packet.ray.tfar[lane] * dirs[lane];
+            const RayCone cone = primaryCone(view, h, origins[lane], dirs[lane], eye, forward);
             sum[lane] += mImpl->shade(o, packet.hit.primID[lane], packet.hit.u[lane],
-                                      packet.hit.v[lane], p, dirs[lane], settings.depth,
-                                      rngs[lane], settings.glossSamples, localRays,
-                                      deepest[lane], 0);
+                                      packet.hit.v[lane], p, dirs[lane],
+                                      cone.at(packet.ray.tfar[lane]), settings.depth, rngs[lane],
+                                      settings.glossSamples, localRays, deepest[lane], 0);
           }
         }
         for (int lane = 0; lane < lanes; ++lane) {

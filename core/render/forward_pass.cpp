@@ -457,14 +457,14 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
     p.set(loc.baseColorTexCoord, texCoordOf(base));
     p.set(loc.baseColorUvTransform, base.transform.matrix());
     gl::bindTexture(kBaseColorUnit, gpu.image(base.image));
-    gl::bindSampler(kBaseColorUnit, gpu.sampler(base.wrapS, base.wrapT));
+    gl::bindSampler(kBaseColorUnit, gpu.sampler(base));
   }
   if (variant.emissiveTexture) {
     const TextureRef& emissive = material.emissiveTexture;
     p.set(loc.emissiveTexCoord, texCoordOf(emissive));
     p.set(loc.emissiveUvTransform, emissive.transform.matrix());
     gl::bindTexture(kEmissiveUnit, gpu.image(emissive.image));
-    gl::bindSampler(kEmissiveUnit, gpu.sampler(emissive.wrapS, emissive.wrapT));
+    gl::bindSampler(kEmissiveUnit, gpu.sampler(emissive));
   }
   if (variant.lookup != ReflectionLookup::None) setReflectionUniforms(*program, reflection);
 

@@ -29,6 +29,48 @@ gl::WrapMode toWrapMode(Wrap wrap) {
   return gl::WrapMode::Repeat;
 }
 
+gl::Filter toFilter(TextureFilter filter) {
+  return filter == TextureFilter::Nearest ? gl::Filter::Nearest : gl::Filter::Linear;
+}
+
+gl::MipmapMode toMipmapMode(MipmapFilter mipmap) {
+  switch (mipmap) {
+    case MipmapFilter::None: return gl::MipmapMode::None;
+    case MipmapFilter::Nearest: return gl::MipmapMode::Nearest;
+    case MipmapFilter::Linear: return gl::MipmapMode::Linear;
+  }
+  return gl::MipmapMode::None;
+}
+
+constexpr Wrap kWraps[3] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat};
+constexpr TextureFilter kFilters[2] = {TextureFilter::Nearest, TextureFilter::Linear};
+constexpr MipmapFilter kMipmaps[3] = {MipmapFilter::None, MipmapFilter::Nearest, MipmapFilter::Linear};
+constexpr std::size_t kSamplerCount = 3 * 3 * 2 * 3 * 2;
+
+// The enums' values are their positions in the tables above.
+std::size_t samplerIndex(Wrap s, Wrap t, TextureFilter min, MipmapFilter mipmap, TextureFilter mag) {
+  const auto at = [](auto value) { return static_cast<std::size_t>(value); };
+  return (((at(s) * 3 + at(t)) * 2 + at(min)) * 3 + at(mipmap)) * 2 + at(mag);
+}
+
+// Images some material samples with a mipmap filter: those get a full chain of levels.
+std::vector<bool> mipmappedImages(const Scene& scene) {
+  std::vector<bool> mipmapped(scene.images.size(), false);
+  for (const Material& m : scene.materials) {
+    for (const TextureRef* ref : {&m.baseColorTexture, &m.emissiveTexture}) {
+      if (ref->usesMipmaps() && static_cast<std::size_t>(ref->image) < mipmapped.size())
+        mipmapped[static_cast<std::size_t>(ref->image)] = true;
+    }
+  }
+  return mipmapped;
+}
+
+int fullMipLevels(int width, int height) {
+  int levels = 1;
+  for (int size = std::max(width, height); size > 1; size /= 2) ++levels;
+  return levels;
+}
+
 std::string meshName(const Mesh& mesh, std::size_t index) {
   return mesh.name.empty() ? "meshes[" + std::to_string(index) + "]" : "mesh '" + mesh.name + "'";
 }
@@ -152,6 +194,9 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
   vao.setIndexBuffer(gpu->mIndices);
 
   // Images: sRGB-encoded 8-bit colour, decoded to linear by the sampler before filtering.
+  // Mipmaps come from glGenerateTextureMipmap, which filters in linear space for sRGB formats
+  // (the reference tracer builds the same chain: core/reference/texture_sampling.h).
+  const std::vector<bool> mipmapped = mipmappedImages(scene);
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const ImageData& data = scene.images[i];
     const std::string label = data.name.empty() ? "images[" + std::to_string(i) + "]" : data.name;
@@ -161,10 +206,12 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
       return makeError("image '" + label + "': " + std::to_string(data.rgba.size()) + " bytes for " +
                        std::to_string(data.width) + "x" + std::to_string(data.height) + " RGBA pixels");
     }
+    const int levels = mipmapped[i] ? fullMipLevels(data.width, data.height) : 1;
     Result<gl::Texture> texture = gl::Texture::create2D(
-        {data.width, data.height, 1, gl::TextureFormat::SRGB8_ALPHA8, label});
+        {data.width, data.height, levels, gl::TextureFormat::SRGB8_ALPHA8, label});
     if (!texture) return texture.error();
     texture->upload(0, 0, 0, data.width, data.height, gl::PixelType::RGBA8, data.rgba.data());
+    if (levels > 1) texture->generateMipmaps();
     gpu->mImages.push_back(std::move(texture).value());
   }
   Result<gl::Texture> white =
@@ -181,15 +228,20 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
     if (!status) return status.error();
   }
 
-  const Wrap wraps[3] = {Wrap::Repeat, Wrap::ClampToEdge, Wrap::MirroredRepeat};
-  for (int s = 0; s < 3; ++s) {
-    for (int t = 0; t < 3; ++t) {
-      gl::SamplerDesc desc;  // linear, no mipmaps
-      desc.wrapS = toWrapMode(wraps[s]);
-      desc.wrapT = toWrapMode(wraps[t]);
-      gpu->mSamplers[static_cast<std::size_t>(s * 3 + t)] = gl::Sampler::create(desc);
-    }
-  }
+  gpu->mSamplers.resize(kSamplerCount);
+  for (Wrap s : kWraps)
+    for (Wrap t : kWraps)
+      for (TextureFilter min : kFilters)
+        for (MipmapFilter mipmap : kMipmaps)
+          for (TextureFilter mag : kFilters) {
+            gl::SamplerDesc desc;
+            desc.wrapS = toWrapMode(s);
+            desc.wrapT = toWrapMode(t);
+            desc.minFilter = toFilter(min);
+            desc.mipmap = toMipmapMode(mipmap);
+            desc.magFilter = toFilter(mag);
+            gpu->mSamplers[samplerIndex(s, t, min, mipmap, mag)] = gl::Sampler::create(desc);
+          }
   gpu->updateLights({});
   return gpu;
 }
@@ -240,16 +292,8 @@ void GpuScene::updateLights(const std::vector<PlacedLight>& lights) {
   mLightData = std::move(data);
 }
 
-const gl::Sampler& GpuScene::sampler(Wrap wrapS, Wrap wrapT) const {
-  auto index = [](Wrap w) {
-    switch (w) {
-      case Wrap::Repeat: return 0;
-      case Wrap::ClampToEdge: return 1;
-      case Wrap::MirroredRepeat: return 2;
-    }
-    return 0;
-  };
-  return mSamplers[static_cast<std::size_t>(index(wrapS) * 3 + index(wrapT))];
+const gl::Sampler& GpuScene::sampler(const TextureRef& ref) const {
+  return mSamplers[samplerIndex(ref.wrapS, ref.wrapT, ref.minFilter, ref.mipmap, ref.magFilter)];
 }
 
 }  // namespace specula

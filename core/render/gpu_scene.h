@@ -53,7 +53,8 @@ GpuLight toGpuLight(const PlacedLight& light);
 class GpuScene {
  public:
   // Uploads every mesh into one vertex and one index buffer and every image as an
-  // SRGB8_ALPHA8 texture (one level, no mipmaps; row 0 at t = 0). Fails on inconsistent
+  // SRGB8_ALPHA8 texture (row 0 at t = 0): one level, or a full mip chain made by
+  // glGenerateTextureMipmap when a material samples it with a mipmap filter. Fails on inconsistent
   // meshes (attribute counts, indices out of range), unusable images (size, byte count) and
   // material texture references to missing images. Every mesh's LOD chain is built here
   // (buildLodChain) and uploaded behind its indices. Precondition: a current context.
@@ -73,8 +74,9 @@ class GpuScene {
   std::size_t imageCount() const { return mImages.size(); }
   // 1x1 white (sRGB 255 = linear 1): bound where a material has no texture.
   const gl::Texture& whiteTexture() const { return mWhite; }
-  // Linear min/mag filtering, no mipmaps, the given wrap modes.
-  const gl::Sampler& sampler(Wrap wrapS, Wrap wrapT) const;
+  // The sampler for `ref`'s wrap modes and filters (core/SHADING.md "Texture filtering"). A
+  // default TextureRef (no texture) gets linear filtering, no mipmaps, repeat.
+  const gl::Sampler& sampler(const TextureRef& ref) const;
   const gl::Buffer& lightBuffer() const { return mLights; }
   int lightCount() const { return mLightCount; }
   // The lights of the last updateLights(), as uploaded.
@@ -89,7 +91,9 @@ class GpuScene {
   std::vector<GpuMeshRange> mMeshes;
   std::vector<gl::Texture> mImages;
   gl::Texture mWhite;
-  std::array<gl::Sampler, 9> mSamplers;  // [wrapS * 3 + wrapT]
+  // Every combination, made up front (108 small objects): [samplerIndex(wrapS, wrapT, min,
+  // mipmap, mag)] in gpu_scene.cpp.
+  std::vector<gl::Sampler> mSamplers;
   gl::Buffer mLights;
   std::vector<GpuLight> mLightData;
   int mLightCount = 0;

@@ -100,7 +100,7 @@ Status PlainPass::draw(const GpuScene& gpu, const Scene& scene, const View& view
     p.set(program.normalMatrix, glm::transpose(glm::inverse(linear)));
     p.set(program.baseColorFactor, material.baseColorFactor);
     gl::bindTexture(0, base.valid() ? gpu.image(base.image) : gpu.whiteTexture());
-    gl::bindSampler(0, gpu.sampler(base.wrapS, base.wrapT));
+    gl::bindSampler(0, gpu.sampler(base));
     const GpuMeshRange& range = gpu.mesh(object.mesh);
     gl::drawTriangles(range.indexCount, range.firstIndex, range.baseVertex);
   }

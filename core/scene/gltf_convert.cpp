@@ -234,6 +234,19 @@ Wrap toWrap(int mode) {
   }
 }
 
+// Validated already (gltf_validate.cpp): -1 (undefined) or a glTF filter enum.
+void setFilters(const tinygltf::Sampler& s, TextureRef& ref) {
+  if (s.magFilter == 9728) ref.magFilter = TextureFilter::Nearest;
+  switch (s.minFilter) {
+    case 9728: ref.minFilter = TextureFilter::Nearest; break;  // NEAREST
+    case 9984: ref.minFilter = TextureFilter::Nearest; ref.mipmap = MipmapFilter::Nearest; break;
+    case 9985: ref.mipmap = MipmapFilter::Nearest; break;        // LINEAR_MIPMAP_NEAREST
+    case 9986: ref.minFilter = TextureFilter::Nearest; ref.mipmap = MipmapFilter::Linear; break;
+    case 9987: ref.mipmap = MipmapFilter::Linear; break;         // LINEAR_MIPMAP_LINEAR
+    default: break;                                            // LINEAR or undefined
+  }
+}
+
 TextureRef convertTexture(const tinygltf::Model& model, const tinygltf::TextureInfo& info,
                           const std::vector<int>& imageMap, const std::string& where,
                           const Diagnostics& diag) {
@@ -271,6 +284,7 @@ TextureRef convertTexture(const tinygltf::Model& model, const tinygltf::TextureI
     const tinygltf::Sampler& s = model.samplers[static_cast<std::size_t>(t.sampler)];
     ref.wrapS = toWrap(s.wrapS);
     ref.wrapT = toWrap(s.wrapT);
+    setFilters(s, ref);
   }
   return ref;
 }

@@ -33,6 +33,13 @@ struct ImageData {
 
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
 
+// A glTF sampler's filters (core/SHADING.md "Texture filtering"). glTF's minFilter splits into
+// the filter within a level and the mipmap mode: LINEAR_MIPMAP_NEAREST is
+// {minFilter = Linear, mipmap = Nearest}. A sampler that leaves a filter undefined gets
+// Linear with no mipmaps.
+enum class TextureFilter { Nearest, Linear };
+enum class MipmapFilter { None, Nearest, Linear };  // None: the base level only
+
 // KHR_texture_transform, applied as uv' = offset + R(rotation) * (scale * uv).
 struct TextureTransform {
   glm::vec2 offset{0.0f};
@@ -50,8 +57,12 @@ struct TextureRef {
   int texCoord = 0;
   Wrap wrapS = Wrap::Repeat;
   Wrap wrapT = Wrap::Repeat;
+  TextureFilter magFilter = TextureFilter::Linear;
+  TextureFilter minFilter = TextureFilter::Linear;
+  MipmapFilter mipmap = MipmapFilter::None;  // minification between levels
   TextureTransform transform;
   bool valid() const { return image >= 0; }
+  bool usesMipmaps() const { return valid() && mipmap != MipmapFilter::None; }
 };
 
 // ---------------------------------------------------------------------------------------------
