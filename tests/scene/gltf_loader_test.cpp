@@ -947,6 +947,58 @@ TEST(GltfValues, MaterialsTexturesAndTextureTransform) {
   EXPECT_TRUE(m.emissiveTexture.transform.isIdentity());
 }
 
+TEST(GltfValues, SamplerFiltersAreParsedAndUndefinedOnesStayLinear) {
+  Gltf g;
+  g.triangle();
+  g.j["images"] = {{{"uri", std::string("data:image/png;base64,") + kPng}}};
+  // One sampler per glTF minFilter, with magFilter NEAREST on the even ones; the last sets none.
+  const int mins[] = {9728, 9729, 9984, 9985, 9986, 9987};
+  json samplers = json::array(), textures = json::array(), materials = json::array();
+  for (std::size_t i = 0; i < 6; ++i) {
+    samplers.push_back({{"minFilter", mins[i]}, {"magFilter", i % 2 == 0 ? 9728 : 9729}});
+    textures.push_back({{"source", 0}, {"sampler", i}});
+    materials.push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", i}}}}}});
+  }
+  samplers.push_back(json::object());
+  textures.push_back({{"source", 0}, {"sampler", 6}});
+  materials.push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 6}}}}}});
+  textures.push_back({{"source", 0}});  // no sampler at all
+  materials.push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 7}}}}}});
+  g.j["samplers"] = samplers;
+  g.j["textures"] = textures;
+  g.j["materials"] = materials;
+  Scene s = load(g.write());
+  ASSERT_EQ(s.materials.size(), 8u);
+  using F = TextureFilter;
+  using M = MipmapFilter;
+  const struct {
+    F min;
+    M mipmap;
+    F mag;
+  } expected[] = {{F::Nearest, M::None, F::Nearest},   {F::Linear, M::None, F::Linear},
+                  {F::Nearest, M::Nearest, F::Nearest}, {F::Linear, M::Nearest, F::Linear},
+                  {F::Nearest, M::Linear, F::Nearest},  {F::Linear, M::Linear, F::Linear},
+                  {F::Linear, M::None, F::Linear},      {F::Linear, M::None, F::Linear}};
+  for (std::size_t i = 0; i < 8; ++i) {
+    SCOPED_TRACE(i);
+    const TextureRef& t = s.materials[i].baseColorTexture;
+    EXPECT_EQ(t.minFilter, expected[i].min);
+    EXPECT_EQ(t.mipmap, expected[i].mipmap);
+    EXPECT_EQ(t.magFilter, expected[i].mag);
+  }
+}
+
+TEST(GltfValidation, SamplerFiltersMustBeGlFilterEnums) {
+  Gltf g;
+  g.triangle();
+  g.j["samplers"] = {{{"magFilter", 9984}}};  // a mipmap mode is no magnification filter
+  std::string path = g.write();
+  EXPECT_EQ(errorOf(path), path + ": samplers[0].magFilter: 9984 is not a filter");
+  g.j["samplers"] = {{{"minFilter", 9988}}};
+  path = g.write();
+  EXPECT_EQ(errorOf(path), path + ": samplers[0].minFilter: 9988 is not a filter");
+}
+
 TEST(GltfValues, ImageCapsAndCorruptImages) {
   Gltf g;
   g.triangle();
