@@ -145,8 +145,8 @@ TEST_F(TextureFilterGl, NearestCheckerAgreesWithTheReferenceTracer) {
   }
 }
 
-// A floor receding to the horizon, its 64x64 checker (8x8-texel squares) repeated 4 x 64 times
-// through KHR_texture_transform: far away many texels fall in a pixel, and the mip chain
+// A floor receding to the horizon, 128 units square, its 64x64 checker (8x8-texel squares)
+// repeated 64 x 64 times through KHR_texture_transform: far away many texels fall in a pixel, and the mip chain
 // averages them to grey.
 Scene floorScene(MipmapFilter mipmap) {
   Scene s;
@@ -166,8 +166,8 @@ Scene floorScene(MipmapFilter mipmap) {
   ref.minFilter = TextureFilter::Linear;
   ref.mipmap = mipmap;
   // facing() puts the quad's local x (and u) along world +Z, its y (v) along +X.
-  ref.transform.scale = glm::vec2(64.0f, 4.0f);
-  test::addQuad(s, 64.0f, 4.0f, material, test::facing({0, 0, -63.0f}, {0, 1, 0}));
+  ref.transform.scale = glm::vec2(64.0f, 64.0f);
+  test::addQuad(s, 64.0f, 64.0f, material, test::facing({0, 0, -63.0f}, {0, 1, 0}));
   test::addCamera(s, {0.0f, 1.0f, 0.5f}, {0.0f, 0.0f, -6.0f});
   test::finish(s);
   return s;
