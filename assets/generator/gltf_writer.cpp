@@ -285,8 +285,10 @@ std::string GltfDocument::serialize() const {
     }
     doc["textures"] = std::move(textures);
     doc["images"] = std::move(images);
-    // Linear magnification, trilinear minification, repeat (the glTF defaults for wrap).
-    doc["samplers"] = Json::array({{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
+    // Linear magnification and minification without mipmaps, repeat: the look the golden
+    // images were approved with. Trilinear minification (9987) softens the distant floors and
+    // would need new golden images (core/SHADING.md "Texture filtering").
+    doc["samplers"] = Json::array({{{"magFilter", 9729}, {"minFilter", 9729}, {"wrapS", 10497}, {"wrapT", 10497}}});
   }
 
   if (!mCameras.empty()) {

@@ -116,7 +116,7 @@ class GltfDocument {
  public:
   explicit GltfDocument(std::string name) : mName(std::move(name)) {}
 
-  int addTexture(const Texture& texture);  // PNG-encoded, repeat wrap, trilinear
+  int addTexture(const Texture& texture);  // PNG-encoded, repeat wrap, linear, no mipmaps
   int addMaterial(const MaterialDesc& material);
   int addMesh(const std::string& name, std::vector<PrimitiveDesc> primitives);
   int addCamera(const CameraDesc& camera);
