@@ -1,9 +1,12 @@
 // The reference ray tracer against answers known in closed form: diffuse shading, a planar
 // mirror against the directly mirrored view, a mirror sphere's horizon, facing mirrors and
-// depth, scale invariance, back-face culling and determinism.
+// depth, scale invariance, back-face culling and determinism; ray cones through a planar and
+// a curved mirror.
 #include "core/reference/reference_tracer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -162,6 +165,108 @@ TEST(ReferenceTracer, MirrorSphereSplitsAtTheAnalyticHorizon) {
   }
   EXPECT_GT(total, 500);
   EXPECT_EQ(agree, total);
+}
+
+// A 64x64 texture of 1-texel squares (sRGB 30 and 230), sampled LINEAR_MIPMAP_LINEAR by an
+// unlit material: its level 1 and below are uniform grey, so a footprint of two texels or
+// more (lambda >= 1) shows grey, a smaller one shows the squares.
+int addFineCheckerMaterial(Scene& s) {
+  ImageData checker;
+  checker.name = "fine checker";
+  checker.width = checker.height = 64;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const std::uint8_t v = (x + y) % 2 == 0 ? 230 : 30;
+      checker.rgba.insert(checker.rgba.end(), {v, v, v, 255});
+    }
+  s.images.push_back(checker);
+  const int material = test::addMaterial(s, glm::vec3(1.0f), 0.0f, 1.0f, true);
+  TextureRef& ref = s.materials[static_cast<std::size_t>(material)].baseColorTexture;
+  ref.image = static_cast<int>(s.images.size()) - 1;
+  ref.mipmap = MipmapFilter::Linear;
+  return material;
+}
+
+// Ray cones at a planar mirror: the reflected cone goes on growing from the footprint on the
+// mirror with the same spread, so the mirror shows the mipmapped wall exactly as a camera
+// mirrored in the mirror's plane sees it directly (same pixel, same footprint, same level).
+TEST(ReferenceTracer, PlanarMirrorKeepsTheRayConeOfTheMirroredView) {
+  Scene wallOnly;
+  const int wall = addFineCheckerMaterial(wallOnly);
+  test::addQuad(wallOnly, 4.0f, 2.0f, wall, test::facing({0, 0, -2}, {0, 0, 1}));
+  test::addCamera(wallOnly, {-0.5f, 0.2f, 3.0f}, {1.0f, 0.0f, -1.0f});
+  Scene withMirror = wallOnly;
+  const int mirror = test::addMaterial(withMirror, glm::vec3(1.0f), 1.0f, 0.0f);
+  test::addQuad(withMirror, 3.0f, 3.0f, mirror, test::facing({1, 0, 0}, {-1, 0, 0}));
+  test::finish(wallOnly);
+  test::finish(withMirror);
+
+  ReferenceSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.depth = 1;
+  const View view = withMirror.cameraView(0);
+  const auto mirrored = renderOrDie(withMirror, view, settings);
+  // The camera reflected in the plane x = 1: each pixel's ray is the mirrored one's.
+  View reflectedView = view;
+  const glm::mat4 mirrorX = glm::translate(glm::mat4(1.0f), glm::vec3(2, 0, 0)) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
+  reflectedView.viewMatrix = view.viewMatrix * mirrorX;
+  reflectedView.eye = glm::vec3(mirrorX * glm::vec4(view.eye, 1.0f));
+  settings.depth = 0;
+  const auto direct = renderOrDie(wallOnly, reflectedView, settings);
+
+  int checked = 0, grey = 0;
+  for (int y = 0; y < settings.height; ++y)
+    for (int x = 0; x < settings.width; ++x) {
+      if (!mirrored.mask.reflective(x, y)) continue;
+      const glm::vec4 got = mirrored.image.at(x, y), expected = direct.image.at(x, y);
+      // Not 1e-4 as for the unfiltered wall above: the reflected ray's offset from the mirror
+      // moves it a little across texels only one pixel wide.
+      EXPECT_NEAR(got.r, expected.r, 2e-3f) << x << "," << y;
+      ++checked;
+      grey += std::abs(got.r - got.g) < 1e-6f && got.r > 0.1f && got.r < 0.5f;
+    }
+  EXPECT_GT(checked, 200);
+  EXPECT_GT(grey, 0);  // the far wall is minified: the mip levels matter here
+}
+
+// Ray cones at a curved mirror: a convex mirror sphere turns neighbouring rays apart, so the
+// wall behind the camera, whose squares the camera would resolve, shows grey in the sphere
+// (the cone's spread grows by 2 |W| / r). Without mipmaps the same reflection aliases.
+TEST(ReferenceTracer, CurvedMirrorWidensTheRayCone) {
+  Scene s;
+  s.background = glm::vec3(0.0f, 1.0f, 0.0f);
+  const int wall = addFineCheckerMaterial(s);
+  test::addQuad(s, 6.0f, 6.0f, wall, test::facing({0, 0, 6}, {0, 0, -1}));  // behind the camera
+  const int chrome = test::addMaterial(s, glm::vec3(1.0f), 1.0f, 0.0f);
+  test::addSphere(s, {0, 0, 0}, 0.5f, chrome, 96, 192);
+  test::addCamera(s, {0, 0, 2}, {0, 0, 0}, 0.8f);
+  test::finish(s);
+  ReferenceSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.depth = 1;
+  const auto spread = [&](const Scene& scene, int& wallPixels) {
+    const auto r = renderOrDie(scene, scene.cameraView(0), settings);
+    float lo = 1.0f, hi = 0.0f;
+    wallPixels = 0;
+    for (int y = 0; y < settings.height; ++y)
+      for (int x = 0; x < settings.width; ++x) {
+        const glm::vec4 p = r.image.at(x, y);
+        if (!r.mask.reflective(x, y) || p.g > p.r + 0.5f) continue;  // the sphere, not the sky
+        lo = std::min(lo, p.r);
+        hi = std::max(hi, p.r);
+        ++wallPixels;
+      }
+    return hi - lo;
+  };
+  int wallPixels = 0;
+  EXPECT_LT(spread(s, wallPixels), 0.02f);
+  EXPECT_GT(wallPixels, 100);
+  Scene aliased = s;
+  aliased.materials[static_cast<std::size_t>(wall)].baseColorTexture.mipmap = MipmapFilter::None;
+  EXPECT_GT(spread(aliased, wallPixels), 0.3f);
 }
 
 // Two emissive, partly reflective mirrors facing each other with the camera between them:
