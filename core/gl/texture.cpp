@@ -15,13 +15,13 @@ namespace specula::gl {
 void detail::deleteTexture(std::uint32_t name) { glDeleteTextures(1, &name); }
 void detail::deleteSampler(std::uint32_t name) { glDeleteSamplers(1, &name); }
 
-namespace {
-
-int maxLevelsFor(int width, int height) {
+int fullMipLevels(int width, int height) {
   int levels = 1;
   for (int size = std::max(width, height); size > 1; size /= 2) ++levels;
   return levels;
 }
+
+namespace {
 
 // Every level of the mipmap chain at the format's nominal texel size.
 std::size_t storageBytes(const TextureDesc& desc) {
@@ -43,7 +43,7 @@ Result<Texture> Texture::create2D(const TextureDesc& desc) {
     return makeError(name + ": size " + std::to_string(desc.width) + "x" +
                      std::to_string(desc.height) + " is outside 1.." + std::to_string(maxSize));
   }
-  if (desc.levels < 1 || desc.levels > maxLevelsFor(desc.width, desc.height)) {
+  if (desc.levels < 1 || desc.levels > fullMipLevels(desc.width, desc.height)) {
     return makeError(name + ": " + std::to_string(desc.levels) + " mipmap levels do not fit " +
                      std::to_string(desc.width) + "x" + std::to_string(desc.height));
   }

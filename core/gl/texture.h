@@ -21,6 +21,9 @@ struct TextureDesc {
   std::string label;  // names it in KHR_debug messages and errors
 };
 
+// The levels of a full mipmap chain down to 1x1: 1 + floor(log2(max(width, height))).
+int fullMipLevels(int width, int height);
+
 class Texture {
  public:
   Texture() = default;

@@ -18,6 +18,7 @@
 
 #include "core/base/check.h"
 #include "core/reference/texture_sampling.h"
+#include "core/scene/mipmapped_images.h"
 #include "core/render/render_settings.h"
 
 namespace specula {
@@ -147,11 +148,7 @@ Result<std::unique_ptr<ReferenceTracer>> ReferenceTracer::create(const Scene& sc
   scene.worldBounds(lo, hi);
   impl->sceneRadius = std::max(0.5f * glm::length(hi - lo), 1e-30f);
   impl->lights = scene.placedLights();
-  std::vector<bool> mipmapped(scene.images.size(), false);
-  for (const Material& m : scene.materials)
-    for (const TextureRef* ref : {&m.baseColorTexture, &m.emissiveTexture})
-      if (ref->usesMipmaps() && static_cast<std::size_t>(ref->image) < mipmapped.size())
-        mipmapped[static_cast<std::size_t>(ref->image)] = true;
+  const std::vector<bool> mipmapped = mipmappedImages(scene);
   impl->images.reserve(scene.images.size());
   for (std::size_t i = 0; i < scene.images.size(); ++i)
     impl->images.push_back(makeTracedTexture(scene.images[i], mipmapped[i]));

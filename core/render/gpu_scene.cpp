@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/base/check.h"
+#include "core/scene/mipmapped_images.h"
 
 namespace specula {
 namespace {
@@ -51,24 +52,6 @@ constexpr std::size_t kSamplerCount = 3 * 3 * 2 * 3 * 2;
 std::size_t samplerIndex(Wrap s, Wrap t, TextureFilter min, MipmapFilter mipmap, TextureFilter mag) {
   const auto at = [](auto value) { return static_cast<std::size_t>(value); };
   return (((at(s) * 3 + at(t)) * 2 + at(min)) * 3 + at(mipmap)) * 2 + at(mag);
-}
-
-// Images some material samples with a mipmap filter: those get a full chain of levels.
-std::vector<bool> mipmappedImages(const Scene& scene) {
-  std::vector<bool> mipmapped(scene.images.size(), false);
-  for (const Material& m : scene.materials) {
-    for (const TextureRef* ref : {&m.baseColorTexture, &m.emissiveTexture}) {
-      if (ref->usesMipmaps() && static_cast<std::size_t>(ref->image) < mipmapped.size())
-        mipmapped[static_cast<std::size_t>(ref->image)] = true;
-    }
-  }
-  return mipmapped;
-}
-
-int fullMipLevels(int width, int height) {
-  int levels = 1;
-  for (int size = std::max(width, height); size > 1; size /= 2) ++levels;
-  return levels;
 }
 
 std::string meshName(const Mesh& mesh, std::size_t index) {
@@ -206,7 +189,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
       return makeError("image '" + label + "': " + std::to_string(data.rgba.size()) + " bytes for " +
                        std::to_string(data.width) + "x" + std::to_string(data.height) + " RGBA pixels");
     }
-    const int levels = mipmapped[i] ? fullMipLevels(data.width, data.height) : 1;
+    const int levels = mipmapped[i] ? gl::fullMipLevels(data.width, data.height) : 1;
     Result<gl::Texture> texture = gl::Texture::create2D(
         {data.width, data.height, levels, gl::TextureFormat::SRGB8_ALPHA8, label});
     if (!texture) return texture.error();
