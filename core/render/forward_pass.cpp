@@ -201,7 +201,6 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.reflectionOffset = p.uniformLocation("uReflectionOffset");
   loc.sphereWindow = p.uniformLocation("uSphereWindow");
   loc.sphereViewProj = p.uniformLocation("uSphereViewProj");
-  loc.sphereRim = p.uniformLocation("uSphereRim");
   loc.envCentre = p.uniformLocation("uEnvCentre");
   loc.envBoxMin = p.uniformLocation("uEnvBoxMin");
   loc.envBoxMax = p.uniformLocation("uEnvBoxMax");
@@ -420,8 +419,6 @@ void ForwardPass::setReflectionUniforms(const VariantProgram& program,
       gl::bindTexture(kReflectionUnit, *reflection.map);
       p.set(program.loc.sphereViewProj, reflection.sphereViewProj);
       p.set(program.loc.sphereWindow, reflection.sphereWindow);
-      if (reflection.lookup == ReflectionLookup::SphereBall)
-        p.set(program.loc.sphereRim, reflection.sphereRim);
       break;
     case ReflectionLookup::Paraboloid:
       gl::bindTexture(kParaboloidUnit, *reflection.map);

@@ -112,9 +112,6 @@ struct ReflectionInput {
   // SphereMap and SphereBall lookups: the used part of `map` (xy, 1 = all of it; area-scaled maps) and half a
   // texel of that part in uv (zw): the lookup is clamped inside it.
   glm::vec4 sphereWindow{1.0f, 1.0f, 0.0f, 0.0f};
-  // SphereBall: the largest NDC radius a lookup may use, the drawn disk less 1.5 texels, so that
-  // bilinear filtering at a ball's silhouette never reads the undrawn cone beyond the rim.
-  float sphereRim = 1.0f;
 };
 
 // The compile-time variant of the forward shader one object is drawn with: the macros of
@@ -226,7 +223,7 @@ class ForwardPass {
     int baseColorFactor, baseColorTexCoord, baseColorUvTransform;
     int emissive, emissiveTexCoord, emissiveUvTransform;
     int doubleSided, reflectivity, tint;
-    int reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow, sphereRim;
+    int reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
     int envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
     int view, paraboloidExtent, tessNear, tessCosWidest, tessTexelsPerUnit, ballScale;
   };

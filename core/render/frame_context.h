@@ -4,7 +4,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <glm/glm.hpp>
 #include <utility>
 #include <vector>
@@ -101,12 +100,6 @@ inline ReflectionInput mapInput(const ReflectionTree& tree, int child, const gl:
       scale[0][0] = view.pass.ball->scale.x;
       scale[1][1] = view.pass.ball->scale.y;
       input.sphereViewProj = scale * view.pass.viewMatrix;
-      // The drawn disk ends where the dropped cone begins: |q| = cos(cut / 2), with
-      // cosWidest = cos(pi - cut); less 1.5 texels of the grid's smaller side (NDC: 2 / size).
-      const float drawn = std::sqrt(std::max(0.5f * (1.0f - view.pass.ball->cosWidest), 0.0f));
-      const float texel = 2.0f / static_cast<float>(std::min(view.gridWidth, view.gridHeight));
-      input.sphereRim = std::max(drawn * std::min(view.pass.ball->scale.x, view.pass.ball->scale.y) -
-                                     1.5f * texel, 0.0f);
     } else {
       input.lookup = ReflectionLookup::SphereMap;
       input.sphereViewProj = view.pass.projection * view.pass.viewMatrix;

@@ -346,14 +346,9 @@ vec3 sphereMapTexel(vec2 ndc) {
 // ball_map.h ballDisk for the unit direction m = V d: q = m.xy / sqrt(2 (1 - m.z)) (the rows'
 // scale rides along in m.xy). Every direction lands inside the disk; only +Z, which the
 // reflector never shows, is singular.
-// uSphereRim: the drawn disk's NDC radius less 1.5 texels (ReflectionInput::sphereRim):
-// silhouette lookups stay where filtering reads drawn texels only.
-uniform float uSphereRim;
 vec3 sphereBallRadiance(vec3 direction) {
   vec3 m = mat3(uSphereViewProj) * normalize(direction);
-  vec2 ndc = m.xy / sqrt(max(2.0 * (1.0 - m.z), 1e-12));
-  float len = length(ndc);
-  return sphereMapTexel(len > uSphereRim ? ndc * (uSphereRim / len) : ndc);
+  return sphereMapTexel(m.xy / sqrt(max(2.0 * (1.0 - m.z), 1e-12)));
 }
 #endif
 #if LOOKUP == 5
