@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "app/cli_common.h"
 #include "app/commands.h"
@@ -77,14 +79,72 @@ std::string ratioNote(const std::vector<BenchRow>& rows, const BenchRow& row) {
   return text;
 }
 
-int runBench(const BenchOptions& options) {
-  // ---- Everything checked before any work.
+// What a bench needs once its options are checked: the scenes, the configurations, the sizes and
+// the files it writes.
+struct BenchJob {
+  std::vector<std::string> names;  // the scenes' file stems, each once
+  std::vector<Scene> scenes;
+  std::vector<Combination> combinations;  // the sweep's, then the baselines
+  Size size;                               // unless swept
+  Size chartSize;
+  std::vector<fs::path> outputs;  // bench.csv, bench.json, bench.md, then chart-NAME.png per scene
+};
+
+// What the measurements gave.
+struct BenchRun {
+  std::vector<BenchRow> rows;
+  std::vector<std::vector<PointStyle>> styles;  // per scene, one per row drawn as a chart point
+  std::string glLine;  // "renderer, version, platform"
+  std::string note;    // what the columns mean (bench.md, bench.json)
+};
+
+// The progress bar over every configuration frame.
+struct BenchProgress {
+  ProgressBar bar{"bench"};  // finish()ed before each line printed
+  long long done = 0, total = 0;
+};
+
+// The scenes given, else the paper's four; each stem once (it names the rows and the charts).
+int benchScenePaths(const BenchOptions& options, std::vector<std::string>& paths,
+                    std::vector<std::string>& names) {
+  paths = options.scenes;
+  if (paths.empty()) {
+    const fs::path dir = fs::path(defaultScenePath()).parent_path();
+    for (const char* s : {"paper_a", "paper_b", "paper_c", "paper_d"})
+      paths.push_back((dir / (std::string(s) + ".gltf")).string());
+  }
+  for (const std::string& path : paths) {
+    const std::string stem = fs::path(path).stem().string();
+    if (std::find(names.begin(), names.end(), stem) != names.end())
+      return fail(kExitBadInput, path + ": a scene named '" + stem + "' is given twice");
+    names.push_back(stem);
+  }
+  return kExitOk;
+}
+
+// Every combination of the sweeps, and without a method sweep the traditional and stencil
+// baselines at the default settings beside them.
+std::vector<Combination> benchCombinations(const BenchOptions& options,
+                                           const std::vector<SweepAxis>& axes) {
+  std::vector<Combination> combinations = expandSweeps(axes);
+  const bool methodSwept = std::any_of(axes.begin(), axes.end(),
+                                       [](const SweepAxis& a) { return a.key == "method"; });
+  if (options.baselines && !methodSwept) {
+    combinations.push_back({{"method", "traditional"}});
+    combinations.push_back({{"method", "stencil"}});
+  }
+  return combinations;
+}
+
+// Checks every option and output path, then loads the scenes, so that a bad one fails before
+// minutes of rendering. Returns kExitOk with `job` filled, or the exit code after an error.
+int prepareBench(const BenchOptions& options, BenchJob& job) {
   auto axes = parseSweeps(options.sweeps);
   if (!axes) return fail(kExitBadInput, axes.error().message);
-  auto baseSize = parseSizeText(options.size);
-  if (!baseSize) return fail(kExitBadInput, "--" + baseSize.error().message);
+  auto size = parseSize(options.size);
+  if (!size) return fail(kExitBadInput, size.error().message);
   auto chartSize = parseSizeText(options.chartSize);
-  if (!chartSize || chartSize->first < 200 || chartSize->second < 150)
+  if (!chartSize || chartSize->width < 200 || chartSize->height < 150)
     return fail(kExitBadInput, "--chart-size: expected WxH of at least 200x150, got '" + options.chartSize + "'");
   if (options.frames < 1 || options.frames > 100000)
     return fail(kExitBadInput, "--frames must be between 1 and 100000");
@@ -92,59 +152,38 @@ int runBench(const BenchOptions& options) {
     return fail(kExitBadInput, "--warmup must be between 0 and 1000");
   if (options.glossSamples < 1 || options.glossSamples > 4096)
     return fail(kExitBadInput, "--gloss-samples must be between 1 and 4096");
+  job.size = *size;
+  job.chartSize = *chartSize;
 
-  std::vector<std::string> scenePaths = options.scenes;
-  if (scenePaths.empty()) {
-    const fs::path dir = fs::path(defaultScenePath()).parent_path();
-    for (const char* s : {"paper_a", "paper_b", "paper_c", "paper_d"})
-      scenePaths.push_back((dir / (std::string(s) + ".gltf")).string());
-  }
-  std::vector<std::string> names;
-  for (const std::string& path : scenePaths) {
-    const std::string stem = fs::path(path).stem().string();
-    if (std::find(names.begin(), names.end(), stem) != names.end())
-      return fail(kExitBadInput, path + ": a scene named '" + stem + "' is given twice");
-    names.push_back(stem);
-  }
-
-  std::vector<Combination> combinations = expandSweeps(*axes);
-  const bool methodSwept = std::any_of(axes->begin(), axes->end(),
-                                       [](const SweepAxis& a) { return a.key == "method"; });
-  if (options.baselines && !methodSwept) {
-    // The traditional and stencil baselines at the default settings, beside the sweep.
-    combinations.push_back({{"method", "traditional"}});
-    combinations.push_back({{"method", "stencil"}});
-  }
-
-  const fs::path outDir(options.outDir);
-  std::vector<fs::path> outputs = {outDir / "bench.csv", outDir / "bench.json", outDir / "bench.md"};
-  for (const std::string& name : names) outputs.push_back(outDir / ("chart-" + name + ".png"));
-  for (const fs::path& path : outputs)
+  std::vector<std::string> paths;
+  if (const int code = benchScenePaths(options, paths, job.names); code != kExitOk) return code;
+  job.combinations = benchCombinations(options, *axes);
+  for (const char* file : {"bench.csv", "bench.json", "bench.md"})
+    job.outputs.push_back(outDirFile(options.outDir, file));
+  for (const std::string& name : job.names)
+    job.outputs.push_back(outDirFile(options.outDir, "chart-" + name + ".png"));
+  for (const fs::path& path : job.outputs)
     if (fs::exists(path) && !options.force)
       return fail(kExitBadInput, path.string() + ": file exists; use --force to overwrite it");
 
-  // ---- Scenes, checked up front so that a bad one fails before minutes of rendering.
-  std::vector<Scene> scenes;
-  for (const std::string& path : scenePaths) {
+  for (const std::string& path : paths) {
     ViewOptions viewOptions;
     viewOptions.scene = path;
     auto scene = loadSceneFor(viewOptions);
     if (!scene) return fail(kExitBadInput, scene.error().message);
-    scenes.push_back(std::move(scene).value());
+    job.scenes.push_back(std::move(scene).value());
   }
+  return kExitOk;
+}
 
-  std::error_code ec;  // only once the input is known good: bad input leaves no folder behind
-  fs::create_directories(outDir / "references", ec);
-  if (ec) return fail(kExitFailure, outDir.string() + ": cannot create the folder: " + ec.message());
-
-  auto context = gl::Context::createHeadless();
-  if (!context) return fail(kExitFailure, context.error().message);
-  const std::string glRenderer = (*context)->renderer();
-  const std::string glLine = glRenderer + ", " + (*context)->version() + ", " + (*context)->platform();
-  std::printf("gl          %s\n", glLine.c_str());
+// Prints the GL line (and a warning on a software rasteriser) and sets run.glLine and run.note.
+void describeGl(const gl::Context& context, BenchRun& run) {
+  const std::string glRenderer = context.renderer();
+  run.glLine = glRenderer + ", " + context.version() + ", " + context.platform();
+  std::printf("gl          %s\n", run.glLine.c_str());
   const bool softwareGl = glRenderer.find("llvmpipe") != std::string::npos ||
                           glRenderer.find("softpipe") != std::string::npos;
-  const std::string note =
+  run.note =
       "cpu ms: wall time of one frame, draw() returning after the GPU finished; gpu ms: timer "
       "queries" + std::string(softwareGl ? " (unreliable here: " + glRenderer +
                                                " is a software rasteriser, its timestamps do not "
@@ -157,209 +196,281 @@ int runBench(const BenchOptions& options) {
   if (softwareGl)
     std::printf("note        GPU times come from timer queries, unreliable on %s: compare CPU "
                 "times\n", glRenderer.c_str());
+}
 
-  std::vector<BenchRow> rows;
-  std::vector<std::vector<PointStyle>> styles(scenes.size());
-  // Frames of the plain rows are not counted: one per size, cheap beside the configurations.
-  const long long totalFrames =
-      static_cast<long long>(scenes.size() * combinations.size()) * (options.warmup + options.frames);
-  long long framesDone = 0;
-  ProgressBar bar("bench");  // over every frame; finish()ed before each line printed
-  auto plainPass = PlainPass::create();
-  if (!plainPass) return fail(kExitFailure, plainPass.error().message);
+// What a scene's configurations share: its renderer, the plain pass's own upload of the scene
+// (the renderer's is read-only outside it; the plain rows are measured before any of the
+// renderer's frames) and its cached references.
+struct BenchScene {
+  std::size_t index = 0;
+  const Scene* scene = nullptr;
+  const std::string* name = nullptr;
+  std::unique_ptr<SceneRenderer> renderer;
+  std::unique_ptr<GpuScene> plainGpu;
+  std::optional<SceneReferences> references;
+};
 
-  for (std::size_t si = 0; si < scenes.size(); ++si) {
-    Scene& scene = scenes[si];
-    const std::string& name = names[si];
-    auto sceneHash = sceneContentHash(scene.sourcePath);
-    if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
-    auto renderer = SceneRenderer::create(scene);
-    if (!renderer) return fail(kExitFailure, renderer.error().message);
-    // The plain pass's own upload of the same scene: the renderer's is read-only outside it, and
-    // the plain rows are measured before any of the renderer's frames.
-    auto plainGpu = GpuScene::create(scene);
-    if (!plainGpu) return fail(kExitFailure, plainGpu.error().message);
-    (*plainGpu)->updateLights(scene.placedLights());
-    SceneReferences references(scene, name, *sceneHash, outDir / "references");
+int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenceDir,
+                   BenchScene& open) {
+  open.index = si;
+  open.scene = &job.scenes[si];
+  open.name = &job.names[si];
+  auto sceneHash = sceneContentHash(open.scene->sourcePath);
+  if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
+  auto renderer = SceneRenderer::create(*open.scene);
+  if (!renderer) return fail(kExitFailure, renderer.error().message);
+  auto plainGpu = GpuScene::create(*open.scene);
+  if (!plainGpu) return fail(kExitFailure, plainGpu.error().message);
+  (*plainGpu)->updateLights(open.scene->placedLights());
+  open.renderer = std::move(renderer).value();
+  open.plainGpu = std::move(plainGpu).value();
+  open.references.emplace(*open.scene, *open.name, *sceneHash, referenceDir);
+  return kExitOk;
+}
 
-    for (const Combination& combination : combinations) {
-      RenderSettings settings;
-      settings.width = baseSize->first;
-      settings.height = baseSize->second;
-      if (auto applied = applyCombination(combination, settings); !applied)
-        return fail(kExitBadInput, applied.error().message);
-      const int depth = settings.effectiveDepth(scene.defaultDepth);
+// The plain row of this size, before its first configuration: the same view at depth 0.
+int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plainPass,
+                    const View& view, const RenderSettings& settings, BenchProgress& progress,
+                    BenchRun& run) {
+  BenchRow row;
+  row.scene = *at.name;
+  row.width = settings.width;
+  row.height = settings.height;
+  if (plainRowFor(run.rows, row)) return kExitOk;
+  MeasureOptions plainOptions;
+  plainOptions.warmup = options.warmup;
+  plainOptions.frames = options.frames;
+  auto plain = measurePlain(plainPass, *at.plainGpu, *at.scene, view, settings.width,
+                            settings.height, plainOptions);
+  progress.bar.finish();
+  if (!plain) return fail(kExitFailure, *at.name + ": plain: " + plain.error().message);
+  row.kind = RowKind::Plain;
+  row.config = "plain";
+  row.method = "plain";
+  row.curved = "none";
+  row.culling = false;
+  row.depth = 0;
+  row.frames = options.frames;
+  row.cpuMs = spreadOf(plain->cpuMs);
+  row.gpuMs = spreadOf(plain->gpuMs);
+  row.psnr = NAN;  // no reflections, not compared
+  row.rmse = NAN;
+  std::printf("%-11s plain %dx%d: %.2f ms [%.2f, %.2f], gpu %.2f ms (the floor: x plain = "
+              "1)\n",
+              at.name->c_str(), row.width, row.height, row.cpuMs.median, row.cpuMs.min,
+              row.cpuMs.max, row.gpuMs.median);
+  std::fflush(stdout);
+  run.rows.push_back(row);  // no PointStyle: on the chart it is a line, not a point
+  return kExitOk;
+}
 
-      ViewOptions viewOptions;
-      viewOptions.scene = scene.sourcePath;
-      auto view = viewFor(scene, viewOptions, Size{settings.width, settings.height});
-      if (!view) return fail(kExitBadInput, view.error().message);
-
-      // The plain row of this size, before its first configuration: the same view at depth 0.
-      BenchRow sizeRow;
-      sizeRow.scene = name;
-      sizeRow.width = settings.width;
-      sizeRow.height = settings.height;
-      if (!plainRowFor(rows, sizeRow)) {
-        MeasureOptions plainOptions;
-        plainOptions.warmup = options.warmup;
-        plainOptions.frames = options.frames;
-        auto plain = measurePlain(*plainPass, **plainGpu, scene, *view, settings.width,
-                                  settings.height, plainOptions);
-        bar.finish();
-        if (!plain) return fail(kExitFailure, name + ": plain: " + plain.error().message);
-        BenchRow row = sizeRow;
-        row.kind = RowKind::Plain;
-        row.config = "plain";
-        row.method = "plain";
-        row.curved = "none";
-        row.culling = false;
-        row.depth = 0;
-        row.frames = options.frames;
-        row.cpuMs = spreadOf(plain->cpuMs);
-        row.gpuMs = spreadOf(plain->gpuMs);
-        row.psnr = NAN;  // no reflections, not compared
-        row.rmse = NAN;
-        std::printf("%-11s plain %dx%d: %.2f ms [%.2f, %.2f], gpu %.2f ms (the floor: x plain = "
-                    "1)\n",
-                    name.c_str(), row.width, row.height, row.cpuMs.median, row.cpuMs.min,
-                    row.cpuMs.max, row.gpuMs.median);
-        std::fflush(stdout);
-        rows.push_back(row);  // no PointStyle: on the chart it is a line, not a point
-      }
-
-      // The reference for this view, size and depth.
-      ProgressBar referenceBar("reference " + name);  // shown only while tracing
-      auto lookup = references.get(*view, settings.width, settings.height, depth,
+// The reference for this view, size and depth; its first lookup adds a reference row.
+Result<const CachedReference*> referenceFor(const BenchOptions& options, BenchScene& at,
+                                            const View& view, const RenderSettings& settings,
+                                            int depth, BenchProgress& progress, BenchRun& run) {
+  ProgressBar referenceBar("reference " + *at.name);  // shown only while tracing
+  auto lookup = at.references->get(view, settings.width, settings.height, depth,
                                    options.glossSamples,
                                    [&referenceBar](float f) { referenceBar.update(f); });
-      referenceBar.finish();
-      if (!lookup) return fail(kExitFailure, lookup.error().message);
-      const CachedReference& reference = *lookup->reference;
-      if (lookup->first) {
-        bar.finish();
-        std::printf("reference %s %s %dx%d depth %d: %s (%.1f ms to trace)\n",
-                    reference.cached ? "cached" : "traced", name.c_str(), settings.width,
-                    settings.height, depth, lookup->file.string().c_str(), reference.seconds * 1e3);
-        BenchRow row;
-        row.kind = RowKind::Reference;
-        row.scene = name;
-        row.config = "reference ray tracer " + std::to_string(settings.width) + "x" +
-                     std::to_string(settings.height) + " depth " + std::to_string(depth);
-        row.method = "reference";
-        row.curved = "exact";
-        row.width = settings.width;
-        row.height = settings.height;
-        row.depth = depth;
-        row.frames = 1;
-        row.cpuMs = spreadOf({reference.seconds * 1e3});
-        row.psnr = kMaxPsnr;
-        rows.push_back(row);
-        styles[si].push_back(PointStyle::Reference);
-      }
+  referenceBar.finish();
+  if (!lookup) return lookup.error();
+  const CachedReference& reference = *lookup->reference;
+  if (!lookup->first) return lookup->reference;
+  progress.bar.finish();
+  std::printf("reference %s %s %dx%d depth %d: %s (%.1f ms to trace)\n",
+              reference.cached ? "cached" : "traced", at.name->c_str(), settings.width,
+              settings.height, depth, lookup->file.string().c_str(), reference.seconds * 1e3);
+  BenchRow row;
+  row.kind = RowKind::Reference;
+  row.scene = *at.name;
+  row.config = "reference ray tracer " + std::to_string(settings.width) + "x" +
+               std::to_string(settings.height) + " depth " + std::to_string(depth);
+  row.method = "reference";
+  row.curved = "exact";
+  row.width = settings.width;
+  row.height = settings.height;
+  row.depth = depth;
+  row.frames = 1;
+  row.cpuMs = spreadOf({reference.seconds * 1e3});
+  row.psnr = kMaxPsnr;
+  run.rows.push_back(row);
+  run.styles[at.index].push_back(PointStyle::Reference);
+  return lookup->reference;
+}
 
-      // Warm-up (maps allocated, shaders compiled, environment maps converged), then timing.
-      MeasureOptions measureOptions;
-      measureOptions.warmup = options.warmup;
-      measureOptions.frames = options.frames;
-      measureOptions.onFrame = [&] {
-        bar.update(static_cast<float>(++framesDone) / static_cast<float>(totalFrames));
-      };
-      auto measured = measureConfiguration(**renderer, scene, *view, settings, &reference, measureOptions);
-      bar.finish();
-      if (!measured) return fail(kExitFailure, name + ": " + combinationLabel(combination) + ": " + measured.error().message);
-      const FrameStats& stats = measured->stats;
-      const Comparison& comparison = *measured->comparison;
-
-      BenchRow row;
-      row.scene = name;
-      row.config = combinationLabel(combination);
-      row.combination = combination;
-      row.method = toString(settings.method);
-      row.curved = toString(stats.curved);  // what was rendered: none where the method has no curved path
-      row.culling = settings.culling;
-      row.width = settings.width;
-      row.height = settings.height;
-      row.depth = depth;
-      row.frames = options.frames;
-      row.cpuMs = spreadOf(measured->cpuMs);
-      row.gpuMs = spreadOf(measured->gpuMs);
-      row.reflections = stats.reflections;
-      row.cubeFaces = stats.cubeFacesRendered;
-      row.texels = stats.texelsRendered;
-      row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
-      row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
-      row.psnr = comparison.masked ? comparison.masked->psnr : 0.0;
-      row.rmse = comparison.masked ? comparison.masked->rmse : 0.0;
-      row.reflectivePixels = comparison.masked ? static_cast<long long>(comparison.masked->pixels) : 0;
-      if (const auto& curved = measured->curvedComparison; curved && curved->masked) {
-        row.curvedPixels = static_cast<long long>(curved->masked->pixels);
-        if (row.curvedPixels > 0) row.curvedPsnr = curved->masked->psnr;
-      }
-      row.reflectedSamples = reflectedSamples(reference.mask);
-      row.texelEfficiency = texelEfficiency(row.texels, row.reflectedSamples);
-      std::printf("%-11s %s: %.2f ms [%.2f, %.2f]%s, gpu %.2f ms, %d reflections, %.2f MB, "
-                  "PSNR %.2f dB, texel efficiency %.2f\n",
-                  name.c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
-                  row.cpuMs.max, ratioNote(rows, row).c_str(), row.gpuMs.median,
-                  row.reflections, row.textureBytes / 1048576.0, row.psnr, row.texelEfficiency);
-      std::fflush(stdout);
-      rows.push_back(row);
-      styles[si].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline
-                                                              : PointStyle::Renderer);
-    }
+// A configuration's row from its measurement.
+BenchRow configurationRow(const BenchOptions& options, const std::string& name,
+                          const Combination& combination, const RenderSettings& settings,
+                          int depth, const Measurement& measured, const CachedReference& reference) {
+  const FrameStats& stats = measured.stats;
+  const Comparison& comparison = *measured.comparison;
+  BenchRow row;
+  row.scene = name;
+  row.config = combinationLabel(combination);
+  row.combination = combination;
+  row.method = toString(settings.method);
+  row.curved = toString(stats.curved);  // what was rendered: none where the method has no curved path
+  row.culling = settings.culling;
+  row.width = settings.width;
+  row.height = settings.height;
+  row.depth = depth;
+  row.frames = options.frames;
+  row.cpuMs = spreadOf(measured.cpuMs);
+  row.gpuMs = spreadOf(measured.gpuMs);
+  row.reflections = stats.reflections;
+  row.cubeFaces = stats.cubeFacesRendered;
+  row.texels = stats.texelsRendered;
+  row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
+  row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
+  row.psnr = comparison.masked ? comparison.masked->psnr : 0.0;
+  row.rmse = comparison.masked ? comparison.masked->rmse : 0.0;
+  row.reflectivePixels = comparison.masked ? static_cast<long long>(comparison.masked->pixels) : 0;
+  if (const auto& curved = measured.curvedComparison; curved && curved->masked) {
+    row.curvedPixels = static_cast<long long>(curved->masked->pixels);
+    if (row.curvedPixels > 0) row.curvedPsnr = curved->masked->psnr;
   }
+  row.reflectedSamples = reflectedSamples(reference.mask);
+  row.texelEfficiency = texelEfficiency(row.texels, row.reflectedSamples);
+  return row;
+}
+
+// One configuration of one scene: its plain row and reference where they are new, a warm-up
+// (maps allocated, shaders compiled, environment maps converged), then the timed frames.
+int measureCombination(const BenchOptions& options, const BenchJob& job, BenchScene& at,
+                       PlainPass& plainPass, const Combination& combination,
+                       BenchProgress& progress, BenchRun& run) {
+  RenderSettings settings;
+  settings.width = job.size.width;
+  settings.height = job.size.height;
+  if (auto applied = applyCombination(combination, settings); !applied)
+    return fail(kExitBadInput, applied.error().message);
+  const int depth = settings.effectiveDepth(at.scene->defaultDepth);
+  ViewOptions viewOptions;
+  viewOptions.scene = at.scene->sourcePath;
+  auto view = viewFor(*at.scene, viewOptions, Size{settings.width, settings.height});
+  if (!view) return fail(kExitBadInput, view.error().message);
+
+  if (const int code = measurePlainRow(options, at, plainPass, *view, settings, progress, run);
+      code != kExitOk)
+    return code;
+  auto reference = referenceFor(options, at, *view, settings, depth, progress, run);
+  if (!reference) return fail(kExitFailure, reference.error().message);
+
+  MeasureOptions measureOptions;
+  measureOptions.warmup = options.warmup;
+  measureOptions.frames = options.frames;
+  measureOptions.onFrame = [&] {
+    progress.bar.update(static_cast<float>(++progress.done) / static_cast<float>(progress.total));
+  };
+  auto measured = measureConfiguration(*at.renderer, *at.scene, *view, settings, *reference, measureOptions);
+  progress.bar.finish();
+  if (!measured) return fail(kExitFailure, *at.name + ": " + combinationLabel(combination) + ": " + measured.error().message);
+  const BenchRow row =
+      configurationRow(options, *at.name, combination, settings, depth, *measured, **reference);
+  std::printf("%-11s %s: %.2f ms [%.2f, %.2f]%s, gpu %.2f ms, %d reflections, %.2f MB, "
+              "PSNR %.2f dB, texel efficiency %.2f\n",
+              at.name->c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
+              row.cpuMs.max, ratioNote(run.rows, row).c_str(), row.gpuMs.median,
+              row.reflections, row.textureBytes / 1048576.0, row.psnr, row.texelEfficiency);
+  std::fflush(stdout);
+  run.rows.push_back(row);
+  run.styles[at.index].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline
+                                                                  : PointStyle::Renderer);
+  return kExitOk;
+}
+
+// Every scene with every configuration, the rows in run.rows.
+int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run) {
+  run.styles.resize(job.scenes.size());
+  BenchProgress progress;
+  // Frames of the plain rows are not counted: one per size, cheap beside the configurations.
+  progress.total = static_cast<long long>(job.scenes.size() * job.combinations.size()) *
+                   (options.warmup + options.frames);
+  auto plainPass = PlainPass::create();
+  if (!plainPass) return fail(kExitFailure, plainPass.error().message);
+  const fs::path referenceDir = outDirFile(options.outDir, "references");
+  for (std::size_t si = 0; si < job.scenes.size(); ++si) {
+    BenchScene at;
+    if (const int code = openBenchScene(job, si, referenceDir, at); code != kExitOk) return code;
+    for (const Combination& combination : job.combinations)
+      if (const int code = measureCombination(options, job, at, *plainPass, combination, progress, run);
+          code != kExitOk)
+        return code;
+  }
+  return kExitOk;
+}
+
+// A scene's chart: its rows as points, its plain rows as vertical lines. The reference sits above
+// everything: 200 dB would squash the axis, so it is drawn at the best renderer's PSNR + 10 dB and
+// labelled exact.
+Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
+  std::vector<ChartPoint> points;
+  std::vector<ChartLine> lines;
+  std::size_t k = 0;
+  for (const BenchRow& row : run.rows) {
+    if (row.scene != job.names[si]) continue;
+    if (row.kind == RowKind::Plain) {
+      lines.push_back({row.cpuMs.median, plainLabel(run.rows, row)});
+      continue;
+    }
+    const std::string label = row.kind == RowKind::Reference ? "reference ray tracer" : shortLabel(row.combination);
+    points.push_back({row.cpuMs.median, row.psnr, label, run.styles[si][k++], row.pareto});
+  }
+  double best = 0.0;
+  for (const ChartPoint& p : points)
+    if (p.style != PointStyle::Reference) best = std::max(best, p.psnr);
+  for (ChartPoint& p : points)
+    if (p.style == PointStyle::Reference) {
+      p.psnr = best + 10.0;
+      p.label += " (exact, at +10 dB)";
+    }
+  return drawChart(points, job.names[si] + ": reflective-pixel PSNR against frame time",
+                   job.chartSize.width, job.chartSize.height, lines);
+}
+
+// bench.csv, bench.json, bench.md, then a chart per scene. Returns kExitOk or kExitFailure.
+int writeBenchOutputs(const BenchOptions& options, const BenchJob& job, const BenchRun& run) {
+  const std::string paper = formatPaperTable(run.rows);
+  const std::string md = "# specula bench\n\n" + run.note + "\n\nGL: " + run.glLine + "\n\n" +
+                         formatMarkdownRows(run.rows) +
+                         (paper.empty() ? std::string()
+                                        : "\n## Against the paper's Table 1\n\n" + paper);
+  for (const auto& [path, text] :
+       {std::pair{job.outputs[0], formatCsv(run.rows)},
+        std::pair{job.outputs[1], formatJson(run.rows, run.note, run.glLine)},
+        std::pair{job.outputs[2], md}}) {
+    if (auto w = writeTextFile(path.string(), text, options.force); !w) return fail(kExitFailure, w.error().message);
+  }
+  WriteOptions write;
+  write.overwrite = options.force;
+  for (std::size_t si = 0; si < job.scenes.size(); ++si) {
+    const std::string path = job.outputs[3 + si].string();
+    if (auto w = writeImage(path, benchChart(job, run, si), write); !w)
+      return fail(kExitFailure, w.error().message);
+  }
+  return kExitOk;
+}
+
+int runBench(const BenchOptions& options) {
+  BenchJob job;
+  if (const int code = prepareBench(options, job); code != kExitOk) return code;
+  // Only once the input is known good: bad input leaves no folder behind.
+  if (Status made = createOutDir(options.outDir, "references"); !made)
+    return fail(kExitFailure, made.error().message);
+  auto context = gl::Context::createHeadless();
+  if (!context) return fail(kExitFailure, context.error().message);
+  BenchRun run;
+  describeGl(**context, run);
+  if (const int code = measureBench(options, job, run); code != kExitOk) return code;
   // As `specula render`: GL errors are reported (and logged above as they happened), the
   // measurements still written.
   if ((*context)->glErrorCount() > 0)
     std::printf("gl errors   %llu (see the log above)\n",
                 static_cast<unsigned long long>((*context)->glErrorCount()));
-
-  markPareto(rows);
-  setPlainRatios(rows);
-  const std::string md = "# specula bench\n\n" + note + "\n\nGL: " + glLine + "\n\n" +
-                         formatMarkdownRows(rows) +
-                         [&] {
-                           const std::string paper = formatPaperTable(rows);
-                           return paper.empty() ? std::string()
-                                                : "\n## Against the paper's Table 1\n\n" + paper;
-                         }();
-  for (const auto& [path, text] :
-       {std::pair{outputs[0], formatCsv(rows)}, std::pair{outputs[1], formatJson(rows, note, glLine)},
-        std::pair{outputs[2], md}}) {
-    if (auto w = writeTextFile(path.string(), text, options.force); !w) return fail(kExitFailure, w.error().message);
-  }
-  for (std::size_t si = 0; si < scenes.size(); ++si) {
-    std::vector<ChartPoint> points;
-    std::vector<ChartLine> lines;
-    std::size_t k = 0;
-    for (const BenchRow& row : rows) {
-      if (row.scene != names[si]) continue;
-      if (row.kind == RowKind::Plain) {
-        lines.push_back({row.cpuMs.median, plainLabel(rows, row)});
-        continue;
-      }
-      const std::string label = row.kind == RowKind::Reference ? "reference ray tracer" : shortLabel(row.combination);
-      points.push_back({row.cpuMs.median, row.psnr, label, styles[si][k++], row.pareto});
-    }
-    // The reference sits above everything: 200 dB would squash the axis, so it is drawn at the
-    // best renderer's PSNR + 10 dB and labelled exact.
-    double best = 0.0;
-    for (const ChartPoint& p : points)
-      if (p.style != PointStyle::Reference) best = std::max(best, p.psnr);
-    for (ChartPoint& p : points)
-      if (p.style == PointStyle::Reference) {
-        p.psnr = best + 10.0;
-        p.label += " (exact, at +10 dB)";
-      }
-    const Image chart = drawChart(points, names[si] + ": reflective-pixel PSNR against frame time",
-                                  chartSize->first, chartSize->second, lines);
-    WriteOptions write;
-    write.overwrite = options.force;
-    const std::string path = (outDir / ("chart-" + names[si] + ".png")).string();
-    if (auto w = writeImage(path, chart, write); !w) return fail(kExitFailure, w.error().message);
-  }
-  for (const fs::path& path : outputs) std::printf("wrote       %s\n", path.string().c_str());
+  markPareto(run.rows);
+  setPlainRatios(run.rows);
+  if (const int code = writeBenchOutputs(options, job, run); code != kExitOk) return code;
+  for (const fs::path& path : job.outputs) std::printf("wrote       %s\n", path.string().c_str());
   return kExitOk;
 }
 

@@ -62,24 +62,9 @@ std::string defaultScenePath() {
 }
 
 Result<Size> parseSize(const std::string& text) {
-  const auto x = text.find_first_of("xX");
-  auto fail = [&] {
-    return makeError("--size: expected WxH with 1 <= W, H <= " + std::to_string(kMaxImageSize) +
-                     ", got '" + text + "'");
-  };
-  if (x == std::string::npos) return fail();
-  try {
-    std::size_t used = 0;
-    const std::string ws = text.substr(0, x), hs = text.substr(x + 1);
-    const int w = std::stoi(ws, &used);
-    if (used != ws.size()) return fail();
-    const int h = std::stoi(hs, &used);
-    if (used != hs.size()) return fail();
-    if (w < 1 || h < 1 || w > kMaxImageSize || h > kMaxImageSize) return fail();
-    return Size{w, h};
-  } catch (const std::exception&) {
-    return fail();
-  }
+  auto size = bench::parseSizeText(text);
+  if (!size) return makeError("--" + size.error().message);
+  return size;
 }
 
 Result<std::vector<float>> parseFloats(const std::string& text, std::size_t count,
@@ -111,6 +96,18 @@ Status writeTextFile(const std::string& path, const std::string& text, bool over
     return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
   return writeFileAtomically(path, text);
+}
+
+fs::path outDirFile(const std::string& folder, const std::string& file) {
+  if (folder.empty() || fs::path(file).is_absolute()) return fs::path(file);
+  return fs::path(folder) / file;
+}
+
+Status createOutDir(const std::string& folder, const std::string& sub) {
+  std::error_code ec;
+  fs::create_directories(sub.empty() ? fs::path(folder) : outDirFile(folder, sub), ec);
+  if (ec) return makeError(folder + ": cannot create the folder: " + ec.message());
+  return Ok{};
 }
 
 Result<Scene> loadSceneFor(const ViewOptions& options) {

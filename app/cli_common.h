@@ -3,6 +3,7 @@
 #pragma once
 
 #include <deque>
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/base/result.h"
+#include "core/bench/value_text.h"
 #include "core/render/render_settings.h"
 #include "core/scene/scene.h"
 
@@ -53,10 +55,9 @@ Result<std::string> findDefaultScene();
 // other committed scenes).
 std::string defaultScenePath();
 
-struct Size {
-  int width = 0;
-  int height = 0;
-};
+using Size = bench::ImageSize;
+// --size's value: bench::parseSizeText (the one WxH parser), its error naming the option
+// ("--size: expected WxH ...").
 Result<Size> parseSize(const std::string& text);
 // Comma-separated floats; exactly `count` of them, all finite.
 Result<std::vector<float>> parseFloats(const std::string& text, std::size_t count,
@@ -66,6 +67,13 @@ Result<std::vector<float>> parseFloats(const std::string& text, std::size_t coun
 // a failed write never damages a file the user already had. An existing file is an error
 // ("... exists; use --force to overwrite it") unless `overwrite`.
 Status writeTextFile(const std::string& path, const std::string& text, bool overwrite);
+
+// A file in a command's output folder (--out-dir, --cache): `file` as given when the folder is
+// "" (the current folder) or `file` is absolute, else folder/file.
+std::filesystem::path outDirFile(const std::string& folder, const std::string& file);
+// Creates the output folder `folder` and, when given, its sub-folder `sub` (with any parents).
+// Error: "FOLDER: cannot create the folder: REASON".
+Status createOutDir(const std::string& folder, const std::string& sub = "");
 
 // Loads the scene named in the options (or the default), applies --time and --background.
 Result<Scene> loadSceneFor(const ViewOptions& options);

@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "core/base/memory.h"
+#include "core/bench/value_text.h"
 #include "core/gl/context.h"
 #include "core/render/soak.h"
 
@@ -41,150 +41,137 @@ RenderSettings soakDefaults() {
   return settings;
 }
 
-// "0,1,3" -> {0, 1, 3}; each 0..kMaxReflectionDepth.
-Result<std::vector<int>> parseDepths(const std::string& text) {
-  std::vector<int> depths;
-  std::stringstream stream(text);
-  const auto fail = [&] {
-    return makeError("--depths: expected comma-separated depths 0.." +
-                     std::to_string(kMaxReflectionDepth) + ", got '" + text + "'");
-  };
-  for (std::string item; std::getline(stream, item, ',');) {
-    try {
-      std::size_t used = 0;
-      const int depth = std::stoi(item, &used);
-      if (used != item.size() || depth < 0 || depth > kMaxReflectionDepth) return fail();
-      depths.push_back(depth);
-    } catch (const std::exception&) {
-      return fail();
-    }
-  }
-  if (depths.empty()) return fail();
-  return depths;
+int badInput(const std::string& message) {
+  std::fprintf(stderr, "specula: %s\n", message.c_str());
+  return kExitBadInput;
 }
 
-int runSoakCommand(const SoakCliOptions& options) {
-  const auto size = parseSize(options.view.size);
-  if (!size) {
-    std::fprintf(stderr, "specula: %s\n", size.error().message.c_str());
-    return kExitBadInput;
-  }
-  if (options.frames < 1 || options.frames > 10000000) {
-    std::fprintf(stderr, "specula: --frames must be 1..10000000\n");
-    return kExitBadInput;
-  }
-  if (options.every < 1) {
-    std::fprintf(stderr, "specula: --every must be at least 1\n");
-    return kExitBadInput;
-  }
-  if (options.perConfiguration < 1) {
-    std::fprintf(stderr, "specula: --per-config must be at least 1\n");
-    return kExitBadInput;
-  }
-  if (options.timeSamples < 0) {
-    std::fprintf(stderr, "specula: --time-samples must be 0 (automatic) or more\n");
-    return kExitBadInput;
-  }
-  RenderSettings base = soakDefaults();
-  base.width = size->width;
-  base.height = size->height;
-  if (Status set = options.settings.apply(base); !set) {
-    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
-    return kExitBadInput;
-  }
-  if (!(options.rssToleranceMiB >= 0.0)) {
-    std::fprintf(stderr, "specula: --rss-tolerance must be 0 or more MiB\n");
-    return kExitBadInput;
-  }
-  if (!(options.heapToleranceMiB >= 0.0)) {
-    std::fprintf(stderr, "specula: --heap-tolerance must be 0 or more MiB\n");
-    return kExitBadInput;
-  }
-  auto scene = loadSceneFor(options.view);
-  if (!scene) {
-    std::fprintf(stderr, "specula: %s\n", scene.error().message.c_str());
-    return kExitBadInput;
-  }
-  auto firstView = viewFor(*scene, options.view, *size);
-  if (!firstView) {
-    std::fprintf(stderr, "specula: %s\n", firstView.error().message.c_str());
-    return kExitBadInput;
-  }
+// What a soak needs once its options are checked.
+struct SoakJob {
+  Size size;
+  RenderSettings base;  // soakDefaults() with the options' settings, at the frame size
+  Scene scene;
+  View firstView;
   std::vector<int> depths;
+  SoakOptions soak;
+};
+
+// The options' numbers and the base settings, in the order the errors are reported.
+int checkSoakOptions(const SoakCliOptions& options, SoakJob& job) {
+  const auto size = parseSize(options.view.size);
+  if (!size) return badInput(size.error().message);
+  if (options.frames < 1 || options.frames > 10000000) return badInput("--frames must be 1..10000000");
+  if (options.every < 1) return badInput("--every must be at least 1");
+  if (options.perConfiguration < 1) return badInput("--per-config must be at least 1");
+  if (options.timeSamples < 0) return badInput("--time-samples must be 0 (automatic) or more");
+  job.size = *size;
+  job.base = soakDefaults();
+  job.base.width = size->width;
+  job.base.height = size->height;
+  if (Status set = options.settings.apply(job.base); !set) return badInput(set.error().message);
+  if (!(options.rssToleranceMiB >= 0.0)) return badInput("--rss-tolerance must be 0 or more MiB");
+  if (!(options.heapToleranceMiB >= 0.0)) return badInput("--heap-tolerance must be 0 or more MiB");
+  job.soak.frames = options.frames;
+  job.soak.readEvery = options.every;
+  job.soak.framesPerConfiguration = options.perConfiguration;
+  job.soak.timeSamples = options.timeSamples;
+  job.soak.warmupFrames = options.warmup;
+  job.soak.rssToleranceBytes = static_cast<std::int64_t>(options.rssToleranceMiB * 1048576.0);
+  job.soak.heapToleranceBytes = static_cast<std::int64_t>(options.heapToleranceMiB * 1048576.0);
+  return kExitOk;
+}
+
+// Checks every option, loads the scene and places the first view. Returns kExitOk with `job`
+// filled, or kExitBadInput after a one-line error.
+int prepareSoak(const SoakCliOptions& options, SoakJob& job) {
+  if (const int code = checkSoakOptions(options, job); code != kExitOk) return code;
+  auto scene = loadSceneFor(options.view);
+  if (!scene) return badInput(scene.error().message);
+  auto firstView = viewFor(*scene, options.view, job.size);
+  if (!firstView) return badInput(firstView.error().message);
   if (options.depths.empty()) {
     const int sceneDepth = RenderSettings{}.effectiveDepth(scene->defaultDepth);
-    depths = {0, 1};
-    if (sceneDepth > 1) depths.push_back(sceneDepth);
+    job.depths = {0, 1};
+    if (sceneDepth > 1) job.depths.push_back(sceneDepth);
   } else {
-    auto parsed = parseDepths(options.depths);
-    if (!parsed) {
-      std::fprintf(stderr, "specula: %s\n", parsed.error().message.c_str());
-      return kExitBadInput;
-    }
-    depths = std::move(parsed).value();
+    auto parsed = bench::parseDepthList(options.depths, bench::DepthRepeats::Allowed);
+    if (!parsed) return badInput("--" + parsed.error().message);
+    job.depths = std::move(parsed).value();
   }
+  job.scene = std::move(scene).value();
+  job.firstView = *firstView;
+  return kExitOk;
+}
 
-  const std::vector<SoakConfiguration> configurations = soakConfigurations(base, depths);
-  SoakOptions soak;
-  soak.frames = options.frames;
-  soak.readEvery = options.every;
-  soak.framesPerConfiguration = options.perConfiguration;
-  soak.timeSamples = options.timeSamples;
-  soak.warmupFrames = options.warmup;
-  soak.rssToleranceBytes = static_cast<std::int64_t>(options.rssToleranceMiB * 1048576.0);
-  soak.heapToleranceBytes = static_cast<std::int64_t>(options.heapToleranceMiB * 1048576.0);
+// The progress line on stderr: rewritten in place on a terminal, else one line per 5% of the run.
+class ProgressLine {
+ public:
+  explicit ProgressLine(int frames)
+      : mFrames(frames), mStep(std::max(1, frames / 20)), mLastPrint(mStarted) {}
 
-  auto context = gl::Context::createHeadless();
-  if (!context) {
-    std::fprintf(stderr, "specula: %s\n", context.error().message.c_str());
-    return kExitFailure;
-  }
-
-  // The camera follows the scene's time (an animated camera node); the options were checked
-  // on the first frame, so a later failure can only repeat the first view.
-  const View fallback = *firstView;
-  const SoakView view = [&](const Scene& s, float) {
-    auto v = viewFor(s, options.view, *size);
-    return v ? *v : fallback;
-  };
-  // A progress line: rewritten in place on a terminal, else one line per 5% of the run.
-  const bool terminal = ::isatty(STDERR_FILENO) == 1;
-  const int step = std::max(1, options.frames / 20);
-  const auto started = std::chrono::steady_clock::now();
-  auto lastPrint = started;
-  const SoakProgress progress = [&](int frame, const SoakReport& r) {
+  void print(int frame, const SoakReport& r) {
     const auto now = std::chrono::steady_clock::now();
-    const bool last = frame + 1 == options.frames;
-    if (terminal ? (now - lastPrint < std::chrono::milliseconds(250) && !last)
-                 : ((frame + 1) % step != 0 && !last))
+    const bool last = frame + 1 == mFrames;
+    if (mTerminal ? (now - mLastPrint < std::chrono::milliseconds(250) && !last)
+                  : ((frame + 1) % mStep != 0 && !last))
       return;
-    lastPrint = now;
-    const double seconds = std::chrono::duration<double>(now - started).count();
+    mLastPrint = now;
+    const double seconds = std::chrono::duration<double>(now - mStarted).count();
     std::fprintf(stderr,
                  "%ssoak: frame %d/%d, %.1f frames/s, GL objects %lld, RSS %.1f MiB, "
                  "heap %.1f MiB, NaN frames %d, GL errors %llu%s",
-                 terminal ? "\r" : "", frame + 1, options.frames,
+                 mTerminal ? "\r" : "", frame + 1, mFrames,
                  seconds > 0.0 ? (frame + 1) / seconds : 0.0,
                  static_cast<long long>(r.end.objects.totalCount()),
                  static_cast<double>(r.end.rss) / 1048576.0,
                  static_cast<double>(r.end.heap) / 1048576.0, r.totalNanFrames(),
                  static_cast<unsigned long long>(r.totalGlErrors()),
-                 terminal && !last ? "   " : "\n");
+                 mTerminal && !last ? "   " : "\n");
     std::fflush(stderr);
-  };
+  }
 
-  auto report = runSoak(*scene, **context, configurations, soak, view, progress);
+ private:
+  const bool mTerminal = ::isatty(STDERR_FILENO) == 1;
+  const int mFrames;
+  const int mStep;
+  const std::chrono::steady_clock::time_point mStarted = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point mLastPrint;
+};
+
+void printSoakSummary(const SoakCliOptions& options, const SoakJob& job,
+                      const gl::Context& context, const SoakReport& report) {
+  std::printf("scene       %s\n", job.scene.sourcePath.c_str());
+  std::printf("image       %dx%d, map size %d, env size %d, read back every %d frames\n",
+              job.size.width, job.size.height, job.base.mapSize, job.base.envSize, options.every);
+  std::printf("gl          %s\n\n", context.renderer().c_str());
+  std::printf("%s", formatSoakReport(report).c_str());
+}
+
+int runSoakCommand(const SoakCliOptions& options) {
+  SoakJob job;
+  if (const int code = prepareSoak(options, job); code != kExitOk) return code;
+  const std::vector<SoakConfiguration> configurations = soakConfigurations(job.base, job.depths);
+  auto context = gl::Context::createHeadless();
+  if (!context) {
+    std::fprintf(stderr, "specula: %s\n", context.error().message.c_str());
+    return kExitFailure;
+  }
+  // The camera follows the scene's time (an animated camera node); the options were checked
+  // on the first frame, so a later failure can only repeat the first view.
+  const SoakView view = [&](const Scene& s, float) {
+    auto v = viewFor(s, options.view, job.size);
+    return v ? *v : job.firstView;
+  };
+  ProgressLine line(options.frames);
+  const SoakProgress progress = [&line](int frame, const SoakReport& r) { line.print(frame, r); };
+  auto report = runSoak(job.scene, **context, configurations, job.soak, view, progress);
   if (!report) {
     // "soak: ..." is about the options (too few frames); anything else is the renderer failing.
     const std::string& message = report.error().message;
     std::fprintf(stderr, "specula: %s\n", message.c_str());
     return message.rfind("soak: ", 0) == 0 ? kExitBadInput : kExitFailure;
   }
-  std::printf("scene       %s\n", scene->sourcePath.c_str());
-  std::printf("image       %dx%d, map size %d, env size %d, read back every %d frames\n",
-              size->width, size->height, base.mapSize, base.envSize, options.every);
-  std::printf("gl          %s\n\n", (*context)->renderer().c_str());
-  std::printf("%s", formatSoakReport(*report).c_str());
+  printSoakSummary(options, job, **context, *report);
   return report->passed() ? kExitOk : kExitFailure;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/cli_common.h"
@@ -19,7 +20,7 @@
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
 #include "core/bench/stability.h"
-#include "core/bench/sweep.h"
+#include "core/bench/value_text.h"
 #include "core/gl/context.h"
 #include "core/render/scene_renderer.h"
 
@@ -54,30 +55,6 @@ RenderSettings stabilityDefaults() {
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "specula: %s\n", message.c_str());
   return code;
-}
-
-// "1,2,4,8" -> {1, 2, 4, 8}; each 0..kMaxReflectionDepth, none repeated.
-Result<std::vector<int>> parseDepthList(const std::string& text) {
-  const auto bad = [&] {
-    return makeError("--depths: expected comma-separated depths 0.." +
-                     std::to_string(kMaxReflectionDepth) + ", got '" + text + "'");
-  };
-  std::vector<int> depths;
-  std::stringstream stream(text);
-  for (std::string item; std::getline(stream, item, ',');) {
-    try {
-      std::size_t used = 0;
-      const int depth = std::stoi(item, &used);
-      if (used != item.size() || depth < 0 || depth > kMaxReflectionDepth ||
-          std::find(depths.begin(), depths.end(), depth) != depths.end())
-        return bad();
-      depths.push_back(depth);
-    } catch (const std::exception&) {
-      return bad();
-    }
-  }
-  if (depths.empty()) return bad();
-  return depths;
 }
 
 Result<std::vector<StabilityMethod>> parseMethodList(const std::string& text) {
@@ -121,20 +98,38 @@ int warmupFor(const StabilityOptions& options, const StabilityMethod& method, in
   return method.curved == CurvedMethod::ViewIndependent ? std::max(1, depth) : 1;
 }
 
-int runStability(const StabilityOptions& options) {
-  // ---- Everything checked before any work.
-  auto depths = parseDepthList(options.depths);
-  if (!depths) return fail(kExitBadInput, depths.error().message);
+// What a report needs once its options are checked: the depths, methods, size and base settings
+// of every row, and the scenes.
+struct StabilityJob {
+  std::vector<int> depths;
+  std::vector<StabilityMethod> methods;
+  Size size;
+  RenderSettings base;  // stabilityDefaults() with the options' settings
+  std::vector<std::string> names;  // the scenes' file stems, each once
+  std::vector<Scene> scenes;
+};
+
+// The progress bar over every frame of every row.
+struct StabilityProgress {
+  ProgressBar bar{"stability"};
+  long long done = 0, total = 0;
+};
+
+// The options' numbers, lists and output paths. Returns kExitOk with `job`'s depths, methods,
+// size and base filled, or the exit code after a one-line error.
+int checkStabilityOptions(const StabilityOptions& options, StabilityJob& job) {
+  auto depths = parseDepthList(options.depths, DepthRepeats::Refused);
+  if (!depths) return fail(kExitBadInput, "--" + depths.error().message);
   auto methods = parseMethodList(options.methods);
   if (!methods) return fail(kExitBadInput, methods.error().message);
-  auto size = parseSizeText(options.size);
-  if (!size) return fail(kExitBadInput, "--" + size.error().message);
+  auto size = parseSize(options.size);
+  if (!size) return fail(kExitBadInput, size.error().message);
   if (options.frames < 1 || options.frames > 10000)
     return fail(kExitBadInput, "--frames must be between 1 and 10000");
   if (options.warmup < -1 || options.warmup > 1000)
     return fail(kExitBadInput, "--warmup must be between 0 and 1000 (or -1: automatic)");
-  RenderSettings base = stabilityDefaults();
-  if (Status set = options.settings.apply(base); !set)
+  job.base = stabilityDefaults();
+  if (Status set = options.settings.apply(job.base); !set)
     return fail(kExitBadInput, set.error().message);
   if (options.glossSamples < 1 || options.glossSamples > 4096)
     return fail(kExitBadInput, "--gloss-samples must be between 1 and 4096");
@@ -143,155 +138,194 @@ int runStability(const StabilityOptions& options) {
   for (const std::string& path : {options.csv, options.json, options.markdown})
     if (!path.empty() && fs::exists(path) && !options.force)
       return fail(kExitBadInput, path + ": file exists; use --force to overwrite it");
+  job.depths = std::move(depths).value();
+  job.methods = std::move(methods).value();
+  job.size = *size;
+  return kExitOk;
+}
 
-  std::vector<std::string> scenePaths = options.scenes.empty() ? defaultStiffScenes() : options.scenes;
-  if (scenePaths.empty()) return fail(kExitBadInput, "no scenes: assets/scenes has no stiff_*.gltf");
-  std::vector<std::string> names;
-  std::vector<Scene> scenes;
-  for (const std::string& path : scenePaths) {
+// Checks every option, then loads the scenes (default: the stiff ones), each stem once.
+int prepareStability(const StabilityOptions& options, StabilityJob& job) {
+  if (const int code = checkStabilityOptions(options, job); code != kExitOk) return code;
+  const std::vector<std::string> paths = options.scenes.empty() ? defaultStiffScenes() : options.scenes;
+  if (paths.empty()) return fail(kExitBadInput, "no scenes: assets/scenes has no stiff_*.gltf");
+  for (const std::string& path : paths) {
     const std::string stem = fs::path(path).stem().string();
-    if (std::find(names.begin(), names.end(), stem) != names.end())
+    if (std::find(job.names.begin(), job.names.end(), stem) != job.names.end())
       return fail(kExitBadInput, path + ": a scene named '" + stem + "' is given twice");
     ViewOptions viewOptions;
     viewOptions.scene = path;
     auto scene = loadSceneFor(viewOptions);
     if (!scene) return fail(kExitBadInput, scene.error().message);
-    names.push_back(stem);
-    scenes.push_back(std::move(scene).value());
+    job.names.push_back(stem);
+    job.scenes.push_back(std::move(scene).value());
   }
+  return kExitOk;
+}
 
-  std::error_code ec;
-  fs::create_directories(options.cache, ec);
-  if (ec) return fail(kExitFailure, options.cache + ": cannot create the folder: " + ec.message());
-
-  auto context = gl::Context::createHeadless();
-  if (!context) return fail(kExitFailure, context.error().message);
-  const std::string glRenderer = (*context)->renderer();
+// What the columns mean, printed above the table and written into the JSON and markdown.
+std::string stabilityNote(const StabilityOptions& options, const StabilityJob& job,
+                          const std::string& glRenderer) {
   char sizeText[64];
-  std::snprintf(sizeText, sizeof sizeText, "%dx%d", size->first, size->second);
-  const std::string note =
-      std::string("specula stability at ") + sizeText + ", " + std::to_string(options.frames) +
-      " timed frames after " +
-      (options.warmup >= 0 ? std::to_string(options.warmup) + " warm-up frames"
-                           : std::string("1 warm-up frame (view-independent: depth)")) +
-      ", env maps " + std::to_string(base.envSize) + ", GL " + glRenderer +
-      ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
-      "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
-      "ray tracer at the same depth (a 'p' suffix: methods that leave curved reflectors without "
-      "reflection, against the reference of the scene with R = 0 on them; n/a: no reflective "
-      "pixel); maps: planar "
-      "reflection-map KiB allocated/planned (env: environment maps against the plan's estimate, "
-      "which leaves out the face target); ms: median wall time per frame.";
+  std::snprintf(sizeText, sizeof sizeText, "%dx%d", job.size.width, job.size.height);
+  return std::string("specula stability at ") + sizeText + ", " + std::to_string(options.frames) +
+         " timed frames after " +
+         (options.warmup >= 0 ? std::to_string(options.warmup) + " warm-up frames"
+                              : std::string("1 warm-up frame (view-independent: depth)")) +
+         ", env maps " + std::to_string(job.base.envSize) + ", GL " + glRenderer +
+         ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
+         "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
+         "ray tracer at the same depth (a 'p' suffix: methods that leave curved reflectors without "
+         "reflection, against the reference of the scene with R = 0 on them; n/a: no reflective "
+         "pixel); maps: planar "
+         "reflection-map KiB allocated/planned (env: environment maps against the plan's estimate, "
+         "which leaves out the face target); ms: median wall time per frame.";
+}
 
-  long long totalFrames = 0;
-  for (std::size_t si = 0; si < scenes.size(); ++si)
-    for (int depth : *depths)
-      for (const StabilityMethod& m : *methods) totalFrames += warmupFor(options, m, depth) + options.frames;
-  long long framesDone = 0;
-  ProgressBar bar("stability");
+// What a scene's rows share: its renderer, its view and its cached references, with those of the
+// scene without curved reflections (for the methods without a curved path: R = 0 on curved
+// reflectors). Filled in place: the references keep the addresses of the scenes.
+struct StabilityScene {
+  const Scene* scene = nullptr;
+  std::string name;
+  std::unique_ptr<SceneRenderer> renderer;
+  Scene withoutCurved;
+  std::optional<SceneReferences> references, referencesWithoutCurved;
+  bool hasCurved = false;
+  View view;
+};
 
-  std::vector<StabilityRow> rows;
-  for (std::size_t si = 0; si < scenes.size(); ++si) {
-    Scene& scene = scenes[si];
-    auto sceneHash = sceneContentHash(scene.sourcePath);
-    if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
-    auto renderer = SceneRenderer::create(scene);
-    if (!renderer) return fail(kExitFailure, names[si] + ": " + renderer.error().message);
-    SceneReferences references(scene, names[si], *sceneHash, options.cache);
-    // The methods without a curved path: against the scene with R = 0 on curved reflectors.
-    const Scene withoutCurved = withoutCurvedReflections(scene);
-    SceneReferences referencesWithoutCurved(withoutCurved, names[si] + "-curved-r0",
-                                            fnv1a("curved reflectors R = 0", *sceneHash),
-                                            options.cache);
-    const bool hasCurved = std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
-      return o.reflector == ReflectorClass::Curved;
-    });
-    ViewOptions viewOptions;
-    viewOptions.scene = scene.sourcePath;
-    auto view = viewFor(scene, viewOptions, Size{size->first, size->second});
-    if (!view) return fail(kExitBadInput, view.error().message);
+int openStabilityScene(const StabilityOptions& options, const StabilityJob& job, std::size_t si,
+                       StabilityScene& at) {
+  at.scene = &job.scenes[si];
+  at.name = job.names[si];
+  auto sceneHash = sceneContentHash(at.scene->sourcePath);
+  if (!sceneHash) return fail(kExitFailure, sceneHash.error().message);
+  auto renderer = SceneRenderer::create(*at.scene);
+  if (!renderer) return fail(kExitFailure, at.name + ": " + renderer.error().message);
+  at.renderer = std::move(renderer).value();
+  at.references.emplace(*at.scene, at.name, *sceneHash, options.cache);
+  at.withoutCurved = withoutCurvedReflections(*at.scene);
+  at.referencesWithoutCurved.emplace(at.withoutCurved, at.name + "-curved-r0",
+                                     fnv1a("curved reflectors R = 0", *sceneHash), options.cache);
+  at.hasCurved = std::any_of(at.scene->objects.begin(), at.scene->objects.end(),
+                             [](const Object& o) { return o.reflector == ReflectorClass::Curved; });
+  ViewOptions viewOptions;
+  viewOptions.scene = at.scene->sourcePath;
+  auto view = viewFor(*at.scene, viewOptions, job.size);
+  if (!view) return fail(kExitBadInput, view.error().message);
+  at.view = *view;
+  return kExitOk;
+}
 
-    for (int depth : *depths) {
-      // References at this depth: the scene's, and where it has curved reflectors the one
-      // without their reflections (traced only when a method needs it).
-      const auto lookup = [&](SceneReferences& refs) -> Result<const CachedReference*> {
-        bar.finish();
-        ProgressBar referenceBar("reference " + names[si] + " depth " + std::to_string(depth));
-        auto found = refs.get(*view, size->first, size->second, depth, options.glossSamples,
-                              [&referenceBar](float f) { referenceBar.update(f); });
-        referenceBar.finish();
-        if (!found) return found.error();
-        return found->reference;
-      };
-      auto reference = lookup(references);
-      if (!reference) return fail(kExitFailure, reference.error().message);
-      const CachedReference* referenceWithoutCurved = *reference;
-      if (hasCurved && std::any_of(methods->begin(), methods->end(),
-                                   [](const StabilityMethod& m) { return !m.rendersCurved(); })) {
-        auto found = lookup(referencesWithoutCurved);
-        if (!found) return fail(kExitFailure, found.error().message);
-        referenceWithoutCurved = *found;
-      }
+// A reference at `depth` from `refs`, traced (with its own progress bar) on a miss.
+Result<const CachedReference*> lookupReference(const StabilityOptions& options,
+                                               const StabilityJob& job, StabilityScene& at,
+                                               SceneReferences& refs, int depth,
+                                               StabilityProgress& progress) {
+  progress.bar.finish();
+  ProgressBar referenceBar("reference " + at.name + " depth " + std::to_string(depth));
+  auto found = refs.get(at.view, job.size.width, job.size.height, depth, options.glossSamples,
+                        [&referenceBar](float f) { referenceBar.update(f); });
+  referenceBar.finish();
+  if (!found) return found.error();
+  return found->reference;
+}
 
-      for (const StabilityMethod& method : *methods) {
-        RenderSettings settings = base;
-        settings.width = size->first;
-        settings.height = size->second;
-        settings.method = method.method;
-        settings.curved = method.curved;
-        settings.envMap = method.envMap;
-        settings.maxDepth = depth;
+// The row's measurements from its frames.
+void fillRow(const Measurement& measured, StabilityRow& row) {
+  const FrameStats& stats = measured.stats;
+  row.nonFinitePixels = measured.nonFinitePixels;
+  row.nonFiniteFrames = measured.nonFiniteFrames;
+  row.glErrors = measured.glErrors;
+  if (measured.comparison && measured.comparison->masked && measured.comparison->masked->pixels > 0) {
+    row.psnr = measured.comparison->masked->psnr;
+    row.reflectivePixels = static_cast<long long>(measured.comparison->masked->pixels);
+  }
+  row.reflections = stats.reflections;
+  row.mapBytes = stats.textureBytes;
+  row.mapPlanBytes = stats.predictedTextureBytes;
+  row.envBytes = stats.cubeBytes;
+  row.envPlanBytes = measured.plan.envBytes;
+  row.glossBytes = stats.glossBytes;
+  row.glossPlanBytes = measured.plan.glossBytes;
+  row.medianMs = spreadOf(measured.cpuMs).median;
+}
 
-        StabilityRow row;
-        row.scene = names[si];
-        row.method = method.name;
-        row.depth = depth;
-        row.width = settings.width;
-        row.height = settings.height;
-        row.curvedWithoutR = hasCurved && !method.rendersCurved();
+// One row: the scene with one method at one depth. A failed frame is the row's error, not the
+// command's.
+StabilityRow measureRow(const StabilityOptions& options, const StabilityJob& job,
+                        StabilityScene& at, const StabilityMethod& method, int depth,
+                        const CachedReference* reference, gl::Context& context,
+                        StabilityProgress& progress) {
+  RenderSettings settings = job.base;
+  settings.width = job.size.width;
+  settings.height = job.size.height;
+  settings.method = method.method;
+  settings.curved = method.curved;
+  settings.envMap = method.envMap;
+  settings.maxDepth = depth;
 
-        MeasureOptions measure;
-        measure.warmup = warmupFor(options, method, depth);
-        measure.frames = options.frames;
-        measure.checkEveryFrame = true;
-        measure.context = context->get();
-        measure.onFrame = [&] {
-          bar.update(static_cast<float>(++framesDone) / static_cast<float>(totalFrames));
-        };
-        row.frames = measure.warmup + measure.frames;
-        const std::uint64_t errorsBefore = (*context)->glErrorCount();
-        auto measured = measureConfiguration(**renderer, scene, *view, settings,
-                                             row.curvedWithoutR ? referenceWithoutCurved : *reference,
-                                             measure);
-        if (!measured) {
-          row.error = measured.error().message;
-          row.glErrors = (*context)->glErrorCount() - errorsBefore;
-          rows.push_back(row);
-          continue;
-        }
-        const FrameStats& stats = measured->stats;
-        row.nonFinitePixels = measured->nonFinitePixels;
-        row.nonFiniteFrames = measured->nonFiniteFrames;
-        row.glErrors = measured->glErrors;
-        if (measured->comparison && measured->comparison->masked &&
-            measured->comparison->masked->pixels > 0) {
-          row.psnr = measured->comparison->masked->psnr;
-          row.reflectivePixels = static_cast<long long>(measured->comparison->masked->pixels);
-        }
-        row.reflections = stats.reflections;
-        row.mapBytes = stats.textureBytes;
-        row.mapPlanBytes = stats.predictedTextureBytes;
-        row.envBytes = stats.cubeBytes;
-        row.envPlanBytes = measured->plan.envBytes;
-        row.glossBytes = stats.glossBytes;
-        row.glossPlanBytes = measured->plan.glossBytes;
-        row.medianMs = spreadOf(measured->cpuMs).median;
-        rows.push_back(row);
-      }
+  StabilityRow row;
+  row.scene = at.name;
+  row.method = method.name;
+  row.depth = depth;
+  row.width = settings.width;
+  row.height = settings.height;
+  row.curvedWithoutR = at.hasCurved && !method.rendersCurved();
+
+  MeasureOptions measure;
+  measure.warmup = warmupFor(options, method, depth);
+  measure.frames = options.frames;
+  measure.checkEveryFrame = true;
+  measure.context = &context;
+  measure.onFrame = [&] {
+    progress.bar.update(static_cast<float>(++progress.done) / static_cast<float>(progress.total));
+  };
+  row.frames = measure.warmup + measure.frames;
+  const std::uint64_t errorsBefore = context.glErrorCount();
+  auto measured = measureConfiguration(*at.renderer, *at.scene, at.view, settings, reference, measure);
+  if (!measured) {
+    row.error = measured.error().message;
+    row.glErrors = context.glErrorCount() - errorsBefore;
+    return row;
+  }
+  fillRow(*measured, row);
+  return row;
+}
+
+// A scene's rows: at each depth its references (the one without curved reflections traced only
+// when a method needs it), then every method.
+int measureStabilityScene(const StabilityOptions& options, const StabilityJob& job,
+                          std::size_t si, gl::Context& context, StabilityProgress& progress,
+                          std::vector<StabilityRow>& rows) {
+  StabilityScene at;
+  if (const int code = openStabilityScene(options, job, si, at); code != kExitOk) return code;
+  const bool needsWithoutCurved =
+      at.hasCurved && std::any_of(job.methods.begin(), job.methods.end(),
+                                  [](const StabilityMethod& m) { return !m.rendersCurved(); });
+  for (int depth : job.depths) {
+    auto reference = lookupReference(options, job, at, *at.references, depth, progress);
+    if (!reference) return fail(kExitFailure, reference.error().message);
+    const CachedReference* referenceWithoutCurved = *reference;
+    if (needsWithoutCurved) {
+      auto found = lookupReference(options, job, at, *at.referencesWithoutCurved, depth, progress);
+      if (!found) return fail(kExitFailure, found.error().message);
+      referenceWithoutCurved = *found;
+    }
+    for (const StabilityMethod& method : job.methods) {
+      const bool withoutR = at.hasCurved && !method.rendersCurved();
+      rows.push_back(measureRow(options, job, at, method, depth,
+                                withoutR ? referenceWithoutCurved : *reference, context, progress));
     }
   }
-  bar.finish();
+  return kExitOk;
+}
 
+// The table on stdout, then the files asked for. Returns kExitOk or kExitFailure after a failed
+// write.
+int writeStabilityOutputs(const StabilityOptions& options, const std::vector<StabilityRow>& rows,
+                          const std::string& note) {
   std::printf("%s\n\n%s", note.c_str(), formatStabilityText(rows, options.psnrFloor).c_str());
   const std::string md = "# specula stability\n\n" + note + "\n\n## By scene\n\n" +
                          formatStabilitySceneMarkdown(rows, options.psnrFloor) +
@@ -306,6 +340,29 @@ int runStability(const StabilityOptions& options) {
     if (auto w = writeTextFile(path, text, options.force); !w) return fail(kExitFailure, w.error().message);
     std::printf("wrote       %s\n", path.c_str());
   }
+  return kExitOk;
+}
+
+int runStability(const StabilityOptions& options) {
+  StabilityJob job;
+  if (const int code = prepareStability(options, job); code != kExitOk) return code;
+  if (Status made = createOutDir(options.cache); !made) return fail(kExitFailure, made.error().message);
+  auto context = gl::Context::createHeadless();
+  if (!context) return fail(kExitFailure, context.error().message);
+  const std::string note = stabilityNote(options, job, (*context)->renderer());
+
+  StabilityProgress progress;
+  for (std::size_t si = 0; si < job.scenes.size(); ++si)
+    for (int depth : job.depths)
+      for (const StabilityMethod& m : job.methods)
+        progress.total += warmupFor(options, m, depth) + options.frames;
+  std::vector<StabilityRow> rows;
+  for (std::size_t si = 0; si < job.scenes.size(); ++si)
+    if (const int code = measureStabilityScene(options, job, si, **context, progress, rows);
+        code != kExitOk)
+      return code;
+  progress.bar.finish();
+  if (const int code = writeStabilityOutputs(options, rows, note); code != kExitOk) return code;
   return anyFailure(rows, options.psnrFloor) ? kExitFailure : kExitOk;
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "app/cli_common.h"
 #include "core/image/image_io.h"
 
 namespace specula::app {
@@ -27,7 +28,7 @@ std::string uniqueScreenshotBase(const std::string& dir, std::chrono::system_clo
   localtime_r(&t, &local);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "specula-%Y%m%d-%H%M%S", &local);
-  const std::string base = dir.empty() ? std::string(stamp) : (fs::path(dir) / stamp).string();
+  const std::string base = outDirFile(dir, stamp).string();
   std::string candidate = base;
   for (int n = 1; anyExists(candidate); ++n) candidate = base + "-" + std::to_string(n);
   return candidate;

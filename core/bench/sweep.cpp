@@ -2,7 +2,6 @@
 #include "core/bench/sweep.h"
 
 #include <algorithm>
-#include <charconv>
 
 #include "core/render/settings_io.h"
 
@@ -28,8 +27,8 @@ Status applyOne(const std::string& key, const std::string& value, RenderSettings
   if (key == "size") {
     auto size = parseSizeText(value);
     if (!size) return size.error();
-    settings.width = size->first;
-    settings.height = size->second;
+    settings.width = size->width;
+    settings.height = size->height;
     return Ok{};
   }
   if (key == "savings") {
@@ -60,24 +59,6 @@ void applySavings(bool on, RenderSettings& settings) {
   settings.areaScaling = on;
   settings.lod = on;
   settings.cutoff = on ? kSavingsCutoff : 0.0f;
-}
-
-Result<std::pair<int, int>> parseSizeText(std::string_view text) {
-  const auto fail = [&] {
-    return makeError("size: expected WxH with 1 <= W, H <= " + std::to_string(kMaxImageSize) +
-                     ", got '" + std::string(text) + "'");
-  };
-  const std::size_t x = text.find_first_of("xX");
-  if (x == std::string_view::npos) return fail();
-  int w = 0, h = 0;
-  const std::string_view ws = text.substr(0, x), hs = text.substr(x + 1);
-  const auto a = std::from_chars(ws.data(), ws.data() + ws.size(), w);
-  const auto b = std::from_chars(hs.data(), hs.data() + hs.size(), h);
-  if (ws.empty() || hs.empty() || a.ec != std::errc() || a.ptr != ws.data() + ws.size() ||
-      b.ec != std::errc() || b.ptr != hs.data() + hs.size())
-    return fail();
-  if (w < 1 || h < 1 || w > kMaxImageSize || h > kMaxImageSize) return fail();
-  return std::pair{w, h};
 }
 
 Result<SweepAxis> parseSweep(std::string_view text) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base/result.h"
+#include "core/bench/value_text.h"  // parseSizeText: the sweep key size
 #include "core/render/render_settings.h"
 
 namespace specula::bench {
@@ -40,9 +41,6 @@ std::vector<Combination> expandSweeps(const std::vector<SweepAxis>& axes);
 // plan (what is allocated at all) is not a setting: it always applies.
 inline constexpr float kSavingsCutoff = 1.0f;
 void applySavings(bool on, RenderSettings& settings);
-
-// "WxH" with 1 <= W, H <= kMaxImageSize.
-Result<std::pair<int, int>> parseSizeText(std::string_view text);
 
 // Applies a combination to `settings` (size sets width and height). Errors as parseSweep's.
 Status applyCombination(const Combination& combination, RenderSettings& settings);
