@@ -21,95 +21,101 @@ struct ReferenceOptions {
   bool force = false;
 };
 
-int runReference(const ReferenceOptions& options) {
+int fail(int code, const std::string& message) {
+  std::fprintf(stderr, "specula: %s\n", message.c_str());
+  return code;
+}
+
+// What a trace needs once its options are checked: the scene, the view and the tracer's
+// settings (size, depth, samples).
+struct ReferenceJob {
+  Scene scene;
+  View view;
+  ReferenceSettings settings;
+};
+
+// Checks every option and output path, loads the scene and places the view. Returns kExitOk
+// with `job` filled, or kExitBadInput after a one-line error.
+int prepareReference(const ReferenceOptions& options, ReferenceJob& job) {
   const auto size = parseSize(options.view.size);
-  if (!size) {
-    std::fprintf(stderr, "specula: %s\n", size.error().message.c_str());
-    return kExitBadInput;
-  }
+  if (!size) return fail(kExitBadInput, size.error().message);
   for (const std::string& path : {options.out, options.mask}) {
     if (path.empty()) continue;
-    if (!isWritableImagePath(path)) {
-      std::fprintf(stderr, "specula: %s: unsupported output format (use .png or .exr)\n", path.c_str());
-      return kExitBadInput;
-    }
-    if (std::filesystem::exists(path) && !options.force) {
-      std::fprintf(stderr, "specula: %s: file exists; use --force to overwrite it\n", path.c_str());
-      return kExitBadInput;
-    }
+    if (!isWritableImagePath(path))
+      return fail(kExitBadInput, path + ": unsupported output format (use .png or .exr)");
+    if (std::filesystem::exists(path) && !options.force)
+      return fail(kExitBadInput, path + ": file exists; use --force to overwrite it");
   }
   if (options.spp < 1 || options.spp > 4096 || options.glossSamples < 1 ||
-      options.glossSamples > 4096) {
-    std::fprintf(stderr, "specula: --spp and --gloss-samples must be between 1 and 4096\n");
-    return kExitBadInput;
-  }
+      options.glossSamples > 4096)
+    return fail(kExitBadInput, "--spp and --gloss-samples must be between 1 and 4096");
   auto scene = loadSceneFor(options.view);
-  if (!scene) {
-    std::fprintf(stderr, "specula: %s\n", scene.error().message.c_str());
-    return kExitBadInput;
-  }
+  if (!scene) return fail(kExitBadInput, scene.error().message);
   auto view = viewFor(*scene, options.view, *size);
-  if (!view) {
-    std::fprintf(stderr, "specula: %s\n", view.error().message.c_str());
-    return kExitBadInput;
-  }
+  if (!view) return fail(kExitBadInput, view.error().message);
   RenderSettings depthSetting;
-  if (Status set = options.settings.apply(depthSetting); !set) {
-    std::fprintf(stderr, "specula: %s\n", set.error().message.c_str());
-    return kExitBadInput;
-  }
+  if (Status set = options.settings.apply(depthSetting); !set)
+    return fail(kExitBadInput, set.error().message);
   const int depth = depthSetting.effectiveDepth(scene->defaultDepth);
-  if (depth > kMaxReflectionDepth) {
-    std::fprintf(stderr, "specula: the scene's depth %d is over %d\n", depth, kMaxReflectionDepth);
-    return kExitBadInput;
-  }
+  if (depth > kMaxReflectionDepth)
+    return fail(kExitBadInput, "the scene's depth " + std::to_string(depth) + " is over " +
+                                   std::to_string(kMaxReflectionDepth));
+  job.settings.width = size->width;
+  job.settings.height = size->height;
+  job.settings.depth = depth;
+  job.settings.samplesPerPixel = options.spp;
+  job.settings.glossSamples = options.glossSamples;
+  job.scene = std::move(scene).value();
+  job.view = *view;
+  return kExitOk;
+}
 
-  auto tracer = ReferenceTracer::create(*scene);
-  if (!tracer) {
-    std::fprintf(stderr, "specula: %s\n", tracer.error().message.c_str());
-    return kExitFailure;
-  }
-  ProgressBar bar("reference");
-  ReferenceSettings settings;
-  settings.width = size->width;
-  settings.height = size->height;
-  settings.depth = depth;
-  settings.samplesPerPixel = options.spp;
-  settings.glossSamples = options.glossSamples;
-  settings.progress = [&bar](float f) { bar.update(f); };
-  auto result = (*tracer)->render(*view, settings);
-  bar.finish();
-  if (!result) {
-    std::fprintf(stderr, "specula: %s\n", result.error().message.c_str());
-    return kExitFailure;
-  }
+// The image and the mask, those asked for. Returns kExitOk or kExitFailure after an error.
+int writeReferenceOutputs(const ReferenceOptions& options, const ReferenceResult& result) {
   WriteOptions write;
   write.overwrite = options.force;
   if (!options.out.empty()) {
-    if (auto s = writeImage(options.out, result->image, write); !s) {
-      std::fprintf(stderr, "specula: %s\n", s.error().message.c_str());
-      return kExitFailure;
-    }
+    if (auto s = writeImage(options.out, result.image, write); !s)
+      return fail(kExitFailure, s.error().message);
   }
   if (!options.mask.empty()) {
-    if (auto s = writeImage(options.mask, result->mask.toImage(), write); !s) {
-      std::fprintf(stderr, "specula: %s\n", s.error().message.c_str());
-      return kExitFailure;
-    }
+    if (auto s = writeImage(options.mask, result.mask.toImage(), write); !s)
+      return fail(kExitFailure, s.error().message);
   }
+  return kExitOk;
+}
+
+void printReferenceSummary(const ReferenceOptions& options, const ReferenceJob& job,
+                           const ReferenceResult& result) {
+  const int width = job.settings.width, height = job.settings.height;
   std::size_t reflective = 0;
-  for (int r : result->mask.reflector) reflective += r > 0;
-  std::printf("scene       %s\n", scene->sourcePath.c_str());
-  std::printf("image       %dx%d, depth %d, %d spp, %zu reflective pixels\n", size->width,
-              size->height, depth, options.spp, reflective);
-  std::printf("time        %.1f ms trace + %.1f ms build\n", result->seconds * 1e3,
-              result->buildSeconds * 1e3);
+  for (int r : result.mask.reflector) reflective += r > 0;
+  std::printf("scene       %s\n", job.scene.sourcePath.c_str());
+  std::printf("image       %dx%d, depth %d, %d spp, %zu reflective pixels\n", width, height,
+              job.settings.depth, options.spp, reflective);
+  std::printf("time        %.1f ms trace + %.1f ms build\n", result.seconds * 1e3,
+              result.buildSeconds * 1e3);
   std::printf("rays        %llu (%.2f per pixel), %.2f Mrays/s\n",
-              static_cast<unsigned long long>(result->rays),
-              static_cast<double>(result->rays) / (size->width * size->height),
-              static_cast<double>(result->rays) / std::max(result->seconds, 1e-9) * 1e-6);
+              static_cast<unsigned long long>(result.rays),
+              static_cast<double>(result.rays) / (width * height),
+              static_cast<double>(result.rays) / std::max(result.seconds, 1e-9) * 1e-6);
   if (!options.out.empty()) std::printf("wrote       %s\n", options.out.c_str());
   if (!options.mask.empty()) std::printf("mask        %s\n", options.mask.c_str());
+}
+
+int runReference(const ReferenceOptions& options) {
+  ReferenceJob job;
+  if (const int code = prepareReference(options, job); code != kExitOk) return code;
+  auto tracer = ReferenceTracer::create(job.scene);
+  if (!tracer) return fail(kExitFailure, tracer.error().message);
+  ProgressBar bar("reference");
+  ReferenceSettings settings = job.settings;
+  settings.progress = [&bar](float f) { bar.update(f); };
+  auto result = (*tracer)->render(job.view, settings);
+  bar.finish();
+  if (!result) return fail(kExitFailure, result.error().message);
+  if (const int code = writeReferenceOutputs(options, *result); code != kExitOk) return code;
+  printReferenceSummary(options, job, *result);
   return kExitOk;
 }
 

@@ -82,80 +82,11 @@ void Viewer::settingsPanel() {
   ui::PanelDesc desc;
   desc.position = {kPanelGap, kPanelGap};
   if (mUi->beginPanel("Settings", desc)) {
-    const std::string name = std::filesystem::path(mScene->sourcePath).filename().string();
-    mUi->textf("%s: %zu objects, %zu triangles", name.c_str(), mScene->objects.size(), mScene->triangleCount());
-    if (mFrameOk) {
-      mUi->textf("%dx%d  %.1f ms cpu, %.1f ms gpu", mStats.width, mStats.height, mStats.cpuMs, mStats.gpuMs);
-      mUi->textf("%d reflections, depth %d, %d planar reflectors", mStats.reflections, mStats.maxDepth,
-                 mStats.planarReflectors);
-    } else if (!mRenderError.empty()) {
-      mUi->textColored(ui::rgba(255, 120, 110), mRenderError);
-    }
-    // What the renderer decided this scene needs (core/render/render_plan.h) beside what it
-    // holds after the frame.
-    if (mFrameOk && mRenderer->lastPlan() && mUi->collapsingHeader("Render plan")) {
-      std::istringstream lines(formatPlanText(*mRenderer->lastPlan()));
-      for (std::string line; std::getline(lines, line);) mUi->text(line);
-      mUi->textColored(mUi->style().textDisabled,
-                       "held: " + std::to_string(mStats.mapLevels) + " map levels, " +
-                           bytesText(static_cast<double>(mStats.textureBytes)) + " maps, " + bytesText(static_cast<double>(mStats.cubeBytes)) +
-                           " environment maps");
-    }
+    frameSummary();
     mUi->separator();
-    // Every render setting from the one table, so a new RenderSettings field shows up here.
-    for (const SettingField& field : settingFields()) {
-      if (isSizeField(field)) continue;
-      switch (field.kind) {
-        case SettingKind::Int: {
-          int& value = mSettings.*field.intMember;
-          int lo = static_cast<int>(field.min);
-          const int hi = static_cast<int>(std::min(field.max, 4096.0));
-          // A value with a name (depth's "scene") sits at the slider's end, shown by its name:
-          // "scene (2)" with the depth it stands for.
-          std::string named;
-          if (field.specialName != nullptr) {
-            lo = std::min(lo, field.specialValue);
-            if (value == field.specialValue) {
-              named = field.specialName;
-              if (field.intMember == &RenderSettings::maxDepth)
-                named +=
-                    " (" + std::to_string(mSettings.effectiveDepth(mScene->defaultDepth)) + ")";
-            }
-          }
-          mUi->sliderInt(field.label, &value, lo, hi, named);
-          break;
-        }
-        case SettingKind::Float:
-          mUi->sliderFloat(field.label, &(mSettings.*field.floatMember), static_cast<float>(field.min),
-                           static_cast<float>(field.max));
-          break;
-        case SettingKind::Bool: mUi->checkbox(field.label, &(mSettings.*field.boolMember)); break;
-        case SettingKind::Enum: {
-          int index = field.getIndex(mSettings);
-          if (mUi->combo(field.label, &index, std::span<const std::string_view>(field.choices)))
-            field.setIndex(mSettings, index);
-          break;
-        }
-      }
-      mUi->tooltip(field.help);
-    }
+    settingWidgets();
     mUi->separator();
-    int mode = mRig.mode() == CameraMode::Orbit ? 0 : 1;
-    if (mUi->combo("Camera mode", &mode, {"orbit", "fly"}))
-      mRig.setMode(mode == 0 ? CameraMode::Orbit : CameraMode::Fly);
-    if (!mScene->cameras.empty()) {
-      std::vector<std::string> names{"free"};
-      for (std::size_t i = 0; i < mScene->cameras.size(); ++i)
-        names.push_back(std::to_string(i) + ": " + (mScene->cameras[i].name.empty() ? "camera" : mScene->cameras[i].name));
-      int current = mFollowCamera ? mCameraIndex + 1 : 0;
-      if (mUi->combo("glTF camera", &current, std::span<const std::string>(names)) && current > 0)
-        selectCamera(current - 1);
-    }
-    if (mDuration > 0.0f) {
-      if (mUi->button(mPlaying ? "Pause" : "Play")) mPlaying = !mPlaying;
-      mUi->sameLine();
-      mUi->sliderFloat("Time", &mTime, 0.0f, mDuration, "%.2f s");
-    }
+    cameraAndTimeWidgets();
     mUi->separator();
     if (mUi->button("Screenshot (P)")) mScreenshotRequests.push_back({"", 0});
     mUi->sameLine();
@@ -165,6 +96,87 @@ void Viewer::settingsPanel() {
     mUi->textColored(mUi->style().textDisabled, "F1: keys");
   }
   mUi->endPanel();
+}
+
+void Viewer::frameSummary() {
+  const std::string name = std::filesystem::path(mScene->sourcePath).filename().string();
+  mUi->textf("%s: %zu objects, %zu triangles", name.c_str(), mScene->objects.size(), mScene->triangleCount());
+  if (mFrameOk) {
+    mUi->textf("%dx%d  %.1f ms cpu, %.1f ms gpu", mStats.width, mStats.height, mStats.cpuMs, mStats.gpuMs);
+    mUi->textf("%d reflections, depth %d, %d planar reflectors", mStats.reflections, mStats.maxDepth,
+               mStats.planarReflectors);
+  } else if (!mRenderError.empty()) {
+    mUi->textColored(ui::rgba(255, 120, 110), mRenderError);
+  }
+  // What the renderer decided this scene needs (core/render/render_plan.h) beside what it
+  // holds after the frame.
+  if (mFrameOk && mRenderer->lastPlan() && mUi->collapsingHeader("Render plan")) {
+    std::istringstream lines(formatPlanText(*mRenderer->lastPlan()));
+    for (std::string line; std::getline(lines, line);) mUi->text(line);
+    mUi->textColored(mUi->style().textDisabled,
+                     "held: " + std::to_string(mStats.mapLevels) + " map levels, " +
+                         bytesText(static_cast<double>(mStats.textureBytes)) + " maps, " + bytesText(static_cast<double>(mStats.cubeBytes)) +
+                         " environment maps");
+  }
+}
+
+// Every render setting from the one table, so a new RenderSettings field shows up here.
+void Viewer::settingWidgets() {
+  for (const SettingField& field : settingFields()) {
+    if (isSizeField(field)) continue;
+    switch (field.kind) {
+      case SettingKind::Int: {
+        int& value = mSettings.*field.intMember;
+        int lo = static_cast<int>(field.min);
+        const int hi = static_cast<int>(std::min(field.max, 4096.0));
+        // A value with a name (depth's "scene") sits at the slider's end, shown by its name:
+        // "scene (2)" with the depth it stands for.
+        std::string named;
+        if (field.specialName != nullptr) {
+          lo = std::min(lo, field.specialValue);
+          if (value == field.specialValue) {
+            named = field.specialName;
+            if (field.intMember == &RenderSettings::maxDepth)
+              named +=
+                  " (" + std::to_string(mSettings.effectiveDepth(mScene->defaultDepth)) + ")";
+          }
+        }
+        mUi->sliderInt(field.label, &value, lo, hi, named);
+        break;
+      }
+      case SettingKind::Float:
+        mUi->sliderFloat(field.label, &(mSettings.*field.floatMember), static_cast<float>(field.min),
+                         static_cast<float>(field.max));
+        break;
+      case SettingKind::Bool: mUi->checkbox(field.label, &(mSettings.*field.boolMember)); break;
+      case SettingKind::Enum: {
+        int index = field.getIndex(mSettings);
+        if (mUi->combo(field.label, &index, std::span<const std::string_view>(field.choices)))
+          field.setIndex(mSettings, index);
+        break;
+      }
+    }
+    mUi->tooltip(field.help);
+  }
+}
+
+void Viewer::cameraAndTimeWidgets() {
+  int mode = mRig.mode() == CameraMode::Orbit ? 0 : 1;
+  if (mUi->combo("Camera mode", &mode, {"orbit", "fly"}))
+    mRig.setMode(mode == 0 ? CameraMode::Orbit : CameraMode::Fly);
+  if (!mScene->cameras.empty()) {
+    std::vector<std::string> names{"free"};
+    for (std::size_t i = 0; i < mScene->cameras.size(); ++i)
+      names.push_back(std::to_string(i) + ": " + (mScene->cameras[i].name.empty() ? "camera" : mScene->cameras[i].name));
+    int current = mFollowCamera ? mCameraIndex + 1 : 0;
+    if (mUi->combo("glTF camera", &current, std::span<const std::string>(names)) && current > 0)
+      selectCamera(current - 1);
+  }
+  if (mDuration > 0.0f) {
+    if (mUi->button(mPlaying ? "Pause" : "Play")) mPlaying = !mPlaying;
+    mUi->sameLine();
+    mUi->sliderFloat("Time", &mTime, 0.0f, mDuration, "%.2f s");
+  }
 }
 
 void Viewer::helpPanel() {
@@ -203,91 +215,98 @@ void Viewer::mapsPanel() {
     } else if (mSettings.method == ReflectionMethod::Stencil) {
       mUi->text("stencil method: no textures,\nreflections draw into the screen");
     } else {
-      const auto& maps = mTaps.maps();
-      if (maps.empty()) {
-        mUi->text(mStats.reflections == 0 ? "no reflections this frame" : "maps not found");
-      }
-      if (mMapTex.size() < maps.size()) mMapTex.resize(maps.size());
-      const bool traditional = mSettings.method == ReflectionMethod::Traditional;
-      const std::size_t shown = std::min<std::size_t>(maps.size(), traditional ? 8 : 12);
-      for (std::size_t i = 0; i < shown; ++i) {
-        const TappedTexture& m = maps[i];
-        const float width = 160.0f;
-        const float height = m.width > 0 ? width * static_cast<float>(m.height) / static_cast<float>(m.width) : width;
-        if (traditional) {
-          mUi->textf("texture %zu (%dx%d)", i, m.width, m.height);
-        } else {
-          mUi->textf("map %zu (%dx%d): %d at level %zu", i, m.width, m.height,
-                     i < mStats.reflectionsPerLevel.size() ? mStats.reflectionsPerLevel[i] : 0, i + 1);
-        }
-        mUi->image({bindTexture(mMapTex[i], m.name), 0}, {width, height}, {0, 1}, {1, 0});
-      }
-      if (shown < maps.size()) mUi->textf("... and %zu more", maps.size() - shown);
-      mUi->textf("texture memory %s", bytesText(static_cast<double>(mStats.textureBytes)).c_str());
+      planarMapImages();
     }
-    // The environment maps of the curved reflectors: both buffers, cube faces +X -X +Y -Y +Z
-    // -Z or the two paraboloid halves; with corrected lookups also the stored distances
-    // (alpha = radius / distance, bright = near).
-    if (mFrameOk && mStats.curved == CurvedMethod::ViewIndependent) {
-      mUi->separator();
-      const auto& cubes = mTaps.cubes();
-      const bool paraboloid = mStats.envMap == EnvMap::Paraboloid;
-      const bool distances = mStats.distanceReflectors + mStats.proxyBoxReflectors > 0;
-      mUi->textf("%s maps %dx%d (%s), %s", paraboloid ? "paraboloid" : "cube", mStats.envSize,
-                 mStats.envSize, toString(mStats.envUpdate),
-                 bytesText(static_cast<double>(mStats.cubeBytes)).c_str());
-      mUi->textf("%d %s rendered this frame, lookup %s: %d distance, %d box, %d off",
-                 mStats.cubeFacesRendered, paraboloid ? "halves" : "faces",
-                 toString(mStats.envCorrection), mStats.distanceReflectors,
-                 mStats.proxyBoxReflectors, mStats.directionReflectors);
-      if (cubes.empty()) mUi->text(mStats.curvedReflectors == 0 ? "no curved reflectors" : "maps not found");
-      if (mEnvTex.size() < cubes.size()) mEnvTex.resize(cubes.size());
-      for (std::size_t i = 0; i < std::min<std::size_t>(cubes.size(), 6); ++i) {
-        const TappedCube& cube = cubes[i];
-        const int object = cube.object;
-        const std::string name = object >= 0 && object < static_cast<int>(mScene->objects.size()) &&
-                                         mScene->objects[static_cast<std::size_t>(object)].node >= 0
-                                     ? mScene->nodes[static_cast<std::size_t>(mScene->objects[static_cast<std::size_t>(object)].node)].name
-                                     : "objects[" + std::to_string(object) + "]";
-        mUi->text(name.empty() ? "objects[" + std::to_string(object) + "]" : name);
-        for (int k = 0; k < 2; ++k) {
-          if (cube.buffers[k] == 0) continue;
-          EnvSlot& slot = mEnvTex[i][static_cast<std::size_t>(k)];
-          if (slot.paraboloid != cube.paraboloid) {  // another kind of texture: register anew
-            if (slot.colour.valid()) mUiRenderer->unregisterTexture(slot.colour);
-            if (slot.distance.valid()) mUiRenderer->unregisterTexture(slot.distance);
-            slot = EnvSlot{};
-            slot.paraboloid = cube.paraboloid;
-          }
-          const auto show = [&](ui::TextureId& id, bool alpha) {
-            ui::ImageOptions options;
-            options.ignoreAlpha = true;
-            options.linearToSrgb = !alpha;
-            options.alphaAsGrey = alpha;
-            if (!id.valid()) {
-              id = cube.paraboloid ? mUiRenderer->registerTexture2D(cube.buffers[k], options)
-                                   : mUiRenderer->registerCubeMap(cube.buffers[k], options);
-            } else {
-              mUiRenderer->updateTexture(id, cube.buffers[k]);
-            }
-            if (cube.paraboloid) {
-              mUi->image({id, 0}, {96.0f, 48.0f}, {0, 1}, {1, 0});
-            } else {
-              for (int face = 0; face < 6; ++face) {
-                if (face > 0) mUi->sameLine(2.0f);
-                mUi->image({id, face}, {24.0f, 24.0f});
-              }
-            }
-          };
-          show(slot.colour, false);
-          if (distances) show(slot.distance, true);
-        }
-      }
-    }
+    if (mFrameOk && mStats.curved == CurvedMethod::ViewIndependent) envMapImages();
   }
   mUi->endPanel();
   if (desc.size.y == 0.0f) {
     if (auto rect = mUi->panelRect("Reflection maps")) mMapsPanelHeight = rect->height();
+  }
+}
+
+void Viewer::planarMapImages() {
+  const auto& maps = mTaps.maps();
+  if (maps.empty()) {
+    mUi->text(mStats.reflections == 0 ? "no reflections this frame" : "maps not found");
+  }
+  if (mMapTex.size() < maps.size()) mMapTex.resize(maps.size());
+  const bool traditional = mSettings.method == ReflectionMethod::Traditional;
+  const std::size_t shown = std::min<std::size_t>(maps.size(), traditional ? 8 : 12);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const TappedTexture& m = maps[i];
+    const float width = 160.0f;
+    const float height = m.width > 0 ? width * static_cast<float>(m.height) / static_cast<float>(m.width) : width;
+    if (traditional) {
+      mUi->textf("texture %zu (%dx%d)", i, m.width, m.height);
+    } else {
+      mUi->textf("map %zu (%dx%d): %d at level %zu", i, m.width, m.height,
+                 i < mStats.reflectionsPerLevel.size() ? mStats.reflectionsPerLevel[i] : 0, i + 1);
+    }
+    mUi->image({bindTexture(mMapTex[i], m.name), 0}, {width, height}, {0, 1}, {1, 0});
+  }
+  if (shown < maps.size()) mUi->textf("... and %zu more", maps.size() - shown);
+  mUi->textf("texture memory %s", bytesText(static_cast<double>(mStats.textureBytes)).c_str());
+}
+
+// The environment maps of the curved reflectors: both buffers, cube faces +X -X +Y -Y +Z -Z or
+// the two paraboloid halves; with corrected lookups also the stored distances (alpha = radius /
+// distance, bright = near).
+void Viewer::envMapImages() {
+  mUi->separator();
+  const auto& cubes = mTaps.cubes();
+  const bool paraboloid = mStats.envMap == EnvMap::Paraboloid;
+  const bool distances = mStats.distanceReflectors + mStats.proxyBoxReflectors > 0;
+  mUi->textf("%s maps %dx%d (%s), %s", paraboloid ? "paraboloid" : "cube", mStats.envSize,
+             mStats.envSize, toString(mStats.envUpdate),
+             bytesText(static_cast<double>(mStats.cubeBytes)).c_str());
+  mUi->textf("%d %s rendered this frame, lookup %s: %d distance, %d box, %d off",
+             mStats.cubeFacesRendered, paraboloid ? "halves" : "faces",
+             toString(mStats.envCorrection), mStats.distanceReflectors,
+             mStats.proxyBoxReflectors, mStats.directionReflectors);
+  if (cubes.empty()) mUi->text(mStats.curvedReflectors == 0 ? "no curved reflectors" : "maps not found");
+  if (mEnvTex.size() < cubes.size()) mEnvTex.resize(cubes.size());
+  for (std::size_t i = 0; i < std::min<std::size_t>(cubes.size(), 6); ++i) {
+    const TappedCube& cube = cubes[i];
+    const int object = cube.object;
+    const std::string name = object >= 0 && object < static_cast<int>(mScene->objects.size()) &&
+                                     mScene->objects[static_cast<std::size_t>(object)].node >= 0
+                                 ? mScene->nodes[static_cast<std::size_t>(mScene->objects[static_cast<std::size_t>(object)].node)].name
+                                 : "objects[" + std::to_string(object) + "]";
+    mUi->text(name.empty() ? "objects[" + std::to_string(object) + "]" : name);
+    for (int k = 0; k < 2; ++k) {
+      if (cube.buffers[k] == 0) continue;
+      EnvSlot& slot = mEnvTex[i][static_cast<std::size_t>(k)];
+      if (slot.paraboloid != cube.paraboloid) {  // another kind of texture: register anew
+        if (slot.colour.valid()) mUiRenderer->unregisterTexture(slot.colour);
+        if (slot.distance.valid()) mUiRenderer->unregisterTexture(slot.distance);
+        slot = EnvSlot{};
+        slot.paraboloid = cube.paraboloid;
+      }
+      envMapImage(cube, k, slot.colour, false);
+      if (distances) envMapImage(cube, k, slot.distance, true);
+    }
+  }
+}
+
+void Viewer::envMapImage(const TappedCube& cube, int k, ui::TextureId& id, bool alpha) {
+  ui::ImageOptions options;
+  options.ignoreAlpha = true;
+  options.linearToSrgb = !alpha;
+  options.alphaAsGrey = alpha;
+  if (!id.valid()) {
+    id = cube.paraboloid ? mUiRenderer->registerTexture2D(cube.buffers[k], options)
+                         : mUiRenderer->registerCubeMap(cube.buffers[k], options);
+  } else {
+    mUiRenderer->updateTexture(id, cube.buffers[k]);
+  }
+  if (cube.paraboloid) {
+    mUi->image({id, 0}, {96.0f, 48.0f}, {0, 1}, {1, 0});
+  } else {
+    for (int face = 0; face < 6; ++face) {
+      if (face > 0) mUi->sameLine(2.0f);
+      mUi->image({id, face}, {24.0f, 24.0f});
+    }
   }
 }
 

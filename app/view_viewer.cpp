@@ -50,6 +50,53 @@ ui::Rect fitRect(glm::vec2 image, const ui::Rect& area) {
   return ui::Rect{min, min + size};
 }
 
+// The overlay's input: window size, mouse, the keys it uses, typed text. `deltaTime` 0: scripts
+// count tooltip delays in frames.
+ui::Input overlayInput(const WindowInput& input, glm::ivec2 windowSize, glm::ivec2 fbSize,
+                       float deltaTime) {
+  ui::Input uiInput;
+  uiInput.displaySize = glm::vec2(windowSize);
+  uiInput.framebufferScale = windowSize.x > 0 ? static_cast<float>(fbSize.x) / static_cast<float>(windowSize.x) : 1.0f;
+  uiInput.deltaTime = deltaTime;
+  uiInput.mousePos = input.mouse;
+  for (int b = 0; b < 3; ++b) {
+    uiInput.mouseDown[static_cast<std::size_t>(b)] = input.buttons[b];
+    uiInput.mousePressed[static_cast<std::size_t>(b)] = input.pressed[b];
+  }
+  uiInput.wheel = input.wheel;
+  uiInput.shift = input.shift;
+  uiInput.ctrl = input.ctrl;
+  uiInput.text = input.text;
+  for (const KeyEvent& k : input.keys) {
+    switch (k.key) {
+      case GLFW_KEY_TAB: uiInput.pressKey(ui::Key::Tab); break;
+      case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: uiInput.pressKey(ui::Key::Enter); break;
+      case GLFW_KEY_ESCAPE: uiInput.pressKey(ui::Key::Escape); break;
+      case GLFW_KEY_LEFT: uiInput.pressKey(ui::Key::Left); break;
+      case GLFW_KEY_RIGHT: uiInput.pressKey(ui::Key::Right); break;
+      case GLFW_KEY_UP: uiInput.pressKey(ui::Key::Up); break;
+      case GLFW_KEY_DOWN: uiInput.pressKey(ui::Key::Down); break;
+      case GLFW_KEY_BACKSPACE: uiInput.pressKey(ui::Key::Backspace); break;
+      default: break;
+    }
+  }
+  return uiInput;
+}
+
+// The fly keys held (WASD, Q down, E up) as a direction in view space.
+glm::vec3 flyDirection(const std::vector<int>& heldKeys) {
+  glm::vec3 move(0.0f);
+  for (int key : heldKeys) {
+    if (key == GLFW_KEY_W) move.z -= 1.0f;
+    if (key == GLFW_KEY_S) move.z += 1.0f;
+    if (key == GLFW_KEY_A) move.x -= 1.0f;
+    if (key == GLFW_KEY_D) move.x += 1.0f;
+    if (key == GLFW_KEY_Q) move.y -= 1.0f;
+    if (key == GLFW_KEY_E) move.y += 1.0f;
+  }
+  return move;
+}
+
 }  // namespace
 
 int runViewer(const ViewerOptions& options) {
@@ -288,51 +335,15 @@ void Viewer::frame() {
     openScene(input.drops.front());
   }
 
-  // The overlay's input: window size, mouse, the keys it uses, typed text.
-  const glm::ivec2 windowSize = mWindow->windowSize();
-  const glm::ivec2 fbSize = mWindow->framebufferSize();
-  ui::Input uiInput;
-  uiInput.displaySize = glm::vec2(windowSize);
-  uiInput.framebufferScale = windowSize.x > 0 ? static_cast<float>(fbSize.x) / static_cast<float>(windowSize.x) : 1.0f;
-  uiInput.deltaTime = mScript ? 0.0f : mFrameSeconds;  // scripts count tooltip delays in frames
-  uiInput.mousePos = input.mouse;
-  for (int b = 0; b < 3; ++b) {
-    uiInput.mouseDown[static_cast<std::size_t>(b)] = input.buttons[b];
-    uiInput.mousePressed[static_cast<std::size_t>(b)] = input.pressed[b];
-  }
-  uiInput.wheel = input.wheel;
-  uiInput.shift = input.shift;
-  uiInput.ctrl = input.ctrl;
-  uiInput.text = input.text;
-  for (const KeyEvent& k : input.keys) {
-    switch (k.key) {
-      case GLFW_KEY_TAB: uiInput.pressKey(ui::Key::Tab); break;
-      case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: uiInput.pressKey(ui::Key::Enter); break;
-      case GLFW_KEY_ESCAPE: uiInput.pressKey(ui::Key::Escape); break;
-      case GLFW_KEY_LEFT: uiInput.pressKey(ui::Key::Left); break;
-      case GLFW_KEY_RIGHT: uiInput.pressKey(ui::Key::Right); break;
-      case GLFW_KEY_UP: uiInput.pressKey(ui::Key::Up); break;
-      case GLFW_KEY_DOWN: uiInput.pressKey(ui::Key::Down); break;
-      case GLFW_KEY_BACKSPACE: uiInput.pressKey(ui::Key::Backspace); break;
-      default: break;
-    }
-  }
+  const ui::Input uiInput = overlayInput(input, mWindow->windowSize(), mWindow->framebufferSize(),
+                                         mScript ? 0.0f : mFrameSeconds);
   const bool uiHadKeyboard = mUi->wantsKeyboard();
   mUi->beginFrame(uiInput);
 
   // The viewer's keys and camera, unless the overlay has the keyboard or the mouse.
   if (!uiHadKeyboard && !mUi->wantsKeyboard()) {
     for (const KeyEvent& k : input.keys) handleKey(k);
-    glm::vec3 move(0.0f);
-    for (int key : input.heldKeys) {
-      if (key == GLFW_KEY_W) move.z -= 1.0f;
-      if (key == GLFW_KEY_S) move.z += 1.0f;
-      if (key == GLFW_KEY_A) move.x -= 1.0f;
-      if (key == GLFW_KEY_D) move.x += 1.0f;
-      if (key == GLFW_KEY_Q) move.y -= 1.0f;
-      if (key == GLFW_KEY_E) move.y += 1.0f;
-    }
-    mRig.fly(move, mFrameSeconds, input.shift);
+    mRig.fly(flyDirection(input.heldKeys), mFrameSeconds, input.shift);
   }
   if (!mUi->wantsMouse() && !mScript) handleMouse(input, mFrameSeconds);
 
@@ -617,10 +628,7 @@ void Viewer::takeScreenshot(const ShotRequest& request) {
     saved = saveScreenshot(uniqueScreenshotBase(mOutDir, std::chrono::system_clock::now()), image, settings,
                            true, mExr);
   } else {
-    const fs::path path = mOutDir.empty() || fs::path(request.path).is_absolute()
-                              ? fs::path(request.path)
-                              : fs::path(mOutDir) / request.path;
-    saved = saveScreenshotAs(path.string(), image, settings);
+    saved = saveScreenshotAs(outDirFile(mOutDir, request.path).string(), image, settings);
   }
   if (!saved) {
     if (request.scriptLine > 0) {
@@ -644,8 +652,7 @@ void Viewer::takeWindowShot() {
   const ShotRequest request = mWindowShot;
   mWindowShot = {};
   const Image image = mWindow->readBackBuffer();
-  const fs::path path = mOutDir.empty() || fs::path(request.path).is_absolute() ? fs::path(request.path)
-                                                                                 : fs::path(mOutDir) / request.path;
+  const fs::path path = outDirFile(mOutDir, request.path);
   if (Status written = writeImage(path.string(), image); !written) {
     if (request.scriptLine > 0) {
       scriptFailed(request.scriptLine, written.error().message);
@@ -772,8 +779,7 @@ void Viewer::present() {
 // Live bench
 
 fs::path Viewer::benchCsvPath() const {
-  return mOutDir.empty() || fs::path(mBenchCsv).is_absolute() ? fs::path(mBenchCsv)
-                                                               : fs::path(mOutDir) / mBenchCsv;
+  return outDirFile(mOutDir, mBenchCsv);
 }
 
 void Viewer::requestBench(const std::string& csvPath, int scriptLine) {

@@ -107,8 +107,15 @@ class Viewer {
   // ---- Panels (view_panels.cpp) --------------------------------------------------------------
   void drawPanels();
   void settingsPanel();
+  void frameSummary();           // the scene, the frame's numbers, the render plan
+  void settingWidgets();         // one widget per field of the settings table
+  void cameraAndTimeWidgets();   // camera mode, glTF camera, animation time
   void helpPanel();
   void mapsPanel();
+  void planarMapImages();  // the reflection maps (textures for traditional) of the last frame
+  void envMapImages();     // the curved reflectors' environment maps
+  // Shows buffer k of `cube` (its colour, or with `alpha` the stored distances) through `id`.
+  void envMapImage(const TappedCube& cube, int k, ui::TextureId& id, bool alpha);
   void treePanel();
   void graphsPanel();
   void referencePanel();
