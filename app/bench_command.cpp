@@ -34,6 +34,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace specula::bench;
 
+// The cached references' folder under --out-dir (core/bench/reference_cache.h).
+constexpr const char* kReferenceFolder = "references";
+
 struct BenchOptions {
   std::vector<std::string> scenes;
   std::vector<std::string> sweeps;
@@ -388,7 +391,7 @@ int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run
                    (options.warmup + options.frames);
   auto plainPass = PlainPass::create();
   if (!plainPass) return fail(kExitFailure, plainPass.error().message);
-  const fs::path referenceDir = outDirFile(options.outDir, "references");
+  const fs::path referenceDir = outDirFile(options.outDir, kReferenceFolder);
   for (std::size_t si = 0; si < job.scenes.size(); ++si) {
     BenchScene at;
     if (const int code = openBenchScene(job, si, referenceDir, at); code != kExitOk) return code;
@@ -455,7 +458,7 @@ int runBench(const BenchOptions& options) {
   BenchJob job;
   if (const int code = prepareBench(options, job); code != kExitOk) return code;
   // Only once the input is known good: bad input leaves no folder behind.
-  if (Status made = createOutDir(options.outDir, "references"); !made)
+  if (Status made = createOutDir(options.outDir, kReferenceFolder); !made)
     return fail(kExitFailure, made.error().message);
   auto context = gl::Context::createHeadless();
   if (!context) return fail(kExitFailure, context.error().message);
