@@ -285,16 +285,17 @@ Status CubeReflections::renderFace(const Scene& scene, const GpuScene& gpu, Forw
                                       settings.envSize, settings.envSize);
   if (!status) return status;
   // Corrected lookups need the distances: every pass of the face writes alpha = radius /
-  // distance from the centre, 0 for the background (infinitely far). Off keeps the paper's
-  // maps as they were, alpha 1. The main view and the other methods write alpha 1 again,
-  // however this ends.
+  // distance from its eye, 0 for the background (infinitely far). The eye of the face's own
+  // view is the centre; that of a mirrored view is the centre mirrored on its path, so the
+  // mirrors seen in the face store what they show at its unfolded distance
+  // (ForwardPass::setDistanceOutput). Off keeps the paper's maps as they were, alpha 1. The
+  // main view and the other methods write alpha 1 again, however this ends.
   const bool distances = mDistances;
   struct ResetDistanceOutput {
     ForwardPass& pass;
     ~ResetDistanceOutput() { pass.setDistanceOutput(std::nullopt); }
   } reset{forward};
-  if (distances)
-    forward.setDistanceOutput(EnvLookup{EnvCorrection::Off, e.env.centre, std::max(e.env.radius, 1e-30f), {}});
+  if (distances) forward.setDistanceOutput(std::max(e.env.radius, 1e-30f));
   std::vector<std::pair<int, int>> marks(faceTree.nodes.size(), {-1, -1});
   FrameContext ctx{scene, gpu, faceTree, forward, timeline,
                    glm::vec4(scene.background, distances ? 0.0f : 1.0f), marks, &previous};

@@ -351,8 +351,7 @@ void ForwardPass::usePassProgram(VariantProgram& program) {
     setColumn(loc.lightCone, &GpuLight::cone);
   }
   p.set(loc.ambient, mAmbient);
-  if (mDistanceOutput)
-    p.set(loc.distanceOutput, glm::vec4(mDistanceOutput->centre, mDistanceOutput->radius));
+  if (mDistanceRadius) p.set(loc.distanceOutput, glm::vec4(mView.eye, *mDistanceRadius));
 }
 
 std::size_t ForwardPass::lodLevelOf(const GpuMeshRange& range, const Object& object) const {
@@ -428,7 +427,7 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
 
   ForwardVariant variant = forwardVariantOf(
       scene, object, usableLookup(reflection), reflection.env.correction, mLightCount,
-      mDistanceOutput.has_value() && mOutput == Output::Radiance, mOutput == Output::Compose,
+      mDistanceRadius.has_value() && mOutput == Output::Radiance, mOutput == Output::Compose,
       mParaboloid);
   if (variant.lights) variant.lightLayout = mLightLayout;
   VariantProgram* program = programFor(variant);

@@ -195,10 +195,15 @@ class ForwardPass {
 
   Output output() const { return mOutput; }
 
-  // While set, every pass writes alpha = radius / |x - centre| (the stored inverse distance
-  // of a distance impostor, 0 = infinitely far) instead of 1; for rendering cube map faces.
+  // While set, every pass writes alpha = radius / |x - eye| (world units; eye = the pass's
+  // PassView::eye) instead of 1: the stored inverse distance of a distance impostor, 0 =
+  // infinitely far; for rendering environment-map faces. In a face's own view the eye is the
+  // map's centre; in its mirrored views it is the centre mirrored on their path, so what a
+  // mirror shows is stored at its unfolded distance, where it appears from the centre. A
+  // planar mirror whose reflection dominates its colour writes that stored alpha, read from
+  // its reflection map, instead of its own (core/SHADING.md "Corrected environment lookups").
   // Persists across begin() calls until reset. Compose passes ignore it.
-  void setDistanceOutput(std::optional<EnvLookup> from) { mDistanceOutput = from; }
+  void setDistanceOutput(std::optional<float> radius) { mDistanceRadius = radius; }
 
   // Level of detail in views with PassView::level >= 1: each object is drawn at the coarsest
   // level of its mesh's chain (GpuScene) whose error, projected into the view's grid, is within
@@ -242,7 +247,7 @@ class ForwardPass {
   gl::Sampler mMipSampler;  // trilinear: prefiltered paraboloid maps of glossy reflectors
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
   Output mOutput = Output::Radiance;
-  std::optional<EnvLookup> mDistanceOutput;
+  std::optional<float> mDistanceRadius;  // setDistanceOutput
   LodOptions mLod;
   DrawCounts mCounts;
   // Between begin() and the next begin(): the view's grid for the LOD choice, and the view's

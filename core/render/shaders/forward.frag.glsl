@@ -16,7 +16,8 @@
 //                    kinds as constants (0 directional, 1 point, 2 spot; + 3 with a range), so
 //                    the loop unrolls and each light's branches compile away; without them
 //                    the lights come from a storage buffer and their kinds from its data
-//   DISTANCE_OUTPUT  alpha = radius / |x - centre| (cube faces of distance impostors)
+//   DISTANCE_OUTPUT  alpha = radius / |x - eye| (faces of distance impostors; a planar mirror
+//                    that mostly reflects writes its reflection map's alpha instead)
 //   COMPOSE          the stencil reflections' variant: base shading, and r * tint * A as the
 //                    second dual-source output
 // PARABOLOID_BORDER (always defined): texels between a paraboloid half's rim and its edge.
@@ -142,10 +143,13 @@ vec3 diffuseLighting(vec3 x, vec3 n) {
 }
 #endif
 
-// ---- Distance output: the alpha of cube-map faces -------------------------------------------
+// ---- Distance output: the alpha of environment-map faces -----------------------------------
 #if DISTANCE_OUTPUT
-// xyz: the map's centre; w: the radius. alpha = w / |x - xyz|, the relative inverse distance
-// that distance impostors store (0 = the background, infinitely far).
+// xyz: the pass's eye; w: the radius. alpha = w / |x - xyz|, the relative inverse distance
+// that distance impostors store (0 = the background, infinitely far). The eye is the map's
+// centre in a face's own view and the centre mirrored on the path in its mirrored views: a
+// point y seen in a mirror appears from the centre at its mirror image M(y), and
+// |M(y) - centre| = |y - mirrored centre|, the unfolded distance.
 uniform vec4 uDistanceOutput;
 // Clamped: fp16 maps, and nothing nearer than the faces' near plane at 1/100 radius is drawn.
 float outputAlpha(vec3 x) {
@@ -153,6 +157,22 @@ float outputAlpha(vec3 x) {
 }
 #else
 float outputAlpha(vec3 x) { return 1.0; }
+#endif
+
+#if LOOKUP == 1 || LOOKUP == 2
+// A planar mirror in a face: where its reflection dominates its colour (the factor r * tint * A
+// on R reaches this in some channel), the texel shows the mirrored scene, which lies where the
+// reflection map's alpha says (unfolded); storing the mirror's own surface there would put its
+// image on the glass. Fainter mirrors keep their surface: the search meets what is on them.
+// Without DISTANCE_OUTPUT both are 1.
+const float UNFOLD_REFLECTANCE = 0.5;
+float mirrorAlpha(vec3 x, vec3 factor, float stored) {
+#if DISTANCE_OUTPUT
+  return max(factor.r, max(factor.g, factor.b)) >= UNFOLD_REFLECTANCE ? stored : outputAlpha(x);
+#else
+  return 1.0;
+#endif
+}
 #endif
 
 // ---- Environment lookups of curved reflectors (core/SHADING.md "Corrected environment
@@ -345,12 +365,21 @@ vec3 sphereMapRadiance(vec3 direction) {
 }
 #endif
 
+#if LOOKUP == 1 || LOOKUP == 2
+// The planar reflection map's texel at this pixel: rgb R, a what its view stored (mirrorAlpha).
+vec4 reflectionTexel() {
+#if LOOKUP == 1
+  return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0);
+#else
+  return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel + uReflectionOffset);
+#endif
+}
+#endif
+
 #if LOOKUP != 0
 vec3 reflectedRadiance(vec3 x, vec3 n) {
-#if LOOKUP == 1
-  return texelFetch(uReflectionMap, ivec2(gl_FragCoord.xy), 0).rgb;
-#elif LOOKUP == 2
-  return texture(uReflectionMap, gl_FragCoord.xy * uReflectionTexel + uReflectionOffset).rgb;
+#if LOOKUP == 1 || LOOKUP == 2
+  return reflectionTexel().rgb;
 #elif LOOKUP == 5
   return sphereMapRadiance(reflect(normalize(x - uEye), n));
 #else
@@ -388,6 +417,10 @@ void main() {
 #if COMPOSE
   outColor = vec4(base, 1.0);
   outFactor = vec4(uReflectivity * uTint * a.rgb, 0.0);
+#elif LOOKUP == 1 || LOOKUP == 2
+  vec3 factor = uReflectivity * uTint * a.rgb;
+  vec4 texel = reflectionTexel();
+  outColor = vec4(base + factor * texel.rgb, mirrorAlpha(x, factor, texel.a));
 #elif LOOKUP != 0
   outColor = vec4(base + uReflectivity * uTint * a.rgb * reflectedRadiance(x, n), outputAlpha(x));
 #else
