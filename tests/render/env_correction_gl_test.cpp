@@ -1,8 +1,9 @@
 // Corrected environment lookups of curved reflectors ("beyond the paper"): distance
 // impostors and box-projected lookups against the reference ray tracer on the reflective
 // pixels, the inverse distances stored in the maps' alpha (only when correcting), alpha 1 in
-// the main view, the statistics, the band where a ball touches a pedestal, and no NaN where rays
-// point inwards (camera inside a mirror sphere), graze or start behind the stored surface.
+// the main view, the statistics, the band where a ball touches a pedestal, a ball's image of a
+// mirror wall (unfolded distances), and no NaN where rays point inwards (camera inside a mirror
+// sphere), graze or start behind the stored surface.
 //
 // Sections: helpers · accuracy · contacts · what the maps store · robustness.
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bench/measure.h"
 #include "core/metrics/metrics.h"
 #include "core/render/cube_reflections.h"
 #include "core/render/forward_pass.h"
@@ -254,6 +256,49 @@ TEST_F(EnvCorrectionGlTest, TheBandWhereABallTouchesAPedestalShowsNoNearFarBlend
   ref.mask = lowerBandOf(ref.mask);
   const double band = test::reflectivePsnr(image, ref, "ball_on_pedestal_band", kFloor);
   EXPECT_GE(band, kFloor);
+}
+
+// A mirror ball (r 0.4) 0.2 m in front of a mirror wall (the plane z = 0) and a red and a
+// yellow ball beside it; the camera looks along the wall, so that the wall's images of the
+// coloured balls take a good part of the mirror ball's image. Unlit: colours compare exactly.
+Scene ballBeforeMirrorWallScene() {
+  Scene s;
+  s.background = glm::vec3(0.25f, 0.35f, 0.5f);
+  const int floor = test::addMaterial(s, glm::vec3(0.3f, 0.2f, 0.12f), 0.0f, 1.0f, true);
+  const int red = test::addMaterial(s, glm::vec3(0.9f, 0.15f, 0.1f), 0.0f, 1.0f, true);
+  const int yellow = test::addMaterial(s, glm::vec3(0.9f, 0.8f, 0.1f), 0.0f, 1.0f, true);
+  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
+  test::addQuad(s, 10.0f, 10.0f, floor, test::facing({0, 0, 0}, {0, 1, 0}));
+  test::addQuad(s, 2.5f, 1.5f, mirror, test::facing({0, 1.5f, 0}, {0, 0, 1}));
+  test::addSphere(s, {0, 0.8f, 0.6f}, 0.4f, mirror, 48, 96);
+  test::addSphere(s, {1.2f, 0.25f, 0.45f}, 0.22f, red, 24, 48);
+  test::addSphere(s, {0.6f, 0.2f, 1.4f}, 0.2f, yellow, 24, 48);
+  test::addCamera(s, {2.6f, 1.1f, 0.9f}, {0, 0.8f, 0.6f}, 0.45f, 0.01f);
+  test::finish(s);
+  return s;
+}
+
+// Seen in the wall, the scene lies behind the wall's plane (the virtual scene). When its texels
+// in the ball's map stored the distance to the glass, the search put the wall's images of the
+// coloured balls on the glass, displaced towards the ball (measured 27.7 dB over the ball's
+// pixels). At their unfolded distances a straight ray from the ball meets them where they
+// appear (measured 31.0 dB).
+TEST_F(EnvCorrectionGlTest, ABallSeesAMirrorWallsImagesWhereTheyAre) {
+  const Scene scene = ballBeforeMirrorWallScene();
+  ASSERT_EQ(test::curvedReflectorCount(scene), 1);
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const View view = scene.cameraView(0);
+  constexpr int kSize = 96;
+  constexpr int kDepth = 4;
+  constexpr double kFloor = 30.0;
+  RenderSettings settings = settingsFor(EnvCorrection::Distance, kDepth, 128);
+  settings.width = settings.height = kSize;
+  const Image image = renderFrames(**renderer, scene, view, settings, kDepth + 1);
+  test::Reference ref = test::renderReference(scene, view, kSize, kSize, kDepth);
+  ref.mask = bench::curvedReflectorMask(ref.mask, scene);
+  const double ball = test::reflectivePsnr(image, ref, "ball_before_mirror_wall", kFloor);
+  EXPECT_GE(ball, kFloor);
 }
 
 // ---------------------------------------------------------------------------------------------
