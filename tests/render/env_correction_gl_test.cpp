@@ -376,6 +376,50 @@ TEST_F(EnvCorrectionGlTest, MapsStoreInverseDistancesOnlyWhenCorrecting) {
   EXPECT_EQ(newGlErrors(), 0u);
 }
 
+// A mirror ball (bounding radius 0.5 sqrt 3) at the origin, a mirror wall 2 m away at z = -2
+// and a diffuse wall 3 m away at z = 3 facing it. The -Z face looks at the mirror, which shows
+// the ball's image: the ball's near point (0, 0, -0.5) seen from the centre mirrored, (0, 0, -4),
+// 3.5 m away, where the image appears from the centre. A faint mirror (r 0.3, its own colour
+// dominating) stores its glass, 2 m away.
+TEST_F(EnvCorrectionGlTest, MirrorsInAMapStoreTheUnfoldedDistanceOfWhatTheyShow) {
+  Scene s;
+  s.background = glm::vec3(0.3f, 0.5f, 0.8f);
+  s.ambient = glm::vec3(0.2f);
+  const int mirror = test::addMaterial(s, glm::vec3(0.95f), 1.0f, 0.0f);
+  const int wall = test::addMaterial(s, glm::vec3(0.6f));
+  test::addSphere(s, {0, 0, 0}, 0.5f, mirror, 32, 64);
+  test::addQuad(s, 10.0f, 10.0f, mirror, test::facing({0, 0, -2.0f}, {0, 0, 1}));
+  test::addQuad(s, 10.0f, 10.0f, wall, test::facing({0, 0, 3.0f}, {0, 0, -1}));
+  test::addCamera(s, {2.0f, 0.5f, 1.0f}, {0, 0, 0}, 0.6f, 0.01f);
+  test::finish(s);
+  ASSERT_EQ(s.objects[0].reflector, ReflectorClass::Curved);
+  ASSERT_EQ(s.objects[1].reflector, ReflectorClass::Planar);
+
+  auto gpu = GpuScene::create(s);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  auto forward = ForwardPass::create();
+  ASSERT_TRUE(forward.ok()) << forward.error().message;
+  GpuTimeline timeline;
+  (*gpu)->updateLights(s.placedLights());
+  constexpr int kEnv = 15;  // odd: the middle texel looks along the axis
+  const float radius = 0.5f * std::sqrt(3.0f);
+  const std::size_t centre = static_cast<std::size_t>(kEnv / 2 * kEnv + kEnv / 2);
+  for (const float r : {1.0f, 0.3f}) {
+    SCOPED_TRACE(r);
+    s.objects[1].reflectivity = r;
+    CubeReflections cubes;
+    timeline.beginFrame();
+    CubeSettings settings{kEnv, 2, true, 4096, EnvCorrection::Distance};  // the face traces the mirror
+    ASSERT_TRUE(cubes.update(s, sceneStateHash(s), **gpu, *forward, timeline, settings).ok());
+    const std::vector<float> front = faceAlpha(cubes, 0, 5);  // -Z: the mirror
+    ASSERT_EQ(front.size(), static_cast<std::size_t>(kEnv * kEnv));
+    // fp16 and the tessellated ball: within 1%.
+    const float expected = radius / (r >= 0.5f ? 3.5f : 2.0f);
+    EXPECT_NEAR(front[centre], expected, 0.01f * expected);
+  }
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
 // The main view writes alpha 1 although the cube faces wrote distances.
 TEST_F(EnvCorrectionGlTest, MainViewAlphaStaysOne) {
   const Scene scene = loadAsset("stiff_close_to_curved");
