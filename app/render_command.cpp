@@ -82,6 +82,7 @@ struct RenderRun {
   std::vector<double> frameMs, gpuMs;  // --frames
   std::string glRenderer;
   unsigned long long glErrors = 0;
+  std::optional<RenderPlan> plan;  // what the renderer allocated by and chose (lookups)
 };
 
 // The settings file's scene, size and time where the command line does not give them.
@@ -210,6 +211,7 @@ int drawFrames(const RenderOptions& options, RenderJob& job, RenderRun& run) {
     if (!draw()) return kExitFailure;
   run.image = r.readColor();
   run.last = r.lastStats();
+  run.plan = r.lastPlan();
   run.glRenderer = (*context)->renderer();
   run.glErrors = (*context)->glErrorCount();
   return kExitOk;
@@ -287,7 +289,10 @@ void printSummary(const RenderOptions& options, const RenderJob& job, const Rend
   }
   std::printf("gl          %s\n", run.glRenderer.c_str());
   if (run.glErrors > 0) std::printf("gl errors   %llu (see the log above)\n", run.glErrors);
-  if (options.stats) std::printf("%s", formatStatsText(stats).c_str());
+  if (options.stats) {
+    std::printf("%s", formatStatsText(stats).c_str());
+    if (run.plan) std::printf("%s", formatPlanText(*run.plan).c_str());
+  }
   std::printf("wrote       %s\n", job.out.c_str());
   if (!options.statsJson.empty()) std::printf("stats       %s\n", options.statsJson.c_str());
 }

@@ -182,6 +182,8 @@ TEST(CliRender, DistanceCorrectionOptionReachesTheCubeLookups) {
                              "--stats", "--stats-json", json});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("lookup box: 0 distance, 1 box, 0 off"), std::string::npos) << r.out;
+  // The plan says what each reflector got and why.
+  EXPECT_NE(r.out.find("lookup [3] mirror_ball: box (set: box)"), std::string::npos) << r.out;
   std::ifstream in(json);
   const nlohmann::json stats = nlohmann::json::parse(in);
   EXPECT_EQ(stats["envCorrection"], "box");
