@@ -224,20 +224,27 @@ vec4 envFetch(vec3 dirFromCentre) { return envFetchLod(dirFromCentre, 0.0); }
 // the ray's inverse distance 1 / |p| there (w; -1 where the lookup is not a crossing).
 const int ENV_LINEAR_STEPS = 12;
 const int ENV_SECANT_STEPS = 8;
+// The refinement stops where the gap (an inverse distance in radii) is this close to 0: a
+// relative depth error of about 1e-4 at 2 radii, far under a texel's parallax.
+const float ENV_CONVERGED = 5e-5;
 
-float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir) {
+// invDistance: 1 / |p(s)|, the ray's own inverse distance there (0 at infinity).
+float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir, out float invDistance) {
   if (s >= 1.0) {
     dir = r;
+    invDistance = 0.0;
     return -envFetch(r).a;
   }
   vec3 p = xr + r * (l * s / (1.0 - s));
   float len = length(p);
   if (len < 1e-6) {  // through the centre: no direction of its own, and nothing is that close
     dir = r;
+    invDistance = 1e6;
     return 1.0;
   }
   dir = p / len;
-  return 1.0 / len - envFetch(dir).a;
+  invDistance = 1.0 / len;
+  return invDistance - envFetch(dir).a;
 }
 
 vec4 envCrossing(vec3 x, vec3 r) {
@@ -251,10 +258,11 @@ vec4 envCrossing(vec3 x, vec3 r) {
   // Linear search for the first sample behind the stored surface...
   float a = 0.0, ga = g0, b = 1.0, gb = 0.0;
   vec3 dir = r;
+  float invDistance = 0.0;
   bool found = false;
   for (int i = 1; i <= ENV_LINEAR_STEPS && !found; ++i) {
     float s = float(i) / float(ENV_LINEAR_STEPS);
-    float g = envGap(xr, r, l, s, dir);
+    float g = envGap(xr, r, l, s, dir, invDistance);
     if (g < 0.0) {
       b = s;
       gb = g;
@@ -265,11 +273,13 @@ vec4 envCrossing(vec3 x, vec3 r) {
     }
   }
   if (!found) return vec4(r, 0.0);  // nothing stored along the ray (the background): at infinity
-  // ...then false position (Illinois) on the bracket a (in front) .. b (behind).
+  // ...then false position (Illinois) on the bracket a (in front) .. b (behind), until the gap
+  // closes.
   int side = 0;
   for (int k = 0; k < ENV_SECANT_STEPS; ++k) {
     float s = (ga * b - gb * a) / (ga - gb);  // ga > 0 > gb: a finite point inside [a, b]
-    float g = envGap(xr, r, l, s, dir);
+    float g = envGap(xr, r, l, s, dir, invDistance);
+    if (abs(g) < ENV_CONVERGED) return vec4(dir, invDistance);
     if (g < 0.0) {
       b = s;
       gb = g;
@@ -282,8 +292,8 @@ vec4 envCrossing(vec3 x, vec3 r) {
       side = 1;
     }
   }
-  float g = envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir);
-  return vec4(dir, g + envFetch(dir).a);
+  envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir, invDistance);
+  return vec4(dir, invDistance);
 }
 
 // Depth discontinuities of the map: where the 2x2 texels that filtering reads hold both a near
