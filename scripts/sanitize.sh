@@ -37,6 +37,7 @@ ctest --test-dir "$build" -L unit --output-on-failure -j "$(nproc)" --timeout 12
 # tracer: llvmpipe's and TBB's worker threads are being torn down while it suspends them; 3 of 124
 # GL tests in one run here, 0 and 1 in two others, each passing when run again. The test has
 # passed by then and no leak was reported, so a failing GL test gets up to two more runs; a real
-# leak or a real failure fails every run.
+# leak or a real failure fails every run. The CLI tests' children meet the same failure at
+# their exit: tests/support/process.cpp runs such a child again (up to twice).
 ctest --test-dir "$build" -L gl -E 'Soak' --output-on-failure -j "$(nproc)" --timeout 1200 \
   --repeat until-pass:3

@@ -60,7 +60,19 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
 }
 
 ProcessResult runSpecula(const std::vector<std::string>& args, const std::string& workingDir) {
-  return runProcess(SPECULA_BINARY, args, workingDir);
+  // Under LeakSanitizer a child's exit check can fail in LSan itself while llvmpipe's and
+  // TBB's worker threads are torn down ("LeakSanitizer has encountered a fatal error",
+  // scripts/sanitize.sh): the command has done its work and no leak was found. Such a run is
+  // repeated, up to twice; a leak report or any other failure is returned as it is.
+  ProcessResult result;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    result = runProcess(SPECULA_BINARY, args, workingDir);
+    if (result.exitCode == 0 ||
+        result.err.find("LeakSanitizer has encountered a fatal error") == std::string::npos ||
+        result.err.find("detected memory leaks") != std::string::npos)
+      return result;
+  }
+  return result;
 }
 
 std::string freshTestDir() {

@@ -16,7 +16,8 @@ struct ProcessResult {
 ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
                          const std::string& workingDir = "");
 
-// Runs SPECULA_BINARY with `args`.
+// Runs SPECULA_BINARY with `args`; again (up to twice) where LeakSanitizer itself failed at
+// the child's exit (tests/support/process.cpp).
 ProcessResult runSpecula(const std::vector<std::string>& args, const std::string& workingDir = "");
 
 // A fresh empty folder under SPECULA_TEST_OUTPUT_DIR named after the current test.
