@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -134,6 +135,15 @@ TEST_P(ImagesUnchanged, MatchesGoldenImage) {
   const std::string out = test::freshTestDir() + "/" + c.name + ".exr";
   std::vector<std::string> args = c.args;
   args.insert(args.end(), {"--out", out, "--force"});
+  // Pixels are what this test checks. Under AddressSanitizer the children skip the leak check
+  // at exit (the CLI tests keep it): LeakSanitizer's tracer crashes there on some cases with
+  // llvmpipe's threads (scripts/sanitize.sh). ASAN_OPTIONS is read at a process's start, so
+  // this changes the children's only.
+  if (const char* asan = std::getenv("ASAN_OPTIONS"); asan != nullptr) {
+    const std::string options(asan);
+    if (options.find("detect_leaks=0") == std::string::npos)
+      setenv("ASAN_OPTIONS", (options + ":detect_leaks=0").c_str(), 1);
+  }
   const auto run = test::runSpecula(args, SPECULA_SOURCE_DIR);
   ASSERT_EQ(run.exitCode, 0) << commandLine(args) << "\n" << run.err;
 
