@@ -1,6 +1,19 @@
 # Checks one shader file with glslangValidator once per define set (cmake -P; see
 # SpeculaShaders.cmake): FILE, STAGE, SETS ("|"-separated sets of space-separated NAME=VALUE),
-# VALIDATOR, STAMP (touched when every set compiles).
+# VALIDATOR, STAMP (touched when every set compiles), INCLUDE_DIR (where `#include "NAME"`
+# lines find NAME: the file is checked with them pasted in, as gl::shaderSource does).
+file(READ "${FILE}" text)
+set(checked "${FILE}")
+string(REGEX MATCHALL "#include \"[a-z0-9_]+\\.glsl\"" directives "${text}")
+if(directives)
+  foreach(directive IN LISTS directives)
+    string(REGEX REPLACE "#include \"(.*)\"" "\\1" name "${directive}")
+    file(READ "${INCLUDE_DIR}/${name}" included)
+    string(REPLACE "${directive}" "${included}" text "${text}")
+  endforeach()
+  set(checked "${STAMP}.glsl")
+  file(WRITE "${checked}" "${text}")
+endif()
 string(REPLACE "|" ";" sets "${SETS}")
 foreach(set IN LISTS sets)
   separate_arguments(defines UNIX_COMMAND "${set}")
@@ -8,7 +21,7 @@ foreach(set IN LISTS sets)
   foreach(define IN LISTS defines)
     list(APPEND args "-D${define}")
   endforeach()
-  execute_process(COMMAND "${VALIDATOR}" -l -S "${STAGE}" ${args} "${FILE}"
+  execute_process(COMMAND "${VALIDATOR}" -l -S "${STAGE}" ${args} "${checked}"
                   RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT result EQUAL 0)
     string(STRIP "${output}" output)

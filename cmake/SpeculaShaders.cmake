@@ -11,18 +11,30 @@ endif()
 #                       [DEFINES <NAME=VALUE>...] [VARIANTS "<file>:<NAME=VALUE>,..."...])
 # FUNCTION: the C++ function `std::span<const gl::ShaderFile> <name>()` (namespace specula) the
 # table is reached through. FILES: names under DIRECTORY, `<name>.<stage>.glsl` with stage one of
-# vert, tesc, tese, geom, frag, comp; each starts with its #version line. DEFINES: macros that
+# vert, tesc, tese, geom, frag, comp; each starts with its #version line. A file named
+# `<name>.glsl` is include-only: no #version line, pasted in place of each `#include "<name>.glsl"`
+# line (gl::shaderSource at run time, CheckShader.cmake here). DEFINES: macros that
 # every check gets (values the program supplies at run time). VARIANTS: further checks of one
 # file with these macros defined, one per compile-time variant worth compiling on its own.
 function(specula_embed_shaders target)
   cmake_parse_arguments(ARG "" "FUNCTION;DIRECTORY" "FILES;DEFINES;VARIANTS" ${ARGN})
   set(stamps "")
   set(paths "")
+  set(includes "")
+  foreach(file IN LISTS ARG_FILES)
+    list(APPEND paths "${ARG_DIRECTORY}/${file}")
+    if(file MATCHES "^[a-z0-9_]+\\.glsl$")
+      list(APPEND includes "${ARG_DIRECTORY}/${file}")
+    endif()
+  endforeach()
   foreach(file IN LISTS ARG_FILES)
     set(path "${ARG_DIRECTORY}/${file}")
-    list(APPEND paths "${path}")
+    if(file MATCHES "^[a-z0-9_]+\\.glsl$")
+      continue()  # include-only: checked inside each file that includes it
+    endif()
     if(NOT file MATCHES "^[a-z0-9_]+\\.(vert|tesc|tese|geom|frag|comp)\\.glsl$")
-      message(FATAL_ERROR "shader ${path}: the name must be <name>.<stage>.glsl")
+      message(FATAL_ERROR "shader ${path}: the name must be <name>.<stage>.glsl, or "
+                          "<name>.glsl for a file only included by others")
     endif()
     set(stage "${CMAKE_MATCH_1}")
     # Each set is one glslangValidator run: the common defines, then the variant's.
@@ -38,8 +50,9 @@ function(specula_embed_shaders target)
     add_custom_command(OUTPUT "${stamp}"
       COMMAND ${CMAKE_COMMAND} "-DVALIDATOR=${SPECULA_GLSLANG_VALIDATOR}" "-DFILE=${path}"
               "-DSTAGE=${stage}" "-DSETS=${sets}" "-DSTAMP=${stamp}"
+              "-DINCLUDE_DIR=${ARG_DIRECTORY}"
               -P "${PROJECT_SOURCE_DIR}/cmake/CheckShader.cmake"
-      DEPENDS "${path}" "${PROJECT_SOURCE_DIR}/cmake/CheckShader.cmake"
+      DEPENDS "${path}" ${includes} "${PROJECT_SOURCE_DIR}/cmake/CheckShader.cmake"
       COMMENT "Checking shader ${file}"
       VERBATIM)
     list(APPEND stamps "${stamp}")

@@ -18,6 +18,7 @@ specula_embed_shaders(specula_core FUNCTION renderShaderFiles
   DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders
   FILES forward.vert.glsl forward.tesc.glsl forward.tese.glsl forward.geom.glsl forward.frag.glsl
         fullscreen.vert.glsl fill.frag.glsl gloss_blur.frag.glsl plain.vert.glsl plain.frag.glsl
+        trace.glsl
   DEFINES PARABOLOID_BORDER=2.0 TOLERANCE=0.25 COS_FINITE=-0.866 DROP_TEXELS=2.0
   VARIANTS
     "forward.vert.glsl:PARABOLOID=0" "forward.vert.glsl:PARABOLOID=1" "forward.vert.glsl:BALL=1"
@@ -33,6 +34,9 @@ specula_embed_shaders(specula_core FUNCTION renderShaderFiles
     "forward.frag.glsl:LOOKUP=4,ENV_CORRECTION=2,DISTANCE_OUTPUT=1"
     "forward.frag.glsl:LOOKUP=5,VERTEX_COLOR=1"
     "forward.frag.glsl:LOOKUP=6,DIFFUSE=1"
+    "forward.frag.glsl:LOOKUP=7,DIFFUSE=1"
+    "forward.frag.glsl:LOOKUP=7,DIFFUSE=1,LIGHTS=1,LIGHT_COUNT=1,LIGHT_KINDS=4,TRACE_CONES=1"
+    "forward.frag.glsl:LOOKUP=7,DIFFUSE=1,LIGHTS=1,TRACE_GLOSSY=1,BASE_COLOR_TEXTURE=1"
     "forward.frag.glsl:COMPOSE=1,DIFFUSE=1,LIGHTS=1,BASE_COLOR_TEXTURE=1"
     "forward.frag.glsl:UNLIT=1,COMPOSE=1"
     "forward.frag.glsl:UNLIT=1,DISTANCE_OUTPUT=1,BASE_COLOR_TEXTURE=1"

@@ -40,4 +40,13 @@ void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) {
                        data);
 }
 
+void Buffer::read(std::size_t offset, std::size_t bytes, void* out) const {
+  SPECULA_CHECK(valid() && offset + bytes <= mSize);
+  if (bytes == 0) return;
+  // Storage-buffer writes of shaders become visible to the read-back after this barrier.
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  glGetNamedBufferSubData(mName.get(), static_cast<GLintptr>(offset),
+                          static_cast<GLsizeiptr>(bytes), out);
+}
+
 }  // namespace specula::gl

@@ -23,6 +23,9 @@ class Buffer {
 
   // Precondition: created Dynamic, offset + bytes <= size().
   void update(std::size_t offset, std::size_t bytes, const void* data);
+  // Copies `bytes` from `offset` into `out` (waits for the GPU's writes). Precondition:
+  // offset + bytes <= size().
+  void read(std::size_t offset, std::size_t bytes, void* out) const;
 
   bool valid() const { return mName.get() != 0; }
   std::uint32_t id() const { return mName.get(); }

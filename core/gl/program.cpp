@@ -114,7 +114,7 @@ Result<Program> Program::build(std::string name, std::span<const ShaderFile> fil
   std::vector<ShaderSource> sources;
   sources.reserve(stages.size());
   for (const ShaderFileStage& stage : stages) {
-    texts.push_back(shaderSource(findShaderFile(files, stage.file), stage.defines));
+    texts.push_back(shaderSource(files, findShaderFile(files, stage.file), stage.defines));
     sources.push_back({stage.stage, texts.back(), std::string(stage.file)});
   }
   return build(std::move(name), sources);

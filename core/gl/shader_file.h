@@ -23,4 +23,11 @@ const ShaderFile& findShaderFile(std::span<const ShaderFile> files, std::string_
 // first line and "#line 2" after them. Precondition: the first line is a #version directive.
 std::string shaderSource(const ShaderFile& file, std::string_view defines);
 
+// The same, with every line `#include "NAME"` replaced by the text of the file NAME of `files`
+// (an include-only file: no #version line, no includes of its own) between #line directives,
+// so that the driver's messages give the included file's lines as source string 1 and the
+// includer's as string 0. An unknown name is a bug (checked, as in findShaderFile).
+std::string shaderSource(std::span<const ShaderFile> files, const ShaderFile& file,
+                         std::string_view defines);
+
 }  // namespace specula::gl

@@ -16,6 +16,7 @@
 #include "core/gl/pipeline.h"
 #include "core/render/lod_select.h"
 #include "core/render/render_shaders.h"
+#include "core/render/traced_reflections.h"
 
 namespace specula {
 namespace {
@@ -49,6 +50,7 @@ int lookupMacro(ReflectionLookup lookup) {
     case ReflectionLookup::Paraboloid: return 4;
     case ReflectionLookup::SphereMap: return 5;
     case ReflectionLookup::SphereBall: return 6;
+    case ReflectionLookup::Traced: return 7;
   }
   return 0;
 }
@@ -91,7 +93,7 @@ std::uint64_t ForwardVariant::key() const {
   k |= static_cast<std::uint64_t>(lightLayout) << 32;
   const bool bits[] = {baseColorTexture, emissiveTexture, vertexColor, unlit, diffuse,
                        lights,           distanceOutput,  compose,     paraboloid,
-                       ball};
+                       ball,             traceGlossy,     traceCones};
   for (std::size_t i = 0; i < std::size(bits); ++i) {
     if (bits[i]) k |= std::uint64_t{1} << (5 + i);
   }
@@ -125,12 +127,14 @@ std::string ForwardVariant::defines() const {
   define("COMPOSE", compose);
   define("PARABOLOID", paraboloid);
   define("BALL", ball);
+  define("TRACE_GLOSSY", traceGlossy);
+  define("TRACE_CONES", traceCones);
   return d;
 }
 
 std::string ForwardVariant::name() const {
   static const char* const kLookups[] = {"none", "texel", "scaled", "cube", "paraboloid-map",
-                                         "sphere", "ball"};
+                                         "sphere", "ball", "traced"};
   std::string n = kLookups[lookupMacro(lookup)];
   if (correction != EnvCorrection::Off) n += std::string("+") + toString(correction);
   const std::pair<bool, const char*> bits[] = {
@@ -138,7 +142,8 @@ std::string ForwardVariant::name() const {
       {vertexColor, "vertex-colour"},     {unlit, "unlit"},
       {diffuse, "diffuse"},               {lights, "lights"},
       {distanceOutput, "distance"},       {compose, "compose"},
-      {paraboloid, "tessellated"},        {ball, "ball-tessellated"}};
+      {paraboloid, "tessellated"},        {ball, "ball-tessellated"},
+      {traceGlossy, "glossy-paths"},      {traceCones, "ray-cones"}};
   for (const auto& [on, label] : bits) {
     if (on) n += std::string(" ") + label;
   }
@@ -162,7 +167,9 @@ ForwardVariant forwardVariantOf(const Scene& scene, const Object& object, Reflec
     return v;
   }
   v.emissiveTexture = material.emissiveTexture.valid();
-  v.diffuse = !(object.reflectivity >= 1.0f);
+  // A traced reflection shades its hits with the scene's lighting: always compiled in.
+  const bool traced = lookup == ReflectionLookup::Traced && !compose && object.reflectivity != 0.0f;
+  v.diffuse = traced || !(object.reflectivity >= 1.0f);
   v.lights = v.diffuse && lightCount > 0;
   if (!compose && object.reflectivity != 0.0f) {
     v.lookup = lookup;
@@ -212,6 +219,17 @@ ForwardPass::Locations ForwardPass::locationsOf(const gl::Program& p) {
   loc.tessCosWidest = p.uniformLocation("uTessCosWidest");
   loc.tessTexelsPerUnit = p.uniformLocation("uTessTexelsPerUnit");
   loc.ballScale = p.uniformLocation("uBallScale");
+  loc.traceTopNodes = p.uniformLocation("uTraceTopNodes");
+  loc.traceDepth = p.uniformLocation("uTraceDepth");
+  loc.traceLevel = p.uniformLocation("uTraceLevel");
+  loc.traceBackground = p.uniformLocation("uTraceBackground");
+  loc.traceSceneRadius = p.uniformLocation("uTraceSceneRadius");
+  loc.traceSamples = p.uniformLocation("uTraceSamples");
+  loc.traceRoughness = p.uniformLocation("uTraceRoughness");
+  loc.traceInstance = p.uniformLocation("uTraceInstance");
+  loc.traceFirstTriangle = p.uniformLocation("uTraceFirstTriangle");
+  loc.traceCone = p.uniformLocation("uTraceCone");
+  loc.traceConeWidth = p.uniformLocation("uTraceConeWidth");
   return loc;
 }
 
@@ -301,6 +319,7 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   mLights = &gpu.lights();
   mLightLayout = lightLayoutOf(gpu.lights());
   mAmbient = scene.ambient;
+  mBackground = scene.background;
   ++mPassSerial;
   mBound = nullptr;
 
@@ -399,16 +418,47 @@ static ReflectionLookup usableLookup(const ReflectionInput& reflection) {
     case ReflectionLookup::None: return ReflectionLookup::None;
     case ReflectionLookup::CubeMap:
       return reflection.cube != nullptr ? ReflectionLookup::CubeMap : ReflectionLookup::None;
+    case ReflectionLookup::Traced:
+      return reflection.traced != nullptr && reflection.traced->ready() ? ReflectionLookup::Traced
+                                                                        : ReflectionLookup::None;
     default:
       return reflection.map != nullptr ? reflection.lookup : ReflectionLookup::None;
   }
 }
 
+void ForwardPass::setTraceUniforms(const VariantProgram& program,
+                                   const ReflectionInput& reflection, const Object& object,
+                                   std::size_t index, std::size_t lodLevel) const {
+  const gl::Program& p = program.program;
+  const Locations& loc = program.loc;
+  const TracedReflections& traced = *reflection.traced;
+  traced.bind();
+  p.set(loc.traceTopNodes, static_cast<int>(traced.topNodes()));
+  p.set(loc.traceDepth, reflection.traceDepth);
+  p.set(loc.traceLevel, reflection.traceLevel);
+  p.set(loc.traceBackground, mBackground);
+  p.set(loc.traceSceneRadius, traced.sceneRadius());
+  p.set(loc.traceSamples, traced.samples());
+  p.set(loc.traceRoughness, object.roughness);
+  p.set(loc.traceInstance, traced.instanceOf(static_cast<int>(index)));
+  // gl_PrimitiveID numbers the full mesh's triangles only.
+  p.set(loc.traceFirstTriangle,
+        lodLevel == 0 ? static_cast<int>(traced.firstTriangleOf(object.mesh)) : -1);
+  // The view's forward axis in world space (a mirrored view's is mirrored with it).
+  const glm::vec3 forward = -glm::normalize(glm::vec3(glm::inverse(mView.viewMatrix)[2]));
+  p.set(loc.traceCone, glm::vec4(forward, mTraceSpread));
+  p.set(loc.traceConeWidth, mTraceWidth);
+}
+
 void ForwardPass::setReflectionUniforms(const VariantProgram& program,
-                                        const ReflectionInput& reflection) {
+                                        const ReflectionInput& reflection, const Object& object,
+                                        std::size_t index, std::size_t lodLevel) {
   const gl::Program& p = program.program;
   switch (usableLookup(reflection)) {
     case ReflectionLookup::None: break;
+    case ReflectionLookup::Traced:
+      setTraceUniforms(program, reflection, object, index, lodLevel);
+      break;
     case ReflectionLookup::CubeMap:
       gl::bindCubeTexture(kCubeUnit, *reflection.cube);
       setEnvLookup(program, reflection.env);
@@ -451,6 +501,10 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
       mDistanceRadius.has_value() && mOutput == Output::Radiance, mOutput == Output::Compose,
       mParaboloid, mBall);
   if (variant.lights) variant.lightLayout = mLightLayout;
+  if (variant.lookup == ReflectionLookup::Traced) {
+    variant.traceGlossy = reflection.traced->glossy();
+    variant.traceCones = reflection.traced->cones();
+  }
   VariantProgram* program = programFor(variant);
   if (program == nullptr) return false;
   usePassProgram(*program);
@@ -488,10 +542,10 @@ bool ForwardPass::drawObject(const GpuScene& gpu, const Scene& scene, std::size_
     gl::bindTexture(kEmissiveUnit, gpu.image(emissive.image));
     gl::bindSampler(kEmissiveUnit, gpu.sampler(emissive));
   }
-  if (variant.lookup != ReflectionLookup::None) setReflectionUniforms(*program, reflection);
-
   const GpuMeshRange& range = gpu.mesh(object.mesh);
   const std::size_t level = lodLevelOf(range, object);
+  if (variant.lookup != ReflectionLookup::None)
+    setReflectionUniforms(*program, reflection, object, index, level);
   const int indexCount = level == 0 ? range.indexCount
                                     : static_cast<int>(range.levels[level].indexCount);
   const std::size_t firstIndex = level == 0 ? range.firstIndex : range.levels[level].firstIndex;

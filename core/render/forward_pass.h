@@ -78,7 +78,10 @@ enum class ReflectionLookup {
   SphereMap,   // R = the map at the mirror direction projected by sphereViewProj (view-dependent)
   SphereBall,  // R = the ball sphere map at the mirror direction (view-dependent, ball_map.h)
   Paraboloid,  // R = the dual-paraboloid map (`map`, 2N x N) in the mirror direction
+  Traced,      // R = the mirror ray traced through the scene (`traced`, shaders/trace.glsl)
 };
+
+class TracedReflections;
 
 // How a CubeMap lookup turns the mirror ray x + t r into a direction from the map's centre
 // (core/SHADING.md "Corrected environment lookups"). Off: r itself (the paper's lookup).
@@ -112,6 +115,11 @@ struct ReflectionInput {
   // SphereMap and SphereBall lookups: the used part of `map` (xy, 1 = all of it; area-scaled maps) and half a
   // texel of that part in uv (zw): the lookup is clamped inside it.
   glm::vec4 sphereWindow{1.0f, 1.0f, 0.0f, 0.0f};
+  // Traced lookups: the scene's BVH and buffers, the reflections the traced hit may still make
+  // (the depth minus the view's level minus 1) and the view's level (ray counters).
+  const TracedReflections* traced = nullptr;
+  int traceDepth = 0;
+  int traceLevel = 0;
 };
 
 // The compile-time variant of the forward shader one object is drawn with: the macros of
@@ -131,6 +139,8 @@ struct ForwardVariant {
   bool compose = false;         // ForwardPass::Output::Compose (no lookup)
   bool paraboloid = false;      // the tessellated paraboloid projection (PassView::paraboloid)
   bool ball = false;            // the tessellated ball projection (PassView::ball)
+  bool traceGlossy = false;     // Traced: paths sample the lobes of glossy reflectors
+  bool traceCones = false;      // Traced: rays carry cones (a texture needs a level of detail)
   // With lights: the scene's lights as constants (lightLayoutOf), 0 = read from their buffer.
   std::uint32_t lightLayout = 0;
 
@@ -218,6 +228,14 @@ class ForwardPass {
   // lodPixelBudget(options.pixels, level). Planar reflectors are always drawn in full (their
   // maps are traced from their full triangles). Persists across begin() calls.
   void setLod(const LodOptions& options) { mLod = options; }
+
+  // The primary rays' cone for traced lookups (core/SHADING.md "Texture filtering"): the spread
+  // of one pixel on the view axis, atan(2 tan(yfov / 2) / height), or for orthographic cameras
+  // (spread 0) the constant width of one pixel. Persists across begin() calls.
+  void setTraceCone(float spread, float width) {
+    mTraceSpread = spread;
+    mTraceWidth = width;
+  }
   const DrawCounts& counts() const { return mCounts; }
   void resetCounts() { mCounts = {}; }
 
@@ -231,6 +249,8 @@ class ForwardPass {
     int reflectionTexel, reflectionOffset, sphereViewProj, sphereWindow;
     int envCentre, envBoxMin, envBoxMax, distanceOutput, envLod;
     int view, paraboloidExtent, tessNear, tessCosWidest, tessTexelsPerUnit, ballScale;
+    int traceTopNodes, traceDepth, traceLevel, traceBackground, traceSceneRadius, traceSamples;
+    int traceRoughness, traceInstance, traceFirstTriangle, traceCone, traceConeWidth;
   };
   // One compiled variant and the pass whose uniforms it holds (ForwardPass::mPassSerial).
   struct VariantProgram {
@@ -245,7 +265,11 @@ class ForwardPass {
   // Binds `program` and gives it this pass's uniforms unless it holds them already.
   void usePassProgram(VariantProgram& program);
   void setEnvLookup(const VariantProgram& program, const EnvLookup& env) const;
-  void setReflectionUniforms(const VariantProgram& program, const ReflectionInput& reflection);
+  // `lodLevel`: the level of its mesh's chain the object is drawn at (0 = full).
+  void setReflectionUniforms(const VariantProgram& program, const ReflectionInput& reflection,
+                             const Object& object, std::size_t index, std::size_t lodLevel);
+  void setTraceUniforms(const VariantProgram& program, const ReflectionInput& reflection,
+                        const Object& object, std::size_t index, std::size_t lodLevel) const;
   // The LOD level of `range`'s chain to draw `object` at in the current view (0 = full).
   std::size_t lodLevelOf(const GpuMeshRange& range, const Object& object) const;
 
@@ -269,6 +293,8 @@ class ForwardPass {
   std::uint32_t mLightLayout = 0;
   const std::vector<GpuLight>* mLights = nullptr;
   glm::vec3 mAmbient{0.0f};
+  glm::vec3 mBackground{0.0f};
+  float mTraceSpread = 0.0f, mTraceWidth = 0.0f;  // setTraceCone
   const VariantProgram* mBound = nullptr;
   bool mParaboloid = false;  // a paraboloid half: tessellated
   bool mBall = false;        // a ball sphere map: tessellated, with the geometry stage

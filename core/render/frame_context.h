@@ -69,13 +69,23 @@ inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
 // (ctx.curved) in views that may still reflect (core/render/README.md, "Curved reflectors");
 // at the depth limit R = 0 like a planar reflector's.
 inline void drawPlainObjects(FrameContext& ctx, int node) {
-  const bool curvedHere = ctx.curved != nullptr &&
-                          ctx.tree.nodes[static_cast<std::size_t>(node)].level <
-                              ctx.tree.settings.maxDepth;
+  const int level = ctx.tree.nodes[static_cast<std::size_t>(node)].level;
+  const bool curvedHere = ctx.curved != nullptr && level < ctx.tree.settings.maxDepth;
   const ReflectionInput none;
   for (int object : ctx.tree.viewOf(node).plain) {
     const std::size_t index = static_cast<std::size_t>(object);
-    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
+    if (!curvedHere || (*ctx.curved)[index].lookup != ReflectionLookup::Traced) {
+      ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
+      continue;
+    }
+    // Traced: the mirror ray's hit may reflect as often as this view's depth has left, and the
+    // draw is its own pass (the trace's time).
+    ReflectionInput traced = (*ctx.curved)[index];
+    traced.traceDepth = ctx.tree.settings.maxDepth - level - 1;
+    traced.traceLevel = level;
+    const int pass = ctx.timeline.beginPass(PassKind::Trace, node, object);
+    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, traced);
+    ctx.timeline.endPass(pass);
   }
 }
 

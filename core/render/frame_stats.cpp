@@ -324,6 +324,16 @@ std::string formatStatsText(const FrameStats& stats) {
                   "levels' maps\n",
                   stats.curvedReflectors, maps, sphereProjectionText(stats).c_str());
     out << line;
+  } else if (stats.curved == CurvedMethod::Traced) {
+    out << "curved      traced: " << stats.curvedReflectors << " reflectors, " << stats.tracedRays
+        << " rays (";
+    for (std::size_t l = 0; l < stats.tracedRaysPerLevel.size(); ++l)
+      out << (l > 0 ? ", " : "") << "L" << (l + 1) << " " << stats.tracedRaysPerLevel[l];
+    std::snprintf(line, sizeof line, "), %.3f ms %s\n", stats.traceMs, timeWord(stats));
+    out << line << "            BVH " << stats.traceTopNodes << " top nodes over "
+        << stats.traceInstances << " instances, " << stats.traceMeshNodes << " mesh nodes over "
+        << stats.traceTriangles << " triangles; buffers " << stats.traceBytes << " bytes ("
+        << bytesText(static_cast<double>(stats.traceBytes)) << ")\n";
   } else if (stats.curved != CurvedMethod::None) {
     std::snprintf(line, sizeof line,
                   "curved      %s, %s maps (%s): %d reflectors, %d faces of %dx%d per map, %d "
@@ -397,6 +407,14 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["cubeBytes"] = stats.cubeBytes;
   j["cubeGpuMs"] = stats.cubeGpuMs;
   j["envMipsGenerated"] = stats.envMipsGenerated;
+  j["tracedRays"] = stats.tracedRays;
+  j["tracedRaysPerLevel"] = stats.tracedRaysPerLevel;
+  j["traceInstances"] = stats.traceInstances;
+  j["traceTriangles"] = stats.traceTriangles;
+  j["traceTopNodes"] = stats.traceTopNodes;
+  j["traceMeshNodes"] = stats.traceMeshNodes;
+  j["traceBytes"] = stats.traceBytes;
+  j["traceMs"] = stats.traceMs;
   j["gloss"] = stats.gloss;
   j["glossFilter"] = toString(stats.glossFilter);
   j["glossMaps"] = stats.glossMaps;

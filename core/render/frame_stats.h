@@ -95,6 +95,18 @@ struct FrameStats {
   double cubeGpuMs = 0.0;                  // time generating faces this frame (passTiming)
   // Environment maps prefiltered (mipmaps regenerated) this frame for glossy curved reflectors.
   int envMipsGenerated = 0;
+  // The traced method (CurvedMethod::Traced; core/render/traced_reflections.h): rays traced this
+  // frame per level (index 0 = level 1: rays leaving a curved reflector of the main view; the
+  // last counts every deeper one too), the BVH (top level over instances and the meshes'
+  // trees), every storage buffer, and the time of the traced reflectors' draws (passTiming).
+  std::vector<std::uint64_t> tracedRaysPerLevel;
+  std::uint64_t tracedRays = 0;
+  int traceInstances = 0;
+  int traceTriangles = 0;
+  int traceTopNodes = 0;
+  int traceMeshNodes = 0;
+  std::size_t traceBytes = 0;
+  double traceMs = 0.0;
   // Glossy reflections (core/render/gloss_blur.h): whether a map was filtered this frame, by
   // which filter, how many maps, texels written (both passes) and the intermediate's bytes.
   bool gloss = false;

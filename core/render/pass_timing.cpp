@@ -39,6 +39,7 @@ const char* toString(PassKind kind) {
     case PassKind::MainView: return "main-view";
     case PassKind::Reflection: return "reflection";
     case PassKind::Gloss: return "gloss";
+    case PassKind::Trace: return "trace";
   }
   return "unknown";
 }

@@ -32,7 +32,8 @@ enum class PassKind {
   MainView,    // the main view with its reflections (environment maps excluded)
   Reflection,  // a rendered node of a reflection tree with its subtree
   Gloss,       // the gloss filter over one node's map (core/render/gloss_blur.h)
+  Trace,       // a curved reflector drawn with traced reflections (its rays' time)
 };
-const char* toString(PassKind kind);  // "env-face", "env-mips", "main-view", "reflection", "gloss"
+const char* toString(PassKind kind);  // "env-face", "env-mips", "main-view", "reflection", "gloss", "trace"
 
 }  // namespace specula

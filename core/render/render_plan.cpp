@@ -23,6 +23,22 @@ bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, flo
   return false;
 }
 
+// The traced method's buffers: every mesh once (its vertices, triangles, a tree of at most 2n
+// nodes), the objects' instances and top level, every image's texels with a third more for a
+// mip chain (traced_reflections.cpp).
+void planTrace(const Scene& scene, RenderPlan& plan) {
+  plan.traced = true;
+  std::size_t bytes = scene.objects.size() * (256 + 2 * 32 + 4) + (scene.materials.size() + 1) * 160;
+  for (const Mesh& mesh : scene.meshes) {
+    const std::size_t triangles = mesh.triangleCount();
+    plan.traceTriangles += static_cast<int>(triangles);
+    bytes += mesh.positions.size() * 64 + triangles * (16 + 4) + 2 * triangles * 32;
+  }
+  for (const ImageData& image : scene.images)
+    bytes += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;
+  plan.traceBytes = bytes;
+}
+
 }  // namespace
 
 RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
@@ -97,6 +113,9 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
                                                settings.envSize, settings.envMap)});
     }
   }
+  if (settings.curved == CurvedMethod::Traced && !stencil && plan.depth > 0 &&
+      plan.curvedReflectors > 0)
+    planTrace(scene, plan);
   if (settings.gloss && plan.glossyReflectors > 0 && !stencil) {
     plan.glossFilter = true;
     plan.glossBytes = texels * 8;  // one RGBA16F intermediate at map size
@@ -121,6 +140,12 @@ std::string formatPlanText(const RenderPlan& plan) {
   for (const CurvedLookup& l : plan.lookups) {
     out += "            lookup [" + std::to_string(l.object) + "] " + l.name + ": " +
            toString(l.choice.correction) + " (" + l.choice.reason + ")\n";
+  }
+  if (plan.traced) {
+    std::snprintf(line, sizeof line,
+                  "            traced curved reflections: BVH over %d triangles, %zu bytes\n",
+                  plan.traceTriangles, plan.traceBytes);
+    out += line;
   }
   std::snprintf(line, sizeof line, "            gloss filter: %s, %zu bytes\n",
                 plan.glossFilter ? "yes" : "no", plan.glossBytes);

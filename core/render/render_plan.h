@@ -43,13 +43,19 @@ struct RenderPlan {
   int envMaps = 0;
   std::vector<CurvedLookup> lookups;
   bool glossFilter = false;  // a glossy reflector is traced: the filter's intermediate exists
+  // The traced curved method (CurvedMethod::Traced) has a curved reflector to trace from, at a
+  // depth above 0: the BVH and the scene's buffers exist (core/render/traced_reflections.h);
+  // estimated at `traceBytes` (vertices, triangles, nodes, texels, every mesh counted once).
+  bool traced = false;
+  int traceTriangles = 0;
+  std::size_t traceBytes = 0;
   bool animated = false;     // the scene has animations: maps may regenerate every frame
   // Bytes: planar maps (colour + depth per level), environment maps (estimate: two buffers of
   // six faces, or two paraboloids, at envSize), the gloss intermediate (one map's colour).
   std::size_t mapBytes = 0;
   std::size_t envBytes = 0;
   std::size_t glossBytes = 0;
-  std::size_t totalBytes() const { return mapBytes + envBytes + glossBytes; }
+  std::size_t totalBytes() const { return mapBytes + envBytes + glossBytes + traceBytes; }
 };
 
 // The plan for `scene` at its current time with `settings` (width, height, method, depth,

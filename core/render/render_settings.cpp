@@ -40,6 +40,7 @@ const char* toString(CurvedMethod method) {
     case CurvedMethod::None: return "none";
     case CurvedMethod::ViewDependent: return "view-dependent";
     case CurvedMethod::ViewIndependent: return "view-independent";
+    case CurvedMethod::Traced: return "traced";
   }
   return "unknown";
 }
@@ -47,7 +48,7 @@ const char* toString(CurvedMethod method) {
 std::optional<CurvedMethod> parseCurvedMethod(std::string_view text) {
   if (text == "cube") return CurvedMethod::ViewIndependent;
   return parseAmong(text, {CurvedMethod::None, CurvedMethod::ViewDependent,
-                           CurvedMethod::ViewIndependent});
+                           CurvedMethod::ViewIndependent, CurvedMethod::Traced});
 }
 
 const char* toString(SphereProjection projection) {

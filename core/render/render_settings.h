@@ -37,6 +37,11 @@ enum class CurvedMethod {
   // (RenderSettings::envMap), rendered from its bounding-sphere centre before the main view and
   // looked up with the reflected direction; double-buffered, regenerated as envUpdate says.
   ViewIndependent,
+  // Beyond the paper: the mirror ray of every curved-reflector pixel is traced through the scene
+  // on the GPU (a BVH in storage buffers, core/render/traced_reflections.h) and its hits shaded
+  // like rasterized fragments, through further reflectors up to the remaining depth: the
+  // reference's image on those pixels, without maps.
+  Traced,
 };
 
 // "none", "view-dependent", "view-independent" (the CLI's spelling); parsing also accepts
@@ -144,6 +149,10 @@ struct RenderSettings {
   // reflector is a perfect mirror). Perfect mirrors are never filtered.
   bool gloss = true;
   GlossFilter glossFilter = GlossFilter::Gaussian;
+  // The traced curved method (CurvedMethod::Traced) where a glossy reflector can be met: paths
+  // per pixel, each sampling the lobe at every glossy hit (the reference's default samples per
+  // glossy hit, 16: the same expectation). Mirror-only scenes trace one path whatever this is.
+  int traceSamples = 16;
   // Contribution cut-off (the paper's suggestion; core/render/README.md, "Contribution
   // cut-off"): a reflection branch ends when its accumulated reflectance (the product of
   // r * max(tint) * max(base colour) along its path) times an upper bound of its screen area in pixels is below

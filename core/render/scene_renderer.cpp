@@ -195,12 +195,22 @@ Status SceneRenderer::prepareGloss(bool glossy, int mapWidth, int mapHeight) {
 Status SceneRenderer::updateCurved(const Scene& scene, std::uint64_t sceneHash,
                                    const RenderPlan& plan, const RenderSettings& settings,
                                    FrameContext& ctx, int& cubeStart, int& cubeEnd) {
-  const bool cubes = settings.curved == CurvedMethod::ViewIndependent &&
-                     settings.method != ReflectionMethod::Stencil;
-  if (!cubes) {
-    mCubes.release();
+  const bool stencil = settings.method == ReflectionMethod::Stencil;
+  const bool cubes = settings.curved == CurvedMethod::ViewIndependent && !stencil;
+  if (!cubes) mCubes.release();
+  // The traced method needs its buffers only where a curved reflector can reflect (the plan).
+  if (!plan.traced) mTraced.release();
+  if (plan.traced) {
+    cubeStart = mTimeline.mark();
+    Status status =
+        mTraced.update(scene, sceneHash, settings.gloss ? settings.traceSamples : 0);
+    if (!status) return status;
+    mTraced.clearCounters();
+    cubeEnd = mTimeline.mark();
+    ctx.curved = &mTraced.inputs();
     return Ok{};
   }
+  if (!cubes) return Ok{};
   cubeStart = mTimeline.mark();
   const CubeSettings cubeSettings{.envSize = settings.envSize,
                                   .maxDepth = plan.depth,
@@ -247,6 +257,10 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     return status;
 
   mForward.setLod(LodOptions{settings.lod, settings.lodPixels});
+  const Camera& camera = view.camera;
+  const float rows = static_cast<float>(settings.height);
+  mForward.setTraceCone(camera.perspective ? std::atan(2.0f * std::tan(0.5f * camera.yfov) / rows) : 0.0f,
+                        camera.perspective ? 0.0f : 2.0f * camera.ymag / rows);
   mForward.resetCounts();
   std::vector<std::pair<int, int>> marks(tree.nodes.size(), {-1, -1});
   mTimeline.beginFrame();
@@ -287,6 +301,26 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   return Ok{};
 }
 
+void SceneRenderer::fillTraceStats(const RenderPlan& plan, FrameStats& stats) const {
+  stats.curved = CurvedMethod::Traced;
+  stats.curvedReflectors = plan.curvedReflectors;
+  const std::array<std::uint64_t, kTraceCountedLevels> rays = mTraced.readCounters();
+  std::size_t levels = rays.size();
+  while (levels > 0 && rays[levels - 1] == 0) --levels;
+  stats.tracedRaysPerLevel.assign(rays.begin(), rays.begin() + static_cast<std::ptrdiff_t>(levels));
+  stats.tracedRays = 0;
+  for (std::uint64_t r : rays) stats.tracedRays += r;
+  const TraceCounts& counts = mTraced.counts();
+  stats.traceInstances = counts.instances;
+  stats.traceTriangles = counts.triangles;
+  stats.traceTopNodes = counts.topNodes;
+  stats.traceMeshNodes = counts.meshNodes;
+  stats.traceBytes = counts.bytes;
+  stats.traceMs = 0.0;
+  for (const PassStats& p : stats.passes)
+    if (p.kind == PassKind::Trace) stats.traceMs += p.ms;
+}
+
 void SceneRenderer::fillStats(const Scene& scene, const RenderPlan& plan,
                               const RenderSettings& settings, bool cubes, bool glossy,
                               int cubeStart, int cubeEnd, FrameStats& stats) const {
@@ -300,7 +334,9 @@ void SceneRenderer::fillStats(const Scene& scene, const RenderPlan& plan,
     case ReflectionMethod::Stencil: stats.textureBytes = 0; break;
     case ReflectionMethod::Traditional: stats.textureBytes = mTraditional.bytes(); break;
   }
-  if (cubes) {
+  if (cubes && settings.curved == CurvedMethod::Traced) {
+    fillTraceStats(plan, stats);
+  } else if (cubes) {
     stats.curved = settings.curved;
     stats.curvedReflectors = mCubes.reflectors();
     stats.envMap = settings.envMap;

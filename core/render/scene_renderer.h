@@ -25,6 +25,7 @@
 #include "core/render/render_settings.h"
 #include "core/render/render_target.h"
 #include "core/render/stencil_reflections.h"
+#include "core/render/traced_reflections.h"
 #include "core/render/traditional_reflections.h"
 #include "core/scene/scene.h"
 
@@ -92,6 +93,7 @@ class SceneRenderer {
                       int& cubeEnd);
   void fillStats(const Scene& scene, const RenderPlan& plan, const RenderSettings& settings,
                  bool cubes, bool glossy, int cubeStart, int cubeEnd, FrameStats& stats) const;
+  void fillTraceStats(const RenderPlan& plan, FrameStats& stats) const;
 
   std::unique_ptr<GpuScene> mGpu;
   ForwardPass mForward;
@@ -99,6 +101,7 @@ class SceneRenderer {
   PlanarTracer mTracer;
   TraditionalReflections mTraditional;
   CubeReflections mCubes;
+  TracedReflections mTraced;
   std::optional<GlossBlur> mGloss;  // built when a glossy reflector is first traced
   GpuTimeline mTimeline;
   RenderTarget mTarget{"scene renderer"};

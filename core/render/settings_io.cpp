@@ -77,11 +77,12 @@ const std::vector<SettingField>& fieldTable() {
        .kind = SettingKind::Int, .min = 0, .max = 1 << 30,
        .intMember = &RenderSettings::maxReflections},
       {.key = "curved", .name = "curved", .label = "Curved method",
-       .help = "curved reflectors: none (R = 0), view-dependent (a sphere map per view) or "
-               "view-independent (an environment map each); not with the stencil method",
+       .help = "curved reflectors: none (R = 0), view-dependent (a sphere map per view), "
+               "view-independent (an environment map each) or traced (each pixel's mirror ray "
+               "traced on the GPU); not with the stencil method",
        .kind = SettingKind::Enum,
        .choices = choicesOf({CurvedMethod::None, CurvedMethod::ViewDependent,
-                             CurvedMethod::ViewIndependent}),
+                             CurvedMethod::ViewIndependent, CurvedMethod::Traced}),
        .aliases = {{"cube", static_cast<int>(CurvedMethod::ViewIndependent)}},
        .getIndex = &enumIndex<CurvedMethod, &RenderSettings::curved>,
        .setIndex = &setEnumIndex<CurvedMethod, &RenderSettings::curved>},
@@ -128,6 +129,11 @@ const std::vector<SettingField>& fieldTable() {
        .choices = choicesOf({GlossFilter::Gaussian, GlossFilter::Uniform}),
        .getIndex = &enumIndex<GlossFilter, &RenderSettings::glossFilter>,
        .setIndex = &setEnumIndex<GlossFilter, &RenderSettings::glossFilter>},
+      {.key = "traceSamples", .name = "trace-samples", .label = "Trace samples",
+       .help = "traced curved reflections: paths per pixel where glossy reflectors are met "
+               "(one lobe sample per glossy hit each)",
+       .kind = SettingKind::Int, .min = 1, .max = 1024,
+       .intMember = &RenderSettings::traceSamples},
       {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
        .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
        .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},

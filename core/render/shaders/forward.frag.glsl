@@ -7,7 +7,8 @@
 // Variant macros (0 or absent = off):
 //   LOOKUP           where R comes from: 0 none (R = 0), 1 texel for pixel, 2 scaled, 3 cube
 //                    map, 4 dual-paraboloid map, 5 view-dependent sphere map (perspective),
-//                    6 view-dependent sphere map (ball, core/render/ball_map.h)
+//                    6 view-dependent sphere map (ball, core/render/ball_map.h), 7 traced
+//                    (trace.glsl: the mirror ray through the scene's BVH; needs DIFFUSE)
 //   ENV_CORRECTION   LOOKUP 3 and 4: 0 the mirror direction, 1 distance impostor, 2 proxy box
 //   BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE, VERTEX_COLOR   the material's inputs
 //   UNLIT            KHR_materials_unlit: A only
@@ -142,6 +143,13 @@ vec3 diffuseLighting(vec3 x, vec3 n) {
 #endif
   return d;
 }
+#endif
+
+#if LOOKUP == 7
+// The depth test before the shader: hidden fragments trace nothing, and the ray counters
+// (storage-buffer writes, which would otherwise turn early tests off) count what is seen.
+layout(early_fragment_tests) in;
+#include "trace.glsl"
 #endif
 
 // ---- Distance output: the alpha of environment-map faces -----------------------------------
@@ -410,6 +418,8 @@ vec3 reflectedRadiance(vec3 x, vec3 n) {
   return sphereMapRadiance(reflect(normalize(x - uEye), n));
 #elif LOOKUP == 6
   return sphereBallRadiance(reflect(normalize(x - uEye), n));
+#elif LOOKUP == 7
+  return tracedReflection(x, n);
 #else
   return envCorrectedRadiance(x, reflect(normalize(x - uEye), n));
 #endif

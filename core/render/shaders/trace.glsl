@@ -1,0 +1,520 @@
+// Traced reflections of curved reflectors (LOOKUP 7 of forward.frag.glsl, which includes this
+// file after its lighting section): the mirror ray of each fragment is traced through the scene
+// in a two-level BVH (core/trace/bvh.h) held in storage buffers (TraceBuffers,
+// core/render/traced_reflections.h), and every hit is shaded by core/SHADING.md as the reference
+// tracer shades it (core/reference/reference_tracer.cpp): the same lighting, texture filtering
+// (texels decoded here, ray cones for the level of detail), normals, offsets and recursion.
+// Needs from the includer: PI, uAmbient, diffuseLighting(x, n) (DIFFUSE is on for LOOKUP 7).
+//
+// Macros: TRACE_GLOSSY  some reflector the scene traces is glossy: uTraceSamples paths, each
+//                       taking one lobe sample at every glossy hit (the reference averages
+//                       as many samples per glossy hit; the same expectation);
+//         TRACE_CONES   some texture needs a level of detail (minification differs from
+//                       magnification): rays carry cones (core/SHADING.md "Texture filtering").
+//
+// Sections: buffers · textures · traversal · shading a hit · the traced path.
+
+// ---- Buffers (TraceBuffers in traced_reflections.h; std430, the C++ structs mirror these) ----
+struct TraceNode {
+  vec3 lo;
+  uint first;  // inner: left child (right = first + 1); leaf: first slot of traceOrder
+  vec3 hi;
+  uint count;  // 0 inner; else the leaf's slots
+};
+// The top level over instances at [0, uTraceTopNodes), then every mesh's tree; `first` of
+// every node is absolute.
+layout(std430, binding = 1) readonly buffer TraceNodes { TraceNode traceNodes[]; };
+
+struct TraceInstance {
+  mat4 world;         // local -> world
+  mat4 inverseWorld;  // world -> local
+  mat4 normalMatrix;  // inverse-transpose of mat3(world) (upper 3x3)
+  vec4 tint;          // rgb Object::tint; w r (0 for objects that do not reflect)
+  vec4 plane;         // planar reflectors: xyz Object::planeNormal, w planeDistance
+  uint root;          // the mesh's tree in traceNodes
+  uint firstTriangle; // the mesh's triangle 0 in traceTriangles (gl_PrimitiveID's base)
+  uint material;      // index into traceMaterials
+  uint flags;         // TRACE_PLANAR | TRACE_CURVED | TRACE_DOUBLE_SIDED | TRACE_UNLIT
+  float roughness;    // Object::roughness
+  float winding;      // sign(det(mat3(world)))
+  uint object;        // Scene::objects index
+  uint pad;
+};
+const uint TRACE_PLANAR = 1u;
+const uint TRACE_CURVED = 2u;
+const uint TRACE_DOUBLE_SIDED = 4u;
+const uint TRACE_UNLIT = 8u;
+layout(std430, binding = 2) readonly buffer TraceInstances { TraceInstance traceInstances[]; };
+
+struct TraceVertex {
+  vec4 position;  // xyz local
+  vec4 normal;    // xyz local, as in the mesh
+  vec4 uv;        // xy uv0, zw uv1 (0 where the mesh has none)
+  vec4 color;     // COLOR_0 (1 where the mesh has none)
+};
+layout(std430, binding = 3) readonly buffer TraceVertices { TraceVertex traceVertices[]; };
+// xyz: absolute vertex indices of one triangle, in the mesh's order.
+layout(std430, binding = 4) readonly buffer TraceTriangles { uvec4 traceTriangles[]; };
+// Leaf slots: instance indices (top level) or absolute triangle indices (meshes' trees).
+layout(std430, binding = 5) readonly buffer TraceOrder { uint traceOrder[]; };
+
+struct TraceTexture {
+  vec4 row0;      // KHR_texture_transform: uv' = (dot(row0.xyz, (uv, 1)), dot(row1.xyz, (uv, 1)))
+  vec4 row1;
+  int level;      // the image's level 0 in traceLevels; -1: no texture (white)
+  int levels;     // its levels (1 without a mip chain)
+  int texCoord;   // 0 uv0, 1 uv1
+  int wrapS;      // 0 repeat, 1 clamp to edge, 2 mirrored repeat
+  int wrapT;
+  int magFilter;  // 0 nearest, 1 linear
+  int minFilter;  // 0 nearest, 1 linear (within a level)
+  int mipmap;     // 0 none, 1 nearest, 2 linear (between levels)
+};
+struct TraceMaterial {
+  vec4 baseColor;  // baseColorFactor
+  vec4 emissive;   // rgb emissiveFactor * emissiveStrength
+  TraceTexture baseColorTexture;
+  TraceTexture emissiveTexture;
+};
+layout(std430, binding = 6) readonly buffer TraceMaterials { TraceMaterial traceMaterials[]; };
+struct TraceLevel {
+  uint offset;  // first texel in traceTexels
+  int width;
+  int height;
+  int pad;
+};
+layout(std430, binding = 7) readonly buffer TraceLevels { TraceLevel traceLevels[]; };
+// RGBA8 texels (rgb sRGB-encoded, alpha linear), rows from t = 0, every level of every image.
+layout(std430, binding = 8) readonly buffer TraceTexels { uint traceTexels[]; };
+// Rays traced per bounce level (index 0: rays leaving a level-0 view's reflector, i.e. the
+// reflection's level 1), cleared every frame.
+layout(std430, binding = 9) buffer TraceCounters { uint traceRays[]; };
+const int TRACE_COUNTED_LEVELS = 16;
+
+uniform int uTraceTopNodes;     // 0: nothing to hit
+uniform int uTraceDepth;        // reflections the first traced hit may still make
+uniform int uTraceLevel;        // the first traced ray's level - 1 (the view's level)
+uniform vec3 uTraceBackground;  // Scene::background
+uniform float uTraceSceneRadius;
+uniform int uTraceSamples;      // TRACE_GLOSSY: paths per fragment
+uniform float uTraceRoughness;  // this fragment's reflector's roughness
+uniform int uTraceInstance;     // this fragment's object in traceInstances
+// This object's triangle 0 in traceTriangles (its triangle is that + gl_PrimitiveID), or -1
+// where the mesh is drawn simplified (LOD): then its plane comes from the derivatives.
+uniform int uTraceFirstTriangle;
+// The view's cone (TRACE_CONES): xyz its forward axis (world; mirrored views: mirrored), w the
+// spread of one pixel on that axis, atan(2 tan(yfov / 2) / height); 0 for orthographic views,
+// whose width is uTraceConeWidth.
+uniform vec4 uTraceCone;
+uniform float uTraceConeWidth;
+
+const float TRACE_INF = 3.4e38;
+const int TRACE_STACK = 32;  // kBvhMaxDepth
+
+// ---- Textures: core/reference/texture_sampling.cpp line for line ---------------------------
+float traceSrgbToLinear(float c) {
+  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+int traceWrap(int i, int n, int mode) {
+  if (mode == 1) return clamp(i, 0, n - 1);
+  float period = mode == 2 ? float(2 * n) : float(n);
+  int m = int(mod(float(i), period));
+  return mode == 2 && m >= n ? 2 * n - 1 - m : m;
+}
+
+vec4 traceTexel(TraceLevel level, int x, int y) {
+  vec4 c = unpackUnorm4x8(traceTexels[level.offset + uint(y * level.width + x)]);
+  return vec4(traceSrgbToLinear(c.r), traceSrgbToLinear(c.g), traceSrgbToLinear(c.b), c.a);
+}
+
+vec4 traceSampleLevel(TraceTexture tex, int index, vec2 uv, int filterMode) {
+  TraceLevel level = traceLevels[index];
+  if (filterMode == 0) {
+    return traceTexel(level, traceWrap(int(floor(uv.x * float(level.width))), level.width, tex.wrapS),
+                      traceWrap(int(floor(uv.y * float(level.height))), level.height, tex.wrapT));
+  }
+  vec2 f = uv * vec2(level.width, level.height) - 0.5;
+  vec2 f0 = floor(f);
+  vec2 a = f - f0;
+  int x0 = int(f0.x), y0 = int(f0.y);
+  int xa = traceWrap(x0, level.width, tex.wrapS), xb = traceWrap(x0 + 1, level.width, tex.wrapS);
+  int ya = traceWrap(y0, level.height, tex.wrapT), yb = traceWrap(y0 + 1, level.height, tex.wrapT);
+  vec4 top = mix(traceTexel(level, xa, ya), traceTexel(level, xb, ya), a.x);
+  vec4 bottom = mix(traceTexel(level, xa, yb), traceTexel(level, xb, yb), a.x);
+  return mix(top, bottom, a.y);
+}
+
+// GL 4.5 section 8.14 with GL's lambda (NaN or <= 0 magnifies).
+vec4 traceSample(TraceTexture tex, vec2 uv, float lambda) {
+  if (!(lambda > 0.0)) return traceSampleLevel(tex, tex.level, uv, tex.magFilter);
+  int q = tex.levels - 1;
+  if (tex.mipmap == 0 || q == 0) return traceSampleLevel(tex, tex.level, uv, tex.minFilter);
+  if (tex.mipmap == 1) {
+    int d = lambda <= 0.5 ? 0 : min(q, int(ceil(lambda + 0.5)) - 1);
+    return traceSampleLevel(tex, tex.level + d, uv, tex.minFilter);
+  }
+  if (lambda >= float(q)) return traceSampleLevel(tex, tex.level + q, uv, tex.minFilter);
+  float d1 = floor(lambda);
+  int l = tex.level + int(d1);
+  return mix(traceSampleLevel(tex, l, uv, tex.minFilter),
+             traceSampleLevel(tex, l + 1, uv, tex.minFilter), lambda - d1);
+}
+
+// ---- Traversal ----------------------------------------------------------------------------
+struct TraceHit {
+  float t;        // along the world ray (unnormalised local directions keep t)
+  float u, v;     // barycentrics of the triangle's vertices 1 and 2
+  uint triangle;  // absolute index into traceTriangles
+  uint instance;  // index into traceInstances
+};
+
+// 1 / d with zero components replaced by a tiny signed value: no 0 * inf NaN in the slabs.
+vec3 traceInverse(vec3 d) {
+  vec3 safe = mix(d, vec3(1e-30), lessThan(abs(d), vec3(1e-30)));
+  return 1.0 / safe;
+}
+
+// The entry distance of the ray into a box, or TRACE_INF when it misses before tmax.
+float traceBox(vec3 o, vec3 inv, vec3 lo, vec3 hi, float tmax) {
+  vec3 t0 = (lo - o) * inv, t1 = (hi - o) * inv;
+  vec3 tn = min(t0, t1), tf = max(t0, t1);
+  float enter = max(max(tn.x, tn.y), max(tn.z, 0.0));
+  float exit = min(min(tf.x, tf.y), min(tf.z, tmax)) * 1.0000004;  // a few ulps of slack
+  return enter <= exit ? enter : TRACE_INF;
+}
+
+// Moller-Trumbore grouped around the face normal, as core/trace/bvh.cpp intersectTriangle:
+// det = -d . n is exactly 0 for a repeated vertex or parallel edges (`precise`: no fused
+// multiply-add brings a residue back). cull: only front faces (det > 0: counter-clockwise seen
+// from the ray's origin in the mesh's local space, the front face of core/SHADING.md for any
+// world matrix, whose determinant scales both sides alike).
+bool traceTriangle(vec3 o, vec3 d, uint triangle, bool cull, float tmax, out vec3 tuv) {
+  uvec4 idx = traceTriangles[triangle];
+  vec3 a = traceVertices[idx.x].position.xyz;
+  vec3 e1 = traceVertices[idx.y].position.xyz - a;
+  vec3 e2 = traceVertices[idx.z].position.xyz - a;
+  precise vec3 n = cross(e1, e2);
+  precise float det = -dot(d, n);
+  if (cull ? !(det > 0.0) : !(abs(det) > 0.0)) return false;
+  float inv = 1.0 / det;
+  vec3 ao = o - a;
+  vec3 dao = cross(ao, d);
+  float u = dot(e2, dao) * inv;
+  float v = -dot(e1, dao) * inv;
+  float t = dot(ao, n) * inv;
+  if (!(u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0 && t < tmax)) return false;
+  tuv = vec3(t, u, v);
+  return true;
+}
+
+// The nearest hit in one instance's mesh, nearer than hit.t.
+void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHit hit) {
+  mat4 toLocal = traceInstances[instance].inverseWorld;
+  vec3 o = (toLocal * vec4(worldOrigin, 1.0)).xyz;
+  vec3 d = mat3(toLocal) * worldDir;
+  vec3 inv = traceInverse(d);
+  bool cull = (traceInstances[instance].flags & TRACE_DOUBLE_SIDED) == 0u;
+  uint stack[TRACE_STACK];
+  int top = 0;
+  uint node = traceInstances[instance].root;
+  if (traceBox(o, inv, traceNodes[node].lo, traceNodes[node].hi, hit.t) == TRACE_INF) return;
+  for (;;) {
+    TraceNode n = traceNodes[node];
+    if (n.count > 0u) {
+      for (uint k = 0u; k < n.count; ++k) {
+        uint triangle = traceOrder[n.first + k];
+        vec3 tuv;
+        if (traceTriangle(o, d, triangle, cull, hit.t, tuv))
+          hit = TraceHit(tuv.x, tuv.y, tuv.z, triangle, instance);
+      }
+    } else {
+      float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, hit.t);
+      float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, hit.t);
+      uint near = t0 <= t1 ? n.first : n.first + 1u;
+      float tNear = min(t0, t1), tFar = max(t0, t1);
+      if (tNear < TRACE_INF) {
+        if (tFar < TRACE_INF && top < TRACE_STACK) stack[top++] = near == n.first ? n.first + 1u : n.first;
+        node = near;
+        continue;
+      }
+    }
+    if (top == 0) return;
+    node = stack[--top];
+  }
+}
+
+// The nearest front-facing (or double-sided) hit of the world ray o + t d, t in (0, inf).
+bool traceNearest(vec3 o, vec3 d, out TraceHit hit) {
+  hit = TraceHit(TRACE_INF, 0.0, 0.0, 0u, 0u);
+  if (uTraceTopNodes == 0) return false;
+  vec3 inv = traceInverse(d);
+  uint stack[TRACE_STACK];
+  int top = 0;
+  uint node = 0u;
+  if (traceBox(o, inv, traceNodes[0].lo, traceNodes[0].hi, TRACE_INF) == TRACE_INF) return false;
+  for (;;) {
+    TraceNode n = traceNodes[node];
+    if (n.count > 0u) {
+      for (uint k = 0u; k < n.count; ++k) traceInstance(traceOrder[n.first + k], o, d, hit);
+    } else {
+      float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, hit.t);
+      float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, hit.t);
+      uint near = t0 <= t1 ? n.first : n.first + 1u;
+      float tNear = min(t0, t1), tFar = max(t0, t1);
+      if (tNear < TRACE_INF) {
+        if (tFar < TRACE_INF && top < TRACE_STACK) stack[top++] = near == n.first ? n.first + 1u : n.first;
+        node = near;
+        continue;
+      }
+    }
+    if (top == 0) break;
+    node = stack[--top];
+  }
+  return hit.t < TRACE_INF;
+}
+
+// ---- Shading a hit (ReferenceTracer::Impl::shade) ------------------------------------------
+// What a hit passes on to the next bounce.
+struct TraceSurface {
+  vec3 radiance;     // E + (1 - r) A D, or A (unlit)
+  vec3 factor;       // r * tint * A: the weight of what it reflects; 0 when it does not
+  vec3 mirror;       // the normal it mirrors about (plane normal or shading normal)
+  vec3 offsetNormal; // unit geometric normal (the origin's offset)
+  vec3 position;
+  float roughness;
+  float curvature;   // TRACE_CONES: of the curved reflector's triangle (else 0)
+};
+
+vec3 traceWorldPosition(uint instance, uint vertex) {
+  return (traceInstances[instance].world * vec4(traceVertices[vertex].position.xyz, 1.0)).xyz;
+}
+
+// The mean over the edges of (n_j - n_i) . (p_j - p_i) / |p_j - p_i|^2: 1 / r on a sphere
+// (reference_tracer.cpp curvature()), from world positions and transformed normals.
+float traceCurvature(uint instance, uint triangle) {
+  uvec4 idx = traceTriangles[triangle];
+  mat3 nm = mat3(traceInstances[instance].normalMatrix);
+  vec3 p[3] = vec3[](traceWorldPosition(instance, idx.x), traceWorldPosition(instance, idx.y),
+                     traceWorldPosition(instance, idx.z));
+  vec3 n[3] = vec3[](nm * traceVertices[idx.x].normal.xyz, nm * traceVertices[idx.y].normal.xyz,
+                     nm * traceVertices[idx.z].normal.xyz);
+  float sum = 0.0;
+  int edges = 0;
+  for (int i = 0; i < 3; ++i) {
+    int j = (i + 1) % 3;
+    vec3 dp = p[j] - p[i];
+    float len2 = dot(dp, dp);
+    float ni = length(n[i]), nj = length(n[j]);
+    if (!(len2 > 0.0) || !(ni > 0.0) || !(nj > 0.0)) continue;
+    sum += dot(n[j] / nj - n[i] / ni, dp) / len2;
+    ++edges;
+  }
+  return edges > 0 ? sum / float(edges) : 0.0;
+}
+
+// A texture of the hit's material at its interpolated uv, with the cone's level of detail.
+vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec3 faceUnit,
+                          vec3 d, float coneWidth) {
+  if (tex.level < 0) return vec4(1.0);
+  vec2 uvs[3];
+  for (int k = 0; k < 3; ++k) {
+    vec4 uv = traceVertices[idx[k]].uv;
+    vec2 raw = tex.texCoord == 1 ? uv.zw : uv.xy;
+    uvs[k] = vec2(dot(tex.row0.xyz, vec3(raw, 1.0)), dot(tex.row1.xyz, vec3(raw, 1.0)));
+  }
+  vec2 uv = bary.x * uvs[0] + bary.y * uvs[1] + bary.z * uvs[2];
+  float lambda = -1.0;
+#if TRACE_CONES
+  if ((tex.magFilter != tex.minFilter || tex.mipmap != 0) && coneWidth > 0.0) {
+    TraceLevel base = traceLevels[tex.level];
+    vec2 e1 = uvs[1] - uvs[0], e2 = uvs[2] - uvs[0];
+    float texelArea = float(base.width) * float(base.height) * abs(e1.x * e2.y - e1.y * e2.x);
+    float worldArea = length(cross(w[1] - w[0], w[2] - w[0]));
+    if (texelArea > 0.0 && worldArea > 0.0) {
+      float cosine = max(abs(dot(faceUnit, d)), 1e-6);
+      lambda = 0.5 * log2(texelArea / worldArea) + log2(coneWidth / cosine);
+    }
+  }
+#endif
+  return traceSample(tex, uv, lambda);
+}
+
+// core/SHADING.md for the hit seen along d, with `left` reflections still allowed there.
+TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left) {
+  TraceSurface s;
+  uint inst = hit.instance;
+  uvec4 idx = traceTriangles[hit.triangle];
+  vec3 bary = vec3(1.0 - hit.u - hit.v, hit.u, hit.v);
+  vec3 w[3] = vec3[](traceWorldPosition(inst, idx.x), traceWorldPosition(inst, idx.y),
+                     traceWorldPosition(inst, idx.z));
+  vec3 face = traceInstances[inst].winding * cross(w[1] - w[0], w[2] - w[0]);
+  float faceLength = length(face);
+  vec3 faceUnit = faceLength > 0.0 ? face / faceLength : vec3(0.0, 1.0, 0.0);
+  s.position = o + hit.t * d;
+  s.factor = vec3(0.0);
+  s.roughness = 0.0;
+  s.curvature = 0.0;
+
+  TraceMaterial m = traceMaterials[traceInstances[inst].material];
+  vec4 color = bary.x * traceVertices[idx.x].color + bary.y * traceVertices[idx.y].color +
+               bary.z * traceVertices[idx.z].color;
+  vec3 a = (m.baseColor * traceMaterialTexture(m.baseColorTexture, idx, bary, w, faceUnit, d,
+                                               coneWidth) * color).rgb;
+  uint flags = traceInstances[inst].flags;
+  if ((flags & TRACE_UNLIT) != 0u) {
+    s.radiance = a;
+    return s;
+  }
+  vec3 e = m.emissive.rgb;
+  if (m.emissiveTexture.level >= 0)
+    e *= traceMaterialTexture(m.emissiveTexture, idx, bary, w, faceUnit, d, coneWidth).rgb;
+
+  bool backFacing = dot(face, d) > 0.0;
+  mat3 nm = mat3(traceInstances[inst].normalMatrix);
+  vec3 n = nm * (bary.x * traceVertices[idx.x].normal.xyz + bary.y * traceVertices[idx.y].normal.xyz +
+                 bary.z * traceVertices[idx.z].normal.xyz);
+  float len = length(n);
+  n = len > 0.0 ? n / len : faceUnit;
+  if (backFacing) n = -n;
+  float r = traceInstances[inst].tint.w;
+  s.radiance = e + (1.0 - r) * a * diffuseLighting(s.position, n);
+  if (!(r > 0.0) || left <= 0) return s;
+  if ((flags & TRACE_PLANAR) != 0u) {
+    vec3 plane = traceInstances[inst].plane.xyz;
+    if (dot(d, plane) >= 0.0) return s;  // seen from behind: R = 0
+    s.mirror = plane;
+  } else {
+    s.mirror = n;
+#if TRACE_CONES
+    s.curvature = traceCurvature(inst, hit.triangle);
+#endif
+  }
+  s.factor = r * traceInstances[inst].tint.rgb * a;
+  s.offsetNormal = faceUnit;
+  s.roughness = traceInstances[inst].roughness;
+  return s;
+}
+
+// ---- The traced path ------------------------------------------------------------------------
+// The origin of a ray leaving p along r: offset along the geometric normal on r's side by 2e-5
+// of the coordinates' magnitude (reference_tracer.cpp), so 1 mm and 10 km scenes behave alike.
+vec3 traceOffset(vec3 p, vec3 faceUnit, vec3 r) {
+  float magnitude = max(max(abs(p.x), abs(p.y)), max(abs(p.z), 1e-3 * uTraceSceneRadius));
+  return p + (dot(faceUnit, r) >= 0.0 ? 2e-5 : -2e-5) * magnitude * faceUnit;
+}
+
+#if TRACE_GLOSSY
+// A direction of the Phong lobe of core/SHADING.md "Glossy lobe" around `axis`.
+uint traceRng;
+float traceRandom() {  // PCG hash of the running state
+  traceRng = traceRng * 747796405u + 2891336453u;
+  uint word = ((traceRng >> ((traceRng >> 28u) + 4u)) ^ traceRng) * 277803737u;
+  return float((word >> 22u) ^ word) * (1.0 / 4294967296.0);
+}
+vec3 traceLobe(vec3 axis, float roughness) {
+  float alpha = max(roughness * roughness, 1e-4);
+  float exponent = 2.0 / (alpha * alpha) - 2.0;
+  float cosTheta = pow(max(traceRandom(), 1e-12), 1.0 / (exponent + 1.0));
+  float sinTheta = sqrt(max(0.0, 1.0 - cosTheta * cosTheta));
+  float phi = 2.0 * PI * traceRandom();
+  vec3 helper = abs(axis.x) > 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  vec3 t = normalize(cross(helper, axis));
+  vec3 b = cross(axis, t);
+  return normalize(sinTheta * cos(phi) * t + sinTheta * sin(phi) * b + cosTheta * axis);
+}
+#endif
+
+// The direction leaving a reflector: the mirror direction, or a lobe sample about it (a sample
+// under the surface falls back to the mirror direction). `sampled`: set when a lobe was sampled.
+vec3 traceBounce(vec3 d, vec3 mirror, float roughness, inout bool sampled) {
+  vec3 m = reflect(d, mirror);
+#if TRACE_GLOSSY
+  if (roughness > 0.0) {
+    sampled = true;
+    vec3 r = traceLobe(m, roughness);
+    return dot(r, mirror) > 0.0 ? r : m;
+  }
+#endif
+  return m;
+}
+
+// The radiance arriving at o along d, followed through up to uTraceDepth further reflections:
+// the reference's recursion as a loop, the path's weight the product of the factors. `sampled`:
+// set when the path sampled a glossy lobe (else every path from here is this one).
+vec3 tracePath(vec3 o, vec3 d, float coneWidth, float coneSpread, inout bool sampled) {
+  vec3 radiance = vec3(0.0);
+  vec3 weight = vec3(1.0);
+  int left = uTraceDepth;
+  for (int level = uTraceLevel;; ++level) {
+    TraceHit hit;
+    bool found = traceNearest(o, d, hit);
+    atomicAdd(traceRays[min(level, TRACE_COUNTED_LEVELS - 1)], 1u);
+    if (!found) return radiance + weight * uTraceBackground;
+    float width = coneWidth + coneSpread * hit.t;
+    TraceSurface s = traceShade(hit, o, d, abs(width), left);
+    radiance += weight * s.radiance;
+    if (s.factor == vec3(0.0)) return radiance;
+    weight *= s.factor;
+    vec3 r = traceBounce(d, s.mirror, s.roughness, sampled);
+    o = traceOffset(s.position, s.offsetNormal, r);
+    coneWidth = width;
+    coneSpread += 2.0 * s.curvature * abs(width);
+    d = r;
+    --left;
+  }
+}
+
+// The unit geometric normal of the fragment's triangle on n's side: the offset of the rays that
+// leave it, as the reference offsets along its hit triangle's normal.
+vec3 traceFragmentFace(vec3 x, vec3 n) {
+  vec3 face;
+  if (uTraceFirstTriangle >= 0) {
+    uint self = uint(uTraceInstance);
+    uvec4 idx = traceTriangles[uint(uTraceFirstTriangle + gl_PrimitiveID)];
+    vec3 a = traceWorldPosition(self, idx.x);
+    face = cross(traceWorldPosition(self, idx.y) - a, traceWorldPosition(self, idx.z) - a);
+  } else {
+    face = cross(dFdx(x), dFdy(x));
+  }
+  float len = length(face);
+  if (!(len > 0.0)) return n;
+  face /= len;
+  return dot(face, n) >= 0.0 ? face : -face;
+}
+
+// R at the curved reflector's fragment x with shading normal n, seen from uEye.
+vec3 tracedReflection(vec3 x, vec3 n) {
+  vec3 v = normalize(x - uEye);
+  vec3 face = traceFragmentFace(x, n);
+  float coneWidth = 0.0, coneSpread = 0.0;
+#if TRACE_CONES
+  if (uTraceCone.w > 0.0) {
+    coneSpread = uTraceCone.w * max(dot(v, uTraceCone.xyz), 0.0);
+    coneWidth = coneSpread * length(x - uEye);
+  } else {
+    coneWidth = uTraceConeWidth;
+  }
+  // The reflector's own triangle turns its neighbours' rays apart (reference_tracer.cpp).
+  if (uTraceFirstTriangle >= 0) {
+    coneSpread += 2.0 * traceCurvature(uint(uTraceInstance),
+                                       uint(uTraceFirstTriangle + gl_PrimitiveID)) * coneWidth;
+  }
+#endif
+  bool sampled = false;
+#if TRACE_GLOSSY
+  // Paths differ only where they sample a lobe: a first path that met none is every path.
+  traceRng = uint(gl_FragCoord.x) * 1973u + uint(gl_FragCoord.y) * 9277u + 26699u;
+  vec3 r = traceBounce(v, n, uTraceRoughness, sampled);
+  vec3 sum = tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
+  if (!sampled) return sum;
+  for (int i = 1; i < uTraceSamples; ++i) {
+    r = traceBounce(v, n, uTraceRoughness, sampled);
+    sum += tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
+  }
+  return sum / float(max(uTraceSamples, 1));
+#else
+  vec3 r = reflect(v, n);
+  return tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
+#endif
+}
