@@ -72,14 +72,21 @@ inline void drawPlainObjects(FrameContext& ctx, int node) {
   const int level = ctx.tree.nodes[static_cast<std::size_t>(node)].level;
   const bool curvedHere = ctx.curved != nullptr && level < ctx.tree.settings.maxDepth;
   const ReflectionInput none;
+  std::vector<int> tracedObjects;
   for (int object : ctx.tree.viewOf(node).plain) {
     const std::size_t index = static_cast<std::size_t>(object);
-    if (!curvedHere || (*ctx.curved)[index].lookup != ReflectionLookup::Traced) {
-      ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
+    if (curvedHere && (*ctx.curved)[index].lookup == ReflectionLookup::Traced) {
+      tracedObjects.push_back(object);
       continue;
     }
-    // Traced: the mirror ray's hit may reflect as often as this view's depth has left, and the
-    // draw is its own pass (the trace's time).
+    ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
+  }
+  // Traced reflectors last: what hides them is in the depth buffer already, so the early depth
+  // test (forward.frag.glsl LOOKUP 7) keeps their hidden fragments from tracing. Each ray may
+  // reflect as often as this view's depth has left, and each draw is its own pass (the trace's
+  // time).
+  for (int object : tracedObjects) {
+    const std::size_t index = static_cast<std::size_t>(object);
     ReflectionInput traced = (*ctx.curved)[index];
     traced.traceDepth = ctx.tree.settings.maxDepth - level - 1;
     traced.traceLevel = level;

@@ -28,7 +28,7 @@ bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, flo
 // mip chain (traced_reflections.cpp).
 void planTrace(const Scene& scene, RenderPlan& plan) {
   plan.traced = true;
-  std::size_t bytes = scene.objects.size() * (256 + 2 * 32 + 4) + (scene.materials.size() + 1) * 160;
+  std::size_t bytes = scene.objects.size() * (288 + 2 * 32 + 4) + (scene.materials.size() + 1) * 160;
   for (const Mesh& mesh : scene.meshes) {
     const std::size_t triangles = mesh.triangleCount();
     plan.traceTriangles += static_cast<int>(triangles);

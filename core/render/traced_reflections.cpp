@@ -74,7 +74,30 @@ bool needsLod(const TextureRef& ref) {
   return ref.valid() && (ref.magFilter != ref.minFilter || ref.mipmap != MipmapFilter::None);
 }
 
+// Room for the top level at the front of the node and order arrays, so that the meshes' trees
+// stay where they are when it is rebuilt: n objects make at most 2n - 1 nodes and n slots.
+std::size_t topNodeCapacity(const Scene& scene) { return std::max<std::size_t>(1, 2 * scene.objects.size()); }
+std::size_t topSlotCapacity(const Scene& scene) { return std::max<std::size_t>(1, scene.objects.size()); }
+
 }  // namespace
+
+bool meshConvex(const Mesh& mesh, std::size_t maxWork) {
+  const std::size_t triangles = mesh.triangleCount();
+  if (triangles == 0 || triangles * mesh.positions.size() > maxWork) return false;
+  const float size = glm::length(mesh.boundsMax - mesh.boundsMin);
+  const float tolerance = 1e-5f * size;
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const glm::vec3& a = mesh.positions[mesh.indices[3 * t]];
+    const glm::vec3 n = glm::cross(mesh.positions[mesh.indices[3 * t + 1]] - a,
+                                   mesh.positions[mesh.indices[3 * t + 2]] - a);
+    const float length = glm::length(n);
+    if (!(length > 0.0f)) continue;  // a degenerate triangle has no plane to be behind
+    const glm::vec3 unit = n / length;
+    for (const glm::vec3& p : mesh.positions)
+      if (glm::dot(unit, p - a) > tolerance) return false;
+  }
+  return true;
+}
 
 void TracedReflections::release() { *this = TracedReflections{}; }
 
@@ -90,7 +113,9 @@ void TracedReflections::buildMeshes(const Scene& scene) {
   mMeshTrees.clear();
   mMeshRoot.clear();
   mMeshFirstTriangle.clear();
+  mMeshConvex.clear();
   for (const Mesh& mesh : scene.meshes) {
+    mMeshConvex.push_back(meshConvex(mesh));
     const auto base = static_cast<std::uint32_t>(vertices.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       TraceVertexRecord v;
@@ -143,6 +168,9 @@ void TracedReflections::buildTextures(const Scene& scene) {
   };
   for (const Material& m : scene.materials) materials.push_back(record(m));
   materials.push_back(record(Material{}));  // Mesh::material -1: Scene::materialOf's default
+  std::vector<float> table(256);
+  for (int i = 0; i < 256; ++i) table[static_cast<std::size_t>(i)] = srgbToLinear(static_cast<float>(i) / 255.0f);
+  mSrgb = storageBuffer(table, "trace srgb table");
   mLevels = storageBuffer(levels, "trace texture levels");
   mTexels = storageBuffer(texels, "trace texels");
   mMaterials = storageBuffer(materials, "trace materials");
@@ -177,7 +205,8 @@ void TracedReflections::updateObjects(const Scene& scene) {
                                     : static_cast<std::uint32_t>(scene.materials.size());
     r.flags = (o.reflector == ReflectorClass::Planar ? kTracePlanar : 0u) |
               (o.reflector == ReflectorClass::Curved ? kTraceCurved : 0u) |
-              (material.doubleSided ? kTraceDoubleSided : 0u) | (material.unlit ? kTraceUnlit : 0u);
+              (material.doubleSided ? kTraceDoubleSided : 0u) | (material.unlit ? kTraceUnlit : 0u) |
+              (mMeshConvex[static_cast<std::size_t>(o.mesh)] && !material.doubleSided ? kTraceConvex : 0u);
     r.roughness = o.roughness;
     r.winding = det > 0.0f ? 1.0f : -1.0f;
     r.object = static_cast<std::uint32_t>(i);
@@ -186,6 +215,8 @@ void TracedReflections::updateObjects(const Scene& scene) {
     objects.push_back(static_cast<int>(i));
     instances.push_back(r);
     boxes.push_back(worldBox(mesh, o.world));
+    instances.back().boxLo = glm::vec4(boxes.back().min, 0.0f);
+    instances.back().boxHi = glm::vec4(boxes.back().max, 0.0f);
   }
   const bool sameObjects = objects == mInstanceObjects && !mTop.nodes.empty();
   if (sameObjects) {
@@ -196,16 +227,15 @@ void TracedReflections::updateObjects(const Scene& scene) {
     ++mCounts.builds;
   }
   mInstanceObjects = std::move(objects);
-  mTopNodes = static_cast<std::uint32_t>(mTop.nodes.size());
   mInstances = storageBuffer(instances, "trace instances");
   mCounts.instances = static_cast<int>(instances.size());
   mCounts.topNodes = static_cast<int>(mTop.nodes.size());
 
-  const std::size_t capacity = std::max<std::size_t>(1, 2 * scene.objects.size());
-  std::vector<BvhNode> nodes(capacity);
+  mTopNodes = static_cast<std::uint32_t>(mTop.nodes.size());
+  std::vector<BvhNode> nodes(topNodeCapacity(scene));
   std::copy(mTop.nodes.begin(), mTop.nodes.end(), nodes.begin());
   nodes.insert(nodes.end(), mMeshNodes.begin(), mMeshNodes.end());
-  std::vector<std::uint32_t> order(std::max<std::size_t>(1, scene.objects.size()), 0u);
+  std::vector<std::uint32_t> order(topSlotCapacity(scene), 0u);
   std::copy(mTop.order.begin(), mTop.order.end(), order.begin());
   order.insert(order.end(), mMeshOrder.begin(), mMeshOrder.end());
   if (sameObjects && mNodes.valid()) {
@@ -230,22 +260,18 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
     buildMeshes(scene);
     buildTextures(scene);
     // The meshes' trees with absolute indices, behind the top level's fixed room.
-    const std::size_t topCapacity = std::max<std::size_t>(1, 2 * scene.objects.size());
-    const std::size_t slotCapacity = std::max<std::size_t>(1, scene.objects.size());
     mMeshNodes.clear();
     mMeshOrder.clear();
     mCounts.meshNodes = 0;
     for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
       const Bvh& tree = mMeshTrees[m];
-      const auto nodeBase = static_cast<std::uint32_t>(topCapacity + mMeshNodes.size());
-      const auto slotBase = static_cast<std::uint32_t>(slotCapacity + mMeshOrder.size());
+      const auto nodeBase = static_cast<std::uint32_t>(topNodeCapacity(scene) + mMeshNodes.size());
+      const auto slotBase = static_cast<std::uint32_t>(topSlotCapacity(scene) + mMeshOrder.size());
       mMeshRoot.push_back(nodeBase);
-      if (tree.nodes.empty()) {  // no triangles: a leaf of none, an empty box far away
+      if (tree.nodes.empty()) {  // no triangles: an empty box (lo > hi) that no ray enters
         BvhNode empty;
         empty.lo = glm::vec3(1e30f);
         empty.hi = glm::vec3(-1e30f);
-        empty.first = slotBase;
-        empty.count = 0;  // an inner node would read children: make it a leaf of no slot
         mMeshNodes.push_back(empty);
         continue;
       }
@@ -265,7 +291,7 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
   updateObjects(scene);
   mCounts.bytes = mVertices.size() + mTriangles.size() + mNodes.size() + mOrder.size() +
                   mInstances.size() + mMaterials.size() + mLevels.size() + mTexels.size() +
-                  mCounters.size();
+                  mCounters.size() + mSrgb.size();
   mSceneHash = sceneHash;
   mReady = true;
   return Ok{};
@@ -281,6 +307,7 @@ void TracedReflections::bind() const {
   gl::bindStorageBuffer(kTraceLevelsBinding, mLevels);
   gl::bindStorageBuffer(kTraceTexelsBinding, mTexels);
   gl::bindStorageBuffer(kTraceCountersBinding, mCounters);
+  gl::bindStorageBuffer(kTraceSrgbBinding, mSrgb);
 }
 
 void TracedReflections::clearCounters() {

@@ -35,17 +35,22 @@ enum TraceBinding : int {
   kTraceLevelsBinding = 7,
   kTraceTexelsBinding = 8,
   kTraceCountersBinding = 9,
+  kTraceSrgbBinding = 10,
 };
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;
 
 // The std430 records of trace.glsl, field for field.
+
+
 struct TraceInstanceRecord {
   glm::mat4 world{1.0f};
   glm::mat4 inverseWorld{1.0f};
   glm::mat4 normalMatrix{1.0f};
   glm::vec4 tint{1.0f, 1.0f, 1.0f, 0.0f};  // w: r
   glm::vec4 plane{0.0f};
+  glm::vec4 boxLo{0.0f};
+  glm::vec4 boxHi{0.0f};
   std::uint32_t root = 0;
   std::uint32_t firstTriangle = 0;
   std::uint32_t material = 0;
@@ -55,7 +60,7 @@ struct TraceInstanceRecord {
   std::uint32_t object = 0;
   std::uint32_t pad = 0;
 };
-static_assert(sizeof(TraceInstanceRecord) == 256);
+static_assert(sizeof(TraceInstanceRecord) == 288);
 
 struct TraceVertexRecord {
   glm::vec4 position{0.0f};
@@ -97,6 +102,12 @@ inline constexpr std::uint32_t kTracePlanar = 1u;
 inline constexpr std::uint32_t kTraceCurved = 2u;
 inline constexpr std::uint32_t kTraceDoubleSided = 4u;
 inline constexpr std::uint32_t kTraceUnlit = 8u;
+inline constexpr std::uint32_t kTraceConvex = 16u;  // single-sided and meshConvex()
+
+// Whether every vertex of `mesh` lies on or behind the plane of every one of its triangles (to
+// 1e-5 of its size): a convex surface, open or closed, with its faces outwards. False for a
+// mesh of more than `maxWork` vertex-plane tests (the check is O(triangles x vertices)).
+bool meshConvex(const Mesh& mesh, std::size_t maxWork = 50'000'000);
 
 // What the traced method holds and did, for FrameStats.
 struct TraceCounts {
@@ -158,6 +169,7 @@ class TracedReflections {
   std::vector<Bvh> mMeshTrees;
   std::vector<std::uint32_t> mMeshRoot;           // per mesh, into the node array
   std::vector<std::uint32_t> mMeshFirstTriangle;  // per mesh, into the triangle array
+  std::vector<bool> mMeshConvex;                  // meshConvex, per mesh
   std::vector<BvhNode> mMeshNodes;                // every mesh tree, absolute indices
   std::vector<std::uint32_t> mMeshOrder;          // their leaf slots, absolute triangles
   Bvh mTop;
@@ -173,6 +185,7 @@ class TracedReflections {
 
   gl::Buffer mNodes, mInstances, mVertices, mTriangles, mOrder, mMaterials, mLevels, mTexels;
   gl::Buffer mCounters;
+  gl::Buffer mSrgb;  // the sRGB decoding table, 256 floats
 };
 
 }  // namespace specula

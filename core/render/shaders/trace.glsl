@@ -31,6 +31,8 @@ struct TraceInstance {
   mat4 normalMatrix;  // inverse-transpose of mat3(world) (upper 3x3)
   vec4 tint;          // rgb Object::tint; w r (0 for objects that do not reflect)
   vec4 plane;         // planar reflectors: xyz Object::planeNormal, w planeDistance
+  vec4 boxLo;         // xyz: the world box of the instance (a top-level leaf holds up to four:
+  vec4 boxHi;         // each is tested before its ray is transformed)
   uint root;          // the mesh's tree in traceNodes
   uint firstTriangle; // the mesh's triangle 0 in traceTriangles (gl_PrimitiveID's base)
   uint material;      // index into traceMaterials
@@ -44,6 +46,10 @@ const uint TRACE_PLANAR = 1u;
 const uint TRACE_CURVED = 2u;
 const uint TRACE_DOUBLE_SIDED = 4u;
 const uint TRACE_UNLIT = 8u;
+// A single-sided convex mesh (every vertex on or behind every triangle's plane): a ray leaving
+// its surface (offset to the side it leaves, traceOffset) can never hit its front faces again,
+// so its own tree is skipped (core/render/traced_reflections.cpp convexity).
+const uint TRACE_CONVEX = 16u;
 layout(std430, binding = 2) readonly buffer TraceInstances { TraceInstance traceInstances[]; };
 
 struct TraceVertex {
@@ -86,6 +92,8 @@ struct TraceLevel {
 layout(std430, binding = 7) readonly buffer TraceLevels { TraceLevel traceLevels[]; };
 // RGBA8 texels (rgb sRGB-encoded, alpha linear), rows from t = 0, every level of every image.
 layout(std430, binding = 8) readonly buffer TraceTexels { uint traceTexels[]; };
+// srgbToLinear(i / 255) for every byte i (core/image/image.h), the reference's decoding table.
+layout(std430, binding = 10) readonly buffer TraceSrgb { float traceSrgb[]; };
 // Rays traced per bounce level (index 0: rays leaving a level-0 view's reflector, i.e. the
 // reflection's level 1), cleared every frame.
 layout(std430, binding = 9) buffer TraceCounters { uint traceRays[]; };
@@ -112,9 +120,6 @@ const float TRACE_INF = 3.4e38;
 const int TRACE_STACK = 32;  // kBvhMaxDepth
 
 // ---- Textures: core/reference/texture_sampling.cpp line for line ---------------------------
-float traceSrgbToLinear(float c) {
-  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
-}
 
 int traceWrap(int i, int n, int mode) {
   if (mode == 1) return clamp(i, 0, n - 1);
@@ -123,9 +128,11 @@ int traceWrap(int i, int n, int mode) {
   return mode == 2 && m >= n ? 2 * n - 1 - m : m;
 }
 
+// One texel decoded: rgb through the table (a pow per channel cost 40 % of a trace on llvmpipe).
 vec4 traceTexel(TraceLevel level, int x, int y) {
-  vec4 c = unpackUnorm4x8(traceTexels[level.offset + uint(y * level.width + x)]);
-  return vec4(traceSrgbToLinear(c.r), traceSrgbToLinear(c.g), traceSrgbToLinear(c.b), c.a);
+  uint c = traceTexels[level.offset + uint(y * level.width + x)];
+  return vec4(traceSrgb[c & 255u], traceSrgb[(c >> 8u) & 255u], traceSrgb[(c >> 16u) & 255u],
+              float(c >> 24u) / 255.0);
 }
 
 vec4 traceSampleLevel(TraceTexture tex, int index, vec2 uv, int filterMode) {
@@ -245,7 +252,9 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
 }
 
 // The nearest front-facing (or double-sided) hit of the world ray o + t d, t in (0, inf).
-bool traceNearest(vec3 o, vec3 d, out TraceHit hit) {
+// `from`: the instance the ray leaves, skipped when it is convex (TRACE_CONVEX); else ~0u.
+bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
+  uint skip = from != ~0u && (traceInstances[from].flags & TRACE_CONVEX) != 0u ? from : ~0u;
   hit = TraceHit(TRACE_INF, 0.0, 0.0, 0u, 0u);
   if (uTraceTopNodes == 0) return false;
   vec3 inv = traceInverse(d);
@@ -256,7 +265,12 @@ bool traceNearest(vec3 o, vec3 d, out TraceHit hit) {
   for (;;) {
     TraceNode n = traceNodes[node];
     if (n.count > 0u) {
-      for (uint k = 0u; k < n.count; ++k) traceInstance(traceOrder[n.first + k], o, d, hit);
+      for (uint k = 0u; k < n.count; ++k) {
+        uint instance = traceOrder[n.first + k];
+        if (instance != skip && traceBox(o, inv, traceInstances[instance].boxLo.xyz,
+                                         traceInstances[instance].boxHi.xyz, hit.t) < TRACE_INF)
+          traceInstance(instance, o, d, hit);
+      }
     } else {
       float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, hit.t);
       float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, hit.t);
@@ -446,9 +460,10 @@ vec3 tracePath(vec3 o, vec3 d, float coneWidth, float coneSpread, inout bool sam
   vec3 radiance = vec3(0.0);
   vec3 weight = vec3(1.0);
   int left = uTraceDepth;
+  uint from = uint(uTraceInstance);
   for (int level = uTraceLevel;; ++level) {
     TraceHit hit;
-    bool found = traceNearest(o, d, hit);
+    bool found = traceNearest(o, d, from, hit);
     atomicAdd(traceRays[min(level, TRACE_COUNTED_LEVELS - 1)], 1u);
     if (!found) return radiance + weight * uTraceBackground;
     float width = coneWidth + coneSpread * hit.t;
@@ -460,6 +475,7 @@ vec3 tracePath(vec3 o, vec3 d, float coneWidth, float coneSpread, inout bool sam
     o = traceOffset(s.position, s.offsetNormal, r);
     coneWidth = width;
     coneSpread += 2.0 * s.curvature * abs(width);
+    from = hit.instance;
     d = r;
     --left;
   }
