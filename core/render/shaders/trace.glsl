@@ -11,6 +11,12 @@
 //                       as many samples per glossy hit; the same expectation);
 //         TRACE_CONES   some texture needs a level of detail (minification differs from
 //                       magnification): rays carry cones (core/SHADING.md "Texture filtering").
+//                       On with TRACE_GLOSSY: a lobe narrower than the ray's cone is not
+//                       sampled (traceBounce).
+#if TRACE_GLOSSY
+#undef TRACE_CONES
+#define TRACE_CONES 1
+#endif
 //
 // Sections: buffers · textures · traversal · shading a hit · the traced path.
 
@@ -440,11 +446,20 @@ vec3 traceLobe(vec3 axis, float roughness) {
 #endif
 
 // The direction leaving a reflector: the mirror direction, or a lobe sample about it (a sample
-// under the surface falls back to the mirror direction). `sampled`: set when a lobe was sampled.
-vec3 traceBounce(vec3 d, vec3 mirror, float roughness, inout bool sampled) {
+// under the surface falls back to the mirror direction). A lobe whose width (sigma, radians,
+// core/SHADING.md "Glossy lobe") is within the reflected cone's spread blurs less than the
+// pixel's own footprint there: its mean is the mirror direction's radiance, so it is not
+// sampled (a ball's image of a glossy floor, minified by the ball's curvature). "Within": up to
+// TRACE_LOBE_CONES spreads (paper (b) at 512x512: 1 keeps 49.6 dB on the balls, 2 gives 47.6 dB
+// at half the time). `sampled`: set when a lobe was sampled.
+const float TRACE_LOBE_CONES = 2.0;
+vec3 traceBounce(vec3 d, vec3 mirror, float roughness, float spread, inout bool sampled) {
   vec3 m = reflect(d, mirror);
 #if TRACE_GLOSSY
-  if (roughness > 0.0) {
+  float alpha = max(roughness * roughness, 1e-4);
+  float exponent = 2.0 / (alpha * alpha) - 2.0;
+  float sigma = exponent > 0.0 ? inversesqrt(exponent) : 1.0;
+  if (roughness > 0.0 && sigma > TRACE_LOBE_CONES * spread) {
     sampled = true;
     vec3 r = traceLobe(m, roughness);
     return dot(r, mirror) > 0.0 ? r : m;
@@ -471,10 +486,10 @@ vec3 tracePath(vec3 o, vec3 d, float coneWidth, float coneSpread, inout bool sam
     radiance += weight * s.radiance;
     if (s.factor == vec3(0.0)) return radiance;
     weight *= s.factor;
-    vec3 r = traceBounce(d, s.mirror, s.roughness, sampled);
-    o = traceOffset(s.position, s.offsetNormal, r);
     coneWidth = width;
     coneSpread += 2.0 * s.curvature * abs(width);
+    vec3 r = traceBounce(d, s.mirror, s.roughness, coneSpread, sampled);
+    o = traceOffset(s.position, s.offsetNormal, r);
     from = hit.instance;
     d = r;
     --left;
@@ -521,11 +536,11 @@ vec3 tracedReflection(vec3 x, vec3 n) {
 #if TRACE_GLOSSY
   // Paths differ only where they sample a lobe: a first path that met none is every path.
   traceRng = uint(gl_FragCoord.x) * 1973u + uint(gl_FragCoord.y) * 9277u + 26699u;
-  vec3 r = traceBounce(v, n, uTraceRoughness, sampled);
+  vec3 r = traceBounce(v, n, uTraceRoughness, coneSpread, sampled);
   vec3 sum = tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
   if (!sampled) return sum;
   for (int i = 1; i < uTraceSamples; ++i) {
-    r = traceBounce(v, n, uTraceRoughness, sampled);
+    r = traceBounce(v, n, uTraceRoughness, coneSpread, sampled);
     sum += tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
   }
   return sum / float(max(uTraceSamples, 1));
