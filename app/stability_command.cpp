@@ -65,11 +65,9 @@ Result<std::vector<StabilityMethod>> parseMethodList(const std::string& text) {
     const auto& all = stabilityMethods();
     const auto it = std::find_if(all.begin(), all.end(),
                                  [&](const StabilityMethod& m) { return m.name == item; });
-    if (it == all.end()) {
-      std::string names;
-      for (const StabilityMethod& m : all) names += (names.empty() ? "" : ", ") + m.name;
-      return makeError("--methods: unknown method '" + item + "' (expected " + names + ")");
-    }
+    if (it == all.end())
+      return makeError("--methods: unknown method '" + item + "' (expected " +
+                       stabilityMethodNames() + ")");
     list.push_back(*it);
   }
   if (list.empty()) return makeError("--methods: expected at least one method");
@@ -90,12 +88,9 @@ std::vector<std::string> defaultStiffScenes() {
   return paths;
 }
 
-// Untimed frames: --warmup, or by default one, and for view-independent maps one generation per
-// depth level so that interreflections have settled (CubeReflections: a chain of k bounces
-// needs k generations, one per frame under on-change updates).
+// Untimed frames: --warmup, or the method's own (StabilityMethod::warmupFrames).
 int warmupFor(const StabilityOptions& options, const StabilityMethod& method, int depth) {
-  if (options.warmup >= 0) return options.warmup;
-  return method.curved == CurvedMethod::ViewIndependent ? std::max(1, depth) : 1;
+  return options.warmup >= 0 ? options.warmup : method.warmupFrames(depth);
 }
 
 // What a report needs once its options are checked: the depths, methods, size and base settings
@@ -170,8 +165,9 @@ std::string stabilityNote(const StabilityOptions& options, const StabilityJob& j
   std::snprintf(sizeText, sizeof sizeText, "%dx%d", job.size.width, job.size.height);
   return std::string("specula stability at ") + sizeText + ", " + std::to_string(options.frames) +
          " timed frames after " +
-         (options.warmup >= 0 ? std::to_string(options.warmup) + " warm-up frames"
-                              : std::string("1 warm-up frame (view-independent: depth)")) +
+         (options.warmup >= 0
+              ? std::to_string(options.warmup) + " warm-up frames"
+              : std::string("1 warm-up frame (view-independent: depth; traced: 1)")) +
          ", env maps " + std::to_string(job.base.envSize) + ", GL " + glRenderer +
          ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
          "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
@@ -179,7 +175,8 @@ std::string stabilityNote(const StabilityOptions& options, const StabilityJob& j
          "reflection, against the reference of the scene with R = 0 on them; n/a: no reflective "
          "pixel); maps: planar "
          "reflection-map KiB allocated/planned (env: environment maps against the plan's estimate, "
-         "which leaves out the face target); ms: median wall time per frame.";
+         "which leaves out the face target; trace: the traced method's buffers against the plan's "
+         "upper bound); ms: median wall time per frame.";
 }
 
 // What a scene's rows share: its renderer, its view and its cached references, with those of the
@@ -249,6 +246,8 @@ void fillRow(const Measurement& measured, StabilityRow& row) {
   row.envPlanBytes = measured.plan.envBytes;
   row.glossBytes = stats.glossBytes;
   row.glossPlanBytes = measured.plan.glossBytes;
+  row.traceBytes = stats.traceBytes;
+  row.tracePlanBytes = measured.plan.traceBytes;
   row.medianMs = spreadOf(measured.cpuMs).median;
 }
 
@@ -378,18 +377,18 @@ Command addStabilityCommand(CLI::App& app) {
   cmd->footer("Exit 1 when a row has NaN/Inf pixels, a GL error or a failed frame (the tables are "
               "still written); memory off the plan and PSNR under --psnr-floor are warnings.");
   cmd->add_option("--depths", options->depths, "Comma-separated recursion depths")->default_str("1,2,4,8");
+  // The list from the table, so that a new method shows up here.
   cmd->add_option("--methods", options->methods,
-                  "Comma-separated subset of reflection-tracing, stencil, traditional, "
-                  "view-dependent, view-independent-cube, view-independent-paraboloid (reflection "
-                  "tracing with that curved method), traditional-view-dependent, "
-                  "traditional-view-independent-cube, traditional-view-independent-paraboloid; "
-                  "default: all");
+                  "Comma-separated subset of " + stabilityMethodNames() +
+                      " (view-dependent ... traced: reflection tracing with that curved method; "
+                      "traditional-...: the traditional method with it); default: all");
   cmd->add_option("--size", options->size, "Image size WxH")
       ->default_str("128x96")
       ->check(sizeValidator());
   cmd->add_option("--frames", options->frames, "Timed frames per row")->default_str("5");
   cmd->add_option("--warmup", options->warmup,
-                  "Untimed frames before them; default: 1, view-independent: the depth (maps settle)");
+                  "Untimed frames before them; default: 1, view-independent: the depth (maps "
+                  "settle), traced: 1 (nothing builds up over frames)");
   addRenderSettingOptions(*cmd, options->settings, stabilityDefaults(), {"env-size"});
   cmd->add_option("--gloss-samples", options->glossSamples, "Reference lobe samples per glossy hit")
       ->default_str("16");

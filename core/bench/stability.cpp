@@ -36,7 +36,16 @@ std::string memoryText(const StabilityRow& row) {
     text += " env " + kib(row.envBytes) + "/" + kib(row.envPlanBytes);
   if (row.glossBytes > 0 || row.glossPlanBytes > 0)
     text += " gloss " + kib(row.glossBytes) + "/" + kib(row.glossPlanBytes);
+  if (row.traceBytes > 0 || row.tracePlanBytes > 0)
+    text += " trace " + kib(row.traceBytes) + "/" + kib(row.tracePlanBytes);
   return text;
+}
+
+// A verdict's reason about memory off the plan (judgeRow's wording), for "memory as planned".
+bool isMemoryReason(const std::string& reason) {
+  for (const char* prefix : {"maps ", "env maps ", "gloss ", "trace buffers "})
+    if (reason.rfind(prefix, 0) == 0) return true;
+  return false;
 }
 
 std::string padded(std::string text, std::size_t width) {
@@ -50,6 +59,10 @@ bool StabilityMethod::rendersCurved() const {
   return method != ReflectionMethod::Stencil && curved != CurvedMethod::None;
 }
 
+int StabilityMethod::warmupFrames(int depth) const {
+  return curved == CurvedMethod::ViewIndependent ? std::max(1, depth) : 1;
+}
+
 const std::vector<StabilityMethod>& stabilityMethods() {
   using R = ReflectionMethod;
   using C = CurvedMethod;
@@ -60,13 +73,23 @@ const std::vector<StabilityMethod>& stabilityMethods() {
       {"view-dependent", R::ReflectionTracing, C::ViewDependent, EnvMap::Cube},
       {"view-independent-cube", R::ReflectionTracing, C::ViewIndependent, EnvMap::Cube},
       {"view-independent-paraboloid", R::ReflectionTracing, C::ViewIndependent, EnvMap::Paraboloid},
-      // The traditional method traces curved reflectors too (the stencil method cannot).
+      {"traced", R::ReflectionTracing, C::Traced, EnvMap::Cube},
+      // The traditional method traces curved reflectors too (the stencil method cannot); its
+      // views draw traced reflectors through the same path (drawPlainObjects).
       {"traditional-view-dependent", R::Traditional, C::ViewDependent, EnvMap::Cube},
       {"traditional-view-independent-cube", R::Traditional, C::ViewIndependent, EnvMap::Cube},
       {"traditional-view-independent-paraboloid", R::Traditional, C::ViewIndependent,
        EnvMap::Paraboloid},
+      {"traditional-traced", R::Traditional, C::Traced, EnvMap::Cube},
   };
   return methods;
+}
+
+std::string stabilityMethodNames() {
+  std::string names;
+  for (const StabilityMethod& m : stabilityMethods())
+    names += (names.empty() ? "" : ", ") + m.name;
+  return names;
 }
 
 Scene withoutCurvedReflections(const Scene& scene) {
@@ -113,6 +136,9 @@ RowVerdict judgeRow(const StabilityRow& row, double psnrFloor) {
     warn("env maps " + kib(row.envBytes) + " KiB, planned " + kib(row.envPlanBytes) + " KiB");
   if (row.glossBytes > row.glossPlanBytes)
     warn("gloss " + kib(row.glossBytes) + " KiB, planned " + kib(row.glossPlanBytes) + " KiB");
+  if (row.traceBytes > row.tracePlanBytes || (row.tracePlanBytes > 0 && row.traceBytes == 0))
+    warn("trace buffers " + kib(row.traceBytes) + " KiB, planned " + kib(row.tracePlanBytes) +
+         " KiB");
   if (row.psnr && !(*row.psnr >= psnrFloor))
     warn("PSNR " + format("%.1f", *row.psnr) + " < " + format("%.0f", psnrFloor) + " dB");
   return v;
@@ -155,7 +181,7 @@ std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psn
   std::string out =
       "scene,method,depth,width,height,frames,nonFinitePixels,nonFiniteFrames,glErrors,psnr,"
       "reflectivePixels,curvedWithoutR,reflections,mapBytes,mapPlanBytes,envBytes,envPlanBytes,"
-      "glossBytes,glossPlanBytes,medianMs,status,reasons,error\n";
+      "glossBytes,glossPlanBytes,traceBytes,tracePlanBytes,medianMs,status,reasons,error\n";
   for (const StabilityRow& r : rows) {
     const RowVerdict v = judgeRow(r, psnrFloor);
     const std::string psnr = r.psnr ? format("%.4f", *r.psnr) : "";
@@ -167,7 +193,8 @@ std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psn
            "," + std::to_string(r.reflections) + "," + std::to_string(r.mapBytes) + "," +
            std::to_string(r.mapPlanBytes) + "," + std::to_string(r.envBytes) + "," +
            std::to_string(r.envPlanBytes) + "," + std::to_string(r.glossBytes) + "," +
-           std::to_string(r.glossPlanBytes) + "," + format("%.3f", r.medianMs) + "," +
+           std::to_string(r.glossPlanBytes) + "," + std::to_string(r.traceBytes) + "," +
+           std::to_string(r.tracePlanBytes) + "," + format("%.3f", r.medianMs) + "," +
            toString(v.status) + "," + csvField(v.reasons.empty() ? "" : v.text()) + "," +
            csvField(r.error) + "\n";
   }
@@ -199,6 +226,8 @@ std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double ps
                     {"envPlanBytes", r.envPlanBytes},
                     {"glossBytes", r.glossBytes},
                     {"glossPlanBytes", r.glossPlanBytes},
+                    {"traceBytes", r.traceBytes},
+                    {"tracePlanBytes", r.tracePlanBytes},
                     {"medianMs", r.medianMs},
                     {"status", toString(v.status)},
                     {"reasons", v.reasons}});
@@ -253,9 +282,7 @@ std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows
     it->nonFinite += r.nonFinitePixels + (r.nonFinitePixels == 0 && r.nonFiniteFrames > 0 ? 1 : 0);
     it->glErrors += r.glErrors;
     for (const std::string& reason : v.reasons)
-      if (reason.rfind("maps ", 0) == 0 || reason.rfind("env maps ", 0) == 0 ||
-          reason.rfind("gloss ", 0) == 0)
-        it->memoryAsPlanned = false;
+      if (isMemoryReason(reason)) it->memoryAsPlanned = false;
     it->status = std::max(it->status, v.status);
     for (std::string reason : v.reasons) {
       // PSNR reasons differ per depth; one "PSNR < floor" per group is enough.
@@ -319,9 +346,7 @@ std::string formatStabilitySceneMarkdown(const std::vector<StabilityRow>& rows, 
     it->glErrors += r.glErrors;
     if (r.psnr) (r.curvedWithoutR ? it->withoutCurved : it->withCurved).add(*r.psnr);
     for (const std::string& reason : v.reasons)
-      if (reason.rfind("maps ", 0) == 0 || reason.rfind("env maps ", 0) == 0 ||
-          reason.rfind("gloss ", 0) == 0)
-        it->memoryAsPlanned = false;
+      if (isMemoryReason(reason)) it->memoryAsPlanned = false;
     it->slowest = std::max(it->slowest, r.medianMs);
   }
   std::string out =

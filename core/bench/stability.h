@@ -20,9 +20,9 @@ namespace specula::bench {
 // A method of the report: a planar method with a curved method (none for stencil).
 struct StabilityMethod {
   // "reflection-tracing", "stencil", "traditional", "view-dependent", "view-independent-cube",
-  // "view-independent-paraboloid" (reflection tracing with that curved method), and
-  // "traditional-view-dependent", ... (the traditional method with it); also the spelling of
-  // `specula stability --methods`
+  // "view-independent-paraboloid", "traced" (reflection tracing with that curved method), and
+  // "traditional-view-dependent", ..., "traditional-traced" (the traditional method with it);
+  // also the spelling of `specula stability --methods`
   std::string name;
   ReflectionMethod method = ReflectionMethod::ReflectionTracing;
   CurvedMethod curved = CurvedMethod::None;
@@ -31,10 +31,18 @@ struct StabilityMethod {
   // with curved none do not, so they are compared with the reference of
   // withoutCurvedReflections().
   bool rendersCurved() const;
+  // Untimed frames before the timed ones when --warmup does not say: one (shaders compiled,
+  // maps allocated), and for view-independent maps one generation per depth level, so that
+  // interreflections have settled (CubeReflections: a chain of k bounces needs k generations,
+  // one per frame under on-change updates). The traced method needs no more than one: its BVH
+  // is built in the first frame and nothing builds up over frames.
+  int warmupFrames(int depth) const;
 };
 
-// Every method, in the table's order (the nine above).
+// Every method, in the table's order (the eleven above).
 const std::vector<StabilityMethod>& stabilityMethods();
+// Their names joined with ", ", for help texts and errors.
+std::string stabilityMethodNames();
 
 // The scene as the methods without a curved path render it: a copy whose curved reflectors
 // have tint 0, so that the reference ray tracer gives them R = 0 too (their base shading,
@@ -62,10 +70,12 @@ struct StabilityRow {
   // planar maps (FrameStats::textureBytes against predictedTextureBytes: the plan's levels for
   // reflection tracing, one texture per rendered reflection for traditional, none for stencil),
   // environment maps (FrameStats::cubeBytes against RenderPlan::envBytes, which leaves out the
-  // face render target and the planar maps used inside faces) and the gloss intermediate.
+  // face render target and the planar maps used inside faces), the gloss intermediate and the
+  // traced method's storage buffers (FrameStats::traceBytes against RenderPlan::traceBytes).
   std::size_t mapBytes = 0, mapPlanBytes = 0;
   std::size_t envBytes = 0, envPlanBytes = 0;
   std::size_t glossBytes = 0, glossPlanBytes = 0;
+  std::size_t traceBytes = 0, tracePlanBytes = 0;
   double medianMs = 0.0;  // wall time per timed frame, median
 };
 
@@ -84,7 +94,9 @@ struct RowVerdict {
 
 // The checks, in order: a failed frame, NaN/Inf pixels, GL errors (failures); planar maps not
 // equal to the plan, environment maps allocated below the plan's estimate or where it plans
-// none, a gloss intermediate larger than planned (warnings); PSNR under `psnrFloor` (warning).
+// none, a gloss intermediate larger than planned, traced buffers above the plan's estimate (an
+// upper bound: every mesh tree at its largest) or missing where it plans them (warnings); PSNR
+// under `psnrFloor` (warning).
 RowVerdict judgeRow(const StabilityRow& row, double psnrFloor);
 
 // The exit status the command derives: true when some row is a failure.

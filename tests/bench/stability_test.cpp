@@ -2,6 +2,8 @@
 // the exit decision, the scene without curved reflections, the table forms, and the NaN/Inf pixel counter.
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -94,20 +96,60 @@ TEST(StabilityVerdict, LowPsnrAndMemoryOffThePlanAreWarnings) {
   gloss.glossBytes = 2048;
   gloss.glossPlanBytes = 1024;
   EXPECT_EQ(judgeRow(gloss, 30.0).status, RowStatus::Warning);
+
+  // Traced buffers: the plan's figure is an upper bound, so less is fine; more, or none where
+  // it plans some, or some where it plans none, is not.
+  StabilityRow trace = cleanRow();
+  trace.traceBytes = 200 * 1024;
+  trace.tracePlanBytes = 320 * 1024;
+  EXPECT_EQ(judgeRow(trace, 30.0).status, RowStatus::Clean);
+  trace.traceBytes = 400 * 1024;
+  EXPECT_EQ(judgeRow(trace, 30.0).text(), "trace buffers 400 KiB, planned 320 KiB");
+  trace.traceBytes = 0;
+  EXPECT_EQ(judgeRow(trace, 30.0).text(), "trace buffers 0 KiB, planned 320 KiB");
+  trace.traceBytes = 1024;
+  trace.tracePlanBytes = 0;
+  EXPECT_EQ(judgeRow(trace, 30.0).status, RowStatus::Warning);
+  EXPECT_FALSE(anyFailure({trace}, 30.0));
 }
 
 TEST(StabilityMethods, EveryMethodOnceAndWhichRenderCurved) {
   const auto& methods = stabilityMethods();
-  ASSERT_EQ(methods.size(), 9u);
+  ASSERT_EQ(methods.size(), 11u);
   int curved = 0;
-  for (const StabilityMethod& m : methods) curved += m.rendersCurved();
-  EXPECT_EQ(curved, 6);  // view-dependent and the two view-independent maps, twice
+  std::set<std::string> names;
+  for (const StabilityMethod& m : methods) {
+    curved += m.rendersCurved();
+    names.insert(m.name);
+  }
+  EXPECT_EQ(names.size(), methods.size());
+  EXPECT_EQ(curved, 8);  // view-dependent, the two view-independent maps and traced, twice
   EXPECT_EQ(methods[4].name, "view-independent-cube");
   EXPECT_EQ(methods[5].envMap, EnvMap::Paraboloid);
   EXPECT_FALSE(methods[1].rendersCurved());  // stencil
   EXPECT_FALSE(methods[2].rendersCurved());  // traditional with curved none
-  EXPECT_EQ(methods[8].method, ReflectionMethod::Traditional);
-  EXPECT_TRUE(methods[8].rendersCurved());
+  EXPECT_EQ(methods[6].name, "traced");
+  EXPECT_EQ(methods[6].method, ReflectionMethod::ReflectionTracing);
+  EXPECT_EQ(methods[6].curved, CurvedMethod::Traced);
+  EXPECT_TRUE(methods[6].rendersCurved());
+  EXPECT_EQ(methods[9].method, ReflectionMethod::Traditional);
+  EXPECT_EQ(methods[9].envMap, EnvMap::Paraboloid);
+  EXPECT_EQ(methods[10].name, "traditional-traced");
+  EXPECT_EQ(methods[10].method, ReflectionMethod::Traditional);
+  EXPECT_EQ(methods[10].curved, CurvedMethod::Traced);
+  EXPECT_TRUE(methods[10].rendersCurved());
+  const std::string list = stabilityMethodNames();
+  EXPECT_EQ(list.rfind("reflection-tracing, stencil, ", 0), 0u) << list;
+  EXPECT_NE(list.find(", traced, traditional-view-dependent, "), std::string::npos) << list;
+  EXPECT_EQ(list.substr(list.size() - 20), ", traditional-traced") << list;
+}
+
+TEST(StabilityMethods, OnlyViewIndependentMapsWarmUpPerDepth) {
+  for (const StabilityMethod& m : stabilityMethods()) {
+    const bool maps = m.curved == CurvedMethod::ViewIndependent;
+    EXPECT_EQ(m.warmupFrames(8), maps ? 8 : 1) << m.name;
+    EXPECT_EQ(m.warmupFrames(0), 1) << m.name;  // one frame always: shaders, maps, the BVH
+  }
 }
 
 TEST(StabilityScene, WithoutCurvedReflectionsZeroesOnlyCurvedTints) {
@@ -167,6 +209,32 @@ TEST(StabilityTables, TextCsvJsonAndMarkdownCarryEveryRow) {
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 5);
   EXPECT_NE(md.find("| FAIL: 2 NaN/Inf pixels |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 4/4 | 1.50 | clean |"), std::string::npos) << md;
+}
+
+TEST(StabilityTables, TracedRowsShowTheirBuffersAgainstThePlan) {
+  StabilityRow traced = cleanRow();
+  traced.method = "traced";
+  traced.traceBytes = 200 * 1024;
+  traced.tracePlanBytes = 320 * 1024;
+  StabilityRow over = traced;
+  over.depth = 4;
+  over.traceBytes = 400 * 1024;
+  const std::vector<StabilityRow> rows = {traced, over};
+  const std::string text = formatStabilityText(rows, 30.0);
+  EXPECT_NE(text.find("4/4 trace 200/320 "), std::string::npos) << text;
+  const std::string csv = formatStabilityCsv(rows, 30.0);
+  EXPECT_NE(csv.find(",traceBytes,tracePlanBytes,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",204800,327680,"), std::string::npos) << csv;
+  const auto json = nlohmann::json::parse(formatStabilityJson(rows, 30.0, ""));
+  EXPECT_EQ(json["rows"][0]["traceBytes"], 204800);
+  EXPECT_EQ(json["rows"][0]["tracePlanBytes"], 327680);
+  // Buffers over the plan's bound: memory not as planned, in both folded tables.
+  const std::string summary = formatStabilitySummaryMarkdown(rows, 30.0);
+  EXPECT_NE(summary.find("| 45.00 / 45.00 | no | "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("trace buffers 400 KiB, planned 320 KiB |"), std::string::npos) << summary;
+  const std::string scenes = formatStabilitySceneMarkdown(rows, 30.0);
+  EXPECT_NE(scenes.find(" | no | "), std::string::npos) << scenes;
+  EXPECT_EQ(formatStabilitySceneMarkdown({traced}, 30.0).find(" | no | "), std::string::npos);
 }
 
 TEST(StabilityTables, SummaryFoldsTheDepthsOfASceneAndMethod) {
