@@ -23,7 +23,7 @@ namespace {
 
 struct SoakCliOptions {
   ViewOptions view;
-  int frames = 3000;
+  int frames = 3400;
   int every = 10;
   int perConfiguration = 1;
   int timeSamples = 0;
@@ -191,9 +191,9 @@ Command addSoakCommand(CLI::App& app) {
       ->check(sizeValidator());
   cmd->add_option("--camera", options->view.camera, "Use glTF camera N (0-based)");
   cmd->add_option("--frames", options->frames,
-                  "Frames to draw; at least the warm-up plus two schedule periods (2790 for the "
-                  "default 30 configurations)")
-      ->default_str("3000");
+                  "Frames to draw; at least the warm-up plus two schedule periods (3366 for the "
+                  "default 33 configurations)")
+      ->default_str("3400");
   cmd->add_option("--every", options->every,
                   "Read every K-th frame back and check it for NaN/Inf pixels")
       ->default_str("10");

@@ -31,7 +31,10 @@ std::vector<SoakConfiguration> soakConfigurations(const RenderSettings& base,
       s.curved = CurvedMethod::None;
       add(toString(method), s);
     }
-    for (CurvedMethod curved : {CurvedMethod::None, CurvedMethod::ViewDependent}) {
+    // Traced: its BVH is made on first use and freed by the other configurations, and its top
+    // level is refit every frame as the objects move.
+    for (CurvedMethod curved :
+         {CurvedMethod::None, CurvedMethod::ViewDependent, CurvedMethod::Traced}) {
       RenderSettings s = base;
       s.method = ReflectionMethod::ReflectionTracing;
       s.curved = curved;

@@ -26,9 +26,9 @@ struct SoakConfiguration {
 };
 
 // Every configuration, at each depth of `depths` (in that order, each depth in full before the
-// next): stencil, traditional, reflection tracing with curved none and view-dependent, and
-// reflection tracing view-independent with each EnvMap x EnvUpdate. Everything else (size, map
-// size, env size, ...) comes from `base`. Ten configurations per depth.
+// next): stencil, traditional, reflection tracing with curved none, view-dependent and traced,
+// and reflection tracing view-independent with each EnvMap x EnvUpdate. Everything else (size,
+// map size, env size, ...) comes from `base`. Eleven configurations per depth.
 std::vector<SoakConfiguration> soakConfigurations(const RenderSettings& base,
                                                   const std::vector<int>& depths);
 

@@ -25,27 +25,28 @@ void expectOneLineError(const test::ProcessResult& r) {
 }
 
 TEST(CliSoak, CleanRunPassesWithTableAndProgress) {
-  // 10 configurations at depth 1 against 3 animation samples: period 30; warm-up, reference
-  // and compared periods: 90 frames.
+  // 11 configurations at depth 1 against 3 animation samples: period 33; warm-up, reference
+  // and compared periods: 99 frames.
   const auto r =
-      runSpecula({"soak", asset("paper_d_animated"), "--frames", "90", "--size", "16x12",
+      runSpecula({"soak", asset("paper_d_animated"), "--frames", "99", "--size", "16x12",
                   "--depths", "1", "--time-samples", "3", "--every", "5", "--env-size", "8"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("reflection-tracing view-independent paraboloid time-sliced, depth 1"),
             std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("reflection-tracing traced, depth 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("after warm-up"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("after release"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("schedule period 30"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("schedule period 33"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("FAIL"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("soak: frame 90/90"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("soak: frame 99/99"), std::string::npos) << r.err;
 }
 
 TEST(CliSoak, NonFinitePixelsFailWithExitCode1) {
   // A point light of intensity 3e38 half a unit from a lit quad: the irradiance overflows
   // float, so every frame has Inf pixels whatever the method. A static scene has one
-  // animation sample: period 10, 30 frames.
+  // animation sample: period 11, 33 frames.
   const std::string dir = test::freshTestDir();
   test::TestScene scene;
   scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(0.8f, 0.8f, 0.8f, 1.0f))};
@@ -53,7 +54,7 @@ TEST(CliSoak, NonFinitePixelsFailWithExitCode1) {
   scene.pointLight = glm::vec3(0, 0, 0.5f);
   scene.lightIntensity = 3e38f;
   const std::string path = test::writeTestGltf(dir + "/overflow.gltf", scene);
-  const auto r = runSpecula({"soak", path, "--frames", "30", "--size", "8x8", "--depths", "1"});
+  const auto r = runSpecula({"soak", path, "--frames", "33", "--size", "8x8", "--depths", "1"});
   EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("FAIL stencil, depth 1: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("non-finite pixels"), std::string::npos) << r.out;
@@ -66,7 +67,7 @@ TEST(CliSoak, BadInputExitsWith2AndOneLine) {
   expectOneLineError(r);
   EXPECT_NE(r.err.find("/nonexistent/scene.gltf"), std::string::npos) << r.err;
 
-  r = runSpecula({"soak", asset("paper_d_animated"), "--frames", "89", "--size", "8x8", "--depths",
+  r = runSpecula({"soak", asset("paper_d_animated"), "--frames", "98", "--size", "8x8", "--depths",
                   "1", "--time-samples", "3"});
   EXPECT_EQ(r.exitCode, 2);
   expectOneLineError(r);

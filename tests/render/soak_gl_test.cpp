@@ -1,9 +1,10 @@
-// Soak (core/render/soak.h) of the dynamic variants of the paper's scenes (a)-(d): 500 frames
-// each, cycling through every reflection method, curved method, env map kind, update mode and
-// two depths while the animation plays. No frame may have a NaN/Inf pixel, raise a GL error or
+// Soak (core/render/soak.h) of the dynamic variants of the paper's scenes (a)-(d): 462 frames
+// each, cycling through every reflection method, curved method (traced included: its top level
+// is refit as the objects move), env map kind, update mode and two depths while the animation
+// plays. No frame may have a NaN/Inf pixel, raise a GL error or
 // fail; live GL objects must repeat exactly from one schedule period to the next and return to
 // their starting values when the renderer is gone; resident memory must stay within the
-// tolerance after the warm-up. Tiny frames keep the 2000 frames cheap on llvmpipe.
+// tolerance after the warm-up. Tiny frames keep the 1848 frames cheap on llvmpipe.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -34,13 +35,13 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
   base.envSize = 16;
   const int depth = base.effectiveDepth(scene->defaultDepth);
   const std::vector<SoakConfiguration> configurations = soakConfigurations(base, {1, depth});
-  ASSERT_EQ(configurations.size(), 20u);
+  ASSERT_EQ(configurations.size(), 22u);
   SoakOptions options;
-  options.frames = 500;
+  options.frames = 462;
   options.readEvery = 4;
-  // 7 animation samples against a 20-frame configuration cycle: period lcm(20, 7) = 140, so
-  // each configuration meets all 7 times per period; frames 280..499 are compared with the
-  // frame 140 earlier.
+  // 7 animation samples against a 22-frame configuration cycle: period lcm(22, 7) = 154, so
+  // each configuration meets all 7 times per period; frames 308..461 are compared with the
+  // frame 154 earlier.
   options.timeSamples = 7;
   // The default memory tolerances: 16 MiB on the RSS floor, 3 MiB on the heap floor
   // (docs/soak.md).
@@ -48,14 +49,14 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
   auto report = runSoak(*scene, context(), configurations, options);
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_TRUE(report->passed()) << formatSoakReport(*report);
-  EXPECT_EQ(report->frames, 500);
-  EXPECT_EQ(report->period, 140);
-  EXPECT_EQ(report->objectFramesChecked, 500 - 280);
+  EXPECT_EQ(report->frames, 462);
+  EXPECT_EQ(report->period, 154);
+  EXPECT_EQ(report->objectFramesChecked, 462 - 308);
   EXPECT_EQ(report->objectMismatches, 0);
   EXPECT_EQ(report->totalNanFrames(), 0);
   EXPECT_EQ(report->totalGlErrors(), 0u);
   for (const SoakConfigurationResult& c : report->configurations) {
-    EXPECT_EQ(c.frames, 25) << c.name;
+    EXPECT_EQ(c.frames, 21) << c.name;
     EXPECT_GE(c.framesRead, 6) << c.name;
     EXPECT_EQ(c.failedFrames, 0) << c.name << ": " << c.firstError;
   }
@@ -67,8 +68,18 @@ TEST_P(SoakGlTest, AnimatedSceneStaysFiniteErrorFreeAndFlat) {
   EXPECT_GT(report->heapFloorReference, 0);
   EXPECT_LE(report->heapFloorEnd - report->heapFloorReference, options.heapToleranceBytes)
       << formatSoakReport(*report);
-  // The scene's time really moved: the last frame was at sample 499 % 7 = 2 of 7.
-  EXPECT_NEAR(scene->time, report->duration * 2.0f / 7.0f, 1e-4f);
+  // The traced configurations really traced: their BVH's buffers were alive after their last
+  // frame, beside those of curved none at the same depth (freed again by then).
+  for (std::size_t first = 0; first < configurations.size(); first += 11) {
+    const SoakConfigurationResult& none = report->configurations[first + 2];
+    const SoakConfigurationResult& traced = report->configurations[first + 4];
+    ASSERT_EQ(configurations[first + 4].settings.curved, CurvedMethod::Traced) << traced.name;
+    EXPECT_GT(traced.lastObjects.bytesOf(gl::ObjectKind::Buffer),
+              none.lastObjects.bytesOf(gl::ObjectKind::Buffer))
+        << traced.name << " against " << none.name;
+  }
+  // The scene's time really moved: the last frame was at sample 461 % 7 = 6 of 7.
+  EXPECT_NEAR(scene->time, report->duration * 6.0f / 7.0f, 1e-4f);
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperScenes, SoakGlTest,
@@ -83,8 +94,8 @@ TEST_F(SoakOptionsGlTest, GrowingGlObjectsAndHeapFail) {
   base.height = 8;
   base.envSize = 4;
   SoakOptions options;
-  options.timeSamples = 3;  // period 30: warm-up 30, reference 30..59, compared 60..89
-  options.frames = 90;
+  options.timeSamples = 3;  // period 33: warm-up 33, reference 33..65, compared 66..98
+  options.frames = 99;
   std::vector<gl::Buffer> leakedBuffers;
   std::vector<std::unique_ptr<char[]>> leakedHeap;
   const SoakProgress leak = [&](int frame, const SoakReport&) {
@@ -99,12 +110,12 @@ TEST_F(SoakOptionsGlTest, GrowingGlObjectsAndHeapFail) {
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_FALSE(report->passed());
   EXPECT_GT(report->objectMismatches, 0);
-  // 256 KiB of heap a frame from frame 35 on: the last period's floor (frame 60) is at least
-  // 25 x 256 KiB = 6.25 MiB above the reference floor, over the 3 MiB allowed.
+  // 256 KiB of heap a frame from frame 35 on: the last period's floor (frame 66) is at least
+  // 31 x 256 KiB = 7.75 MiB above the reference floor, over the 3 MiB allowed.
   EXPECT_GT(report->heapFloorEnd - report->heapFloorReference, options.heapToleranceBytes);
   const std::string table = formatSoakReport(*report);
-  EXPECT_NE(table.find("FAIL frame 60 ("), std::string::npos) << table;
-  EXPECT_NE(table.find("by buffer 2 (512 B)"), std::string::npos) << table;  // frames 40, 50
+  EXPECT_NE(table.find("FAIL frame 66 ("), std::string::npos) << table;
+  EXPECT_NE(table.find("by buffer 3 (768 B)"), std::string::npos) << table;  // frames 40, 50, 60
   EXPECT_NE(table.find("FAIL heap in use grew"), std::string::npos) << table;
   // The leaked buffers are still alive when the renderer is gone.
   EXPECT_NE(table.find("FAIL live GL objects after the renderer was destroyed"), std::string::npos)
@@ -120,7 +131,7 @@ TEST_F(SoakOptionsGlTest, RejectsTooFewFramesForTheObjectCheck) {
   base.height = 8;
   SoakOptions options;
   options.timeSamples = 3;
-  options.frames = 89;  // 10 configurations against 3 samples: period 30, needs 3 x 30
+  options.frames = 98;  // 11 configurations against 3 samples: period 33, needs 3 x 33
   auto report = runSoak(*scene, context(), soakConfigurations(base, {1}), options);
   ASSERT_FALSE(report);
   EXPECT_NE(report.error().message.find("too few"), std::string::npos) << report.error().message;

@@ -18,7 +18,7 @@ TEST(Soak, ConfigurationsCoverEveryMethodCurvedMethodEnvMapAndUpdatePerDepth) {
   base.height = 24;
   base.envSize = 16;
   const std::vector<SoakConfiguration> list = soakConfigurations(base, {1, 3});
-  ASSERT_EQ(list.size(), 20u);
+  ASSERT_EQ(list.size(), 22u);
   std::set<std::string> names;
   std::set<ReflectionMethod> methods;
   std::set<CurvedMethod> curved;
@@ -39,11 +39,13 @@ TEST(Soak, ConfigurationsCoverEveryMethodCurvedMethodEnvMapAndUpdatePerDepth) {
   }
   EXPECT_EQ(names.size(), list.size());  // unique names
   EXPECT_EQ(methods.size(), 3u);
-  EXPECT_EQ(curved.size(), 3u);
+  EXPECT_EQ(curved.size(), 4u);  // none, view-dependent, view-independent, traced
   EXPECT_EQ(env.size(), 6u);
   EXPECT_EQ(list.front().settings.maxDepth, 1);
   EXPECT_EQ(list.back().settings.maxDepth, 3);
   EXPECT_NE(list.front().name.find("depth 1"), std::string::npos) << list.front().name;
+  EXPECT_EQ(names.count("reflection-tracing traced, depth 1"), 1u);
+  EXPECT_EQ(names.count("reflection-tracing traced, depth 3"), 1u);
 }
 
 TEST(Soak, ScheduleRepeatsAfterThePeriod) {
