@@ -323,7 +323,7 @@ BenchRow configurationRow(const BenchOptions& options, const std::string& name,
   row.reflections = stats.reflections;
   row.cubeFaces = stats.cubeFacesRendered;
   row.texels = stats.texelsRendered;
-  row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
+  row.textureBytes = static_cast<double>(reflectionBytes(stats));  // the traced buffers too
   row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
   row.psnr = comparison.masked ? comparison.masked->psnr : 0.0;
   row.rmse = comparison.masked ? comparison.masked->rmse : 0.0;

@@ -244,6 +244,12 @@ void printCurvedLine(const RenderJob& job, const FrameStats& stats) {
     std::printf("curved      view-dependent, %d reflectors, %d sphere maps (%s) in the levels' "
                 "maps\n",
                 stats.curvedReflectors, maps, sphereProjectionText(stats).c_str());
+  } else if (stats.curved == CurvedMethod::Traced) {
+    std::printf("curved      traced, %d reflectors, %llu rays (%s), BVH %d top + %d mesh nodes "
+                "over %d triangles, %zu bytes\n",
+                stats.curvedReflectors, static_cast<unsigned long long>(stats.tracedRays),
+                tracedRaysText(stats).c_str(), stats.traceTopNodes, stats.traceMeshNodes,
+                stats.traceTriangles, stats.traceBytes);
   } else if (stats.curved != CurvedMethod::None) {
     std::printf("curved      %s, %s maps (%s), %d reflectors, %d faces of %dx%d per map, %zu "
                 "bytes; lookup %s: %d distance, %d box, %d off\n",
@@ -252,8 +258,14 @@ void printCurvedLine(const RenderJob& job, const FrameStats& stats) {
                 stats.cubeBytes, toString(stats.envCorrection), stats.distanceReflectors,
                 stats.proxyBoxReflectors, stats.directionReflectors);
   } else if (anyCurved && job.settings.curved != CurvedMethod::None) {
-    std::printf("curved      R = 0 (%s needs --method reflection-tracing or traditional)\n",
-                toString(job.settings.curved));
+    // Not drawn: the stencil method has no curved path; the others reflect nothing at depth 0
+    // or where no curved reflector can reflect (the render plan's traceable ones).
+    if (job.settings.method == ReflectionMethod::Stencil)
+      std::printf("curved      R = 0 (%s needs --method reflection-tracing or traditional)\n",
+                  toString(job.settings.curved));
+    else
+      std::printf("curved      R = 0 (%s)\n",
+                  stats.maxDepth == 0 ? "depth 0" : "no curved reflector to trace");
   }
 }
 

@@ -76,7 +76,7 @@ bool LiveBench::step(const Scene& scene) {
       row.reflections = stats.reflections;
       row.cubeFaces = stats.cubeFacesRendered;
       row.texels = stats.texelsRendered;
-      row.textureBytes = static_cast<double>(stats.textureBytes + stats.cubeBytes + stats.glossBytes);
+      row.textureBytes = static_cast<double>(reflectionBytes(stats));
       row.traditionalBytes = static_cast<double>(stats.traditionalBytes);
       const auto& masked = measured->comparison->masked;
       row.psnr = masked ? masked->psnr : 0.0;

@@ -44,7 +44,7 @@ struct BenchRow {
   int reflections = 0;        // planar reflections (and view-dependent sphere maps) rendered
   int cubeFaces = 0;          // environment map faces rendered in the last timed frame
   long long texels = 0;       // reflection-map texels rendered
-  double textureBytes = 0.0;  // reflection maps + environment maps + gloss intermediates
+  double textureBytes = 0.0;  // reflectionBytes(): maps, env maps, gloss, traced buffers
   double traditionalBytes = 0.0;  // what the traditional method would allocate for this tree
   double psnr = 0.0;          // reflective pixels against the reference, dB (NaN: not compared,
   double rmse = 0.0;          // the plain row)

@@ -326,9 +326,7 @@ std::string formatStatsText(const FrameStats& stats) {
     out << line;
   } else if (stats.curved == CurvedMethod::Traced) {
     out << "curved      traced: " << stats.curvedReflectors << " reflectors, " << stats.tracedRays
-        << " rays (";
-    for (std::size_t l = 0; l < stats.tracedRaysPerLevel.size(); ++l)
-      out << (l > 0 ? ", " : "") << "L" << (l + 1) << " " << stats.tracedRaysPerLevel[l];
+        << " rays (" << tracedRaysText(stats);
     std::snprintf(line, sizeof line, "), %.3f ms %s\n", stats.traceMs, timeWord(stats));
     out << line << "            BVH " << stats.traceTopNodes << " top nodes over "
         << stats.traceInstances << " instances, " << stats.traceMeshNodes << " mesh nodes over "
@@ -474,6 +472,47 @@ std::string formatStatsJson(const FrameStats& stats) {
   }
   j["passes"] = std::move(passes);
   return j.dump(2) + "\n";
+}
+
+std::size_t reflectionBytes(const FrameStats& stats) {
+  return stats.textureBytes + stats.cubeBytes + stats.glossBytes + stats.traceBytes;
+}
+
+std::string tracedRaysText(const FrameStats& stats) {
+  std::string text;
+  for (std::size_t l = 0; l < stats.tracedRaysPerLevel.size(); ++l)
+    text += (l > 0 ? ", L" : "L") + std::to_string(l + 1) + " " +
+            std::to_string(stats.tracedRaysPerLevel[l]);
+  return text.empty() ? "none" : text;
+}
+
+std::vector<std::string> tracedSummaryLines(const FrameStats& stats) {
+  if (stats.curved != CurvedMethod::Traced) return {};
+  // Short lines: the maps panel is about 250 pixels wide.
+  char line[160];
+  std::vector<std::string> lines = {"traced: no environment maps"};
+  std::snprintf(line, sizeof line, "%d reflectors, %llu rays", stats.curvedReflectors,
+                static_cast<unsigned long long>(stats.tracedRays));
+  lines.emplace_back(line);
+  // The rays by level, two levels a line.
+  const std::vector<std::uint64_t>& perLevel = stats.tracedRaysPerLevel;
+  for (std::size_t l = 0; l < perLevel.size(); l += 2) {
+    std::string text = (l == 0 ? "rays: L" : "      L") + std::to_string(l + 1) + " " +
+                       std::to_string(perLevel[l]);
+    if (l + 1 < perLevel.size())
+      text += ", L" + std::to_string(l + 2) + " " + std::to_string(perLevel[l + 1]);
+    lines.push_back(text);
+  }
+  std::snprintf(line, sizeof line, "BVH %d top nodes, %d objects", stats.traceTopNodes,
+                stats.traceInstances);
+  lines.emplace_back(line);
+  std::snprintf(line, sizeof line, "%d nodes over %d triangles", stats.traceMeshNodes,
+                stats.traceTriangles);
+  lines.emplace_back(line);
+  lines.push_back("buffers " + bytesText(static_cast<double>(stats.traceBytes)));
+  std::snprintf(line, sizeof line, "trace %.3f ms %s", stats.traceMs, timeWord(stats));
+  lines.emplace_back(line);
+  return lines;
 }
 
 }  // namespace specula

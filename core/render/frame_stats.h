@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -171,5 +172,16 @@ std::string formatStatsText(const FrameStats& stats);
 std::string sphereProjectionText(const FrameStats& stats);
 // The same as JSON (every node), for --stats-json.
 std::string formatStatsJson(const FrameStats& stats);
+
+// Bytes the frame's reflections hold on the GPU: planar maps (textureBytes), environment maps
+// (cubeBytes), the gloss intermediate (glossBytes) and the traced method's storage buffers
+// (traceBytes). The memory figure of `specula bench` rows and of the viewer's live bench.
+std::size_t reflectionBytes(const FrameStats& stats);
+// The traced method's rays this frame by level, "L1 346, L2 12"; "none" when none was traced.
+std::string tracedRaysText(const FrameStats& stats);
+// The traced method's frame in short lines (at most about 30 characters) for the viewer's maps
+// panel: that it has no maps, the rays in all and by level (two levels a line), the BVH, the
+// buffers' memory and the trace time. Empty unless stats.curved is CurvedMethod::Traced.
+std::vector<std::string> tracedSummaryLines(const FrameStats& stats);
 
 }  // namespace specula

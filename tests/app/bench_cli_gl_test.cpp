@@ -1,7 +1,8 @@
 // End-to-end checks of `specula bench`: a tiny sweep on a paper scene writes CSV/JSON rows with
 // finite PSNR, a plain row per scene and size whose median every row's x plain divides by, and
 // a chart of the asked size with the plain pass's line; a rerun reads the cached reference,
-// existing outputs are kept without --force, and bad sweeps exit 2 with the settings table's
+// existing outputs are kept without --force, a sweep over every curved method counts the traced
+// method's buffers in the memory column, and bad sweeps exit 2 with the settings table's
 // message.
 #include <algorithm>
 #include <cmath>
@@ -144,6 +145,39 @@ TEST(CliBench, SweptSizesEachGetTheirPlainRow) {
         << row.dump();
   }
   EXPECT_EQ(renderers, 2);
+}
+
+// Every curved method in one sweep; the memory column counts the traced method's buffers
+// beside the maps (what `specula render --stats-json` reports for the same size).
+TEST(CliBench, CurvedSweepWithTracedCountsItsBuffers) {
+  const std::string dir = test::freshTestDir();
+  const std::string out = dir + "/bench";
+  const auto run = runSpecula({"bench", kScene, "--sweep",
+                               "curved=view-dependent,view-independent,traced", "--no-baselines",
+                               "--size", "48x36", "--frames", "1", "--warmup", "1", "--out-dir",
+                               out, "--chart-size", "400x300"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+  EXPECT_NE(run.out.find("curved=traced: "), std::string::npos) << run.out;
+  std::ifstream in(out + "/bench.json");
+  const auto json = nlohmann::json::parse(in);
+  std::map<std::string, nlohmann::json> byCurved;
+  for (const auto& row : json["rows"])
+    if (row["kind"] == "renderer") byCurved[row["curved"].get<std::string>()] = row;
+  ASSERT_EQ(byCurved.size(), 3u) << json.dump();
+  for (const auto& [curved, row] : byCurved) {
+    ASSERT_TRUE(row["psnr"].is_number()) << row.dump();
+    EXPECT_GT(row["psnr"].get<double>(), 10.0) << row.dump();
+  }
+  const auto stats = runSpecula({"render", kScene, "--size", "48x36", "--curved", "traced",
+                                 "--out", dir + "/t.png", "--stats-json", dir + "/t.json"});
+  ASSERT_EQ(stats.exitCode, 0) << stats.err;
+  std::ifstream statsIn(dir + "/t.json");
+  const auto frame = nlohmann::json::parse(statsIn);
+  ASSERT_GT(frame["traceBytes"].get<double>(), 0.0);
+  EXPECT_EQ(byCurved.at("traced")["textureBytes"].get<double>(),
+            frame["textureBytes"].get<double>() + frame["cubeBytes"].get<double>() +
+                frame["glossBytes"].get<double>() + frame["traceBytes"].get<double>())
+      << byCurved.at("traced").dump() << "\n" << frame.dump();
 }
 
 TEST(CliBench, BadSweepExitsTwoWithOneLine) {

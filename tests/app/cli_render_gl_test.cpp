@@ -1,6 +1,7 @@
 // End-to-end checks of `specula render`: output files, overwrite protection, pixels, exit codes,
 // and the planar reflection options (--method, --depth, --map-size, --no-culling, --stats,
-// --stats-json, --stats-timing, --frames) and --distance-correction.
+// --stats-json, --stats-timing, --frames), --distance-correction and the traced curved method's
+// summary.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -331,6 +332,39 @@ TEST(CliRender, ParaboloidMapsTimeSlicedPrintHalvesPerFrame) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir + "/q.png"));
+}
+
+TEST(CliRender, TracedCurvedMethodPrintsItsRaysBvhAndBuffers) {
+  const std::string dir = test::freshTestDir();
+  const std::string json = dir + "/stats.json";
+  auto r = runSpecula({"render", sceneAsset("stiff_ball_in_room"), "--out", dir + "/t.png",
+                       "--size", "48x36", "--curved", "traced", "--stats", "--stats-json", json});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(json);
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  ASSERT_EQ(stats["curved"], "traced");
+  const auto rays = stats["tracedRays"].get<unsigned long long>();
+  ASSERT_GT(rays, 0u);
+  ASSERT_EQ(stats["tracedRaysPerLevel"][0].get<unsigned long long>(), rays);  // one ball: L1
+  ASSERT_GT(stats["traceBytes"].get<std::size_t>(), 0u);
+  // The summary line: the rays by level, the BVH and the buffers, not an env-map line.
+  const std::string line =
+      "curved      traced, 1 reflectors, " + std::to_string(rays) + " rays (L1 " +
+      std::to_string(rays) + "), BVH " + stats["traceTopNodes"].dump() + " top + " +
+      stats["traceMeshNodes"].dump() + " mesh nodes over " + stats["traceTriangles"].dump() +
+      " triangles, " + stats["traceBytes"].dump() + " bytes\n";
+  EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("traced, cube maps"), std::string::npos) << r.out;
+  // --stats: the traced block and the plan's estimate.
+  EXPECT_NE(r.out.find("curved      traced: 1 reflectors, " + std::to_string(rays) + " rays (L1 "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("traced curved reflections: BVH over "), std::string::npos) << r.out;
+  // Depth 0: nothing traced, and not for want of a method that traces.
+  r = runSpecula({"render", sceneAsset("stiff_ball_in_room"), "--out", dir + "/d0.png", "--size",
+                  "16x12", "--curved", "traced", "--depth", "0"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("curved      R = 0 (depth 0)\n"), std::string::npos) << r.out;
 }
 
 TEST(CliRender, BadReflectionOptionsAreExitTwo) {
