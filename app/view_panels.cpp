@@ -113,10 +113,14 @@ void Viewer::frameSummary() {
   if (mFrameOk && mRenderer->lastPlan() && mUi->collapsingHeader("Render plan")) {
     std::istringstream lines(formatPlanText(*mRenderer->lastPlan()));
     for (std::string line; std::getline(lines, line);) mUi->text(line);
+    // The traced method holds storage buffers where the others hold environment maps.
+    const bool traced = mStats.curved == CurvedMethod::Traced;
+    const std::size_t curvedBytes = traced ? mStats.traceBytes : mStats.cubeBytes;
     mUi->textColored(mUi->style().textDisabled,
                      "held: " + std::to_string(mStats.mapLevels) + " map levels, " +
-                         bytesText(static_cast<double>(mStats.textureBytes)) + " maps, " + bytesText(static_cast<double>(mStats.cubeBytes)) +
-                         " environment maps");
+                         bytesText(static_cast<double>(mStats.textureBytes)) + " maps, " +
+                         bytesText(static_cast<double>(curvedBytes)) +
+                         (traced ? " trace buffers" : " environment maps"));
   }
 }
 
@@ -202,8 +206,11 @@ void Viewer::mapsPanel() {
   // Deep trees and many curved reflectors make this panel long: past the room above the tree
   // panel it keeps a fixed height and scrolls with the wheel.
   const float room = std::max(200.0f, display.y - 340.0f - kPanelGap);
-  const std::size_t contents = mTaps.maps().size() * 1000 + mTaps.cubes().size() * 10 +
-                               static_cast<std::size_t>(mSettings.method);
+  // What changes its height: the maps, the env maps, the curved method's section, the method.
+  const std::size_t curved = static_cast<std::size_t>(mStats.curved);
+  const std::size_t contents =
+      ((mTaps.maps().size() * 100 + mTaps.cubes().size()) * 4 + curved) * 3 +
+      static_cast<std::size_t>(mSettings.method);
   if (contents != mMapsPanelContents) {  // measure the natural height again
     mMapsPanelContents = contents;
     mMapsPanelHeight = 0.0f;
@@ -218,6 +225,7 @@ void Viewer::mapsPanel() {
       planarMapImages();
     }
     if (mFrameOk && mStats.curved == CurvedMethod::ViewIndependent) envMapImages();
+    if (mFrameOk && mStats.curved == CurvedMethod::Traced) tracedSummary();
   }
   mUi->endPanel();
   if (desc.size.y == 0.0f) {
@@ -287,6 +295,13 @@ void Viewer::envMapImages() {
       if (distances) envMapImage(cube, k, slot.distance, true);
     }
   }
+}
+
+// The traced method in place of the environment maps: it has none (the taps expect no cube
+// for it, so none of another method's is shown), only its rays, BVH, buffers and trace time.
+void Viewer::tracedSummary() {
+  mUi->separator();
+  for (const std::string& line : tracedSummaryLines(mStats)) mUi->text(line);
 }
 
 void Viewer::envMapImage(const TappedCube& cube, int k, ui::TextureId& id, bool alpha) {

@@ -114,6 +114,7 @@ class Viewer {
   void mapsPanel();
   void planarMapImages();  // the reflection maps (textures for traditional) of the last frame
   void envMapImages();     // the curved reflectors' environment maps
+  void tracedSummary();    // the traced method's rays, BVH and buffers (it has no maps)
   // Shows buffer k of `cube` (its colour, or with `alpha` the stored distances) through `id`.
   void envMapImage(const TappedCube& cube, int k, ui::TextureId& id, bool alpha);
   void treePanel();

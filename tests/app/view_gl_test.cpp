@@ -185,6 +185,51 @@ TEST_F(ViewGl, MethodKeyAndSettingsChangeTheNextFrame) {
   EXPECT_GT(read(dir + "/traditional.png").at(80, 60).r, 0.5f);
 }
 
+// The traced curved method from the settings table: its frames render (the maps panel shows its
+// rays and buffers, and no environment maps left from the method before it), the screenshot's
+// JSON says traced, and rendering that JSON headless gives the same image.
+TEST_F(ViewGl, TracedCurvedMethodRendersAndItsScreenshotSaysTraced) {
+  const std::string ball =
+      std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/stiff_ball_in_room.gltf";
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set curved traced\n"
+                                       "wait 1\n"
+                                       "screenshot traced.png\n"
+                                       "screenshot-window window.png\n"
+                                       "set curved view-independent\n"
+                                       "wait 2\n"
+                                       "set curved traced\n"
+                                       "wait 1\n"
+                                       "screenshot-window window2.png\n"
+                                       "screenshot again.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({ball, "--size", "96x72", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("Render failed"), std::string::npos) << r.err;
+  auto settings = readSettingsFile(dir + "/traced.json");
+  ASSERT_TRUE(settings) << settings.error().message;
+  EXPECT_EQ(settings->settings.curved, CurvedMethod::Traced);
+  std::ifstream json(dir + "/traced.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"curved\": \"traced\""), std::string::npos) << text;
+  EXPECT_EQ(read(dir + "/window.png").width(), 96);
+  EXPECT_EQ(read(dir + "/window2.png").width(), 96);
+
+  // Back from view-independent maps: the same traced frame.
+  const Image traced = read(dir + "/traced.png");
+  auto again = compareImages(read(dir + "/again.png"), traced);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again->all.max, 0.0) << "PSNR " << again->all.psnr;
+  const std::string headless = dir + "/headless.png";
+  const auto render =
+      test::runSpecula({"render", "--settings", dir + "/traced.json", "--out", headless});
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_NE(render.out.find("curved      traced, 1 reflectors, "), std::string::npos) << render.out;
+  auto same = compareImages(read(headless), traced);
+  ASSERT_TRUE(same) << same.error().message;
+  EXPECT_EQ(same->all.max, 0.0) << "PSNR " << same->all.psnr;
+}
+
 TEST_F(ViewGl, FailedOpenIsAMessageAndTheSceneStays) {
   const std::string script = writeFile(dir + "/script.txt",
                                        "screenshot before.png\n"
