@@ -116,6 +116,12 @@ int maxTextureSize() {
   return size;
 }
 
+int maxFragmentStorageBlocks() {
+  GLint blocks = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS, &blocks);
+  return blocks;
+}
+
 void finish() { glFinish(); }
 
 }  // namespace specula::gl

@@ -82,6 +82,9 @@ void drawTrianglePatches(int indexCount, std::size_t firstIndex, int baseVertex)
 
 // Largest width/height of a 2D texture or renderbuffer (GL_MAX_TEXTURE_SIZE).
 int maxTextureSize();
+// GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS: storage buffers one fragment shader may read (at
+// least 8 in OpenGL 4.5).
+int maxFragmentStorageBlocks();
 // Waits until every command issued so far has finished (for timing and tests).
 void finish();
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <string_view>
 
 #include "core/gl/pipeline.h"
@@ -84,14 +85,21 @@ std::size_t topSlotCapacity(const Scene& scene) { return std::max<std::size_t>(1
 bool meshConvex(const Mesh& mesh, std::size_t maxWork) {
   const std::size_t triangles = mesh.triangleCount();
   if (triangles == 0 || triangles * mesh.positions.size() > maxWork) return false;
-  const float size = glm::length(mesh.boundsMax - mesh.boundsMin);
+  glm::vec3 lo(3.4e38f), hi(-3.4e38f);
+  for (const glm::vec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const float size = glm::length(hi - lo);
   const float tolerance = 1e-5f * size;
   for (std::size_t t = 0; t < triangles; ++t) {
     const glm::vec3& a = mesh.positions[mesh.indices[3 * t]];
     const glm::vec3 n = glm::cross(mesh.positions[mesh.indices[3 * t + 1]] - a,
                                    mesh.positions[mesh.indices[3 * t + 2]] - a);
+    // A triangle of (nearly) no area has no plane to be behind, only a rounding-noise normal
+    // (a UV sphere's pole row, whose corners differ by sin(pi) in float).
     const float length = glm::length(n);
-    if (!(length > 0.0f)) continue;  // a degenerate triangle has no plane to be behind
+    if (!(length > 1e-7f * size * size)) continue;
     const glm::vec3 unit = n / length;
     for (const glm::vec3& p : mesh.positions)
       if (glm::dot(unit, p - a) > tolerance) return false;
@@ -257,6 +265,9 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
   mGlossSamples = std::max(0, glossSamples);
   if (mReady && sceneHash == mSceneHash) return Ok{};
   if (!mReady) {
+    if (const int blocks = gl::maxFragmentStorageBlocks(); blocks < kTraceStorageBlocks)
+      return makeError("--curved traced needs " + std::to_string(kTraceStorageBlocks) +
+                       " fragment-shader storage buffers; this GL has " + std::to_string(blocks));
     buildMeshes(scene);
     buildTextures(scene);
     // The meshes' trees with absolute indices, behind the top level's fixed room.

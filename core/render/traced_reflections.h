@@ -37,6 +37,10 @@ enum TraceBinding : int {
   kTraceCountersBinding = 9,
   kTraceSrgbBinding = 10,
 };
+// Storage buffers the LOOKUP 7 fragment shader reads: the lights and bindings 1 to 10. OpenGL
+// 4.5 promises 8 per fragment shader; Mesa and NVIDIA give 16 or more. update() refuses a
+// context with fewer.
+inline constexpr int kTraceStorageBlocks = 11;
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;
 
@@ -105,7 +109,8 @@ inline constexpr std::uint32_t kTraceUnlit = 8u;
 inline constexpr std::uint32_t kTraceConvex = 16u;  // single-sided and meshConvex()
 
 // Whether every vertex of `mesh` lies on or behind the plane of every one of its triangles (to
-// 1e-5 of its size): a convex surface, open or closed, with its faces outwards. False for a
+// 1e-5 of its size; triangles of area under 1e-7 of its size squared have no plane and are
+// left out): a convex surface, open or closed, with its faces outwards. False for a
 // mesh of more than `maxWork` vertex-plane tests (the check is O(triangles x vertices)).
 bool meshConvex(const Mesh& mesh, std::size_t maxWork = 50'000'000);
 

@@ -261,9 +261,9 @@ std::vector<AccuracyCase> accuracyCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, TracedAccuracyGlTest, ::testing::ValuesIn(accuracyCases()),
-                         [](const ::testing::TestParamInfo<AccuracyCase>& info) {
-                           return std::string(info.param.scene) + "_depth" +
-                                  std::to_string(info.param.depth);
+                         [](const ::testing::TestParamInfo<AccuracyCase>& param) {
+                           return std::string(param.param.scene) + "_depth" +
+                                  std::to_string(param.param.depth);
                          });
 
 }  // namespace
