@@ -1,18 +1,26 @@
 // Writing a text file so that a failure never damages what was there: through a temporary file
-// beside the target and a rename. Used by every text output (settings files, statistics, bench
-// tables); images have their own writer with the same rule (core/image/image_io.h).
+// beside the target and a rename (core/base/output_file.h). Used by every text output (settings
+// files, statistics, bench tables); images have their own writer with the same rule
+// (core/image/image_io.h).
 #pragma once
 
 #include <string>
 
+#include "core/base/output_file.h"
 #include "core/base/result.h"
 
 namespace specula {
 
-// Writes `contents` to `path` through ".NAME.tmpPID" beside it and a rename over the target.
-// Refuses to replace anything but a regular file (a rename would replace a device or FIFO:
-// for root, /dev/full itself). The caller decides first whether an existing file may be
-// replaced. Errors are one line starting with `path`; the temporary file never stays behind.
-Status writeFileAtomically(const std::string& path, const std::string& contents);
+// Writes `contents` to the temporary ".NAME.tmpPID" beside `path` and returns it unpublished
+// (PendingFile::publish, or with other outputs an OutputSet). Refuses a target that exists and
+// is not a regular file. Errors are one line starting with `path`; on an error no temporary
+// stays behind, and a signal removes it meanwhile.
+Result<PendingFile> writeTemporaryFile(const std::string& path, const std::string& contents);
+
+// writeTemporaryFile, then publish: with `replace` over whatever regular file is there (the
+// caller has decided it may go), else never over an existing file, atomically (another run's
+// file that appeared meanwhile is kept and this is an error).
+Status writeFileAtomically(const std::string& path, const std::string& contents,
+                           bool replace = true);
 
 }  // namespace specula

@@ -9,8 +9,6 @@
 #include <memory>
 #include <vector>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 
 namespace specula {
@@ -55,15 +53,22 @@ bool isWritableImagePath(const std::string& path) {
 }
 
 Status writeImage(const std::string& path, const Image& image, const WriteOptions& options) {
+  std::error_code ec;
+  if (isWritableImagePath(path) && fs::exists(path, ec) && !options.overwrite)
+    return makeError(path + ": file exists; use --force to overwrite it");
+  auto file = writeImageTemporary(path, image);
+  if (!file) return file.error();
+  return file->publish(options.overwrite);
+}
+
+Result<PendingFile> writeImageTemporary(const std::string& path, const Image& image) {
   if (!isWritableImagePath(path))
     return makeError(path + ": unsupported output format (use .png or .exr)");
   if (image.empty()) return makeError(path + ": image is empty");
   std::error_code ec;
-  if (fs::exists(path, ec) && !options.overwrite)
-    return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
   // A device, FIFO or socket (say /dev/full, or a link to it) would be replaced by the rename
-  // below, and for root that deletes the device node: refuse it.
+  // that publishes, and for root that deletes the device node: refuse it.
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
     return makeError(path + ": not a regular file; refusing to replace it");
 
@@ -72,16 +77,14 @@ Status writeImage(const std::string& path, const Image& image, const WriteOption
   const std::size_t count = image.pixelCount() * 4;
 
   // The temporary name keeps the extension so OpenImageIO picks the right writer.
-  const fs::path target(path);
-  const fs::path temp = target.parent_path() /
-      ("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
-       target.extension().string());
+  PendingFile file(fs::path(path), /*keepExtension=*/true);
+  const std::string temp = file.temporary().string();
 
-  auto out = OIIO::ImageOutput::create(temp.string());
+  auto out = OIIO::ImageOutput::create(temp);
   if (!out) return makeError(path + ": cannot create writer: " + oiioError("unknown format"));
   OIIO::ImageSpec spec(w, h, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
   spec.attribute("oiio:ColorSpace", png ? "sRGB" : "linear");
-  if (!out->open(temp.string(), spec)) {
+  if (!out->open(temp, spec)) {
     return makeError(path + ": cannot write: " + oiioError(std::strerror(errno)));
   }
 
@@ -99,24 +102,14 @@ Status writeImage(const std::string& path, const Image& image, const WriteOption
   }
   const bool closed = out->close();
   out.reset();
-  if (!written || !closed) {
-    const std::string why = oiioError(std::strerror(errno));
-    fs::remove(temp, ec);
-    return makeError(path + ": write failed: " + why);
-  }
+  if (!written || !closed)
+    return makeError(path + ": write failed: " + oiioError(std::strerror(errno)));
   // OpenImageIO's PNG writer reports success when the disk fills up under it (measured: a
   // truncated file and true from write_image and close), so the temporary file must read back
   // whole before it may replace anything.
-  if (!readsBack(temp.string(), w, h)) {
-    fs::remove(temp, ec);
+  if (!readsBack(temp, w, h))
     return makeError(path + ": write failed: the written file does not read back (disk full?)");
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return makeError(path + ": cannot move the written file into place: " + ec.message());
-  }
-  return Ok{};
+  return file;
 }
 
 Result<Image> readImage(const std::string& path) {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 
@@ -13,11 +14,25 @@
 
 namespace specula::test {
 
-ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
-                         const std::string& workingDir) {
+namespace {
+
+// Runs `program` as runProcess does, with `extraEnv` ("NAME=value") added to the environment;
+// `onStop`, when given, runs each time the child stops, which is then continued.
+ProcessResult runChild(const std::string& program, const std::vector<std::string>& args,
+                       const std::string& workingDir, const std::vector<std::string>& extraEnv,
+                       const std::function<void(int)>& onStop) {
   ProcessResult result;
   int outPipe[2], errPipe[2];
   if (pipe(outPipe) != 0 || pipe(errPipe) != 0) return result;
+  // Built before fork: the child only calls async-signal-safe functions.
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::vector<char*> envp;
+  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+  for (const std::string& e : extraEnv) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(outPipe[1], 1);
@@ -27,11 +42,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     const int devnull = open("/dev/null", O_RDONLY);
     if (devnull >= 0) dup2(devnull, 0);
     if (!workingDir.empty() && chdir(workingDir.c_str()) != 0) _exit(127);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(program.c_str()));
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(program.c_str(), argv.data());
+    execve(program.c_str(), argv.data(), envp.data());
     _exit(127);
   }
   close(outPipe[1]);
@@ -39,24 +50,62 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
   pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
   int open = 2;
   char buffer[4096];
-  while (open > 0) {
-    if (poll(fds, 2, -1) < 0) break;
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
-      const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
-      if (n <= 0) {
-        close(fds[i].fd);
-        fds[i].fd = -1;
-        --open;
-      } else {
-        (i == 0 ? result.out : result.err).append(buffer, static_cast<std::size_t>(n));
+  int status = 0;
+  bool ended = false;
+  while (open > 0 || !ended) {
+    if (open > 0) {
+      // Without onStop the child's stops need no watching: wait on the pipes alone.
+      if (poll(fds, 2, onStop ? 20 : -1) < 0) break;
+      for (int i = 0; i < 2; ++i) {
+        if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
+        const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
+        if (n <= 0) {
+          close(fds[i].fd);
+          fds[i].fd = -1;
+          --open;
+        } else {
+          (i == 0 ? result.out : result.err).append(buffer, static_cast<std::size_t>(n));
+        }
       }
+      if (!onStop && open > 0) continue;
+    }
+    const int flags = (onStop ? WUNTRACED : 0) | (open > 0 ? WNOHANG : 0);
+    const pid_t waited = waitpid(pid, &status, flags);
+    if (waited < 0) break;
+    if (waited != pid) continue;
+    if (WIFSTOPPED(status)) {
+      onStop(pid);
+      kill(pid, SIGCONT);
+    } else {
+      ended = true;
     }
   }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.exitCode = ended && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+}  // namespace
+
+ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
+                         const std::string& workingDir) {
+  return runChild(program, args, workingDir, {}, {});
+}
+
+ProcessResult runSpeculaStopping(const std::vector<std::string>& args,
+                                 const std::function<void(int pid)>& onStop,
+                                 const std::string& workingDir) {
+  return runChild(SPECULA_BINARY, args, workingDir, {"SPECULA_TEST_STOP_BEFORE_PUBLISH=1"},
+                  onStop);
+}
+
+std::vector<std::string> temporaryFilesIn(const std::string& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name[0] == '.' && name.find(".tmp") != std::string::npos) found.push_back(name);
+  }
+  return found;
 }
 
 ProcessResult runSpecula(const std::vector<std::string>& args, const std::string& workingDir) {
