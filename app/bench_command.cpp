@@ -21,6 +21,7 @@
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
 #include "core/bench/sweep.h"
+#include "core/base/text_file.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
@@ -431,27 +432,31 @@ Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
                    job.chartSize.width, job.chartSize.height, lines);
 }
 
-// bench.csv, bench.json, bench.md, then a chart per scene. Returns kExitOk or kExitFailure.
+// bench.csv, bench.json, bench.md and a chart per scene, as one set: every file written to its
+// temporary beside its target first, then all published (core/base/output_file.h). A failure or
+// a signal before the end leaves the folder as it was, never new tables beside old charts.
+// Returns kExitOk, or the exit code after an error (2: another run took a name meanwhile).
 int writeBenchOutputs(const BenchOptions& options, const BenchJob& job, const BenchRun& run) {
   const std::string paper = formatPaperTable(run.rows);
   const std::string md = "# specula bench\n\n" + run.note + "\n\nGL: " + run.glLine + "\n\n" +
                          formatMarkdownRows(run.rows) +
                          (paper.empty() ? std::string()
                                         : "\n## Against the paper's Table 1\n\n" + paper);
+  OutputSet outputs;
   for (const auto& [path, text] :
        {std::pair{job.outputs[0], formatCsv(run.rows)},
         std::pair{job.outputs[1], formatJson(run.rows, run.note, run.glLine)},
         std::pair{job.outputs[2], md}}) {
-    if (auto w = writeTextFile(path.string(), text, options.force); !w) return fail(kExitFailure, w.error().message);
+    auto written = writeTemporaryFile(path.string(), text);
+    if (!written) return fail(kExitFailure, written.error().message);
+    outputs.add(std::move(written).value());
   }
-  WriteOptions write;
-  write.overwrite = options.force;
   for (std::size_t si = 0; si < job.scenes.size(); ++si) {
-    const std::string path = job.outputs[3 + si].string();
-    if (auto w = writeImage(path, benchChart(job, run, si), write); !w)
-      return fail(kExitFailure, w.error().message);
+    auto written = writeImageTemporary(job.outputs[3 + si].string(), benchChart(job, run, si));
+    if (!written) return fail(kExitFailure, written.error().message);
+    outputs.add(std::move(written).value());
   }
-  return kExitOk;
+  return publishOutputs(outputs, options.force);
 }
 
 int runBench(const BenchOptions& options) {

@@ -1,9 +1,12 @@
 // Shared sub-command options (see cli_common.h).
 #include "app/cli_common.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -95,7 +98,48 @@ Status writeTextFile(const std::string& path, const std::string& text, bool over
   if (fs::exists(path, ec) && !overwrite)
     return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
-  return writeFileAtomically(path, text);
+  return writeFileAtomically(path, text, overwrite);
+}
+
+namespace {
+
+// `path` absolute, its existing part with symlinks resolved, the rest normalised.
+fs::path normalisedPath(const std::string& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec);
+  if (ec) absolute = fs::path(path);
+  fs::path resolved = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute.lexically_normal() : resolved;
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  if (normalisedPath(a) == normalisedPath(b)) return true;
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
+}
+
+}  // namespace
+
+Status checkDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const auto& [optionA, a] = outputs[i];
+      const auto& [optionB, b] = outputs[j];
+      if (a.empty() || b.empty() || !sameFile(a, b)) continue;
+      return makeError(optionA + " and " + optionB + " are the same file: " +
+                       (a == b ? a : a + " and " + b) + "; give each its own path");
+    }
+  return Ok{};
+}
+
+int publishOutputs(OutputSet& outputs, bool force,
+                   const std::function<bool(PendingFile&)>& nextName) {
+  if (Status published = outputs.publish(force, nextName); !published) {
+    std::fprintf(stderr, "specula: %s\n", published.error().message.c_str());
+    return outputs.targetExists() ? kExitBadInput : kExitFailure;
+  }
+  return kExitOk;
 }
 
 fs::path outDirFile(const std::string& folder, const std::string& file) {

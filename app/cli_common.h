@@ -4,14 +4,17 @@
 
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <string>
-#include <vector>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "core/base/output_file.h"
 #include "core/base/result.h"
 #include "core/bench/value_text.h"
 #include "core/render/render_settings.h"
@@ -65,8 +68,22 @@ Result<std::vector<float>> parseFloats(const std::string& text, std::size_t coun
 
 // Writes `text` through a temporary file beside `path` and a rename, like the images, so that
 // a failed write never damages a file the user already had. An existing file is an error
-// ("... exists; use --force to overwrite it") unless `overwrite`.
+// ("... exists; use --force to overwrite it") unless `overwrite`, also one that another run
+// published while this one worked (the move never replaces without `overwrite`).
 Status writeTextFile(const std::string& path, const std::string& text, bool overwrite);
+
+// Refuses two of a command's outputs that name one file, before any work: `outputs` pairs an
+// option's name with its path ("" = not given). Paths are compared absolute and normalised
+// (./x.png, dir/../x.png, a symlinked folder), and where both exist by device and inode (a
+// symlink or hard link to the same file). Error: "--out and --mask are the same file: x.exr".
+Status checkDistinctOutputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+
+// Publishes a command's outputs as one set (core/base/output_file.h), replacing existing files
+// only with `force`. Returns kExitOk; or, after a one-line error, kExitBadInput when a file
+// that another run published meanwhile refused it (none of the set is then left), else
+// kExitFailure. `nextName`: see OutputSet::publish.
+int publishOutputs(OutputSet& outputs, bool force,
+                   const std::function<bool(PendingFile&)>& nextName = {});
 
 // A file in a command's output folder (--out-dir, --cache): `file` as given when the folder is
 // "" (the current folder) or `file` is absolute, else folder/file.

@@ -25,6 +25,10 @@ nlohmann::json toJson(const ErrorStats& s) {
 }
 
 int runCompare(const CompareOptions& o) {
+  if (!o.diff.empty() && std::filesystem::exists(o.diff) && !o.force) {
+    std::fprintf(stderr, "specula: %s: file exists; use --force to overwrite it\n", o.diff.c_str());
+    return kExitBadInput;
+  }
   auto a = readImage(o.a);
   if (!a) {
     std::fprintf(stderr, "specula: %s\n", a.error().message.c_str());
@@ -52,13 +56,14 @@ int runCompare(const CompareOptions& o) {
   }
   if (!o.diff.empty()) {
     auto diff = differenceImage(*a, *b, o.diffScale);
-    WriteOptions write;
-    write.overwrite = o.force;
-    Status written = diff ? writeImage(o.diff, *diff, write) : Status(diff.error());
+    auto written = diff ? writeImageTemporary(o.diff, *diff) : Result<PendingFile>(diff.error());
     if (!written) {
       std::fprintf(stderr, "specula: %s\n", written.error().message.c_str());
       return kExitFailure;
     }
+    OutputSet outputs;
+    outputs.add(std::move(written).value());
+    if (const int code = publishOutputs(outputs, o.force); code != kExitOk) return code;
   }
   const Comparison& c = *comparison;
   if (o.json) {

@@ -8,6 +8,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "core/base/output_file.h"
 
 int main(int argc, char** argv) {
   using namespace specula::app;
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "specula: %s\n", e.what());
     return kExitBadInput;
   }
+  // SIGINT, SIGTERM, SIGHUP: every live temporary output file is removed, exit 128 + signal.
+  specula::installTemporaryCleanup();
   try {
     for (auto& [command, run] : commands)
       if (command->parsed()) return run();

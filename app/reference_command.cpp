@@ -39,6 +39,9 @@ struct ReferenceJob {
 int prepareReference(const ReferenceOptions& options, ReferenceJob& job) {
   const auto size = parseSize(options.view.size);
   if (!size) return fail(kExitBadInput, size.error().message);
+  if (Status distinct = checkDistinctOutputs({{"--out", options.out}, {"--mask", options.mask}});
+      !distinct)
+    return fail(kExitBadInput, distinct.error().message);
   for (const std::string& path : {options.out, options.mask}) {
     if (path.empty()) continue;
     if (!isWritableImagePath(path))
@@ -70,19 +73,23 @@ int prepareReference(const ReferenceOptions& options, ReferenceJob& job) {
   return kExitOk;
 }
 
-// The image and the mask, those asked for. Returns kExitOk or kExitFailure after an error.
+// The image and the mask, those asked for, written first and then published together: both or
+// neither. Returns kExitOk, or the exit code after an error (2: another run took a name).
 int writeReferenceOutputs(const ReferenceOptions& options, const ReferenceResult& result) {
-  WriteOptions write;
-  write.overwrite = options.force;
-  if (!options.out.empty()) {
-    if (auto s = writeImage(options.out, result.image, write); !s)
-      return fail(kExitFailure, s.error().message);
-  }
-  if (!options.mask.empty()) {
-    if (auto s = writeImage(options.mask, result.mask.toImage(), write); !s)
-      return fail(kExitFailure, s.error().message);
-  }
-  return kExitOk;
+  OutputSet outputs;
+  const auto add = [&](const std::string& path, const Image& image) {
+    if (path.empty()) return true;
+    auto written = writeImageTemporary(path, image);
+    if (!written) {
+      fail(kExitFailure, written.error().message);
+      return false;
+    }
+    outputs.add(std::move(written).value());
+    return true;
+  };
+  if (!add(options.out, result.image)) return kExitFailure;
+  if (!options.mask.empty() && !add(options.mask, result.mask.toImage())) return kExitFailure;
+  return publishOutputs(outputs, options.force);
 }
 
 void printReferenceSummary(const ReferenceOptions& options, const ReferenceJob& job,

@@ -14,6 +14,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "core/base/text_file.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/render/scene_renderer.h"
@@ -40,7 +41,9 @@ struct RenderOptions {
 };
 
 // Without --out: "<scene>.png" in the current folder, or the first "<scene>-N.png" that does
-// not exist, so that running the same command twice never overwrites an earlier image.
+// not exist, so that running the same command twice never overwrites an earlier image. Two
+// runs at once may both pick one name: publishing never replaces, and the one that finds the
+// name taken asks again (writeOutputs).
 std::string defaultOutput(const std::string& scenePath) {
   const std::string stem = fs::path(scenePath).stem().string();
   std::string candidate = stem + ".png";
@@ -67,6 +70,7 @@ struct RenderJob {
   View view;
   RenderSettings settings;
   std::string out;
+  std::string defaultFor;  // without --out: the scene whose default name `out` is
   PassTiming passTiming = PassTiming::GpuTimestamps;
   bool autoTiming = true;  // passTiming chosen once the GL is known
 };
@@ -130,11 +134,14 @@ int prepareRender(const RenderOptions& given, RenderJob& job) {
   }
   if (options.frames < 0 || options.frames > 100000)
     return fail("--frames must be between 0 and 100000");
-  job.out = options.out.empty()
-                ? defaultOutput(options.view.scene.empty() ? defaultScenePath() : options.view.scene)
-                : options.out;
+  if (options.out.empty())
+    job.defaultFor = options.view.scene.empty() ? defaultScenePath() : options.view.scene;
+  job.out = options.out.empty() ? defaultOutput(job.defaultFor) : options.out;
   if (!isWritableImagePath(job.out))
     return fail(job.out + ": unsupported output format (use .png or .exr)");
+  if (Status distinct = checkDistinctOutputs({{"--out", job.out}, {"--stats-json", options.statsJson}});
+      !distinct)
+    return fail(distinct.error().message);
   for (const std::string& path : {job.out, options.statsJson}) {
     if (!path.empty() && fs::exists(path) && !options.force)
       return fail(path + ": file exists; use --force to overwrite it");
@@ -217,22 +224,34 @@ int drawFrames(const RenderOptions& options, RenderJob& job, RenderRun& run) {
   return kExitOk;
 }
 
-// The image, then the statistics file. Returns kExitOk or kExitFailure after an error.
-int writeOutputs(const RenderOptions& options, const RenderJob& job, const RenderRun& run) {
-  WriteOptions write;
-  write.overwrite = options.force;
-  if (auto written = writeImage(job.out, run.image, write); !written) {
-    std::fprintf(stderr, "specula: %s\n", written.error().message.c_str());
+// The image and the statistics file, written first, then published together: both or neither.
+// A name another run took meanwhile is an error (exit 2), or for a default name the next free
+// one (job.out is then that). Returns kExitOk, or the exit code after an error.
+int writeOutputs(const RenderOptions& options, RenderJob& job, const RenderRun& run) {
+  OutputSet outputs;
+  auto image = writeImageTemporary(job.out, run.image);
+  if (!image) {
+    std::fprintf(stderr, "specula: %s\n", image.error().message.c_str());
     return kExitFailure;
   }
+  outputs.add(std::move(image).value());
   if (!options.statsJson.empty()) {
-    if (auto written = writeTextFile(options.statsJson, formatStatsJson(run.last), options.force);
-        !written) {
-      std::fprintf(stderr, "specula: %s\n", written.error().message.c_str());
+    auto stats = writeTemporaryFile(options.statsJson, formatStatsJson(run.last));
+    if (!stats) {
+      std::fprintf(stderr, "specula: %s\n", stats.error().message.c_str());
       return kExitFailure;
     }
+    outputs.add(std::move(stats).value());
   }
-  return kExitOk;
+  int tries = 0;
+  const auto nextDefaultName = [&](PendingFile& file) {
+    if (job.defaultFor.empty() || &file != &outputs[0] || ++tries > 1000) return false;
+    file.setTarget(defaultOutput(job.defaultFor));
+    return true;
+  };
+  const int code = publishOutputs(outputs, options.force, nextDefaultName);
+  job.out = outputs[0].target().string();
+  return code;
 }
 
 void printCurvedLine(const RenderJob& job, const FrameStats& stats) {

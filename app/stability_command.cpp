@@ -16,6 +16,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "core/base/text_file.h"
 #include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
@@ -130,6 +131,10 @@ int checkStabilityOptions(const StabilityOptions& options, StabilityJob& job) {
     return fail(kExitBadInput, "--gloss-samples must be between 1 and 4096");
   if (!std::isfinite(options.psnrFloor))
     return fail(kExitBadInput, "--psnr-floor must be a finite number of dB");
+  if (Status distinct = checkDistinctOutputs(
+          {{"--csv", options.csv}, {"--json", options.json}, {"--markdown", options.markdown}});
+      !distinct)
+    return fail(kExitBadInput, distinct.error().message);
   for (const std::string& path : {options.csv, options.json, options.markdown})
     if (!path.empty() && fs::exists(path) && !options.force)
       return fail(kExitBadInput, path + ": file exists; use --force to overwrite it");
@@ -331,14 +336,20 @@ int writeStabilityOutputs(const StabilityOptions& options, const std::vector<Sta
                          "\n## By scene and method\n\n" +
                          formatStabilitySummaryMarkdown(rows, options.psnrFloor) +
                          "\n## Every row\n\n" + formatStabilityMarkdown(rows, options.psnrFloor);
+  OutputSet outputs;
   for (const auto& [path, text] :
        {std::pair{options.csv, formatStabilityCsv(rows, options.psnrFloor)},
         std::pair{options.json, formatStabilityJson(rows, options.psnrFloor, note)},
         std::pair{options.markdown, md}}) {
     if (path.empty()) continue;
-    if (auto w = writeTextFile(path, text, options.force); !w) return fail(kExitFailure, w.error().message);
-    std::printf("wrote       %s\n", path.c_str());
+    auto written = writeTemporaryFile(path, text);
+    if (!written) return fail(kExitFailure, written.error().message);
+    outputs.add(std::move(written).value());
   }
+  // Published together: all three new, or none (core/base/output_file.h).
+  if (const int code = publishOutputs(outputs, options.force); code != kExitOk) return code;
+  for (const std::string& path : {options.csv, options.json, options.markdown})
+    if (!path.empty()) std::printf("wrote       %s\n", path.c_str());
   return kExitOk;
 }
 

@@ -857,7 +857,8 @@ void Viewer::stepBench() {
   if (mBenchCsv.empty()) return;
   const fs::path path = benchCsvPath();
   Status written = fs::exists(path) ? Status(makeError(path.string() + ": file exists; the bench does not overwrite"))
-                                    : writeFileAtomically(path.string(), bench::formatCsv(mBench.rows()));
+                                    : writeFileAtomically(path.string(), bench::formatCsv(mBench.rows()),
+                                                          /*replace=*/false);
   if (!written) {
     benchFailed(written.error().message);
     return;
