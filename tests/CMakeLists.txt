@@ -29,7 +29,8 @@ foreach(kind unit gl)
     specula_keep_modules_loaded(specula_gl_tests)
   endif()
   gtest_discover_tests(specula_${kind}_tests
-    PROPERTIES LABELS ${kind}
+    # A hung test (a display that never starts) fails in 10 minutes instead of holding CI.
+    PROPERTIES LABELS ${kind} TIMEOUT 600
     DISCOVERY_TIMEOUT 60)
 endforeach()
 

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
@@ -22,9 +23,14 @@ namespace fs = std::filesystem;
 
 constexpr const char* kXvfbRun = "/usr/bin/xvfb-run";
 
-// Runs `specula view ARGS` on a fresh virtual display.
+// Runs `specula view ARGS` on a fresh virtual display. Tests run in parallel (ctest -j): each
+// process starts its search for a free display number at its own place, since two xvfb-run -a
+// searching from the same number at once can pick the same display, and the loser waits for a
+// server that never starts.
 test::ProcessResult viewUnderXvfb(const std::vector<std::string>& args, const std::string& dir = "") {
-  std::vector<std::string> all = {"-a", "-s", "-screen 0 1280x720x24", SPECULA_BINARY, "view"};
+  const std::string first = std::to_string(100 + static_cast<int>(::getpid() % 20000) * 3);
+  std::vector<std::string> all = {"-a", "-n", first, "-s", "-screen 0 1280x720x24", SPECULA_BINARY,
+                                  "view"};
   all.insert(all.end(), args.begin(), args.end());
   return test::runProcess(kXvfbRun, all, dir);
 }
