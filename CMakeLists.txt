@@ -28,6 +28,7 @@ include(GNUInstallDirs)
 include(SpeculaDependencies)
 include(SpeculaWarnings)
 include(SpeculaShaders)
+include(SpeculaLayers)
 
 if(SPECULA_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -1,20 +1,45 @@
-# specula_core: the renderer library. Never opens a window and never includes GLFW.
-# Sources are gathered per folder; *_test.cpp files live under tests/, not here.
-file(GLOB_RECURSE SPECULA_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(specula_core STATIC ${SPECULA_CORE_SOURCES})
-target_include_directories(specula_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(specula_core PUBLIC
+# The renderer library, one static library per layer (cmake/SpeculaLayers.cmake). None opens a
+# window or includes GLFW; *_test.cpp files live under tests/, not here. A layer links, and its
+# files include, only the layers below it (docs/layout.md, "Layers"):
+#
+#   base                                     checks, results, logging, limits
+#   image     -> base                        float RGBA images, OpenImageIO
+#   scene     -> base                        Scene, glTF loading
+#   gl        -> base                        the only code that includes GL
+#   metrics   -> base, image
+#   trace     -> base, scene, image          the GPU tracer's BVH, texture sampling of both tracers
+#   reference -> base, scene, image, trace   the Embree ray tracer
+#   render    -> base, scene, image, gl, trace
+#   bench     -> every layer above
+#
+# What every layer's users see: the source root for includes, GLM's conventions.
+add_library(specula_core_options INTERFACE)
+target_include_directories(specula_core_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(specula_core_options INTERFACE
   GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL
   SPECULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(specula_core
-  PUBLIC glm::glm Threads::Threads
-  PRIVATE specula_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
-          OpenImageIO::OpenImageIO embree TBB::tbb meshoptimizer::meshoptimizer
-          PkgConfig::EPOXY PkgConfig::STB)
+target_link_libraries(specula_core_options INTERFACE glm::glm Threads::Threads)
+
+specula_layer(base)
+specula_layer(image DEPENDS base LIBRARIES OpenImageIO::OpenImageIO)
+specula_layer(scene DEPENDS base
+  LIBRARIES TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer PkgConfig::STB)
+specula_layer(gl DEPENDS base LIBRARIES PkgConfig::EPOXY)
+specula_layer(metrics DEPENDS base image LIBRARIES OpenImageIO::OpenImageIO)
+specula_layer(trace DEPENDS base scene image)
+specula_layer(reference DEPENDS base scene image trace LIBRARIES embree TBB::tbb)
+specula_layer(render DEPENDS base scene image gl trace LIBRARIES nlohmann_json::nlohmann_json)
+specula_layer(bench DEPENDS base scene image gl metrics reference render
+  LIBRARIES nlohmann_json::nlohmann_json)
+
+# Every layer, for app/, ui/ and tests/ that use them all.
+add_library(specula_core INTERFACE)
+get_property(layers GLOBAL PROPERTY SPECULA_LAYERS)
+target_link_libraries(specula_core INTERFACE ${layers})
+
 # The shaders (core/render/shaders), checked and embedded at build time. VARIANTS: one check per
 # branch of each file's compile-time variants (core/render/forward_pass.h, ForwardVariant).
-specula_embed_shaders(specula_core FUNCTION renderShaderFiles
+specula_embed_shaders(specula_render FUNCTION renderShaderFiles
   DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders
   FILES forward.vert.glsl forward.tesc.glsl forward.tese.glsl forward.geom.glsl forward.frag.glsl
         fullscreen.vert.glsl fill.frag.glsl gloss_blur.frag.glsl plain.vert.glsl plain.frag.glsl

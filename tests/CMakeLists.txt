@@ -43,3 +43,11 @@ set_tests_properties(install.render_default_scene PROPERTIES LABELS "gl;install"
 # The render-setting options (app/cli_common.cpp, generated from the settings table) are
 # checked in-process by the unit tests, every field and value, beside the executable's runs.
 target_link_libraries(specula_unit_tests PRIVATE specula_cli)
+
+# The layers' include check (cmake/CheckLayerIncludes.cmake, run by every build) refuses an
+# include of a layer that is not linked, in a scratch tree (tests/layers/layer_check_test.cmake).
+add_test(NAME layers.include_check_fails_on_forbidden_include
+  COMMAND ${CMAKE_COMMAND} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layer_check_test
+          -DCHECK=${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/layer_check_test.cmake)
+set_tests_properties(layers.include_check_fails_on_forbidden_include PROPERTIES LABELS unit)

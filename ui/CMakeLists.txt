@@ -9,10 +9,18 @@ endif()
 set(SPECULA_UI_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
   "TrueType font the debug overlay loads by default")
 if(SPECULA_UI_SOURCES)
-  target_link_libraries(specula_ui PUBLIC specula_core PRIVATE specula_warnings PkgConfig::EPOXY PkgConfig::STB)
+  # The overlay needs core/base; only its GL backend (ui/gl) needs core/gl.
+  target_link_libraries(specula_ui PUBLIC specula_base specula_gl
+    PRIVATE specula_warnings PkgConfig::EPOXY PkgConfig::STB)
   target_compile_definitions(specula_ui PRIVATE SPECULA_UI_FONT_PATH="${SPECULA_UI_FONT_PATH}")
 else()
-  target_link_libraries(specula_ui INTERFACE specula_core)
+  target_link_libraries(specula_ui INTERFACE specula_base specula_gl)
+endif()
+if(SPECULA_UI_SOURCES)
+  specula_check_includes(specula_ui DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} EXCLUDE gl
+    ALLOWED ui core/base)
+  specula_check_includes(specula_ui DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/gl
+    ALLOWED ui core/base core/gl)
 endif()
 if(SPECULA_UI_SOURCES)
   specula_embed_shaders(specula_ui FUNCTION uiShaderFiles

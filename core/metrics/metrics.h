@@ -1,6 +1,6 @@
 // Image error metrics: RMSE, PSNR, mean and maximum error over a whole image and over a mask
 // (the reflective pixels of the reference), and a false-colour difference image.
-// Depends on image/ only.
+// Depends on core/image and core/base only.
 #pragma once
 
 #include <cstddef>

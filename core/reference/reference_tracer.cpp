@@ -17,9 +17,9 @@
 #include <tbb/parallel_for.h>
 
 #include "core/base/check.h"
-#include "core/reference/texture_sampling.h"
+#include "core/base/limits.h"
+#include "core/trace/texture_sampling.h"
 #include "core/scene/mipmapped_images.h"
-#include "core/render/render_settings.h"
 
 namespace specula {
 

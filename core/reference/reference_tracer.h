@@ -1,6 +1,7 @@
 // The reference: a Whitted-style ray tracer on Embree 3 over the same Scene, reproducing
 // core/SHADING.md so that differences from the rasterizer come from the reflection method alone.
-// Depends on scene/ and image/; never on GL.
+// Depends on core/scene, core/image and core/trace (texture sampling); never on GL
+// or core/render.
 #pragma once
 
 #include <atomic>

@@ -1,6 +1,6 @@
 // FrameContext: what every planar reflection method gets for one frame: the scene and its GPU
 // copy, the frame's reflection tree, the forward pass, and where to record per-node GPU times.
-// Depends on core/render only; includes no GL header.
+// Depends on core/render and core/scene only; includes no GL header.
 #pragma once
 
 #include <algorithm>

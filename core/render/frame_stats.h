@@ -4,7 +4,7 @@
 // method would need (the paper's Table 1), the time of every pass (environment-map faces and
 // mips, main view, reflections, gloss filters) and the shaders compiled. Text and JSON forms
 // for `specula render --stats`. Depends on core/render/reflection_tree.h, render_settings.h
-// and pass_timing.h; no GL.
+// and pass_timing.h, and on core/gl/types.h for the maps' texel sizes; no GL header.
 #pragma once
 
 #include <cstddef>

@@ -178,7 +178,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
 
   // Images: sRGB-encoded 8-bit colour, decoded to linear by the sampler before filtering.
   // Mipmaps come from glGenerateTextureMipmap, which filters in linear space for sRGB formats
-  // (the reference tracer builds the same chain: core/reference/texture_sampling.h).
+  // (the reference tracer builds the same chain: core/trace/texture_sampling.h).
   const std::vector<bool> mipmapped = mipmappedImages(scene);
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const ImageData& data = scene.images[i];

@@ -3,7 +3,7 @@
 // lights and ambient times the base colour factor and one texture lookup) into an RGBA16F +
 // 32-bit float depth target: what any raster method pays at least for the same pixels.
 // No reflections, emission, vertex colour, spot cones or light ranges. Depends on core/gl,
-// core/scene and core/render/gpu_scene.h; includes no GL header.
+// core/scene, core/image and core/render/gpu_scene.h; includes no GL header.
 #pragma once
 
 #include <map>

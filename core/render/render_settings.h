@@ -1,10 +1,12 @@
 // RenderSettings: the one settings structure shared by the CLI, the viewer and screenshots.
 // A plain aggregate (designated initialisers, copies, comparisons) whose defaults work;
-// depends on nothing.
+// depends on core/base only.
 #pragma once
 
 #include <optional>
 #include <string_view>
+
+#include "core/base/limits.h"
 
 namespace specula {
 
@@ -101,12 +103,8 @@ enum class GlossFilter {
 };
 const char* toString(GlossFilter filter);  // "gaussian", "uniform"
 
-// Upper bound of maxDepth (the stencil method keeps recursion levels in 8 stencil bits).
-inline constexpr int kMaxReflectionDepth = 64;
-
-// The largest image, reflection map and environment map dimension in pixels (the GL texture
-// limit assumed here): --size's maximum, the settings table's and the settings files' limit.
-inline constexpr int kMaxImageSize = 16384;
+// kMaxReflectionDepth and kMaxImageSize live in core/base/limits.h (the reference enforces them
+// too).
 
 struct RenderSettings {
   // maxDepth's "the scene's depth" (spelled `scene` wherever a user sees it; never -1).

@@ -4,7 +4,7 @@
 // frame's reflection statistics. Curved reflectors use cube or dual-paraboloid maps
 // (CubeReflections, RenderSettings::envMap, envUpdate) when RenderSettings::curved asks for the
 // view-independent method with reflection tracing, else R = 0.
-// Depends on core/gl, core/scene and core/image; includes no GL header.
+// Depends on core/gl, core/scene, core/image and core/trace; includes no GL header.
 #pragma once
 
 #include <memory>

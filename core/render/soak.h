@@ -2,7 +2,7 @@
 // methods, curved methods, environment-map kinds, update modes and depths, and checks that
 // nothing goes wrong over time: no NaN/Inf pixel, no GL error, no failed frame, no growth of
 // live GL objects (core/gl/live_objects.h) or resident memory (core/base/memory.h).
-// Used by `specula soak` and the soak tests. Depends on core/render, core/gl, core/scene.
+// Used by `specula soak` and the soak tests. Depends on core/render, core/gl, core/scene, core/image.
 #pragma once
 
 #include <cstdint>

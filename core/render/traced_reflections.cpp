@@ -9,7 +9,7 @@
 
 #include "core/gl/pipeline.h"
 #include "core/image/image.h"
-#include "core/reference/texture_sampling.h"
+#include "core/trace/texture_sampling.h"
 #include "core/render/reflection_tree.h"
 #include "core/scene/mipmapped_images.h"
 

@@ -6,7 +6,8 @@
 // one tree per mesh in its local space, built once, and a top level over the objects' world
 // boxes, refit when only the objects move), the vertices, triangles, materials, decoded-texture
 // texels and the per-level ray counters, as storage buffers (TraceBuffers below).
-// Depends on core/trace, core/render and core/gl; includes no GL header.
+// Depends on core/trace, core/render, core/gl, core/scene and core/image; includes no GL
+// header.
 #pragma once
 
 #include <array>

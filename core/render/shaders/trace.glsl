@@ -125,7 +125,7 @@ uniform float uTraceConeWidth;
 const float TRACE_INF = 3.4e38;
 const int TRACE_STACK = 32;  // kBvhMaxDepth
 
-// ---- Textures: core/reference/texture_sampling.cpp line for line ---------------------------
+// ---- Textures: core/trace/texture_sampling.cpp line for line ---------------------------
 
 int traceWrap(int i, int n, int mode) {
   if (mode == 1) return clamp(i, 0, n - 1);

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "core/image/image.h"
-#include "core/reference/texture_sampling.h"
+#include "core/trace/texture_sampling.h"
 
 namespace specula {
 namespace {

@@ -1,6 +1,6 @@
-// Texture sampling in the reference tracer (see texture_sampling.h). The rules are those of the
+// Texture sampling shared by the tracers (see texture_sampling.h). The rules are those of the
 // OpenGL 4.5 specification, section 8.14 (texture minification and magnification).
-#include "core/reference/texture_sampling.h"
+#include "core/trace/texture_sampling.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
-// Texture sampling in the reference tracer: what GL does with an SRGB8_ALPHA8 texture under a
+// Texture sampling as both tracers do it: what GL does with an SRGB8_ALPHA8 texture under a
 // glTF sampler's wrap modes and filters, mip chain included (core/SHADING.md "Texture
-// filtering"). Depends on scene/ and image/ only; never on GL.
+// filtering"). The reference tracer samples with it; the GPU tracer (core/render's traced
+// reflections) uploads its decoded levels. Depends on core/scene and core/image only; never on GL.
 #pragma once
 
 #include <vector>

@@ -1,0 +1,14 @@
+// Limits that the renderer (core/render) and the reference tracer (core/reference) both
+// enforce, so that neither has to include the other. Depends on nothing.
+#pragma once
+
+namespace specula {
+
+// Upper bound of maxDepth (the stencil method keeps recursion levels in 8 stencil bits).
+inline constexpr int kMaxReflectionDepth = 64;
+
+// The largest image, reflection map and environment map dimension in pixels (the GL texture
+// limit assumed here): --size's maximum, the settings table's and the settings files' limit.
+inline constexpr int kMaxImageSize = 16384;
+
+}  // namespace specula
