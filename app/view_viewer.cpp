@@ -380,7 +380,7 @@ void Viewer::renderScene() {
   mRenderError.clear();
   mFrameOk = true;
   mStats = mRenderer->lastStats();
-  mTaps.update(mSettings, mStats);
+  mTaps.update(*mRenderer);
   if (mTaps.sceneColor().name == 0) {
     if (Status set = mFallbackScene.set(mRenderer->readColor(), "viewer frame"); set) {
       bindTexture(mFallbackTex, mFallbackScene.texture().id());

@@ -183,6 +183,31 @@ std::uint64_t sceneStateHash(const Scene& scene) {
   return h.h;
 }
 
+void CubeReflections::appendMaps(std::vector<ReflectionMap>& out) const {
+  for (const Entry& e : mEntries) {
+    for (int k = 0; k < 2; ++k) {
+      ReflectionMap m;
+      m.object = e.object;
+      m.buffer = k;
+      m.looked = e.complete == k;
+      const auto slot = static_cast<std::size_t>(k);
+      if (e.maps[slot].valid()) {
+        m.kind = ReflectionMapKind::EnvCube;
+        m.cube = &e.maps[slot];
+        m.width = m.height = e.maps[slot].size();
+      } else if (e.paraboloids[slot].valid()) {
+        m.kind = ReflectionMapKind::EnvParaboloid;
+        m.texture = &e.paraboloids[slot];
+        m.width = e.paraboloids[slot].width();
+        m.height = e.paraboloids[slot].height();
+      } else {
+        continue;  // not allocated (a failed update)
+      }
+      out.push_back(m);
+    }
+  }
+}
+
 std::size_t CubeReflections::bytes() const {
   std::size_t total = mFace.bytes() + mFaceTracer.bytes();
   for (const Entry& e : mEntries) {

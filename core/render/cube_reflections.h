@@ -25,6 +25,7 @@
 #include "core/render/gpu_scene.h"
 #include "core/render/gpu_timeline.h"
 #include "core/render/planar_tracer.h"
+#include "core/render/reflection_maps.h"
 #include "core/render/render_plan.h"
 #include "core/render/render_settings.h"
 #include "core/render/render_target.h"
@@ -95,6 +96,8 @@ class CubeReflections {
   // target and the face tracer's maps.
   std::size_t bytes() const;
   void release();
+  // Both buffers of every reflector's map, by object index (SceneRenderer::reflectionMaps).
+  void appendMaps(std::vector<ReflectionMap>& out) const;
 
  private:
   struct Entry {

@@ -33,6 +33,7 @@ void clearInside(RenderTarget& target, const PixelRect& rect, const glm::vec4& c
 
 Status PlanarTracer::prepare(int levels, int width, int height) {
   SPECULA_CHECK(levels >= 0);
+  mLastNode.assign(static_cast<std::size_t>(levels), -1);
   if (levels == 0) {
     mMaps.clear();
     return Ok{};
@@ -57,6 +58,7 @@ std::size_t PlanarTracer::bytes() const {
 
 void PlanarTracer::render(FrameContext& ctx, RenderTarget& screen) {
   screen.bindAndClear(ctx.background);
+  mLastNode.assign(mMaps.size(), -1);
   drawView(ctx, 0, screen);
 }
 
@@ -80,6 +82,7 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
     // target's colour and depth stay intact meanwhile.
     clearInside(map, scissorInTarget(ctx.tree.viewOf(childIndex)), ctx.background);
     drawView(ctx, childIndex, map);
+    mLastNode[static_cast<std::size_t>(node.level)] = childIndex;
     filterGlossy(ctx, childIndex, map.color(), map.depth());
     // Then the reflector itself, reading its reflection texel for pixel (or scaled when the
     // maps or the child's part of its map are smaller than this view's grid), or by direction

@@ -27,6 +27,10 @@ class PlanarTracer {
 
   std::size_t bytes() const;  // the maps' colour and depth storage
   int levels() const { return static_cast<int>(mMaps.size()); }
+  // The map of level `level` (0 <= level < levels()), and the tree node of the last frame
+  // render()ed that was drawn into it last (-1: none; for SceneRenderer::reflectionMaps).
+  const RenderTarget& map(int level) const { return mMaps[static_cast<std::size_t>(level)]; }
+  int lastNode(int level) const { return mLastNode[static_cast<std::size_t>(level)]; }
 
  private:
   // Draws tree node `node`'s view into `target`, which is bound and cleared inside the view's
@@ -34,6 +38,7 @@ class PlanarTracer {
   void drawView(FrameContext& ctx, int node, RenderTarget& target);
 
   std::vector<RenderTarget> mMaps;  // [L]: the reflections seen in level-L views
+  std::vector<int> mLastNode;       // [L]: the node last rendered into mMaps[L]
 };
 
 }  // namespace specula

@@ -406,4 +406,35 @@ Result<Image> SceneRenderer::render(const Scene& scene, const View& view, const 
   return readColor();
 }
 
+ReflectionMaps SceneRenderer::reflectionMaps() const {
+  ReflectionMaps out;
+  if (mLastTarget == nullptr || !mPlan) return out;
+  out.frameColor = &mLastTarget->color();
+  for (int level = 0; level < mTracer.levels(); ++level) {
+    ReflectionMap m;
+    m.kind = ReflectionMapKind::PlanarLevel;
+    m.texture = &mTracer.map(level).color();
+    m.width = mTracer.map(level).width();
+    m.height = mTracer.map(level).height();
+    m.level = level;
+    m.node = mTracer.lastNode(level);
+    m.sphereMap = m.node >= 0 && m.node < static_cast<int>(mStats.nodes.size()) &&
+                  mStats.nodes[static_cast<std::size_t>(m.node)].curved;
+    out.planar.push_back(m);
+  }
+  for (int i = 0; i < mTraditional.textures(); ++i) {
+    ReflectionMap m;
+    m.kind = ReflectionMapKind::Traditional;
+    m.texture = &mTraditional.texture(i);
+    m.width = m.texture->width();
+    m.height = m.texture->height();
+    m.node = mTraditional.nodeOf(i);
+    out.planar.push_back(m);
+  }
+  mCubes.appendMaps(out.environment);
+  std::stable_sort(out.environment.begin(), out.environment.end(),
+                   [](const ReflectionMap& a, const ReflectionMap& b) { return a.object < b.object; });
+  return out;
+}
+
 }  // namespace specula

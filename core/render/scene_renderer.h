@@ -22,6 +22,7 @@
 #include "core/render/planar_tracer.h"
 #include "core/render/render_plan.h"
 #include "core/render/projection.h"
+#include "core/render/reflection_maps.h"
 #include "core/render/render_settings.h"
 #include "core/render/render_target.h"
 #include "core/render/stencil_reflections.h"
@@ -78,6 +79,11 @@ class SceneRenderer {
   static void mapSizeFor(int width, int height, int mapSize, int& mapWidth, int& mapHeight);
 
   const GpuScene& gpuScene() const { return *mGpu; }
+
+  // The textures of the last successful draw() or render(): the frame's colour, the planar
+  // method's maps and the curved reflectors' environment maps, each with what it holds
+  // (core/render/reflection_maps.h). Empty before a draw. Valid until the next draw().
+  ReflectionMaps reflectionMaps() const;
 
  private:
   SceneRenderer() = default;

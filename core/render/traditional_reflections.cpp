@@ -60,6 +60,12 @@ void TraditionalReflections::release() {
   mTextureOf.clear();
 }
 
+int TraditionalReflections::nodeOf(int i) const {
+  for (std::size_t n = 0; n < mTextureOf.size(); ++n)
+    if (mTextureOf[n] == i) return static_cast<int>(n);
+  return -1;
+}
+
 std::size_t TraditionalReflections::bytes() const {
   const std::size_t texels = static_cast<std::size_t>(mWidth) * static_cast<std::size_t>(mHeight);
   std::size_t total = mTextures.size() * texels * mapColorBytesPerTexel();

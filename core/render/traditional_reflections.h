@@ -29,6 +29,10 @@ class TraditionalReflections {
 
   std::size_t bytes() const;
   int textures() const { return static_cast<int>(mTextures.size()); }
+  // Texture `i` (0 <= i < textures(), generation order) and the tree node whose reflection it
+  // holds (-1 before a render; for SceneRenderer::reflectionMaps).
+  const gl::Texture& texture(int i) const { return mTextures[static_cast<std::size_t>(i)]; }
+  int nodeOf(int i) const;
 
  private:
   // Renders node's texture after its children's.
