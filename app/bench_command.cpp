@@ -2,8 +2,8 @@
 // headless frames (CPU wall time and GPU timestamps per frame), the reflection statistics, and
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
 // under the output folder (core/bench/reference_cache.h). Per scene and size a plain row first:
-// the same view at depth 0 by core/render/plain_pass.h, the floor every row's time is divided
-// by (x plain). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
+// the same view at depth 0 by core/render/passes/plain_pass.h, the floor every row's time is
+// divided by (x plain). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
 // scene with the plain pass as a vertical line (core/bench/chart.h). The loop over frames is
 // core/bench/measure.h, shared with `specula stability`.
 #include <algorithm>
@@ -24,8 +24,8 @@
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
-#include "core/render/gpu_scene.h"
-#include "core/render/plain_pass.h"
+#include "core/render/passes/gpu_scene.h"
+#include "core/render/passes/plain_pass.h"
 #include "core/render/scene_renderer.h"
 
 namespace specula::app {

@@ -10,7 +10,7 @@
 #include <system_error>
 
 #include "core/base/text_file.h"
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 #include "core/scene/gltf_loader.h"
 
 namespace specula::app {

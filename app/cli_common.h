@@ -14,7 +14,7 @@
 
 #include "core/base/result.h"
 #include "core/bench/value_text.h"
-#include "core/render/render_settings.h"
+#include "core/render/frame/render_settings.h"
 #include "core/scene/scene.h"
 
 namespace specula {
@@ -82,7 +82,7 @@ Result<Scene> loadSceneFor(const ViewOptions& options);
 Result<View> viewFor(const Scene& scene, const ViewOptions& options, const Size& size);
 
 // The render settings a sub-command takes on its command line, generated from the settings
-// table (core/render/settings_io.h), the one source of their names, ranges and spellings: per
+// table (core/render/frame/settings_io.h), the one source of their names, ranges and spellings: per
 // field (width and height excepted: --size) an option `--NAME VALUE` with the table's help, the
 // default shown from the command's base settings, and a validator built from the table
 // (CLI::Range from min to max, CLI::IsMember of the enum's or boolean's words, an Int's special

@@ -6,7 +6,7 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "core/render/render_plan.h"
+#include "core/render/frame/render_plan.h"
 
 namespace specula::app {
 namespace {

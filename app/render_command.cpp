@@ -16,8 +16,8 @@
 #include "app/commands.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
+#include "core/render/frame/settings_io.h"
 #include "core/render/scene_renderer.h"
-#include "core/render/settings_io.h"
 
 namespace specula::app {
 namespace {
@@ -33,7 +33,8 @@ struct RenderOptions {
   RenderSettingOptions settings;
   bool stats = false;
   std::string statsJson;
-  std::string statsTiming = "auto";  // auto, fenced or gpu-timestamps (core/render/pass_timing.h)
+  // auto, fenced or gpu-timestamps (core/render/passes/pass_timing.h)
+  std::string statsTiming = "auto";
   int frames = 0;
   std::string settingsPath;     // --settings: a settings file (a viewer screenshot's .json)
   CLI::App* command = nullptr;  // to tell options given on the command line from defaults

@@ -1,4 +1,4 @@
-// `specula soak`: long-run stability check (core/render/soak.h). Renders an animated scene
+// `specula soak`: long-run stability check (core/render/frame/soak.h). Renders an animated scene
 // headless for many frames while cycling through every reflection method, curved method,
 // environment map kind, update mode and several depths; prints a progress line to stderr and a
 // table per configuration; exits 1 when a frame had NaN/Inf pixels, a GL error or a failed draw,
@@ -16,7 +16,7 @@
 #include "core/base/memory.h"
 #include "core/bench/value_text.h"
 #include "core/gl/context.h"
-#include "core/render/soak.h"
+#include "core/render/frame/soak.h"
 
 namespace specula::app {
 namespace {

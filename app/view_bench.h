@@ -15,7 +15,7 @@
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
 #include "core/image/image.h"
-#include "core/render/render_settings.h"
+#include "core/render/frame/render_settings.h"
 #include "core/render/scene_renderer.h"
 #include "core/scene/scene.h"
 

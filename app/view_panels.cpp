@@ -1,6 +1,6 @@
 // The viewer's overlay panels (see view_viewer.h): settings (generated from the settings table
-// of core/render/settings_io.h), help, reflection maps per level, the reflection tree as in the
-// paper's Fig. 3, graphs, the reference and messages.
+// of core/render/frame/settings_io.h), help, reflection maps per level, the reflection tree as in
+// the paper's Fig. 3, graphs, the reference and messages.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -108,7 +108,7 @@ void Viewer::frameSummary() {
   } else if (!mRenderError.empty()) {
     mUi->textColored(ui::rgba(255, 120, 110), mRenderError);
   }
-  // What the renderer decided this scene needs (core/render/render_plan.h) beside what it
+  // What the renderer decided this scene needs (core/render/frame/render_plan.h) beside what it
   // holds after the frame.
   if (mFrameOk && mRenderer->lastPlan() && mUi->collapsingHeader("Render plan")) {
     std::istringstream lines(formatPlanText(*mRenderer->lastPlan()));

@@ -1,6 +1,6 @@
 // Viewer screenshots: a name that never overwrites (specula-YYYYMMDD-HHMMSS[-N]), the rendered
 // image as PNG and/or EXR, and the settings, camera, scene and time beside it as JSON
-// (core/render/settings_io.h), so that `specula render --settings FILE.json` reproduces it.
+// (core/render/frame/settings_io.h), so that `specula render --settings FILE.json` reproduces it.
 // No window system, no GL.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 #include "core/base/result.h"
 #include "core/image/image.h"
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::app {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "app/window.h"
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::app {
 namespace {

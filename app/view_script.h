@@ -5,9 +5,9 @@
 //   # comment                    blank lines and comments are skipped
 //   set NAME VALUE               a render setting by key or name (set depth 2, set depth scene,
 //                                set method stencil, set culling off, set map-size 256), as the
-//                                settings table spells it (core/render/settings_io.h), or a viewer
-//                                setting: exr on|off, camera-mode orbit|fly, time SECONDS, play
-//                                on|off, panels on|off, help on|off, reference-view
+//                                settings table spells it (core/render/frame/settings_io.h), or a
+// viewer                                setting: exr on|off, camera-mode orbit|fly, time SECONDS,
+// play                                on|off, panels on|off, help on|off, reference-view
 //                                render|side-by-side|difference
 //   wait N                       N frames
 //   wait-reference               until the reference started by `reference` is done

@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/render/frame_stats.h"
+#include "core/render/frame/frame_stats.h"
 
 namespace specula::app {
 

@@ -38,7 +38,7 @@ get_property(layers GLOBAL PROPERTY SPECULA_LAYERS)
 target_link_libraries(specula_core INTERFACE ${layers})
 
 # The shaders (core/render/shaders), checked and embedded at build time. VARIANTS: one check per
-# branch of each file's compile-time variants (core/render/forward_pass.h, ForwardVariant).
+# branch of each file's compile-time variants (core/render/passes/forward_pass.h, ForwardVariant).
 specula_embed_shaders(specula_render FUNCTION renderShaderFiles
   DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders
   FILES forward.vert.glsl forward.tesc.glsl forward.tese.glsl forward.geom.glsl forward.frag.glsl

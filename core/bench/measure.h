@@ -3,7 +3,8 @@
 // frames, with each frame's CPU and GPU time, the last frame's statistics, image and render
 // plan, the GL errors raised while drawing, the non-finite pixels, and the comparison with a
 // reference. The loop `specula bench` and `specula stability` share, and the same loop over the
-// plain pass (core/render/plain_pass.h), the floor of every bench row. Needs a current context.
+// plain pass (core/render/passes/plain_pass.h), the floor of every bench row. Needs a current
+// context.
 #pragma once
 
 #include <cstdint>
@@ -16,11 +17,11 @@
 #include "core/gl/context.h"
 #include "core/image/image.h"
 #include "core/metrics/metrics.h"
-#include "core/render/frame_stats.h"
-#include "core/render/gpu_scene.h"
-#include "core/render/plain_pass.h"
-#include "core/render/render_plan.h"
-#include "core/render/render_settings.h"
+#include "core/render/frame/frame_stats.h"
+#include "core/render/frame/render_plan.h"
+#include "core/render/frame/render_settings.h"
+#include "core/render/passes/gpu_scene.h"
+#include "core/render/passes/plain_pass.h"
 #include "core/render/scene_renderer.h"
 #include "core/scene/scene.h"
 

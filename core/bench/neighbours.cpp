@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::bench {
 namespace {

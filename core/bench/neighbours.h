@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/bench/sweep.h"
-#include "core/render/render_settings.h"
+#include "core/render/frame/render_settings.h"
 
 namespace specula::bench {
 

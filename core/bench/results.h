@@ -23,8 +23,8 @@ struct Spread {
 // Median, min, max and quartiles; all zero for no samples.
 Spread spreadOf(std::vector<double> samples);
 
-// Plain: the scene at depth 0 by the minimal shader of core/render/plain_pass.h, the floor every
-// row's time is divided by (BenchRow::plainRatio).
+// Plain: the scene at depth 0 by the minimal shader of core/render/passes/plain_pass.h, the floor
+// every row's time is divided by (BenchRow::plainRatio).
 enum class RowKind { Renderer, Reference, Plain };
 
 struct BenchRow {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/image/image.h"
-#include "core/render/render_settings.h"
+#include "core/render/frame/render_settings.h"
 #include "core/scene/scene.h"
 
 namespace specula::bench {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::bench {
 namespace {

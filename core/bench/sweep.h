@@ -1,6 +1,6 @@
 // Benchmark sweeps: `--sweep KEY=V1,V2,...` parsed against the settings table
-// (core/render/settings_io.h) plus "size" (WxH) and "savings" (on|off, below), and the cartesian product of several sweeps as
-// the list of configurations `specula bench` renders. No GL.
+// (core/render/frame/settings_io.h) plus "size" (WxH) and "savings" (on|off, below), and the
+// cartesian product of several sweeps as the list of configurations `specula bench` renders. No GL.
 #pragma once
 
 #include <string>
@@ -10,7 +10,7 @@
 
 #include "core/base/result.h"
 #include "core/bench/value_text.h"  // parseSizeText: the sweep key size
-#include "core/render/render_settings.h"
+#include "core/render/frame/render_settings.h"
 
 namespace specula::bench {
 

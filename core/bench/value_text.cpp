@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/render/render_settings.h"
+#include "core/render/frame/render_settings.h"
 
 namespace specula::bench {
 

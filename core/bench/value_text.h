@@ -16,8 +16,8 @@ struct ImageSize {
   int height = 0;
 };
 
-// "WxH" (or "WXH") with 1 <= W, H <= kMaxImageSize (core/render/render_settings.h), digits only.
-// Error: "size: expected WxH with 1 <= W, H <= <kMaxImageSize>, got 'TEXT'" (the CLI prefixes
+// "WxH" (or "WXH") with 1 <= W, H <= kMaxImageSize (core/render/frame/render_settings.h), digits
+// only. Error: "size: expected WxH with 1 <= W, H <= <kMaxImageSize>, got 'TEXT'" (the CLI prefixes
 // "--").
 Result<ImageSize> parseSizeText(std::string_view text);
 

@@ -1,6 +1,7 @@
 // CubeTexture: a cube map with immutable storage (glTextureStorage2D on GL_TEXTURE_CUBE_MAP),
 // filled face by face by copying from a 2D texture of the same size and format, for the
-// environment maps of curved reflectors (core/render/cube_reflections.h). Free of GL headers.
+// environment maps of curved reflectors (core/render/curved/cube_reflections.h). Free of GL
+// headers.
 #pragma once
 
 #include <cstddef>

@@ -34,7 +34,7 @@ struct StencilState {
 
 struct PipelineState {
   // Depth: Specula uses reversed Z (near -> 1, far -> 0) with zero-to-one clip space, so the
-  // default test is Greater and depth buffers are cleared to 0 (core/render/projection.h).
+  // default test is Greater and depth buffers are cleared to 0 (core/render/frame/projection.h).
   bool depthTest = true;
   bool depthWrite = true;
   CompareFunc depthFunc = CompareFunc::Greater;

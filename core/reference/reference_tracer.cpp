@@ -18,8 +18,8 @@
 
 #include "core/base/check.h"
 #include "core/base/limits.h"
-#include "core/trace/texture_sampling.h"
 #include "core/scene/mipmapped_images.h"
+#include "core/trace/texture_sampling.h"
 
 namespace specula {
 
@@ -561,7 +561,7 @@ Result<ReferenceResult> ReferenceTracer::render(const View& view,
             }
             primaryRay(view, w, h, static_cast<float>(x) + jx, static_cast<float>(y) + jy,
                        origins[lane], dirs[lane]);
-            // The far plane as the rasterizer's projection has it (core/render/projection.h):
+            // The far plane as the rasterizer's projection has it (core/render/frame/projection.h):
             // perspective zfar <= znear is infinite; orthographic falls back to 1e4.
             float tfar = std::numeric_limits<float>::infinity();
             if (cam.perspective && cam.zfar > cam.znear) {

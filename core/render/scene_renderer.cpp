@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/gl/pipeline.h"
-#include "core/render/render_plan.h"
+#include "core/render/frame/render_plan.h"
 
 namespace specula {
 namespace {

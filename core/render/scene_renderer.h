@@ -13,28 +13,28 @@
 
 #include "core/base/result.h"
 #include "core/image/image.h"
-#include "core/render/cube_reflections.h"
-#include "core/render/forward_pass.h"
-#include "core/render/frame_stats.h"
-#include "core/render/gpu_scene.h"
-#include "core/render/gloss_blur.h"
-#include "core/render/gpu_timeline.h"
-#include "core/render/planar_tracer.h"
-#include "core/render/render_plan.h"
-#include "core/render/projection.h"
+#include "core/render/curved/cube_reflections.h"
+#include "core/render/curved/traced_reflections.h"
+#include "core/render/frame/frame_stats.h"
+#include "core/render/frame/projection.h"
+#include "core/render/frame/render_plan.h"
+#include "core/render/frame/render_settings.h"
+#include "core/render/passes/forward_pass.h"
+#include "core/render/passes/gloss_blur.h"
+#include "core/render/passes/gpu_scene.h"
+#include "core/render/passes/gpu_timeline.h"
+#include "core/render/passes/render_target.h"
+#include "core/render/planar/planar_tracer.h"
+#include "core/render/planar/stencil_reflections.h"
+#include "core/render/planar/traditional_reflections.h"
 #include "core/render/reflection_maps.h"
-#include "core/render/render_settings.h"
-#include "core/render/render_target.h"
-#include "core/render/stencil_reflections.h"
-#include "core/render/traced_reflections.h"
-#include "core/render/traditional_reflections.h"
 #include "core/scene/scene.h"
 
 namespace specula {
 
 class SceneRenderer {
  public:
-  // Uploads `scene`'s meshes, images and samplers (core/render/gpu_scene.h) and builds the
+  // Uploads `scene`'s meshes, images and samplers (core/render/passes/gpu_scene.h) and builds the
   // shaders. Precondition: a current OpenGL 4.5 context (core/gl/context.h) that outlives the
   // renderer.
   static Result<std::unique_ptr<SceneRenderer>> create(const Scene& scene);
@@ -68,9 +68,10 @@ class SceneRenderer {
   // The statistics of the last successful draw() or render().
   const FrameStats& lastStats() const { return mStats; }
   // How the statistics' times are measured from the next draw() on (core/render/
-  // pass_timing.h): GPU timestamps by default; Fenced serialises every pass.
+  // core/render/passes/pass_timing.h): GPU timestamps by default; Fenced serialises every pass.
   void setPassTiming(PassTiming timing) { mTimeline.setTiming(timing); }
-  // The render plan (core/render/render_plan.h) the last draw() allocated by; empty before one.
+  // The render plan (core/render/frame/render_plan.h) the last draw() allocated by; empty before
+  // one.
   const std::optional<RenderPlan>& lastPlan() const { return mPlan; }
 
   // The reflection map size for a screen and RenderSettings::mapSize: the screen's when
@@ -118,7 +119,8 @@ class SceneRenderer {
   std::optional<RenderPlan> mPlan;  // cached on the scene's state hash and the settings
   std::uint64_t mPlanKey = 0;
   RenderSettings mPlanSettings;
-  // Area-scaled maps: the last frame's scale steps, for the hysteresis (reflection_tree.h).
+  // Area-scaled maps: the last frame's scale steps, for the hysteresis
+  // (core/render/planar/reflection_tree.h).
   ScaleHistory mScaleHistory;
 };
 

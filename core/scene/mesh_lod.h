@@ -1,7 +1,7 @@
 // Level-of-detail chains of triangle meshes: simplified index lists of one mesh made
 // with meshoptimizer, all sharing the mesh's vertices, and the choice of a level from an error
-// budget. Pure geometry on GLM and meshoptimizer; no GL (core/render/gpu_scene.cpp uploads the
-// chains, core/render/forward_pass.cpp picks a level per draw).
+// budget. Pure geometry on GLM and meshoptimizer; no GL (core/render/passes/gpu_scene.cpp uploads
+// the chains, core/render/passes/forward_pass.cpp picks a level per draw).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// The settings table (core/render/settings_io.h) is the one source of every render setting:
+// The settings table (core/render/frame/settings_io.h) is the one source of every render setting:
 // the CLI options of every command (app/cli_common.h, addRenderSettingOptions), settings files,
 // the viewer script's `set` and bench's `--sweep` take the same names and accept and refuse the
 // same values; `specula render --help` shows RenderSettings{}'s defaults.
@@ -12,7 +12,7 @@
 
 #include "app/cli_common.h"
 #include "core/bench/sweep.h"
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 #include "tests/support/process.h"
 #include "tests/support/test_gltf.h"
 

@@ -11,7 +11,7 @@
 
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 #include "tests/support/process.h"
 #include "tests/support/test_gltf.h"
 

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "core/bench/measure.h"
-#include "core/render/gpu_scene.h"
-#include "core/render/plain_pass.h"
+#include "core/render/passes/gpu_scene.h"
+#include "core/render/passes/plain_pass.h"
 #include "tests/support/gl_test_context.h"
 #include "tests/support/scene_builder.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/render/settings_io.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::bench {
 namespace {

@@ -17,9 +17,9 @@
 #include <gtest/gtest.h>
 
 #include "core/image/image.h"
-#include "core/render/forward_pass.h"
-#include "core/render/gpu_scene.h"
-#include "core/render/render_target.h"
+#include "core/render/passes/forward_pass.h"
+#include "core/render/passes/gpu_scene.h"
+#include "core/render/passes/render_target.h"
 #include "core/render/scene_renderer.h"
 #include "core/scene/scene.h"
 #include "tests/support/gl_test_context.h"

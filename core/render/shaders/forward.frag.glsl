@@ -1,13 +1,13 @@
 #version 450 core
 // Forward fragment stage: L = E + (1 - r) * A * D + r * tint * A * R (core/SHADING.md), the
 // executable form of that text: change both together. Every feature is a compile-time variant
-// (ForwardVariant in core/render/forward_pass.h), so a fragment pays only for what its object
-// uses: software rasterizers run both sides of a branch on a uniform.
+// (ForwardVariant in core/render/passes/forward_pass.h), so a fragment pays only for what its
+// object uses: software rasterizers run both sides of a branch on a uniform.
 //
 // Variant macros (0 or absent = off):
 //   LOOKUP           where R comes from: 0 none (R = 0), 1 texel for pixel, 2 scaled, 3 cube
 //                    map, 4 dual-paraboloid map, 5 view-dependent sphere map (perspective),
-//                    6 view-dependent sphere map (ball, core/render/ball_map.h), 7 traced
+//                    6 view-dependent sphere map (ball, core/render/curved/ball_map.h), 7 traced
 //                    (trace.glsl: the mirror ray through the scene's BVH; needs DIFFUSE)
 //   ENV_CORRECTION   LOOKUP 3 and 4: 0 the mirror direction, 1 distance impostor, 2 proxy box
 //   BASE_COLOR_TEXTURE, EMISSIVE_TEXTURE, VERTEX_COLOR   the material's inputs
@@ -74,8 +74,8 @@ vec2 textureUv(int texCoord, mat3 transform) {
 #if DIFFUSE
 uniform vec3 uAmbient;
 #if LIGHTS
-// One light (GpuLight, core/render/gpu_scene.h): position xyz world, w 0 directional, 1 point,
-// 2 spot; direction xyz unit travel direction, w range (0 = infinite); radiance rgb colour *
+// One light (GpuLight, core/render/passes/gpu_scene.h): position xyz world, w 0 directional, 1
+// point, 2 spot; direction xyz unit travel direction, w range (0 = infinite); radiance rgb colour *
 // intensity; cone x cos(outer), y max(1e-4, cos(inner) - cos(outer)).
 #ifdef LIGHT_KINDS
 const int kLightKinds[LIGHT_COUNT] = int[](LIGHT_KINDS);
@@ -200,7 +200,7 @@ vec4 envFetchLod(vec3 dirFromCentre, float lod) {
 // a constant), in textureGather's order.
 #define ENV_GATHER(dirFromCentre, comp) textureGather(uReflectionCube, dirFromCentre, comp)
 #else
-// Both halves of the dual-paraboloid map (core/render/paraboloid.h) side by side, 2N x N.
+// Both halves of the dual-paraboloid map (core/render/curved/paraboloid.h) side by side, 2N x N.
 layout(binding = 4) uniform sampler2D uReflectionParaboloid;
 // The half by the sign of y, uv = (x, z) / (1 + y) or (x, -z) / (1 - y), scaled into the
 // half's oversized square (the rim lies PARABOLOID_BORDER texels inside its edge, so bilinear

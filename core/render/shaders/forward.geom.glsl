@@ -1,6 +1,6 @@
 #version 450 core
-// Ball sphere maps only (BALL; core/render/ball_map.h): drops the tessellated triangles whose
-// image is not the straight triangle the rasterizer would fill. The ball maps the single
+// Ball sphere maps only (BALL; core/render/curved/ball_map.h): drops the tessellated triangles
+// whose image is not the straight triangle the rasterizer would fill. The ball maps the single
 // direction +Z onto the whole rim circle, so a triangle that passes close to it has vertices
 // at far-apart azimuths near the rim, and its straight image would cut across the disk. The
 // tessellation control stage splits edges by exactly this error, but at most 64 times: what is

@@ -1,8 +1,8 @@
 #version 450 core
 // Tessellation control of the non-linear projections: paraboloid halves (core/render/
 // paraboloid.h, core/SHADING.md "Paraboloid maps") and, with BALL, the view-dependent ball
-// sphere maps (core/render/ball_map.h). A straight edge's image is a curve (on a paraboloid a
-// circular arc), so each edge is split by how far its image strays from a straight one
+// sphere maps (core/render/curved/ball_map.h). A straight edge's image is a curve (on a paraboloid
+// a circular arc), so each edge is split by how far its image strays from a straight one
 // (forward_pass.cpp: kParaboloidTolerance, the TOLERANCE and COS_FINITE the program defines).
 layout(vertices = 3) out;
 

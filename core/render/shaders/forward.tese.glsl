@@ -1,7 +1,7 @@
 #version 450 core
 // Tessellation evaluation of the non-linear projections. Paraboloid halves: uv = (x, y) /
 // (|p| - z) scaled so that the oversized square [-s, s]^2 fills the viewport. BALL (ball
-// sphere maps, core/render/ball_map.h): q = (x, y) / sqrt(2 |p| (|p| - z)) times the disk's
+// sphere maps, core/render/curved/ball_map.h): q = (x, y) / sqrt(2 |p| (|p| - z)) times the disk's
 // scale; the geometry stage (forward.geom.glsl) then drops what is torn across the rim, so the
 // outputs take its input names. Depth znear / |p| (reversed Z, by distance).
 // gl_ClipDistance[1] keeps what lies within the widest angle.

@@ -1,5 +1,5 @@
 #version 450 core
-// Forward vertex stage (core/render/forward_pass.h): world position, world normal, uvs and
+// Forward vertex stage (core/render/passes/forward_pass.h): world position, world normal, uvs and
 // colour; gl_ClipDistance[0] for mirror views (ignored while GL_CLIP_DISTANCE0 is disabled).
 // PARABOLOID or BALL: the tessellation stages project instead, so this stage only passes
 // attributes on.

@@ -1,8 +1,9 @@
 #version 450 core
-// One pass of the gloss filter's separable Gaussian along uDirection (core/render/gloss_blur.h).
-// The width at a texel comes from the map's depth there: the reflected point P in the map
-// view's space, the distance along the ray from the mirror plane to P against the ray's whole
-// length, times the lobe's sigma in texels. Taps stay inside uRect (the map's valid texels).
+// One pass of the gloss filter's separable Gaussian along uDirection
+// (core/render/passes/gloss_blur.h). The width at a texel comes from the map's depth there: the
+// reflected point P in the map view's space, the distance along the ray from the mirror plane to P
+// against the ray's whole length, times the lobe's sigma in texels. Taps stay inside uRect (the
+// map's valid texels).
 layout(binding = 0) uniform sampler2D uSource;  // colour to blur, linear filter
 layout(binding = 1) uniform sampler2D uDepth;   // the map's depth (reversed Z, 0 = infinity)
 uniform mat4 uInverseProjection;

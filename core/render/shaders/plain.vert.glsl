@@ -1,5 +1,5 @@
 #version 450 core
-// The plain pass (core/render/plain_pass.h): the floor a benchmark row is divided by. World
+// The plain pass (core/render/passes/plain_pass.h): the floor a benchmark row is divided by. World
 // position and normal, and the first uv set; nothing else.
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;

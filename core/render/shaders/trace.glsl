@@ -1,10 +1,11 @@
 // Traced reflections of curved reflectors (LOOKUP 7 of forward.frag.glsl, which includes this
 // file after its lighting section): the mirror ray of each fragment is traced through the scene
 // in a two-level BVH (core/trace/bvh.h) held in storage buffers (TraceBuffers,
-// core/render/traced_reflections.h), and every hit is shaded by core/SHADING.md as the reference
-// tracer shades it (core/reference/reference_tracer.cpp): the same lighting, texture filtering
-// (texels decoded here, ray cones for the level of detail), normals, offsets and recursion.
-// Needs from the includer: PI, uAmbient, diffuseLighting(x, n) (DIFFUSE is on for LOOKUP 7).
+// core/render/curved/traced_reflections.h), and every hit is shaded by core/SHADING.md as the
+// reference tracer shades it (core/reference/reference_tracer.cpp): the same lighting, texture
+// filtering (texels decoded here, ray cones for the level of detail), normals, offsets and
+// recursion. Needs from the includer: PI, uAmbient, diffuseLighting(x, n) (DIFFUSE is on for LOOKUP
+// 7).
 //
 // Macros: TRACE_GLOSSY  some reflector the scene traces is glossy: uTraceSamples paths, each
 //                       taking one lobe sample at every glossy hit (the reference averages
@@ -54,7 +55,7 @@ const uint TRACE_DOUBLE_SIDED = 4u;
 const uint TRACE_UNLIT = 8u;
 // A single-sided convex mesh (every vertex on or behind every triangle's plane): a ray leaving
 // its surface (offset to the side it leaves, traceOffset) can never hit its front faces again,
-// so its own tree is skipped (core/render/traced_reflections.cpp convexity).
+// so its own tree is skipped (core/render/curved/traced_reflections.cpp convexity).
 const uint TRACE_CONVEX = 16u;
 layout(std430, binding = 2) readonly buffer TraceInstances { TraceInstance traceInstances[]; };
 

@@ -1,0 +1,339 @@
+// The traced method's buffers (see traced_reflections.h).
+#include "core/render/curved/traced_reflections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "core/gl/pipeline.h"
+#include "core/image/image.h"
+#include "core/render/planar/reflection_tree.h"
+#include "core/scene/mipmapped_images.h"
+#include "core/trace/texture_sampling.h"
+
+namespace specula {
+namespace {
+
+// A buffer holding `data` (at least one element's room, so that it can be bound).
+template <typename T>
+gl::Buffer storageBuffer(const std::vector<T>& data, std::string_view label,
+                         gl::BufferUsage usage = gl::BufferUsage::Static) {
+  return gl::Buffer::create(data.size() * sizeof(T), data.empty() ? nullptr : data.data(), usage,
+                            label);
+}
+
+std::uint8_t quantise(float value) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+// One level's texels as the GL texture stores them: RGBA8, rgb sRGB-encoded.
+void appendLevel(const LinearImage& level, std::vector<std::uint32_t>& texels) {
+  for (const glm::vec4& t : level.texels) {
+    const std::uint32_t r = quantise(linearToSrgb(t.r)), g = quantise(linearToSrgb(t.g)),
+                        b = quantise(linearToSrgb(t.b)), a = quantise(t.a);
+    texels.push_back(r | (g << 8) | (b << 16) | (a << 24));
+  }
+}
+
+TraceTextureRecord textureRecord(const TextureRef& ref, const std::vector<int>& firstLevel,
+                                 const std::vector<int>& levelCount) {
+  TraceTextureRecord t;
+  if (!ref.valid() || ref.image >= static_cast<int>(firstLevel.size()) ||
+      levelCount[static_cast<std::size_t>(ref.image)] == 0)
+    return t;  // white, as the reference samples a missing or unusable image
+  const glm::mat3 m = ref.transform.matrix();
+  t.row0 = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
+  t.row1 = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
+  t.level = firstLevel[static_cast<std::size_t>(ref.image)];
+  t.levels = levelCount[static_cast<std::size_t>(ref.image)];
+  t.texCoord = ref.transform.texCoord >= 0 ? ref.transform.texCoord : ref.texCoord;
+  t.wrapS = static_cast<int>(ref.wrapS);
+  t.wrapT = static_cast<int>(ref.wrapT);
+  t.magFilter = static_cast<int>(ref.magFilter);
+  t.minFilter = static_cast<int>(ref.minFilter);
+  t.mipmap = static_cast<int>(ref.mipmap);
+  return t;
+}
+
+// The world box of a mesh's local bounds under `world` (its eight corners).
+Aabb worldBox(const Mesh& mesh, const glm::mat4& world) {
+  Aabb box{glm::vec3(3.4e38f), glm::vec3(-3.4e38f)};
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 local((corner & 1) ? mesh.boundsMax.x : mesh.boundsMin.x,
+                          (corner & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
+                          (corner & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
+    const glm::vec3 w(world * glm::vec4(local, 1.0f));
+    box.min = glm::min(box.min, w);
+    box.max = glm::max(box.max, w);
+  }
+  return box;
+}
+
+bool needsLod(const TextureRef& ref) {
+  return ref.valid() && (ref.magFilter != ref.minFilter || ref.mipmap != MipmapFilter::None);
+}
+
+// Room for the top level at the front of the node and order arrays, so that the meshes' trees
+// stay where they are when it is rebuilt: n objects make at most 2n - 1 nodes and n slots.
+std::size_t topNodeCapacity(const Scene& scene) { return std::max<std::size_t>(1, 2 * scene.objects.size()); }
+std::size_t topSlotCapacity(const Scene& scene) { return std::max<std::size_t>(1, scene.objects.size()); }
+
+}  // namespace
+
+bool meshConvex(const Mesh& mesh, std::size_t maxWork) {
+  const std::size_t triangles = mesh.triangleCount();
+  if (triangles == 0 || triangles * mesh.positions.size() > maxWork) return false;
+  glm::vec3 lo(3.4e38f), hi(-3.4e38f);
+  for (const glm::vec3& p : mesh.positions) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const float size = glm::length(hi - lo);
+  const float tolerance = 1e-5f * size;
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const glm::vec3& a = mesh.positions[mesh.indices[3 * t]];
+    const glm::vec3 n = glm::cross(mesh.positions[mesh.indices[3 * t + 1]] - a,
+                                   mesh.positions[mesh.indices[3 * t + 2]] - a);
+    // A triangle of (nearly) no area has no plane to be behind, only a rounding-noise normal
+    // (a UV sphere's pole row, whose corners differ by sin(pi) in float).
+    const float length = glm::length(n);
+    if (!(length > 1e-7f * size * size)) continue;
+    const glm::vec3 unit = n / length;
+    for (const glm::vec3& p : mesh.positions)
+      if (glm::dot(unit, p - a) > tolerance) return false;
+  }
+  return true;
+}
+
+void TracedReflections::release() { *this = TracedReflections{}; }
+
+int TracedReflections::instanceOf(int object) const {
+  if (object < 0 || object >= static_cast<int>(mObjectInstance.size())) return -1;
+  return mObjectInstance[static_cast<std::size_t>(object)];
+}
+
+// Vertices, triangles and one tree per mesh, in local space: the same for the renderer's life.
+void TracedReflections::buildMeshes(const Scene& scene) {
+  std::vector<TraceVertexRecord> vertices;
+  std::vector<glm::uvec4> triangles;
+  mMeshTrees.clear();
+  mMeshRoot.clear();
+  mMeshFirstTriangle.clear();
+  mMeshConvex.clear();
+  for (const Mesh& mesh : scene.meshes) {
+    mMeshConvex.push_back(meshConvex(mesh));
+    const auto base = static_cast<std::uint32_t>(vertices.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      TraceVertexRecord v;
+      v.position = glm::vec4(mesh.positions[i], 1.0f);
+      v.normal = glm::vec4(i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0.0f), 0.0f);
+      const glm::vec2 uv0 = i < mesh.uv0.size() ? mesh.uv0[i] : glm::vec2(0.0f);
+      const glm::vec2 uv1 = i < mesh.uv1.size() ? mesh.uv1[i] : glm::vec2(0.0f);
+      v.uv = glm::vec4(uv0, uv1);
+      v.color = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1.0f);
+      vertices.push_back(v);
+    }
+    mMeshFirstTriangle.push_back(static_cast<std::uint32_t>(triangles.size()));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+      triangles.emplace_back(base + mesh.indices[t], base + mesh.indices[t + 1],
+                             base + mesh.indices[t + 2], 0u);
+    mMeshTrees.push_back(buildTriangleBvh(mesh.positions, mesh.indices));
+  }
+  mCounts.triangles = static_cast<int>(triangles.size());
+  mVertices = storageBuffer(vertices, "trace vertices");
+  mTriangles = storageBuffer(triangles, "trace triangles");
+  mCounts.bytes = mVertices.size() + mTriangles.size();
+}
+
+// Every image decoded as the reference decodes it (mip chains where sampled so), re-encoded as
+// the 8-bit sRGB texels GL holds.
+void TracedReflections::buildTextures(const Scene& scene) {
+  const std::vector<bool> mipmapped = mipmappedImages(scene);
+  std::vector<TraceLevelRecord> levels;
+  std::vector<std::uint32_t> texels;
+  std::vector<int> firstLevel(scene.images.size(), 0), levelCount(scene.images.size(), 0);
+  for (std::size_t i = 0; i < scene.images.size(); ++i) {
+    const TracedTexture decoded = makeTracedTexture(scene.images[i], mipmapped[i]);
+    firstLevel[i] = static_cast<int>(levels.size());
+    levelCount[i] = static_cast<int>(decoded.levels.size());
+    for (const LinearImage& level : decoded.levels) {
+      levels.push_back({static_cast<std::uint32_t>(texels.size()), level.width, level.height, 0});
+      appendLevel(level, texels);
+    }
+  }
+  std::vector<TraceMaterialRecord> materials;
+  mCones = false;
+  auto record = [&](const Material& m) {
+    TraceMaterialRecord r;
+    r.baseColor = m.baseColorFactor;
+    r.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
+    r.baseColorTexture = textureRecord(m.baseColorTexture, firstLevel, levelCount);
+    r.emissiveTexture = textureRecord(m.emissiveTexture, firstLevel, levelCount);
+    mCones = mCones || needsLod(m.baseColorTexture) || needsLod(m.emissiveTexture);
+    return r;
+  };
+  for (const Material& m : scene.materials) materials.push_back(record(m));
+  materials.push_back(record(Material{}));  // Mesh::material -1: Scene::materialOf's default
+  std::vector<float> table(256);
+  for (int i = 0; i < 256; ++i) table[static_cast<std::size_t>(i)] = srgbToLinear(static_cast<float>(i) / 255.0f);
+  mSrgb = storageBuffer(table, "trace srgb table");
+  mLevels = storageBuffer(levels, "trace texture levels");
+  mTexels = storageBuffer(texels, "trace texels");
+  mMaterials = storageBuffer(materials, "trace materials");
+}
+
+// The instances of the scene's current state, the top level over them, and the node and order
+// arrays: the top level first (at most 2n - 1 nodes and n slots for n objects, so the meshes'
+// trees stay where they are when it is rebuilt), then every mesh's tree.
+void TracedReflections::updateObjects(const Scene& scene) {
+  std::vector<TraceInstanceRecord> instances;
+  std::vector<Aabb> boxes;
+  std::vector<int> objects;
+  mObjectInstance.assign(scene.objects.size(), -1);
+  mGlossyScene = false;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    if (o.mesh < 0 || o.mesh >= static_cast<int>(scene.meshes.size())) continue;
+    const float det = glm::determinant(glm::mat3(o.world));
+    if (!std::isfinite(det) || det == 0.0f) continue;  // not drawn (core/SHADING.md)
+    const Mesh& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)];
+    const Material& material = scene.materialOf(mesh);
+    TraceInstanceRecord r;
+    r.world = o.world;
+    r.inverseWorld = glm::inverse(o.world);
+    r.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(o.world))));
+    const float reflectivity = o.reflector == ReflectorClass::None ? 0.0f : o.reflectivity;
+    r.tint = glm::vec4(o.tint, reflectivity);
+    r.plane = glm::vec4(o.planeNormal, o.planeDistance);
+    r.root = mMeshRoot[static_cast<std::size_t>(o.mesh)];
+    r.firstTriangle = mMeshFirstTriangle[static_cast<std::size_t>(o.mesh)];
+    r.material = mesh.material >= 0 ? static_cast<std::uint32_t>(mesh.material)
+                                    : static_cast<std::uint32_t>(scene.materials.size());
+    r.flags = (o.reflector == ReflectorClass::Planar ? kTracePlanar : 0u) |
+              (o.reflector == ReflectorClass::Curved ? kTraceCurved : 0u) |
+              (material.doubleSided ? kTraceDoubleSided : 0u) | (material.unlit ? kTraceUnlit : 0u) |
+              (mMeshConvex[static_cast<std::size_t>(o.mesh)] && !material.doubleSided ? kTraceConvex : 0u);
+    r.roughness = o.roughness;
+    r.winding = det > 0.0f ? 1.0f : -1.0f;
+    r.object = static_cast<std::uint32_t>(i);
+    if (reflectivity > 0.0f && o.roughness > 0.0f && !material.unlit) mGlossyScene = true;
+    mObjectInstance[i] = static_cast<int>(instances.size());
+    objects.push_back(static_cast<int>(i));
+    instances.push_back(r);
+    boxes.push_back(worldBox(mesh, o.world));
+    instances.back().boxLo = glm::vec4(boxes.back().min, 0.0f);
+    instances.back().boxHi = glm::vec4(boxes.back().max, 0.0f);
+  }
+  const bool sameObjects = objects == mInstanceObjects && !mTop.nodes.empty();
+  if (sameObjects) {
+    refitBvh(mTop, boxes);
+    ++mCounts.refits;
+  } else {
+    mTop = buildBvh(boxes);
+    ++mCounts.builds;
+  }
+  mInstanceObjects = std::move(objects);
+  mInstances = storageBuffer(instances, "trace instances");
+  mCounts.instances = static_cast<int>(instances.size());
+  mCounts.topNodes = static_cast<int>(mTop.nodes.size());
+
+  mTopNodes = static_cast<std::uint32_t>(mTop.nodes.size());
+  std::vector<BvhNode> nodes(topNodeCapacity(scene));
+  std::copy(mTop.nodes.begin(), mTop.nodes.end(), nodes.begin());
+  nodes.insert(nodes.end(), mMeshNodes.begin(), mMeshNodes.end());
+  std::vector<std::uint32_t> order(topSlotCapacity(scene), 0u);
+  std::copy(mTop.order.begin(), mTop.order.end(), order.begin());
+  order.insert(order.end(), mMeshOrder.begin(), mMeshOrder.end());
+  if (sameObjects && mNodes.valid()) {
+    mNodes.update(0, mTop.nodes.size() * sizeof(BvhNode), mTop.nodes.data());
+  } else {
+    mNodes = storageBuffer(nodes, "trace nodes", gl::BufferUsage::Dynamic);
+    mOrder = storageBuffer(order, "trace order");
+  }
+
+  mInputs.assign(scene.objects.size(), ReflectionInput{});
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (mObjectInstance[i] < 0 || !traceableCurved(scene, scene.objects[i])) continue;
+    mInputs[i].lookup = ReflectionLookup::Traced;
+    mInputs[i].traced = this;
+  }
+}
+
+Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, int glossSamples) {
+  mGlossSamples = std::max(0, glossSamples);
+  if (mReady && sceneHash == mSceneHash) return Ok{};
+  if (!mReady) {
+    if (const int blocks = gl::maxFragmentStorageBlocks(); blocks < kTraceStorageBlocks)
+      return makeError("--curved traced needs " + std::to_string(kTraceStorageBlocks) +
+                       " fragment-shader storage buffers; this GL has " + std::to_string(blocks));
+    buildMeshes(scene);
+    buildTextures(scene);
+    // The meshes' trees with absolute indices, behind the top level's fixed room.
+    mMeshNodes.clear();
+    mMeshOrder.clear();
+    mCounts.meshNodes = 0;
+    for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
+      const Bvh& tree = mMeshTrees[m];
+      const auto nodeBase = static_cast<std::uint32_t>(topNodeCapacity(scene) + mMeshNodes.size());
+      const auto slotBase = static_cast<std::uint32_t>(topSlotCapacity(scene) + mMeshOrder.size());
+      mMeshRoot.push_back(nodeBase);
+      if (tree.nodes.empty()) {  // no triangles: an empty box (lo > hi) that no ray enters
+        BvhNode empty;
+        empty.lo = glm::vec3(1e30f);
+        empty.hi = glm::vec3(-1e30f);
+        mMeshNodes.push_back(empty);
+        continue;
+      }
+      for (BvhNode node : tree.nodes) {
+        node.first += node.count > 0 ? slotBase : nodeBase;
+        mMeshNodes.push_back(node);
+      }
+      for (std::uint32_t prim : tree.order) mMeshOrder.push_back(mMeshFirstTriangle[m] + prim);
+      mCounts.meshNodes += static_cast<int>(tree.nodes.size());
+    }
+    mCounters = gl::Buffer::create(kTraceCountedLevels * sizeof(std::uint32_t), nullptr,
+                                   gl::BufferUsage::Dynamic, "trace ray counters");
+    glm::vec3 lo, hi;
+    scene.worldBounds(lo, hi);
+    mSceneRadius = std::max(0.5f * glm::length(hi - lo), 1e-30f);
+  }
+  updateObjects(scene);
+  mCounts.bytes = mVertices.size() + mTriangles.size() + mNodes.size() + mOrder.size() +
+                  mInstances.size() + mMaterials.size() + mLevels.size() + mTexels.size() +
+                  mCounters.size() + mSrgb.size();
+  mSceneHash = sceneHash;
+  mReady = true;
+  return Ok{};
+}
+
+void TracedReflections::bind() const {
+  gl::bindStorageBuffer(kTraceNodesBinding, mNodes);
+  gl::bindStorageBuffer(kTraceInstancesBinding, mInstances);
+  gl::bindStorageBuffer(kTraceVerticesBinding, mVertices);
+  gl::bindStorageBuffer(kTraceTrianglesBinding, mTriangles);
+  gl::bindStorageBuffer(kTraceOrderBinding, mOrder);
+  gl::bindStorageBuffer(kTraceMaterialsBinding, mMaterials);
+  gl::bindStorageBuffer(kTraceLevelsBinding, mLevels);
+  gl::bindStorageBuffer(kTraceTexelsBinding, mTexels);
+  gl::bindStorageBuffer(kTraceCountersBinding, mCounters);
+  gl::bindStorageBuffer(kTraceSrgbBinding, mSrgb);
+}
+
+void TracedReflections::clearCounters() {
+  if (!mCounters.valid()) return;
+  const std::array<std::uint32_t, kTraceCountedLevels> zeros{};
+  mCounters.update(0, sizeof zeros, zeros.data());
+}
+
+std::array<std::uint64_t, kTraceCountedLevels> TracedReflections::readCounters() const {
+  std::array<std::uint64_t, kTraceCountedLevels> out{};
+  if (!mCounters.valid()) return out;
+  std::array<std::uint32_t, kTraceCountedLevels> raw{};
+  mCounters.read(0, sizeof raw, raw.data());
+  for (int i = 0; i < kTraceCountedLevels; ++i) out[static_cast<std::size_t>(i)] = raw[static_cast<std::size_t>(i)];
+  return out;
+}
+
+}  // namespace specula

@@ -1,0 +1,160 @@
+// The render plan (see render_plan.h).
+#include "core/render/frame/render_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/render/frame/frame_stats.h"
+#include "core/render/planar/reflection_tree.h"
+#include "core/render/scene_renderer.h"
+
+namespace specula {
+namespace {
+
+// Does any vertex of `o` lie in front of the plane n . x = d, beyond a rounding margin?
+bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, float d) {
+  const Mesh& mesh = scene.meshes[static_cast<std::size_t>(o.mesh)];
+  for (const glm::vec3& p : mesh.positions) {
+    const glm::vec3 w(o.world * glm::vec4(p, 1.0f));
+    const float side = glm::dot(n, w) - d;
+    if (side > 1e-5f * (glm::length(w) + std::abs(d)) + 1e-30f) return true;
+  }
+  return false;
+}
+
+// The traced method's buffers: every mesh once (its vertices, triangles, a tree of at most 2n
+// nodes), the objects' instances and top level, every image's texels with a third more for a
+// mip chain (core/render/curved/traced_reflections.cpp).
+void planTrace(const Scene& scene, RenderPlan& plan) {
+  plan.traced = true;
+  std::size_t bytes = scene.objects.size() * (288 + 2 * 32 + 4) + (scene.materials.size() + 1) * 160;
+  for (const Mesh& mesh : scene.meshes) {
+    const std::size_t triangles = mesh.triangleCount();
+    plan.traceTriangles += static_cast<int>(triangles);
+    bytes += mesh.positions.size() * 64 + triangles * (16 + 4) + 2 * triangles * 32;
+  }
+  for (const ImageData& image : scene.images)
+    bytes += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;
+  plan.traceBytes = bytes;
+}
+
+}  // namespace
+
+RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
+  RenderPlan plan;
+  plan.depth = settings.effectiveDepth(scene.defaultDepth);
+  plan.animated = !scene.animations.empty();
+  const bool stencil = settings.method == ReflectionMethod::Stencil;
+  const bool tracing = settings.method == ReflectionMethod::ReflectionTracing;
+  const bool viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
+  const bool viewIndependent = settings.curved == CurvedMethod::ViewIndependent && !stencil;
+
+  std::vector<int> chain;  // reflectors that take part in the recursion
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    if (traceablePlanar(scene, o)) {
+      ++plan.planarReflectors;
+      chain.push_back(static_cast<int>(i));
+      if (o.roughness > 0.0f) ++plan.glossyReflectors;
+    } else if (traceableCurved(scene, o)) {
+      ++plan.curvedReflectors;
+      if (viewDependent) {
+        chain.push_back(static_cast<int>(i));
+        if (o.roughness > 0.0f) ++plan.glossyReflectors;
+      }
+    }
+  }
+  if (plan.depth <= 0) plan.glossyReflectors = 0;
+
+  // Longest chain, breadth first over path lengths: reach[j] = a path of k reflectors ends at j.
+  const std::size_t n = chain.size();
+  std::vector<std::vector<char>> sees(n, std::vector<char>(n, 0));
+  for (std::size_t a = 0; a < n; ++a) {
+    const Object& from = scene.objects[static_cast<std::size_t>(chain[a])];
+    for (std::size_t b = 0; b < n; ++b) {
+      if (a == b) continue;  // no reflector sees itself (planar: its plane; curved: objref)
+      const Object& to = scene.objects[static_cast<std::size_t>(chain[b])];
+      sees[a][b] = from.reflector == ReflectorClass::Curved ||
+                   reachesInFront(scene, to, from.planeNormal, from.planeDistance);
+    }
+  }
+  std::vector<char> reach(n, 1);
+  for (int k = 1; k <= plan.depth && std::find(reach.begin(), reach.end(), 1) != reach.end(); ++k) {
+    plan.reachableDepth = k;
+    std::vector<char> next(n, 0);
+    for (std::size_t a = 0; a < n; ++a)
+      if (reach[a])
+        for (std::size_t b = 0; b < n; ++b) next[b] |= sees[a][b];
+    reach = std::move(next);
+  }
+
+  SceneRenderer::mapSizeFor(settings.width, settings.height, settings.mapSize, plan.mapWidth,
+                            plan.mapHeight);
+  const std::size_t texels =
+      static_cast<std::size_t>(plan.mapWidth) * static_cast<std::size_t>(plan.mapHeight);
+  if (tracing) {
+    plan.mapLevels = plan.reachableDepth;
+    plan.mapBytes = static_cast<std::size_t>(plan.mapLevels) * texels *
+                    (mapColorBytesPerTexel() + mapDepthBytesPerTexel());
+  }
+  if (viewIndependent && plan.depth > 0) {
+    plan.envMaps = plan.curvedReflectors;
+    const std::size_t face =
+        static_cast<std::size_t>(settings.envSize) * static_cast<std::size_t>(settings.envSize);
+    const std::size_t perMap = (settings.envMap == EnvMap::Cube ? 6 : 2) * face * 8;  // RGBA16F
+    plan.envBytes = static_cast<std::size_t>(plan.envMaps) * 2 * perMap;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      const Object& o = scene.objects[i];
+      if (!traceableCurved(scene, o)) continue;
+      const int object = static_cast<int>(i);
+      plan.lookups.push_back({object, objectName(scene, o),
+                              chooseCorrection(scene, object, settings.envCorrection,
+                                               settings.envSize, settings.envMap)});
+    }
+  }
+  if (settings.curved == CurvedMethod::Traced && !stencil && plan.depth > 0 &&
+      plan.curvedReflectors > 0)
+    planTrace(scene, plan);
+  if (settings.gloss && plan.glossyReflectors > 0 && !stencil) {
+    plan.glossFilter = true;
+    plan.glossBytes = texels * 8;  // one RGBA16F intermediate at map size
+  }
+  return plan;
+}
+
+std::string formatPlanText(const RenderPlan& plan) {
+  char line[256];
+  std::string out;
+  std::snprintf(line, sizeof line,
+                "plan        depth %d, reachable %d (%d planar, %d curved, %d glossy reflectors)\n",
+                plan.depth, plan.reachableDepth, plan.planarReflectors, plan.curvedReflectors,
+                plan.glossyReflectors);
+  out += line;
+  std::snprintf(line, sizeof line, "            reflection maps: %d levels at %dx%d, %zu bytes\n",
+                plan.mapLevels, plan.mapWidth, plan.mapHeight, plan.mapBytes);
+  out += line;
+  std::snprintf(line, sizeof line, "            environment maps: %d, %zu bytes\n", plan.envMaps,
+                plan.envBytes);
+  out += line;
+  for (const CurvedLookup& l : plan.lookups) {
+    out += "            lookup [" + std::to_string(l.object) + "] " + l.name + ": " +
+           toString(l.choice.correction) + " (" + l.choice.reason + ")\n";
+  }
+  if (plan.traced) {
+    std::snprintf(line, sizeof line,
+                  "            traced curved reflections: BVH over %d triangles, %zu bytes\n",
+                  plan.traceTriangles, plan.traceBytes);
+    out += line;
+  }
+  std::snprintf(line, sizeof line, "            gloss filter: %s, %zu bytes\n",
+                plan.glossFilter ? "yes" : "no", plan.glossBytes);
+  out += line;
+  std::snprintf(line, sizeof line, "            total %zu bytes; %s\n", plan.totalBytes(),
+                plan.animated ? "animated: maps may regenerate every frame"
+                              : "static: maps regenerate only on change");
+  out += line;
+  return out;
+}
+
+}  // namespace specula

@@ -1,0 +1,69 @@
+// RenderPlan: what a scene needs from the renderer under given settings, decided before
+// anything is allocated (what a given scene does not need is left out). Reflection
+// map levels are bounded by the longest chain of reflectors that can see one another (one
+// mirror needs one level whatever the depth), environment maps exist only for curved
+// reflectors under the view-independent method, the gloss filter only for glossy reflectors,
+// and nothing at all for a scene without reflectors. `specula info` prints it; SceneRenderer
+// allocates by it, and the frame statistics report what was allocated. Pure CPU, no GL.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/render/curved/env_correction.h"
+#include "core/render/frame/render_settings.h"
+#include "core/scene/scene.h"
+
+namespace specula {
+
+// How a curved reflector's environment map is looked up, and why
+// (core/render/curved/env_correction.h).
+struct CurvedLookup {
+  int object = -1;  // index into Scene::objects
+  std::string name;
+  CorrectionChoice choice;
+};
+
+struct RenderPlan {
+  int depth = 0;         // the effective recursion depth
+  int planarReflectors = 0;
+  int curvedReflectors = 0;   // lit curved reflectors with r > 0
+  int glossyReflectors = 0;   // reflectors with roughness > 0 (planar or traced curved)
+  // Longest sequence of reflectors, each able to see the next (planar: the next reaches in front
+  // of its plane; curved: any other), capped at `depth`: the deepest reflection any path can
+  // reach. With view-independent maps curved reflectors are not part of the chain (their maps
+  // are made apart); with view-dependent ones they are.
+  int reachableDepth = 0;
+  // Reflection-map levels the planar method allocates: reachableDepth with reflection tracing
+  // when anything is traced, else 0; the stencil and traditional methods allocate per frame.
+  int mapLevels = 0;
+  int mapWidth = 0, mapHeight = 0;
+  // View-independent environment maps: one (double-buffered) per curved reflector, each looked
+  // up as `lookups` says.
+  int envMaps = 0;
+  std::vector<CurvedLookup> lookups;
+  bool glossFilter = false;  // a glossy reflector is traced: the filter's intermediate exists
+  // The traced curved method (CurvedMethod::Traced) has a curved reflector to trace from, at a
+  // depth above 0: the BVH and the scene's buffers exist (core/render/curved/traced_reflections.h);
+  // estimated at `traceBytes` (vertices, triangles, nodes, texels, every mesh counted once).
+  bool traced = false;
+  int traceTriangles = 0;
+  std::size_t traceBytes = 0;
+  bool animated = false;     // the scene has animations: maps may regenerate every frame
+  // Bytes: planar maps (colour + depth per level), environment maps (estimate: two buffers of
+  // six faces, or two paraboloids, at envSize), the gloss intermediate (one map's colour).
+  std::size_t mapBytes = 0;
+  std::size_t envBytes = 0;
+  std::size_t glossBytes = 0;
+  std::size_t totalBytes() const { return mapBytes + envBytes + glossBytes + traceBytes; }
+};
+
+// The plan for `scene` at its current time with `settings` (width, height, method, depth,
+// curved method, env map, gloss). The scene's default depth applies when settings.maxDepth < 0.
+RenderPlan planRender(const Scene& scene, const RenderSettings& settings);
+
+// One line per resource, for `specula info` and the viewer.
+std::string formatPlanText(const RenderPlan& plan);
+
+}  // namespace specula
