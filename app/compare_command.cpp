@@ -12,6 +12,9 @@
 namespace specula::app {
 namespace {
 
+static_assert(kMaxReadImageSize == kMaxImageSize,
+              "readImage reads every image Specula renders, and no larger");
+
 struct CompareOptions {
   std::string a, b, mask, diff;
   float diffScale = 0.1f;

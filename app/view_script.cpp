@@ -2,10 +2,11 @@
 #include "app/view_script.h"
 
 #include <cmath>
-#include <fstream>
+#include <cstdint>
 #include <sstream>
 
 #include "app/window.h"
+#include "core/base/text_file.h"
 #include "core/render/settings_io.h"
 
 namespace specula::app {
@@ -144,11 +145,11 @@ Result<Script> parseScript(const std::string& text, const std::string& path) {
 }
 
 Result<Script> readScript(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path + ": cannot open the script");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScript(text.str(), path);
+  // Regular files only, capped: a FIFO or /dev/urandom is refused, not read for ever.
+  constexpr std::uint64_t kMaxScriptBytes = 1u << 20;
+  auto text = readTextFile(path, kMaxScriptBytes);
+  if (!text) return text.error();
+  return parseScript(*text, path);
 }
 
 }  // namespace specula::app

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
@@ -118,19 +119,34 @@ Result<Image> readImage(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) return makeError(path + ": cannot read image: " + oiioError("unknown format"));
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 ||
-      spec.height > 65536)
-    return makeError(path + ": unsupported image size " + std::to_string(spec.width) + "x" +
-                     std::to_string(spec.height));
-  const int channels = spec.nchannels;
+  const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    return makeError(path + ": unsupported image size " + size + " with " +
+                     std::to_string(spec.nchannels) + " channels");
+  // Before any pixel memory: a 109-byte PNG header may claim 30000x30000 (18 GB decoded).
+  if (spec.width > kMaxReadImageSize || spec.height > kMaxReadImageSize)
+    return makeError(path + ": image is " + size + "; at most " +
+                     std::to_string(kMaxReadImageSize) + "x" + std::to_string(kMaxReadImageSize) +
+                     " pixels are read");
+  if (spec.depth > 1)
+    return makeError(path + ": a volume image (depth " + std::to_string(spec.depth) +
+                     "), not a 2D image");
+  const int channels = std::min(spec.nchannels, 4);
   const bool linear = spec.format.is_floating_point();
-  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * channels);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    return makeError(path + ": cannot decode image: " + oiioError("read failed"));
+  std::vector<float> pixels;
+  Image image;
+  bool decoded = false;
+  try {
+    pixels.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
+                  static_cast<std::size_t>(channels));
+    image = Image(spec.width, spec.height);
+    decoded = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data());
+  } catch (const std::bad_alloc&) {
+    return makeError(path + ": out of memory reading a " + size + " image");
   }
+  if (!decoded) return makeError(path + ": cannot decode image: " + oiioError("read failed"));
   in->close();
 
-  Image image(spec.width, spec.height);
   for (std::size_t i = 0; i < image.pixelCount(); ++i) {
     const float* p = &pixels[i * static_cast<std::size_t>(channels)];
     glm::vec4 v(0.0f, 0.0f, 0.0f, 1.0f);

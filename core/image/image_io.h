@@ -26,8 +26,17 @@ Status writeImage(const std::string& path, const Image& image, const WriteOption
 // caller checks whether it may be replaced. On an error no temporary stays behind.
 Result<PendingFile> writeImageTemporary(const std::string& path, const Image& image);
 
+// The largest image readImage decodes, per side: the largest Specula renders (kMaxImageSize in
+// core/render/render_settings.h; app/compare_command.cpp checks that the two agree).
+inline constexpr int kMaxReadImageSize = 16384;
+
 // Reads any format OpenImageIO knows. 8-bit formats (PNG, JPEG) are taken as sRGB and decoded to
-// linear; float formats (EXR, HDR) are taken as linear. Missing channels: alpha = 1, grey -> RGB.
+// linear; float formats (EXR, HDR) are taken as linear. Missing channels: alpha = 1, grey -> RGB;
+// channels after the fourth are not read. The header's size is checked before any pixel memory
+// is allocated: a side over kMaxReadImageSize, or a volume (depth > 1), is an error
+// ("x.png: image is 30000x30000; at most 16384x16384 pixels are read"), and so is running out
+// of memory while decoding ("x.png: out of memory reading a 9000x9000 image"). Errors are one
+// line starting with `path`.
 Result<Image> readImage(const std::string& path);
 
 // True when the extension names a format writeImage supports.

@@ -10,10 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <iterator>
-#include <sstream>
 #include <system_error>
 
 
@@ -611,12 +609,11 @@ Result<SettingsFile> parseSettingsJson(std::string_view text, const std::string&
 }
 
 Result<SettingsFile> readSettingsFile(const std::string& path, const RenderSettings& defaults) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path + ": cannot open the settings file");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return makeError(path + ": read failed");
-  auto file = parseSettingsJson(text.str(), path, defaults);
+  // A settings file is a few kilobytes; a regular file only (never a FIFO or /dev/urandom).
+  constexpr std::uint64_t kMaxSettingsFileBytes = 1u << 20;
+  auto text = readTextFile(path, kMaxSettingsFileBytes);
+  if (!text) return text.error();
+  auto file = parseSettingsJson(*text, path, defaults);
   if (!file) return file;
   if (file->scene && fs::path(*file->scene).is_relative())
     file->scene = (fs::path(path).parent_path() / *file->scene).lexically_normal().string();

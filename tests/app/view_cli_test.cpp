@@ -60,7 +60,7 @@ TEST(ViewCli, ScriptMistakesAreRefusedWithTheirLineBeforeAnyWindow) {
   }
   const auto missing = viewWithoutDisplay({"--script", dir + "/none.txt"});
   EXPECT_EQ(missing.exitCode, 2);
-  EXPECT_NE(missing.err.find("none.txt: cannot open the script"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("none.txt: cannot open: no such file"), std::string::npos) << missing.err;
 }
 
 TEST(ViewCli, BadSceneAndSettingsAreExitTwo) {

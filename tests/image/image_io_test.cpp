@@ -1,6 +1,7 @@
 // Failure paths of the image writer (core/image/image_io.h): a full disk mid-write and a
 // target that is not a regular file must each give one line naming the file, keep whatever
-// file the user had byte for byte, and leave no temporary file behind. Unit test: no GL.
+// file the user had byte for byte, and leave no temporary file behind. And of the reader: a
+// header claiming more than it may decode. Unit test: no GL.
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "core/image/image_io.h"
+#include "tests/support/png_header.h"
 #include "tests/support/process.h"
 
 namespace specula {
@@ -112,6 +114,27 @@ TEST(ImageIo, UnwritableFolderIsOneLine) {
   ASSERT_FALSE(written);
   EXPECT_EQ(written.error().message.rfind(path + ": ", 0), 0u) << written.error().message;
   EXPECT_EQ(written.error().message.find('\n'), std::string::npos) << written.error().message;
+}
+
+// A header's size is checked before any pixel memory: a side one over the cap (16385x1, a few
+// hundred bytes of file) is refused by its size, not by decoding. Larger claims (30000x30000,
+// 18 GB decoded) take the same path: tests/app/cli_values_test.cpp runs them in a child with
+// a memory limit.
+TEST(ImageIo, ReadRefusesAHeaderOverTheSizeCap) {
+  const std::string dir = test::freshTestDir();
+  for (const auto& [w, h] : {std::pair{16385u, 1u}, std::pair{1u, 16385u}}) {
+    const std::string path = test::writePngClaimingSize(dir + "/claim.png", w, h);
+    const auto read = readImage(path);
+    ASSERT_FALSE(read);
+    EXPECT_EQ(read.error().message, path + ": image is " + std::to_string(w) + "x" +
+                                        std::to_string(h) +
+                                        "; at most 16384x16384 pixels are read");
+  }
+  // The patched header is otherwise valid: at its real size it reads.
+  const std::string path = test::writePngClaimingSize(dir + "/real.png", 2, 2);
+  const auto read = readImage(path);
+  ASSERT_TRUE(read) << read.error().message;
+  EXPECT_EQ(read->width(), 2);
 }
 
 }  // namespace
