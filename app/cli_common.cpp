@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,12 +27,15 @@ void addViewOptions(CLI::App& command, ViewOptions& options) {
   command.add_option("--size", options.size, "Output size WxH in pixels")
       ->default_str("512x512")
       ->check(sizeValidator());
-  command.add_option("--camera", options.camera, "Use glTF camera N (0-based)");
+  command.add_option("--camera", options.camera, "Use glTF camera N (0-based)")
+      ->check(cameraIndexValidator());
   command.add_option("--look-at", options.lookAt,
-                     "Camera from EYE to TARGET: ex,ey,ez,tx,ty,tz (world space)");
+                     "Camera from EYE to TARGET: ex,ey,ez,tx,ty,tz (world space)")
+      ->check(floatsValidator(6, "EX,EY,EZ,TX,TY,TZ"));
   command.add_option("--time", options.time, "Animation time in seconds")->default_str("0");
   command.add_option("--background", options.background,
-                     "Background colour R,G,B (linear), overriding the scene's");
+                     "Background colour R,G,B (linear), overriding the scene's")
+      ->check(floatsValidator(3, "R,G,B"));
 }
 
 std::vector<std::string> defaultSceneCandidates() {
@@ -316,6 +320,52 @@ Status RenderSettingOptions::apply(RenderSettings& settings) const {
   }
   if (shortcut) settings.curved = *shortcut;
   return Ok{};
+}
+
+namespace {
+
+// The reason of a parse error without its "--option: " (CLI11 puts the option's name back).
+std::string reasonOf(const std::string& message) {
+  const std::size_t colon = message.find(": ");
+  return colon == std::string::npos ? message : message.substr(colon + 2);
+}
+
+}  // namespace
+
+CLI::Validator cameraIndexValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int index = -1;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, index);
+        if (text.empty() || ec != std::errc() || ptr != end || index < 0)
+          return "expected a camera index, an integer 0 or more, got '" + text + "'";
+        return "";
+      },
+      "INT >= 0", "camera index");
+}
+
+CLI::Validator floatsValidator(std::size_t count, const std::string& shape) {
+  return CLI::Validator(
+      [count](std::string& text) -> std::string {
+        const auto values = parseFloats(text, count, "-");
+        return values ? "" : reasonOf(values.error().message);
+      },
+      shape, "floats");
+}
+
+CLI::Validator positiveNumberValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+        if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value) ||
+            !(value > 0.0))
+          return "expected a finite number greater than 0, got '" + text + "'";
+        return "";
+      },
+      "FLOAT > 0", "positive number");
 }
 
 CLI::Validator sizeValidator() {

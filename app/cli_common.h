@@ -128,5 +128,12 @@ void addRenderSettingOptions(CLI::App& command, RenderSettingOptions& options,
 
 // The validator of every --size: WxH with 1 <= W, H <= kMaxImageSize (parseSize's rule).
 CLI::Validator sizeValidator();
+// --camera: an integer 0 or more (-1, the "not given" value, is refused as text).
+CLI::Validator cameraIndexValidator();
+// `count` comma-separated finite numbers (parseFloats' rule; "" is refused): --look-at,
+// --background. `shape` is the type shown in --help ("R,G,B").
+CLI::Validator floatsValidator(std::size_t count, const std::string& shape);
+// A finite number greater than 0 (no 0, NaN or Inf): --diff-scale.
+CLI::Validator positiveNumberValidator();
 
 }  // namespace specula::app

@@ -1,4 +1,5 @@
 // `specula compare`: error metrics between two images, optionally on a mask's pixels only.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -27,6 +28,16 @@ nlohmann::json toJson(const ErrorStats& s) {
           {"max", s.max}};
 }
 
+std::size_t nonFinitePixels(const Image& image) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < image.pixelCount(); ++i) {
+    const glm::vec4& p = image.data()[i];
+    if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b) || !std::isfinite(p.a))
+      ++count;
+  }
+  return count;
+}
+
 int runCompare(const CompareOptions& o) {
   if (!o.diff.empty() && std::filesystem::exists(o.diff) && !o.force) {
     std::fprintf(stderr, "specula: %s: file exists; use --force to overwrite it\n", o.diff.c_str());
@@ -47,6 +58,13 @@ int runCompare(const CompareOptions& o) {
     auto m = readImage(o.mask);
     if (!m) {
       std::fprintf(stderr, "specula: %s\n", m.error().message.c_str());
+      return kExitBadInput;
+    }
+    // NaN > 0.5 is false: a NaN pixel would quietly leave the mask instead of being refused.
+    const std::size_t nonFinite = nonFinitePixels(*m);
+    if (nonFinite > 0) {
+      std::fprintf(stderr, "specula: %s: the mask has %zu pixels with NaN or Inf values\n",
+                   o.mask.c_str(), nonFinite);
       return kExitBadInput;
     }
     mask = std::move(*m);
@@ -99,7 +117,9 @@ Command addCompareCommand(CLI::App& app) {
                   "Mask image (from `specula reference --mask`): also measure its pixels alone");
   cmd->add_option("--diff", options->diff, "Write a false-colour difference image");
   cmd->add_option("--diff-scale", options->diffScale,
-                  "Error shown at full brightness in --diff")->default_str("0.1");
+                  "Error shown at full brightness in --diff")
+      ->default_str("0.1")
+      ->check(positiveNumberValidator());
   cmd->add_flag("--json", options->json,
                 "One JSON object: rmse, psnr, mean, max, pixels, and the same under \"mask\"");
   cmd->add_flag("--force", options->force, "Overwrite the --diff file");

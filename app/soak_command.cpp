@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,9 @@ RenderSettings soakDefaults() {
   return settings;
 }
 
+// The longest soak; every count option is at most this, and so must be the schedule's period.
+constexpr int kMaxSoakFrames = 10000000;
+
 int badInput(const std::string& message) {
   std::fprintf(stderr, "specula: %s\n", message.c_str());
   return kExitBadInput;
@@ -60,7 +65,8 @@ struct SoakJob {
 int checkSoakOptions(const SoakCliOptions& options, SoakJob& job) {
   const auto size = parseSize(options.view.size);
   if (!size) return badInput(size.error().message);
-  if (options.frames < 1 || options.frames > 10000000) return badInput("--frames must be 1..10000000");
+  if (options.frames < 1 || options.frames > kMaxSoakFrames)
+    return badInput("--frames must be 1.." + std::to_string(kMaxSoakFrames));
   if (options.every < 1) return badInput("--every must be at least 1");
   if (options.perConfiguration < 1) return badInput("--per-config must be at least 1");
   if (options.timeSamples < 0) return badInput("--time-samples must be 0 (automatic) or more");
@@ -100,6 +106,36 @@ int prepareSoak(const SoakCliOptions& options, SoakJob& job) {
   }
   job.scene = std::move(scene).value();
   job.firstView = *firstView;
+  return kExitOk;
+}
+
+// The schedule's length (SoakReport::period, warm-up and the frames needed) in 64-bit arithmetic,
+// before runSoak computes it in int: anything over --frames (at most kMaxSoakFrames) is refused
+// here, so runSoak's products cannot overflow (--per-config 2147483647 once wrapped to a
+// negative period and passed after one configuration).
+int checkSoakLength(const SoakCliOptions& options, const Scene& scene, std::size_t configurations) {
+  float duration = 0.0f;
+  for (const Animation& a : scene.animations) duration = std::max(duration, a.duration);
+  const std::int64_t cycle = static_cast<std::int64_t>(configurations) * options.perConfiguration;
+  const std::int64_t samples =
+      !(duration > 0.0f) ? 1 : options.timeSamples > 0 ? options.timeSamples : cycle + 1;
+  auto tooFew = [&](const std::string& why) {
+    return badInput("soak: --frames " + std::to_string(options.frames) + " is too few: " + why +
+                    " (" + std::to_string(configurations) + " configurations x " +
+                    std::to_string(options.perConfiguration) + " frames against " +
+                    std::to_string(samples) + " animation samples)");
+  };
+  if (cycle > options.frames)
+    return tooFew("one configuration cycle alone is " + std::to_string(cycle) + " frames");
+  // cycle, samples <= kMaxSoakFrames + 1: their lcm fits in 64 bits.
+  const std::int64_t period = std::lcm(cycle, samples);
+  const std::int64_t warmup = std::max<std::int64_t>(options.warmup, period);
+  const std::int64_t needed = warmup + 2 * period;
+  if (needed > options.frames)
+    return tooFew("the warm-up (" + std::to_string(warmup) +
+                  " frames, at least one schedule period of " + std::to_string(period) +
+                  "), a reference period and a period to compare with it need " +
+                  std::to_string(needed) + " frames");
   return kExitOk;
 }
 
@@ -151,6 +187,8 @@ int runSoakCommand(const SoakCliOptions& options) {
   SoakJob job;
   if (const int code = prepareSoak(options, job); code != kExitOk) return code;
   const std::vector<SoakConfiguration> configurations = soakConfigurations(job.base, job.depths);
+  if (const int code = checkSoakLength(options, job.scene, configurations.size()); code != kExitOk)
+    return code;
   auto context = gl::Context::createHeadless();
   if (!context) {
     std::fprintf(stderr, "specula: %s\n", context.error().message.c_str());
@@ -189,25 +227,31 @@ Command addSoakCommand(CLI::App& app) {
   cmd->add_option("--size", options->view.size, "Frame size WxH in pixels")
       ->default_str("64x48")
       ->check(sizeValidator());
-  cmd->add_option("--camera", options->view.camera, "Use glTF camera N (0-based)");
+  cmd->add_option("--camera", options->view.camera, "Use glTF camera N (0-based)")
+      ->check(cameraIndexValidator());
   cmd->add_option("--frames", options->frames,
                   "Frames to draw; at least the warm-up plus two schedule periods (3366 for the "
                   "default 33 configurations)")
-      ->default_str("3400");
+      ->default_str("3400")
+      ->check(CLI::Range(1, kMaxSoakFrames));
   cmd->add_option("--every", options->every,
                   "Read every K-th frame back and check it for NaN/Inf pixels")
-      ->default_str("10");
+      ->default_str("10")
+      ->check(CLI::Range(1, kMaxSoakFrames));
   cmd->add_option("--depths", options->depths,
                   "Reflection depths to cycle through, e.g. 1,2,3; default: 0, 1 and the scene's");
   cmd->add_option("--per-config", options->perConfiguration,
                   "Consecutive frames in each configuration")
-      ->default_str("1");
+      ->default_str("1")
+      ->check(CLI::Range(1, kMaxSoakFrames));
   cmd->add_option("--time-samples", options->timeSamples,
                   "Animation times per loop, one per frame; 0 = one more than the frames of a "
                   "configuration cycle, so every configuration meets every time")
-      ->default_str("0");
+      ->default_str("0")
+      ->check(CLI::Range(0, kMaxSoakFrames));
   cmd->add_option("--warmup", options->warmup,
-                  "Frames before the growth checks; default and minimum: one schedule period");
+                  "Frames before the growth checks; default and minimum: one schedule period")
+      ->check(CLI::Range(0, kMaxSoakFrames));
   addRenderSettingOptions(*cmd, options->settings, soakDefaults(),
                           {"map-size", "env-size", "env-slice"});
   cmd->add_option("--rss-tolerance", options->rssToleranceMiB,

@@ -25,7 +25,8 @@ Command addViewCommand(CLI::App& app) {
   cmd->add_option("--script", options->scriptPath,
                   "Run the commands of FILE, one per frame (see README: set, wait, screenshot, quit, ...)");
   cmd->add_option("--out-dir", options->outDir, "Folder for screenshots; default: the current folder");
-  cmd->add_option("--camera", options->camera, "Start at glTF camera N (0-based)");
+  cmd->add_option("--camera", options->camera, "Start at glTF camera N (0-based)")
+      ->check(cameraIndexValidator());
   cmd->add_option("--time", options->time, "Animation time in seconds at the start");
   // The render settings to start with (over the --settings file's): the settings table's.
   addRenderSettingOptions(*cmd, options->settings);

@@ -1,10 +1,12 @@
-// Bad input in the files the command line names: each is exit 2 with one line naming the file
-// (a settings file that is a FIFO, a device or too large; a PNG header claiming 30000x30000).
-// No GL: every case fails first.
+// Bad values on the command line and in the files it names: each is exit 2 with one line
+// naming the option or file (a settings file that is a FIFO, a PNG header claiming 30000x30000,
+// soak counts whose products overflow, --camera -1, empty --look-at, --diff-scale 0, a NaN
+// mask). No GL: every case fails first.
 #include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,10 @@ std::string writeQuad(const std::string& dir) {
   test::TestScene scene;
   scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
   return test::writeTestGltf(dir + "/quad.gltf", scene);
+}
+
+std::string animatedScene() {
+  return std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/paper_d_animated.gltf";
 }
 
 TEST(CliValues, SettingsFileMustBeASmallRegularFile) {
@@ -105,6 +111,90 @@ TEST(CliValues, OutOfMemoryReadingAnImageNamesTheFile) {
   expectBadInput(runGuarded({"compare", claim, claim}, 1500000),
                  {"claim.png: out of memory reading a 16384x16384 image"}, "compare");
 #endif
+}
+
+TEST(CliValues, SoakCountsAreRangedAndTheScheduleCheckedIn64Bits) {
+  const std::string scene = animatedScene();
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const Case cases[] = {
+      // Once: 33 x 2147483647 wrapped, and the soak passed after one configuration.
+      {{"--per-config", "2147483647"}, "--per-config: Value 2147483647 not in range 1 to 10000000"},
+      // Once: "internal error: cannot create std::vector larger than max_size()".
+      {{"--time-samples", "2000000000"}, "--time-samples"},
+      {{"--time-samples", "-1"}, "--time-samples"},
+      {{"--frames", "10000001"}, "--frames"},
+      {{"--every", "2147483647"}, "--every"},
+      {{"--warmup", "2147483647"}, "--warmup"},
+      // Each in range, but the period lcm(33 x 100000, 3300001) is 1.1e13 frames.
+      {{"--per-config", "100000", "--frames", "10000000"}, "too few"},
+      {{"--time-samples", "9999999", "--frames", "10000000"}, "too few"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"soak", scene, "--size", "8x8", "--depths", "1,2,3"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    expectBadInput(runGuarded(args), {c.expected}, c.args[0] + " " + c.args[1]);
+  }
+}
+
+TEST(CliValues, BadViewValuesAreRefusedInEveryCommand) {
+  const std::string dir = test::freshTestDir();
+  const std::string scene = writeQuad(dir);
+  const std::string out = dir + "/a.png";
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      // -1 is the "not given" value inside: once it meant "the first camera".
+      {{"render", scene, "--camera", "-1", "--out", out}, "--camera: expected a camera index"},
+      {{"reference", scene, "--camera", "-1", "--out", dir + "/a.exr"}, "--camera"},
+      {{"soak", scene, "--camera", "-1"}, "--camera"},
+      {{"view", scene, "--camera", "-1"}, "--camera"},
+      {{"render", scene, "--camera", "", "--out", out}, "--camera"},
+      // Empty once meant "not given".
+      {{"render", scene, "--look-at", "", "--out", out},
+       "--look-at: expected 6 comma-separated numbers, got ''"},
+      {{"reference", scene, "--look-at", "", "--out", dir + "/a.exr"}, "--look-at"},
+      {{"render", scene, "--background", "", "--out", out}, "--background"},
+      {{"render", scene, "--look-at", "0,0,1,0,0,nan", "--out", out}, "--look-at"},
+      // The settings table's --depth: already refused; here in every command that has it.
+      {{"render", scene, "--depth", "", "--out", out}, "--depth: expected scene or an integer"},
+      {{"render", scene, "--depth", "-1", "--out", out}, "--depth"},
+      {{"reference", scene, "--depth", "", "--out", dir + "/a.exr"}, "--depth"},
+      {{"info", scene, "--depth", ""}, "--depth"},
+      {{"info", scene, "--depth", "-1"}, "--depth"},
+      {{"view", scene, "--depth", ""}, "--depth"},
+  };
+  for (const Case& c : cases) {
+    std::string what;
+    for (const std::string& arg : c.args) what += (what.empty() ? "" : " ") + arg;
+    expectBadInput(runGuarded(c.args), {c.expected}, what);
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir + "/a.exr"));
+}
+
+TEST(CliValues, CompareRefusesABadDiffScaleAndANonFiniteMask) {
+  const std::string dir = test::freshTestDir();
+  const std::string a = dir + "/a.png", b = dir + "/b.png", mask = dir + "/mask.exr";
+  ASSERT_TRUE(writeImage(a, Image(4, 4, glm::vec4(0.2f, 0.2f, 0.2f, 1.0f))));
+  ASSERT_TRUE(writeImage(b, Image(4, 4, glm::vec4(0.3f, 0.2f, 0.2f, 1.0f))));
+  for (const char* scale : {"0", "-1", "nan", "inf", "", "x"})
+    expectBadInput(runGuarded({"compare", a, b, "--diff-scale", scale, "--diff", dir + "/d.png"}),
+                   {"--diff-scale: expected a finite number greater than 0"},
+                   std::string("--diff-scale '") + scale + "'");
+  EXPECT_FALSE(fs::exists(dir + "/d.png"));
+  EXPECT_EQ(runGuarded({"compare", a, b, "--diff-scale", "0.05"}).exitCode, 0);
+
+  // NaN > 0.5 is false: the NaN pixel would quietly have left the mask.
+  Image selection(4, 4, glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+  selection.data()[5].b = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_TRUE(writeImage(mask, selection));
+  expectBadInput(runGuarded({"compare", a, b, "--mask", mask}),
+                 {"mask.exr: the mask has 1 pixels with NaN or Inf values"}, "NaN mask");
 }
 
 }  // namespace
