@@ -1,8 +1,15 @@
 // specula: the command line. main() only parses and dispatches to the sub-commands (app/*_command.cpp).
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
 #include <map>
 #include <new>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -10,8 +17,49 @@
 #include "app/commands.h"
 #include "core/base/output_file.h"
 
+namespace {
+
+// A closed standard output (`specula info >&-`) would let the next file opened take
+// descriptor 1, and printf would then write into that file: descriptor 1 becomes /dev/full, so
+// that printing fails and is reported at exit, and a closed 0 or 2 becomes /dev/null. True when
+// descriptor 1 was closed.
+bool reopenClosedStandardDescriptors() {
+  bool stdoutClosed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const char* standIn = fd == 1 ? "/dev/full" : "/dev/null";
+    const int opened = ::open(standIn, fd == 0 ? O_RDONLY : O_WRONLY);
+    if (opened >= 0 && opened != fd) {
+      ::dup2(opened, fd);
+      ::close(opened);
+    }
+    stdoutClosed = stdoutClosed || fd == 1;
+  }
+  return stdoutClosed;
+}
+
+// The exit code once everything printed has been flushed: a write to standard output that
+// failed (a full disk, /dev/full, a closed descriptor) turns success into 1, with one line on
+// stderr, so that `specula info SCENE > out.txt` never exits 0 with out.txt cut short.
+int checkStandardOutput(int code, bool stdoutClosed) {
+  std::cout.flush();
+  errno = 0;
+  const bool flushFailed = std::fflush(stdout) != 0;
+  const int reason = errno;
+  if (!flushFailed && !std::ferror(stdout) && std::cout.good()) return code;
+  std::string why = stdoutClosed ? "it is closed"
+                    : flushFailed && reason != 0 ? std::strerror(reason)
+                                                 : "a write failed";
+  std::fprintf(stderr, "specula: cannot write to standard output: %s\n", why.c_str());
+  return code == specula::app::kExitOk ? specula::app::kExitFailure : code;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace specula::app;
+  const bool stdoutClosed = reopenClosedStandardDescriptors();
+  const auto finish = [stdoutClosed](int code) { return checkStandardOutput(code, stdoutClosed); };
   CLI::App app{"Specula: real-time recursive specular reflections on planar and curved surfaces\n"
                "(Nielsen & Christensen 2002), with a reference ray tracer to measure them.\n"};
   app.require_subcommand(1, 1);
@@ -36,11 +84,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return finish(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return finish(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return finish(app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "specula: %s\n", e.what());
     return kExitBadInput;
@@ -49,14 +97,14 @@ int main(int argc, char** argv) {
   specula::installTemporaryCleanup();
   try {
     for (auto& [command, run] : commands)
-      if (command->parsed()) return run();
+      if (command->parsed()) return finish(run());
   } catch (const std::bad_alloc&) {
     // Host memory (image read-back, scene arrays): as clear as the GL out-of-memory errors.
     std::fprintf(stderr, "specula: out of memory\n");
-    return kExitFailure;
+    return finish(kExitFailure);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "specula: internal error: %s\n", e.what());
-    return kExitFailure;
+    return finish(kExitFailure);
   }
   return kExitBadInput;
 }

@@ -1,7 +1,7 @@
 // Bad values on the command line and in the files it names: each is exit 2 with one line
 // naming the option or file (a settings file that is a FIFO, a PNG header claiming 30000x30000,
 // soak counts whose products overflow, --camera -1, empty --look-at, --diff-scale 0, a NaN
-// mask). No GL: every case fails first.
+// mask), and a failed write to standard output is exit 1. No GL: every case fails first.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -195,6 +195,39 @@ TEST(CliValues, CompareRefusesABadDiffScaleAndANonFiniteMask) {
   ASSERT_TRUE(writeImage(mask, selection));
   expectBadInput(runGuarded({"compare", a, b, "--mask", mask}),
                  {"mask.exr: the mask has 1 pixels with NaN or Inf values"}, "NaN mask");
+}
+
+// `specula info SCENE > /dev/full` once exited 0 with nothing written.
+TEST(CliValues, AFailedWriteToStandardOutputIsExitOne) {
+  const std::string dir = test::freshTestDir();
+  const std::string scene = writeQuad(dir);
+  const std::string a = dir + "/a.png";
+  ASSERT_TRUE(writeImage(a, Image(4, 4, glm::vec4(0.2f))));
+  struct Case {
+    std::string redirect;
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {">/dev/full", {"info", scene}, "cannot write to standard output"},
+      {">/dev/full", {"info", scene, "--json"}, "cannot write to standard output"},
+      {">/dev/full", {"compare", a, a}, "cannot write to standard output"},
+      {">/dev/full", {"--help"}, "cannot write to standard output"},
+      {">&-", {"info", scene}, "cannot write to standard output: it is closed"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> all = {"-c", "exec \"$0\" \"$@\" " + c.redirect, SPECULA_BINARY};
+    all.insert(all.end(), c.args.begin(), c.args.end());
+    const auto r = test::runProcess("/bin/sh", all);
+    EXPECT_EQ(r.exitCode, 1) << c.redirect << " " << c.args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  }
+  // Output that can be written is still exit 0.
+  EXPECT_EQ(test::runProcess("/bin/sh", {"-c", "exec \"$0\" info \"$1\" >/dev/null",
+                                         SPECULA_BINARY, scene})
+                .exitCode,
+            0);
 }
 
 }  // namespace
