@@ -178,7 +178,11 @@ TEST(CliRace, BenchPublishesAllOrNone) {
   const auto r = runSpeculaStopping(tinyBench(out, "400x300"),
                                     [&](int) { std::ofstream(chart) << "another run's chart"; });
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_EQ(r.err.rfind("specula: " + chart + ": file exists", 0), 0u) << r.err;
+  // The error is a line of its own (a slow run, e.g. under AddressSanitizer, prints its
+  // progress bar before it).
+  const std::size_t at = r.err.find("specula: " + chart + ": file exists");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_TRUE(at == 0 || r.err[at - 1] == '\n') << r.err;
   const auto left = benchSet(out);
   ASSERT_EQ(left.size(), 1u);
   EXPECT_EQ(left.begin()->second, "another run's chart");
