@@ -221,8 +221,8 @@ TEST_F(TracedGlTest, MovingObjectsRefitTheTopLevelAndStayExact) {
 
 // ---------------------------------------------------------------------------------------------
 // Accuracy: curved-reflector pixels at least 40 dB from the reference, the whole image 38 dB
-// (measured at 128x96: curved pixels 51-117 dB, paper (b)'s glossy floor the lowest, its 16
-// paths against the reference's 16 samples per glossy hit; whole images 47-71 dB)
+// (measured at 128x96: curved pixels 45-117 dB, paper (b)'s glossy room the lowest, its 16
+// paths against the reference's 16 samples per glossy hit; whole images 46-71 dB)
 
 struct AccuracyCase {
   const char* scene;
