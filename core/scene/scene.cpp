@@ -15,6 +15,7 @@
 #include "core/base/check.h"
 #include "core/base/log.h"
 #include "core/scene/plane_fit.h"
+#include "core/scene/world_box.h"
 
 namespace specula {
 
@@ -316,15 +317,9 @@ void Scene::worldBounds(glm::vec3& lo, glm::vec3& hi) const {
   lo = glm::vec3(std::numeric_limits<float>::max());
   hi = glm::vec3(-std::numeric_limits<float>::max());
   for (const Object& o : objects) {
-    const Mesh& m = meshes[static_cast<std::size_t>(o.mesh)];
-    for (int corner = 0; corner < 8; ++corner) {
-      const glm::vec3 c((corner & 1) ? m.boundsMax.x : m.boundsMin.x,
-                        (corner & 2) ? m.boundsMax.y : m.boundsMin.y,
-                        (corner & 4) ? m.boundsMax.z : m.boundsMin.z);
-      const glm::vec3 w = glm::vec3(o.world * glm::vec4(c, 1.0f));
-      lo = glm::min(lo, w);
-      hi = glm::max(hi, w);
-    }
+    const Aabb box = worldBox(meshes[static_cast<std::size_t>(o.mesh)], o.world);
+    lo = glm::min(lo, box.min);
+    hi = glm::max(hi, box.max);
   }
   if (objects.empty()) {
     lo = glm::vec3(-1.0f);

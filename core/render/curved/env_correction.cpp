@@ -8,23 +8,16 @@
 #include <utility>
 #include <vector>
 
+#include "core/scene/world_box.h"
+
 namespace specula {
 namespace {
 
 // The distance from `p` to the world bounds of `o` (0 inside them): its mesh's local bounds
 // through its world matrix, so a frame costs 8 points per object, whatever the mesh's size.
 float distanceToBounds(const Scene& scene, const Object& o, const glm::vec3& p) {
-  const Mesh& m = scene.meshes[static_cast<std::size_t>(o.mesh)];
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 c((corner & 1) ? m.boundsMax.x : m.boundsMin.x,
-                      (corner & 2) ? m.boundsMax.y : m.boundsMin.y,
-                      (corner & 4) ? m.boundsMax.z : m.boundsMin.z);
-    const glm::vec3 w(o.world * glm::vec4(c, 1.0f));
-    lo = glm::min(lo, w);
-    hi = glm::max(hi, w);
-  }
-  return glm::length(glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f)));
+  const Aabb box = worldBox(scene.meshes[static_cast<std::size_t>(o.mesh)], o.world);
+  return glm::length(glm::max(glm::max(box.min - p, p - box.max), glm::vec3(0.0f)));
 }
 
 // The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
