@@ -222,6 +222,20 @@ bool traceTriangle(vec3 o, vec3 d, uint triangle, bool cull, float tmax, out vec
   return true;
 }
 
+// The children of inner node n that the ray enters before tmax: the nearer one in `near`, the
+// other in `far`, `both` when it is entered too; false when neither is. Both walks share it;
+// the stack stays in each walk (passed to a function, it would be copied: 3x slower here).
+bool traceChildren(vec3 o, vec3 inv, float tmax, TraceNode n, out uint near, out uint far,
+                   out bool both) {
+  float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, tmax);
+  float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, tmax);
+  bool firstNear = t0 <= t1;
+  near = firstNear ? n.first : n.first + 1u;
+  far = firstNear ? n.first + 1u : n.first;
+  both = max(t0, t1) < TRACE_INF;
+  return min(t0, t1) < TRACE_INF;
+}
+
 // The nearest hit in one instance's mesh, nearer than hit.t.
 void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHit hit) {
   mat4 toLocal = traceInstances[instance].inverseWorld;
@@ -243,12 +257,10 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
           hit = TraceHit(tuv.x, tuv.y, tuv.z, triangle, instance);
       }
     } else {
-      float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, hit.t);
-      float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, hit.t);
-      uint near = t0 <= t1 ? n.first : n.first + 1u;
-      float tNear = min(t0, t1), tFar = max(t0, t1);
-      if (tNear < TRACE_INF) {
-        if (tFar < TRACE_INF && top < TRACE_STACK) stack[top++] = near == n.first ? n.first + 1u : n.first;
+      uint near, far;
+      bool both;
+      if (traceChildren(o, inv, hit.t, n, near, far, both)) {
+        if (both && top < TRACE_STACK) stack[top++] = far;
         node = near;
         continue;
       }
@@ -279,12 +291,10 @@ bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
           traceInstance(instance, o, d, hit);
       }
     } else {
-      float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, hit.t);
-      float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, hit.t);
-      uint near = t0 <= t1 ? n.first : n.first + 1u;
-      float tNear = min(t0, t1), tFar = max(t0, t1);
-      if (tNear < TRACE_INF) {
-        if (tFar < TRACE_INF && top < TRACE_STACK) stack[top++] = near == n.first ? n.first + 1u : n.first;
+      uint near, far;
+      bool both;
+      if (traceChildren(o, inv, hit.t, n, near, far, both)) {
+        if (both && top < TRACE_STACK) stack[top++] = far;
         node = near;
         continue;
       }
