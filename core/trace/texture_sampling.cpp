@@ -58,16 +58,12 @@ glm::vec4 sampleLevel(const LinearImage& img, const TextureRef& ref, glm::vec2 u
   return filter == TextureFilter::Nearest ? sampleNearest(img, ref, uv) : sampleLinear(img, ref, uv);
 }
 
-std::uint8_t quantise(float value) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
-}
-
 // What the GL texture holds: 8-bit sRGB colour and 8-bit linear alpha.
 glm::vec4 stored(const glm::vec4& linear, const float* decodeTable) {
-  return glm::vec4(decodeTable[quantise(linearToSrgb(linear.r))],
-                   decodeTable[quantise(linearToSrgb(linear.g))],
-                   decodeTable[quantise(linearToSrgb(linear.b))],
-                   static_cast<float>(quantise(linear.a)) / 255.0f);
+  return glm::vec4(decodeTable[quantiseUnorm8(linearToSrgb(linear.r))],
+                   decodeTable[quantiseUnorm8(linearToSrgb(linear.g))],
+                   decodeTable[quantiseUnorm8(linearToSrgb(linear.b))],
+                   static_cast<float>(quantiseUnorm8(linear.a)) / 255.0f);
 }
 
 // The next level: each texel a bilinear, clamped sample of `parent` at its centre, which for
@@ -91,13 +87,26 @@ LinearImage halve(const LinearImage& parent, const float* decodeTable) {
 
 }  // namespace
 
+std::uint8_t quantiseUnorm8(float value) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+const std::array<float, 256>& srgbDecodeTable() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i)
+      t[static_cast<std::size_t>(i)] = srgbToLinear(static_cast<float>(i) / 255.0f);
+    return t;
+  }();
+  return table;
+}
+
 TracedTexture makeTracedTexture(const ImageData& image, bool mipmaps) {
   TracedTexture out;
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     return out;
-  float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = srgbToLinear(static_cast<float>(i) / 255.0f);
+  const float* table = srgbDecodeTable().data();
   LinearImage base;
   base.width = image.width;
   base.height = image.height;

@@ -4,6 +4,8 @@
 // reflections) uploads its decoded levels. Depends on core/scene and core/image only; never on GL.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -18,6 +20,12 @@ struct LinearImage {
   int height = 0;
   std::vector<glm::vec4> texels;
 };
+
+// The 8-bit value GL stores for `value` (clamped to [0, 1], rounded).
+std::uint8_t quantiseUnorm8(float value);
+// srgbToLinear(i / 255) for every byte i: how an SRGB8_ALPHA8 texel's colour decodes, the table
+// both tracers read.
+const std::array<float, 256>& srgbDecodeTable();
 
 // A texture as the tracer samples it: levels[0] is the image; with mipmaps, every further level
 // down to 1x1 as glGenerateMipmap makes it for SRGB8_ALPHA8 (see makeTracedTexture).

@@ -11,6 +11,7 @@
 #include "core/image/image.h"
 #include "core/render/planar/reflection_tree.h"
 #include "core/scene/mipmapped_images.h"
+#include "core/scene/world_box.h"
 #include "core/trace/texture_sampling.h"
 
 namespace specula {
@@ -24,15 +25,11 @@ gl::Buffer storageBuffer(const std::vector<T>& data, std::string_view label,
                             label);
 }
 
-std::uint8_t quantise(float value) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
-}
-
 // One level's texels as the GL texture stores them: RGBA8, rgb sRGB-encoded.
 void appendLevel(const LinearImage& level, std::vector<std::uint32_t>& texels) {
   for (const glm::vec4& t : level.texels) {
-    const std::uint32_t r = quantise(linearToSrgb(t.r)), g = quantise(linearToSrgb(t.g)),
-                        b = quantise(linearToSrgb(t.b)), a = quantise(t.a);
+    const std::uint32_t r = quantiseUnorm8(linearToSrgb(t.r)), g = quantiseUnorm8(linearToSrgb(t.g)),
+                        b = quantiseUnorm8(linearToSrgb(t.b)), a = quantiseUnorm8(t.a);
     texels.push_back(r | (g << 8) | (b << 16) | (a << 24));
   }
 }
@@ -55,20 +52,6 @@ TraceTextureRecord textureRecord(const TextureRef& ref, const std::vector<int>& 
   t.minFilter = static_cast<int>(ref.minFilter);
   t.mipmap = static_cast<int>(ref.mipmap);
   return t;
-}
-
-// The world box of a mesh's local bounds under `world` (its eight corners).
-Aabb worldBox(const Mesh& mesh, const glm::mat4& world) {
-  Aabb box{glm::vec3(3.4e38f), glm::vec3(-3.4e38f)};
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 local((corner & 1) ? mesh.boundsMax.x : mesh.boundsMin.x,
-                          (corner & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
-                          (corner & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
-    const glm::vec3 w(world * glm::vec4(local, 1.0f));
-    box.min = glm::min(box.min, w);
-    box.max = glm::max(box.max, w);
-  }
-  return box;
 }
 
 bool needsLod(const TextureRef& ref) {
@@ -144,7 +127,6 @@ void TracedReflections::buildMeshes(const Scene& scene) {
   mCounts.triangles = static_cast<int>(triangles.size());
   mVertices = storageBuffer(vertices, "trace vertices");
   mTriangles = storageBuffer(triangles, "trace triangles");
-  mCounts.bytes = mVertices.size() + mTriangles.size();
 }
 
 // Every image decoded as the reference decodes it (mip chains where sampled so), re-encoded as
@@ -176,9 +158,8 @@ void TracedReflections::buildTextures(const Scene& scene) {
   };
   for (const Material& m : scene.materials) materials.push_back(record(m));
   materials.push_back(record(Material{}));  // Mesh::material -1: Scene::materialOf's default
-  std::vector<float> table(256);
-  for (int i = 0; i < 256; ++i) table[static_cast<std::size_t>(i)] = srgbToLinear(static_cast<float>(i) / 255.0f);
-  mSrgb = storageBuffer(table, "trace srgb table");
+  const std::array<float, 256>& table = srgbDecodeTable();
+  mSrgb = gl::Buffer::create(sizeof table, table.data(), gl::BufferUsage::Static, "trace srgb table");
   mLevels = storageBuffer(levels, "trace texture levels");
   mTexels = storageBuffer(texels, "trace texels");
   mMaterials = storageBuffer(materials, "trace materials");
