@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -101,6 +102,18 @@ void onSignal(int signal) {
 bool stopBeforePublishing() {
   const char* hook = std::getenv("SPECULA_TEST_STOP_BEFORE_PUBLISH");
   return hook != nullptr && *hook != '\0';
+}
+
+// The test hook's stop. A signal sent while the process is stopped is pending for the whole
+// process, and any thread (llvmpipe's, the tracer's) may take it once the process continues, so
+// the main thread could enter the deferred section before that thread's handler runs. Waiting a
+// moment after continuing lets the handler act first: such a signal always counts as sent
+// before publishing, which is what the hook promises.
+void stopForTest() {
+  ::kill(::getpid(), SIGSTOP);
+  const timespec settle{0, 300'000'000};
+  ::nanosleep(&settle, nullptr);
+  exitIfPending();
 }
 
 fs::path temporaryBeside(const fs::path& target, bool keepExtension) {
@@ -253,7 +266,7 @@ std::size_t OutputSet::add(PendingFile file) {
 
 Status OutputSet::publish(bool replace, const std::function<bool(PendingFile&)>& nextName) {
   mTargetExists = false;
-  if (stopBeforePublishing()) ::kill(::getpid(), SIGSTOP);
+  if (stopBeforePublishing()) stopForTest();
   SignalsDeferred deferred;  // all of the set's renames, or a signal waits for their end
   for (std::size_t i = 0; i < mFiles.size(); ++i) {
     Status moved = mFiles[i].publish(replace);
