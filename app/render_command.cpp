@@ -287,6 +287,9 @@ void printCurvedLine(const RenderJob& job, const FrameStats& stats) {
       std::printf("curved      R = 0 (%s)\n",
                   stats.maxDepth == 0 ? "depth 0" : "no curved reflector to trace");
   }
+  if (!stats.curvedChoice.empty() && stats.curved != CurvedMethod::None && stats.curvedReflectors > 0)
+    std::printf("            %s chosen by auto: %s\n", toString(stats.curved),
+                stats.curvedChoice.c_str());
 }
 
 void printSummary(const RenderOptions& options, const RenderJob& job, const RenderRun& run,

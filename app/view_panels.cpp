@@ -113,6 +113,8 @@ void Viewer::frameSummary() {
   if (mFrameOk && mRenderer->lastPlan() && mUi->collapsingHeader("Render plan")) {
     std::istringstream lines(formatPlanText(*mRenderer->lastPlan()));
     for (std::string line; std::getline(lines, line);) mUi->text(line);
+    if (mCurvedBudget.overBudget())
+      mUi->text("curved auto: view-independent, " + mCurvedBudget.reason());
     // The traced method holds storage buffers where the others hold environment maps.
     const bool traced = mStats.curved == CurvedMethod::Traced;
     const std::size_t curvedBytes = traced ? mStats.traceBytes : mStats.cubeBytes;

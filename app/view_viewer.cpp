@@ -248,6 +248,7 @@ Status Viewer::adoptScene(std::unique_ptr<Scene> scene) {
   mRenderer = std::move(renderer).value();  // the old renderer's GL objects go first
   mMessages.clear();                         // they were about the old scene
   mScene = std::move(scene);
+  mCurvedBudget.reset();
   mDuration = longestAnimation(*mScene);
   mTime = 0.0f;
   mPlaying = false;
@@ -372,7 +373,9 @@ void Viewer::renderScene() {
   mView = mRig.view();
   mSettings.width = size.x;
   mSettings.height = size.y;
-  if (Status drawn = mRenderer->draw(*mScene, mView, mSettings); !drawn) {
+  const RenderSettings settings = mCurvedBudget.apply(mSettings);
+  mDrawnCurved = settings.curved;
+  if (Status drawn = mRenderer->draw(*mScene, mView, settings); !drawn) {
     if (drawn.error().message != mRenderError) message("Render failed: " + drawn.error().message, true);
     mRenderError = drawn.error().message;
     return;
@@ -380,6 +383,7 @@ void Viewer::renderScene() {
   mRenderError.clear();
   mFrameOk = true;
   mStats = mRenderer->lastStats();
+  mCurvedBudget.observe(mSettings, mStats);
   mTaps.update(*mRenderer);
   if (mTaps.sceneColor().name == 0) {
     if (Status set = mFallbackScene.set(mRenderer->readColor(), "viewer frame"); set) {
@@ -612,6 +616,9 @@ void Viewer::handleMouse(const WindowInput& input, float /*seconds*/) {
 SettingsFile Viewer::currentSettingsFile() const {
   SettingsFile file;
   file.settings = mSettings;
+  // The method the shown frame was drawn with (auto's maps over the frame budget): the file
+  // reproduces the image.
+  if (mSettings.curved == CurvedMethod::Auto) file.settings.curved = mDrawnCurved;
   std::error_code ec;
   const fs::path scene = fs::absolute(mScene->sourcePath, ec);
   file.scene = ec ? mScene->sourcePath : scene.lexically_normal().string();

@@ -24,6 +24,7 @@
 #include "core/gl/context.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/texture.h"
+#include "core/render/frame/curved_budget.h"
 #include "core/render/frame/render_settings.h"
 #include "core/render/frame/settings_io.h"
 #include "core/render/scene_renderer.h"
@@ -157,6 +158,8 @@ class Viewer {
 
   // Settings and state.
   RenderSettings mSettings;
+  CurvedBudget mCurvedBudget;  // curved auto: maps instead once traced frames are over budget
+  CurvedMethod mDrawnCurved = CurvedMethod::Auto;  // the last frame's, as requested or swapped
   CameraRig mRig;
   glm::vec3 mSceneCenter{0.0f};
   float mSceneRadius = 1.0f;

@@ -141,7 +141,7 @@ const RenderPlan& SceneRenderer::planFor(const Scene& scene, std::uint64_t scene
   // The plan depends on the scene's state and the settings only: recomputed when either changed
   // (it tests every reflector's vertices against every planar reflector's plane).
   if (!mPlan || sceneHash != mPlanKey || settings != mPlanSettings) {
-    mPlan = planRender(scene, settings);
+    mPlan = planRender(scene, settings, tracingSupported());
     mPlanKey = sceneHash;
     mPlanSettings = settings;
   }
@@ -229,11 +229,15 @@ Status SceneRenderer::updateCurved(const Scene& scene, std::uint64_t sceneHash,
   return Ok{};
 }
 
-Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSettings& settings) {
+Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSettings& requested) {
   const auto frameStart = std::chrono::steady_clock::now();
-  const int depth = settings.effectiveDepth(scene.defaultDepth);
-  Status status = checkSettings(settings, depth);
+  const int depth = requested.effectiveDepth(scene.defaultDepth);
+  Status status = checkSettings(requested, depth);
   if (!status) return status;
+  const std::uint64_t sceneHash = sceneStateHash(scene);
+  const RenderPlan& plan = planFor(scene, sceneHash, requested);
+  RenderSettings settings = requested;  // with the plan's curved method in place of auto
+  settings.curved = plan.curved.method;
   const bool stencil = settings.method == ReflectionMethod::Stencil;
   RenderTarget& screen = stencil ? mStencilTarget : mTarget;
   status = screen.resize(settings.width, settings.height);
@@ -246,8 +250,6 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   TreeSettings treeSettings = treeSettingsFor(settings, depth);
   treeSettings.scaleHistory = &mScaleHistory;
   const auto treeStart = std::chrono::steady_clock::now();
-  const std::uint64_t sceneHash = sceneStateHash(scene);
-  const RenderPlan& plan = planFor(scene, sceneHash, settings);
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   mScaleHistory = treeSettings.areaScaling ? scaleHistoryOf(tree) : ScaleHistory{};
   const double treeMs = millisecondsSince(treeStart);
@@ -325,6 +327,7 @@ void SceneRenderer::fillStats(const Scene& scene, const RenderPlan& plan,
                               const RenderSettings& settings, bool cubes, bool glossy,
                               int cubeStart, int cubeEnd, FrameStats& stats) const {
   stats.gpuMs = stats.nodes[0].gpuMs;
+  stats.curvedChoice = plan.curved.reason;
   stats.passTiming = mTimeline.timing();
   stats.passes = passStatsOf(scene, mTimeline);
   stats.programsCompiled = mForward.counts().programsCompiled;

@@ -49,7 +49,7 @@ class SceneRenderer {
 
   // render() in two steps, for timing frames without the read-back: draw() renders and waits
   // for the GPU (the statistics need its timestamps); readColor() reads the last frame.
-  Status draw(const Scene& scene, const View& view, const RenderSettings& settings);
+  Status draw(const Scene& scene, const View& view, const RenderSettings& requested);
   Image readColor() const;
 
   // Whether the next draw() of the same scene, view and settings gives the last one's image:

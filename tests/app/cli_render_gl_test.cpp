@@ -179,7 +179,8 @@ TEST(CliRender, DistanceCorrectionOptionReachesTheCubeLookups) {
   const std::string dir = test::freshTestDir();
   const std::string json = dir + "/stats.json";
   const auto r = runSpecula({"render", sceneAsset("stiff_ball_in_room"), "--out", dir + "/b.png",
-                             "--size", "64x48", "--env-size", "32", "--distance-correction", "box",
+                             "--size", "64x48", "--curved", "view-independent", "--env-size",
+                             "32", "--distance-correction", "box",
                              "--stats", "--stats-json", json});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("lookup box: 0 distance, 1 box, 0 off"), std::string::npos) << r.out;
@@ -229,7 +230,8 @@ TEST(CliRender, StatsSayWhichPassTimingAndReportTheFirstFrameApart) {
   // auto: fenced on a software rasteriser (the "gl" line names it), GPU timestamps elsewhere.
   const std::string json = dir + "/auto.json";
   auto r = runSpecula({"render", sceneAsset("paper_a"), "--out", dir + "/a.png", "--size", "64x48",
-                       "--env-size", "16", "--stats", "--stats-json", json, "--frames", "2"});
+                       "--curved", "view-independent", "--env-size", "16", "--stats",
+                       "--stats-json", json, "--frames", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const bool software = r.out.find("llvmpipe") != std::string::npos ||
                         r.out.find("softpipe") != std::string::npos;
@@ -254,7 +256,8 @@ TEST(CliRender, StatsSayWhichPassTimingAndReportTheFirstFrameApart) {
     SCOPED_TRACE(timing);
     const std::string file = dir + "/" + timing + ".json";
     r = runSpecula({"render", sceneAsset("paper_a"), "--out", dir + "/" + timing + ".png",
-                    "--size", "64x48", "--env-size", "16", "--stats", "--stats-json", file,
+                    "--size", "64x48", "--curved", "view-independent", "--env-size", "16",
+                    "--stats", "--stats-json", file,
                     "--stats-timing", timing, "--env-update", "every-frame"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream timed(file);
@@ -288,7 +291,8 @@ TEST(CliRender, WritesTheConvergedImageWithoutFrames) {
   const std::string dir = test::freshTestDir();
   const auto render = [&](const std::string& name, std::vector<std::string> extra) {
     std::vector<std::string> args = {"render", sceneAsset("default"), "--out", dir + "/" + name,
-                                     "--size", "96x72", "--env-size", "32", "--stats-json",
+                                     "--size", "96x72", "--curved", "view-independent",
+                                     "--env-size", "32", "--stats-json",
                                      dir + "/" + name + ".json"};
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = runSpecula(args);
@@ -314,7 +318,7 @@ TEST(CliRender, ParaboloidMapsTimeSlicedPrintHalvesPerFrame) {
   const std::string dir = test::freshTestDir();
   // paper_d has one curved reflector: one half per frame, so its map completes every 2 frames.
   auto r = runSpecula({"render", sceneAsset("paper_d"), "--out", dir + "/p.png", "--size", "64x48",
-                       "--env", "paraboloid", "--env-size", "32", "--env-update", "time-sliced",
+                       "--curved", "view-independent", "--env", "paraboloid", "--env-size", "32", "--env-update", "time-sliced",
                        "--env-slice", "1", "--frames", "2", "--stats"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("frame 0     paraboloid faces 1, 0 maps completed (generation 0)"),
@@ -326,7 +330,7 @@ TEST(CliRender, ParaboloidMapsTimeSlicedPrintHalvesPerFrame) {
   EXPECT_NE(r.out.find("paraboloid maps (time-sliced)"), std::string::npos) << r.out;
   // Too small for the paraboloid's border: a one-line error.
   r = runSpecula({"render", sceneAsset("paper_d"), "--out", dir + "/q.png", "--size", "16x16",
-                  "--env", "paraboloid", "--env-size", "4"});
+                  "--curved", "view-independent", "--env", "paraboloid", "--env-size", "4"});
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.err.find("paraboloid map size 4 is too small: use at least 8 texels"),
             std::string::npos)

@@ -162,7 +162,7 @@ TEST(SettingsCli, CliShowsTheTablesDefaultsAndNames) {
     EXPECT_EQ(option->get_default_str(), settingText(field, RenderSettings{})) << field.name;
   }
   EXPECT_EQ(app.get_option("--depth")->get_default_str(), "scene");
-  EXPECT_EQ(app.get_option("--curved")->get_default_str(), "view-independent");
+  EXPECT_EQ(app.get_option("--curved")->get_default_str(), "auto");
   // A command's own starting point shows as its default (soak's small environment maps).
   CLI::App soak{"soak"};
   app::RenderSettingOptions soakOptions;
@@ -237,7 +237,7 @@ TEST(SettingsCli, RenderHelpShowsTheRealDefaults) {
     EXPECT_TRUE(at + shown.size() == line.size() || line[at + shown.size()] == ' ') << line;
   }
   const std::string curved = helpLine(r.out, "--curved");
-  EXPECT_NE(curved.find("=view-independent"), std::string::npos) << curved;
+  EXPECT_NE(curved.find("=auto"), std::string::npos) << curved;
   const std::string depth = helpLine(r.out, "--depth");
   EXPECT_NE(depth.find("=scene"), std::string::npos) << depth;
   EXPECT_EQ(depth.find("-1"), std::string::npos) << depth;

@@ -242,6 +242,8 @@ void TracedReflections::updateObjects(const Scene& scene) {
   }
 }
 
+bool tracingSupported() { return gl::maxFragmentStorageBlocks() >= kTraceStorageBlocks; }
+
 Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, int glossSamples) {
   mGlossSamples = std::max(0, glossSamples);
   if (mReady && sceneHash == mSceneHash) return Ok{};

@@ -42,6 +42,8 @@ enum TraceBinding : int {
 // 4.5 promises 8 per fragment shader; Mesa and NVIDIA give 16 or more. update() refuses a
 // context with fewer.
 inline constexpr int kTraceStorageBlocks = 11;
+// Whether the current GL offers the traced method's storage buffers (kTraceStorageBlocks).
+bool tracingSupported();
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;
 

@@ -346,6 +346,9 @@ std::string formatStatsText(const FrameStats& stats) {
         << toString(stats.envCorrection) << ": " << stats.distanceReflectors << " distance, "
         << stats.proxyBoxReflectors << " box, " << stats.directionReflectors << " off\n";
   }
+  if (!stats.curvedChoice.empty() && stats.curved != CurvedMethod::None && stats.curvedReflectors > 0)
+    out << "            curved " << toString(stats.curved) << " chosen by auto: "
+        << stats.curvedChoice << "\n";
   if (stats.gloss) {
     std::snprintf(line, sizeof line,
                   "gloss       %s filter: %d maps, %lld texels filtered, %zu bytes\n",
@@ -393,6 +396,7 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["traditionalWorstCaseTextures"] = stats.traditionalWorstCaseTextures;
   j["traditionalWorstCaseBytes"] = stats.traditionalWorstCaseBytes;
   j["curved"] = toString(stats.curved);
+  j["curvedChoice"] = stats.curvedChoice;
   j["curvedReflectors"] = stats.curvedReflectors;
   j["sphereProjection"] = toString(stats.sphereProjection);
   j["sphereFov"] = stats.sphereFov;

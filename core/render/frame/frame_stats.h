@@ -80,6 +80,8 @@ struct FrameStats {
   double traditionalWorstCaseBytes = 0.0;  // double: it overflows 64 bits for large trees
   // Curved reflectors (RenderSettings::curved; core/render/README.md, "Curved reflectors"):
   CurvedMethod curved = CurvedMethod::None;
+  // Why the render plan chose `curved` (RenderPlan::curved); empty unless it was auto.
+  std::string curvedChoice;
   // The cube* names count either kind of environment map (whichever RenderSettings::envMap is).
   int curvedReflectors = 0;    // curved reflectors with an environment map (view-dependent: traceable)
   // View-dependent: the sphere maps' projection and, for a perspective one, its field of view

@@ -41,14 +41,31 @@ void planTrace(const Scene& scene, RenderPlan& plan) {
 
 }  // namespace
 
-RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
+CurvedChoice chooseCurved(const Scene& scene, const RenderSettings& settings, bool canTrace) {
+  if (settings.curved != CurvedMethod::Auto) return {settings.curved, {}};
+  const bool reflects = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                    [&](const Object& o) { return traceableCurved(scene, o); });
+  if (settings.method == ReflectionMethod::Stencil)
+    return {CurvedMethod::ViewIndependent, "the stencil method draws no curved reflections"};
+  if (!reflects) return {CurvedMethod::ViewIndependent, "no curved reflector"};
+  if (settings.effectiveDepth(scene.defaultDepth) <= 0)
+    return {CurvedMethod::ViewIndependent, "depth 0: nothing is reflected"};
+  if (!canTrace)
+    return {CurvedMethod::ViewIndependent,
+            "this GL has too few fragment storage buffers to trace; maps instead"};
+  return {CurvedMethod::Traced, "the reference's image on curved reflectors, and this GL can trace"};
+}
+
+RenderPlan planRender(const Scene& scene, const RenderSettings& settings, bool canTrace) {
   RenderPlan plan;
   plan.depth = settings.effectiveDepth(scene.defaultDepth);
   plan.animated = !scene.animations.empty();
+  plan.curved = chooseCurved(scene, settings, canTrace);
+  const CurvedMethod curved = plan.curved.method;
   const bool stencil = settings.method == ReflectionMethod::Stencil;
   const bool tracing = settings.method == ReflectionMethod::ReflectionTracing;
-  const bool viewDependent = settings.curved == CurvedMethod::ViewDependent && !stencil;
-  const bool viewIndependent = settings.curved == CurvedMethod::ViewIndependent && !stencil;
+  const bool viewDependent = curved == CurvedMethod::ViewDependent && !stencil;
+  const bool viewIndependent = curved == CurvedMethod::ViewIndependent && !stencil;
 
   std::vector<int> chain;  // reflectors that take part in the recursion
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -113,7 +130,7 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
                                                settings.envSize, settings.envMap)});
     }
   }
-  if (settings.curved == CurvedMethod::Traced && !stencil && plan.depth > 0 &&
+  if (curved == CurvedMethod::Traced && !stencil && plan.depth > 0 &&
       plan.curvedReflectors > 0)
     planTrace(scene, plan);
   if (settings.gloss && plan.glossyReflectors > 0 && !stencil) {
@@ -131,6 +148,8 @@ std::string formatPlanText(const RenderPlan& plan) {
                 plan.depth, plan.reachableDepth, plan.planarReflectors, plan.curvedReflectors,
                 plan.glossyReflectors);
   out += line;
+  out += std::string("            curved method: ") + toString(plan.curved.method);
+  out += plan.curved.reason.empty() ? "\n" : " (auto: " + plan.curved.reason + ")\n";
   std::snprintf(line, sizeof line, "            reflection maps: %d levels at %dx%d, %zu bytes\n",
                 plan.mapLevels, plan.mapWidth, plan.mapHeight, plan.mapBytes);
   out += line;

@@ -25,8 +25,22 @@ struct CurvedLookup {
   CorrectionChoice choice;
 };
 
+// The curved method a frame uses, and why: RenderSettings::curved unless that is Auto.
+struct CurvedChoice {
+  CurvedMethod method = CurvedMethod::ViewIndependent;
+  std::string reason;  // empty unless the method was chosen (auto)
+};
+
+// CurvedMethod::Auto, the default: the traced method, the one that matches the reference
+// (docs/curved-reflections.md), wherever a curved reflector can reflect and the GL can trace
+// (`canTrace`: enough fragment storage buffers, TracedReflections::supported); otherwise
+// view-independent maps, whose lookups choose their own correction (CorrectionChoice). Any
+// other value is returned as it is.
+CurvedChoice chooseCurved(const Scene& scene, const RenderSettings& settings, bool canTrace);
+
 struct RenderPlan {
   int depth = 0;         // the effective recursion depth
+  CurvedChoice curved;   // the curved method in effect (settings.curved resolved)
   int planarReflectors = 0;
   int curvedReflectors = 0;   // lit curved reflectors with r > 0
   int glossyReflectors = 0;   // reflectors with roughness > 0 (planar or traced curved)
@@ -60,8 +74,9 @@ struct RenderPlan {
 };
 
 // The plan for `scene` at its current time with `settings` (width, height, method, depth,
-// curved method, env map, gloss). The scene's default depth applies when settings.maxDepth < 0.
-RenderPlan planRender(const Scene& scene, const RenderSettings& settings);
+// curved method, env map, gloss). The scene's default depth applies when settings.maxDepth < 0;
+// `canTrace` as for chooseCurved (true where no GL is asked, as in `specula info`).
+RenderPlan planRender(const Scene& scene, const RenderSettings& settings, bool canTrace = true);
 
 // One line per resource, for `specula info` and the viewer.
 std::string formatPlanText(const RenderPlan& plan);

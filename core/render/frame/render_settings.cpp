@@ -41,6 +41,7 @@ const char* toString(CurvedMethod method) {
     case CurvedMethod::ViewDependent: return "view-dependent";
     case CurvedMethod::ViewIndependent: return "view-independent";
     case CurvedMethod::Traced: return "traced";
+    case CurvedMethod::Auto: return "auto";
   }
   return "unknown";
 }
@@ -48,7 +49,8 @@ const char* toString(CurvedMethod method) {
 std::optional<CurvedMethod> parseCurvedMethod(std::string_view text) {
   if (text == "cube") return CurvedMethod::ViewIndependent;
   return parseAmong(text, {CurvedMethod::None, CurvedMethod::ViewDependent,
-                           CurvedMethod::ViewIndependent, CurvedMethod::Traced});
+                           CurvedMethod::ViewIndependent, CurvedMethod::Traced,
+                           CurvedMethod::Auto});
 }
 
 const char* toString(SphereProjection projection) {

@@ -44,9 +44,13 @@ enum class CurvedMethod {
   // shaded like rasterized fragments, through further reflectors up to the remaining depth: the
   // reference's image on those pixels, without maps.
   Traced,
+  // The default: the render plan chooses (chooseCurved, core/render/frame/render_plan.h):
+  // traced where a curved reflector can reflect and the GL can trace, else view-independent.
+  Auto,
 };
 
-// "none", "view-dependent", "view-independent" (the CLI's spelling); parsing also accepts
+// "none", "view-dependent", "view-independent", "traced", "auto" (the CLI's spelling); parsing
+// also accepts
 // "cube", the earlier name of view-independent.
 const char* toString(CurvedMethod method);
 std::optional<CurvedMethod> parseCurvedMethod(std::string_view text);
@@ -130,8 +134,8 @@ struct RenderSettings {
   int maxReflections = 4096;
   // Curved reflectors (reflection tracing and traditional; the stencil method has no maps, its
   // curved reflectors keep R = 0 whatever this says). The default of every command and the
-  // viewer.
-  CurvedMethod curved = CurvedMethod::ViewIndependent;
+  // viewer is the plan's choice (CurvedMethod::Auto).
+  CurvedMethod curved = CurvedMethod::Auto;
   // View-dependent: how each sphere map is projected, and the field of view of a perspective
   // one, degrees (1..170; the ball projection covers every direction).
   SphereProjection sphereProjection = SphereProjection::Ball;
@@ -151,6 +155,11 @@ struct RenderSettings {
   // per pixel, each sampling the lobe at every glossy hit (the reference's default samples per
   // glossy hit, 16: the same expectation). Mirror-only scenes trace one path whatever this is.
   int traceSamples = 16;
+  // The default curved method (auto) where frames are shown live, the viewer (CurvedBudget,
+  // core/render/frame/curved_budget.h): once traced frames take longer than this many
+  // milliseconds, view-independent maps are drawn instead. 0: no budget. An image made once
+  // (render, bench, stability) is not timed against it.
+  float frameBudget = 50.0f;
   // Contribution cut-off (the paper's suggestion; core/render/README.md, "Contribution
   // cut-off"): a reflection branch ends when its accumulated reflectance (the product of
   // r * max(tint) * max(base colour) along its path) times an upper bound of its screen area in pixels is below

@@ -76,11 +76,13 @@ const std::vector<SettingField>& fieldTable() {
        .intMember = &RenderSettings::maxReflections},
       {.key = "curved", .name = "curved", .label = "Curved method",
        .help = "curved reflectors: none (R = 0), view-dependent (a sphere map per view), "
-               "view-independent (an environment map each) or traced (each pixel's mirror ray "
-               "traced on the GPU); not with the stencil method",
+               "view-independent (an environment map each), traced (each pixel's mirror ray "
+               "traced on the GPU) or auto (the plan's choice: traced where the GL can); not "
+               "with the stencil method",
        .kind = SettingKind::Enum,
        .choices = choicesOf({CurvedMethod::None, CurvedMethod::ViewDependent,
-                             CurvedMethod::ViewIndependent, CurvedMethod::Traced}),
+                             CurvedMethod::ViewIndependent, CurvedMethod::Traced,
+                             CurvedMethod::Auto}),
        .aliases = {{"cube", static_cast<int>(CurvedMethod::ViewIndependent)}},
        .getIndex = &enumIndex<CurvedMethod, &RenderSettings::curved>,
        .setIndex = &setEnumIndex<CurvedMethod, &RenderSettings::curved>},
@@ -132,6 +134,11 @@ const std::vector<SettingField>& fieldTable() {
                "(one lobe sample per glossy hit each)",
        .kind = SettingKind::Int, .min = 1, .max = 1024,
        .intMember = &RenderSettings::traceSamples},
+      {.key = "frameBudget", .name = "frame-budget", .label = "Frame budget",
+       .help = "curved auto in the viewer: view-independent maps once traced frames take "
+               "longer than this, ms (0: no budget; images made once are not timed)",
+       .kind = SettingKind::Float, .min = 0, .max = 60000,
+       .floatMember = &RenderSettings::frameBudget},
       {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
        .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
        .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},

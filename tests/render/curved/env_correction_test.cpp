@@ -81,7 +81,8 @@ TEST(EnvCorrection, OtherValuesAreKeptAndBoxWithoutAProxyBoxIsDistance) {
 
 TEST(EnvCorrection, ThePlanSaysWhatEachReflectorGetsAndWhy) {
   const Scene s = ballWithNeighbour(0.0f);
-  RenderSettings settings;  // the defaults: view-independent maps, auto lookups
+  RenderSettings settings;  // the defaults but view-independent maps: auto lookups
+  settings.curved = CurvedMethod::ViewIndependent;
   const RenderPlan plan = planRender(s, settings);
   ASSERT_EQ(plan.lookups.size(), 1u);
   EXPECT_EQ(plan.lookups[0].object, ballIndex(s));

@@ -126,5 +126,42 @@ TEST(RenderPlan, MethodsAndCurvedModesChangeWhatIsAllocated) {
   EXPECT_FALSE(planRender(test::committedScene("paper_b"), settings).glossFilter);
 }
 
+// The default curved method is the plan's: traced wherever a curved reflector can reflect and
+// the GL can trace; maps where it cannot, and nothing to choose without a curved reflector.
+TEST(RenderPlan, AutoTracesCurvedReflectorsWhereTheGlCan) {
+  const RenderSettings defaults;
+  EXPECT_EQ(defaults.curved, CurvedMethod::Auto);
+  const Scene paperA = test::committedScene("paper_a");
+  RenderPlan plan = planRender(paperA, defaults);
+  EXPECT_EQ(plan.curved.method, CurvedMethod::Traced);
+  EXPECT_TRUE(plan.traced);
+  EXPECT_EQ(plan.envMaps, 0);
+  EXPECT_NE(formatPlanText(plan).find("curved method: traced (auto: "), std::string::npos);
+
+  plan = planRender(paperA, defaults, /*canTrace=*/false);
+  EXPECT_EQ(plan.curved.method, CurvedMethod::ViewIndependent);
+  EXPECT_FALSE(plan.traced);
+  EXPECT_EQ(plan.envMaps, 1);
+  EXPECT_NE(plan.curved.reason.find("storage buffers"), std::string::npos);
+
+  plan = planRender(test::committedScene("stiff_faceted_ball"), defaults);  // planar facets only
+  EXPECT_FALSE(plan.traced);
+  EXPECT_EQ(plan.curved.reason, "no curved reflector");
+
+  RenderSettings flat = defaults;
+  flat.maxDepth = 0;
+  EXPECT_FALSE(planRender(paperA, flat).traced);
+  flat.maxDepth = 2;
+  flat.method = ReflectionMethod::Stencil;
+  EXPECT_FALSE(planRender(paperA, flat).traced);
+
+  // An explicit method is kept as it is, with no reason.
+  RenderSettings chosen = defaults;
+  chosen.curved = CurvedMethod::ViewDependent;
+  const CurvedChoice kept = chooseCurved(paperA, chosen, true);
+  EXPECT_EQ(kept.method, CurvedMethod::ViewDependent);
+  EXPECT_TRUE(kept.reason.empty());
+}
+
 }  // namespace
 }  // namespace specula

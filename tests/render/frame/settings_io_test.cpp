@@ -223,9 +223,9 @@ TEST(SettingsIo, TextValuesForTheViewerScript) {
 TEST(SettingsIo, DefaultsAreTheCommandsDefaults) {
   // One place for the defaults: what `specula render`, the viewer and bench start from.
   const RenderSettings defaults;
-  EXPECT_EQ(defaults.curved, CurvedMethod::ViewIndependent);
+  EXPECT_EQ(defaults.curved, CurvedMethod::Auto);
   EXPECT_EQ(defaults.maxDepth, RenderSettings::kSceneDepth);
-  EXPECT_EQ(settingText(*findSettingField("curved"), defaults), "view-independent");
+  EXPECT_EQ(settingText(*findSettingField("curved"), defaults), "auto");
   EXPECT_EQ(settingText(*findSettingField("depth"), defaults), "scene");
 }
 
