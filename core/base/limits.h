@@ -1,5 +1,6 @@
 // Limits that the renderer (core/render) and the reference tracer (core/reference) both
-// enforce, so that neither has to include the other. Depends on nothing.
+// enforce, so that neither has to include the other, and the bounds on what one command may
+// ask for. Depends on nothing.
 #pragma once
 
 namespace specula {
@@ -10,5 +11,10 @@ inline constexpr int kMaxReflectionDepth = 64;
 // The largest image, reflection map and environment map dimension in pixels (the GL texture
 // limit assumed here): --size's maximum, the settings table's and the settings files' limit.
 inline constexpr int kMaxImageSize = 16384;
+
+// The most configurations one `specula bench` run may sweep (the product of its --sweep lists):
+// every configuration is rendered and kept in memory with its rows, so a product in the
+// millions is refused up front instead of growing until the machine runs out.
+inline constexpr long long kMaxSweepConfigurations = 4096;
 
 }  // namespace specula

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/base/limits.h"
 #include "core/render/frame/settings_io.h"
 
 namespace specula::bench {
@@ -21,6 +22,23 @@ std::vector<std::string> splitCommas(std::string_view text) {
 }
 
 std::string acceptedKeys() { return "size, savings, " + sweepSettingKeys(); }
+
+// The product of the axes' value counts, checked before anything is expanded. It saturates
+// rather than overflows (a count is bounded by the command line's length, the product is not).
+Status checkSweepSize(const std::vector<SweepAxis>& axes) {
+  constexpr long long kSaturated = 1LL << 62;
+  long long product = 1;
+  std::string factors;
+  for (const SweepAxis& axis : axes) {
+    const long long count = static_cast<long long>(axis.values.size());
+    product = count > 0 && product > kSaturated / count ? kSaturated : product * count;
+    factors += (factors.empty() ? "" : " x ") + std::to_string(count);
+  }
+  if (product <= kMaxSweepConfigurations) return Ok{};
+  const std::string total = product == kSaturated ? "more than 2^62" : std::to_string(product);
+  return makeError("--sweep: " + total + " configurations (" + factors + ") exceed the limit of " +
+                   std::to_string(kMaxSweepConfigurations));
+}
 
 // Applies one key=value; errors carry the table's text.
 Status applyOne(const std::string& key, const std::string& value, RenderSettings& settings) {
@@ -93,6 +111,7 @@ Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts
       if (earlier.key == axis->key) return makeError("--sweep " + axis->key + ": key swept twice");
     axes.push_back(std::move(axis).value());
   }
+  if (Status size = checkSweepSize(axes); !size) return size.error();
   return axes;
 }
 

@@ -30,7 +30,9 @@ Result<SweepAxis> parseSweep(std::string_view text);
 // The settings-table names a sweep takes besides size and savings: "method, depth, ...".
 std::string sweepSettingKeys();
 
-// Parses every sweep; a key given twice is an error.
+// Parses every sweep; a key given twice is an error, and so is a product of the value counts
+// above kMaxSweepConfigurations (core/base/limits.h): "--sweep: 2600000 configurations
+// (65 x 200 x 200) exceed the limit of 4096".
 Result<std::vector<SweepAxis>> parseSweeps(const std::vector<std::string>& texts);
 
 // The cartesian product, the first axis varying slowest. No axes: one empty combination.

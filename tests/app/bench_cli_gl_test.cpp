@@ -197,5 +197,23 @@ TEST(CliBench, BadSweepExitsTwoWithOneLine) {
   EXPECT_FALSE(fs::exists(out));  // bad input leaves no folder behind
 }
 
+TEST(CliBench, AHugeSweepIsRefusedUpFrontWithOneLine) {
+  const std::string out = test::freshTestDir() + "/bench";
+  std::string depths = "depth=scene", sizes = "size=1x1", cutoffs = "cutoff=1";
+  for (int d = 0; d <= 63; ++d) depths += "," + std::to_string(d);
+  for (int i = 2; i <= 200; ++i) {
+    sizes += "," + std::to_string(i) + "x1";
+    cutoffs += "," + std::to_string(i);
+  }
+  const auto run = runSpecula(
+      {"bench", kScene, "--sweep", depths, "--sweep", sizes, "--sweep", cutoffs, "--out-dir", out});
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find("--sweep: 2600000 configurations (65 x 200 x 200) exceed the limit of"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace specula

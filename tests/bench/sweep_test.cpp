@@ -1,6 +1,7 @@
 // Sweep parsing and expansion (core/bench/sweep.h): the cartesian product and its errors.
 #include <gtest/gtest.h>
 
+#include "core/base/limits.h"
 #include "core/bench/sweep.h"
 
 namespace specula::bench {
@@ -84,6 +85,34 @@ TEST(BenchSweep, Errors) {
   auto twice = parseSweeps({"depth=1", "depth=2"});
   ASSERT_FALSE(twice);
   EXPECT_NE(twice.error().message.find("swept twice"), std::string::npos);
+}
+
+// "KEY=PREFIX1SUFFIX,PREFIX2SUFFIX,...", `count` values.
+std::string manyValues(const std::string& key, int count, const std::string& suffix) {
+  std::string text = key + "=";
+  for (int i = 1; i <= count; ++i) text += (i > 1 ? "," : "") + std::to_string(i) + suffix;
+  return text;
+}
+
+TEST(BenchSweep, AProductAboveTheLimitIsRefusedBeforeExpansion) {
+  // 65 x 200 x 200 = 2,600,000 configurations: one error, nothing expanded.
+  std::string depths = "depth=scene";
+  for (int d = 0; d <= 63; ++d) depths += "," + std::to_string(d);
+  auto huge = parseSweeps({depths, manyValues("size", 200, "x8"), manyValues("cutoff", 200, "")});
+  ASSERT_FALSE(huge);
+  EXPECT_EQ(huge.error().message,
+            "--sweep: 2600000 configurations (65 x 200 x 200) exceed the limit of " +
+                std::to_string(kMaxSweepConfigurations));
+  EXPECT_EQ(huge.error().message.find('\n'), std::string::npos);
+  // Exactly at the limit is accepted: 64 x 64 = 4096.
+  static_assert(kMaxSweepConfigurations == 4096);
+  auto atLimit = parseSweeps({manyValues("size", 64, "x8"), manyValues("cutoff", 64, "")});
+  ASSERT_TRUE(atLimit) << atLimit.error().message;
+  EXPECT_EQ(expandSweeps(*atLimit).size(), 4096u);
+  auto above = parseSweeps({manyValues("size", 64, "x8"), manyValues("cutoff", 65, "")});
+  ASSERT_FALSE(above);
+  EXPECT_NE(above.error().message.find("4160 configurations (64 x 65)"), std::string::npos)
+      << above.error().message;
 }
 
 }  // namespace
