@@ -67,8 +67,9 @@ struct StabilityRow {
   bool curvedWithoutR = false;  // against withoutCurvedReflections()'s reference
   int reflections = 0;            // planar reflections (and sphere maps) in the last frame
   // Texture memory after the last frame against the render plan's prediction:
-  // planar maps (FrameStats::textureBytes against predictedTextureBytes: the plan's levels for
-  // reflection tracing, one texture per rendered reflection for traditional, none for stencil),
+  // planar maps (FrameStats::textureBytes against predictedTextureBytes: one map per level the
+  // frame's tree renders into for reflection tracing, one texture per rendered reflection for
+  // traditional, none for stencil),
   // environment maps (FrameStats::cubeBytes against RenderPlan::envBytes, which leaves out the
   // face render target and the planar maps used inside faces), the gloss intermediate and the
   // traced method's storage buffers (FrameStats::traceBytes against RenderPlan::traceBytes).

@@ -148,24 +148,13 @@ const RenderPlan& SceneRenderer::planFor(const Scene& scene, std::uint64_t scene
   return *mPlan;
 }
 
-Status SceneRenderer::prepareMethod(const ReflectionTree& tree, const RenderPlan& plan,
-                                    const RenderSettings& settings) {
-  Status status = Ok{};
-  if (settings.method != ReflectionMethod::ReflectionTracing) {
-    status = mTracer.prepare(0, 0, 0);
-  } else {
-    // The plan's levels (no more than any chain of reflectors reaches), grown if this frame's
-    // tree goes deeper (it never should: the plan is conservative).
-    int levels = plan.mapLevels;
-    for (const ReflectionNode& n : tree.nodes) {
-      if (n.status == NodeStatus::Rendered && !n.children.empty()) {
-        for (int c : n.children)
-          if (tree.nodes[static_cast<std::size_t>(c)].status == NodeStatus::Rendered)
-            levels = std::max(levels, n.level + 1);
-      }
-    }
-    status = mTracer.prepare(levels, tree.settings.mapWidth, tree.settings.mapHeight);
-  }
+Status SceneRenderer::prepareMethod(const ReflectionTree& tree, const RenderSettings& settings) {
+  // One map per level this frame's tree renders into: the render plan only bounds them (two
+  // facing mirrors "reach" any depth, but the budget, the cut-off or culling may stop the tree
+  // after a few levels), and what a level costs is a whole map.
+  const int levels =
+      settings.method == ReflectionMethod::ReflectionTracing ? tree.deepestLevel() : 0;
+  Status status = mTracer.prepare(levels, tree.settings.mapWidth, tree.settings.mapHeight);
   if (!status) return status;
   if (settings.method != ReflectionMethod::Traditional) mTraditional.release();
   if (settings.method == ReflectionMethod::Stencil && !mStencil) {
@@ -251,7 +240,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   mScaleHistory = treeSettings.areaScaling ? scaleHistoryOf(tree) : ScaleHistory{};
   const double treeMs = millisecondsSince(treeStart);
-  if (status = prepareMethod(tree, plan, settings); !status) return status;
+  if (status = prepareMethod(tree, settings); !status) return status;
   const bool glossy = tracesGlossy(scene, tree, settings);
   if (status = prepareGloss(glossy, treeSettings.mapWidth, treeSettings.mapHeight); !status)
     return status;
@@ -295,6 +284,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
     if (marks[i].first >= 0) stats.nodes[i].gpuMs = mTimeline.milliseconds(marks[i].first, marks[i].second);
   }
   stats.treeMs = treeMs;
+  stats.treeBytes = tree.bytes();
   fillStats(scene, plan, settings, ctx.curved != nullptr, glossy, cubeStart, cubeEnd, stats);
   stats.cpuMs = millisecondsSince(frameStart);
   mStats = std::move(stats);
@@ -369,8 +359,6 @@ void SceneRenderer::fillStats(const Scene& scene, const RenderPlan& plan,
   stats.objectsDrawn = mForward.counts().objects;
   stats.lodReducedObjects = mForward.counts().reducedObjects;
   stats.plannedLevels = plan.mapLevels;
-  // Reflection tracing holds the plan's levels, not the depth setting's.
-  if (settings.method == ReflectionMethod::ReflectionTracing) stats.predictedTextureBytes = plan.mapBytes;
   stats.mapLevels = settings.method == ReflectionMethod::ReflectionTracing ? mTracer.levels() : 0;
 }
 

@@ -92,8 +92,7 @@ class SceneRenderer {
   // curved reflectors' environment maps (before the main view), and the statistics.
   const RenderPlan& planFor(const Scene& scene, std::uint64_t sceneHash,
                             const RenderSettings& settings);
-  Status prepareMethod(const ReflectionTree& tree, const RenderPlan& plan,
-                       const RenderSettings& settings);
+  Status prepareMethod(const ReflectionTree& tree, const RenderSettings& settings);
   Status prepareGloss(bool glossy, int mapWidth, int mapHeight);
   Status updateCurved(const Scene& scene, std::uint64_t sceneHash, const RenderPlan& plan,
                       const RenderSettings& settings, FrameContext& ctx, int& cubeStart,

@@ -141,4 +141,26 @@ glm::mat4 facing(glm::vec3 centre, glm::vec3 normal) {
   return m;
 }
 
+Scene wallsOfMirrors(int perWall) {
+  Scene s;
+  const int mirror = addMaterial(s, glm::vec3(0.9f), 1.0f, 0.0f);
+  const int card = addMaterial(s, glm::vec3(0.7f, 0.1f, 0.1f));
+  constexpr int kColumns = 50;
+  const int rows = (perWall + kColumns - 1) / kColumns;
+  for (int wall = 0; wall < 2; ++wall) {
+    const float z = wall == 0 ? -5.0f : 5.0f;
+    for (int k = 0; k < perWall; ++k) {
+      // Centred on the camera's height, so that the first wall's mirrors see the second's.
+      const glm::vec3 centre(-5.0f + 0.2f * static_cast<float>(k % kColumns),
+                             0.2f * static_cast<float>(k / kColumns - rows / 2), z);
+      addQuad(s, 0.09f, 0.09f, mirror, facing(centre, {0.0f, 0.0f, wall == 0 ? 1.0f : -1.0f}));
+    }
+  }
+  addQuad(s, 0.5f, 0.5f, card, facing({0, 0, 0}, {0, 0, 1}));
+  addDirectionalLight(s, {0, -1, -1}, 1.0f);
+  addCamera(s, {0, 0, 4}, {0, 0, -5}, 0.9f, 0.05f);
+  finish(s);
+  return s;
+}
+
 }  // namespace specula::test

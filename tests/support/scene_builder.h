@@ -37,4 +37,10 @@ void finish(Scene& scene);
 // A world matrix placing the local XY plane with its +Z normal along `normal` at `centre`.
 glm::mat4 facing(glm::vec3 centre, glm::vec3 normal);
 
+// Two facing walls of `perWall` small mirrors each (rows of 50 centred at y = 0, 0.18 m squares 0.2 m apart),
+// 10 m apart, a card between them and camera 0 looking at the first wall: every mirror of the
+// first wall sees a few of the second, and each view sees hundreds or thousands of reflectors
+// it does not trace (back-facing, outside, depth limit). For what a reflection costs.
+Scene wallsOfMirrors(int perWall);
+
 }  // namespace specula::test

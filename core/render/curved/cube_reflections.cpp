@@ -83,6 +83,8 @@ void cullOutsideHalf(const Scene& scene, ReflectionTree& tree, int size, float c
     if (bounds.empty()) {
       node.status = NodeStatus::Culled;  // with its subtree: PlanarTracer skips culled children
       node.reason = CullReason::OutsideFrustum;
+      ++tree.nodes[static_cast<std::size_t>(node.parent)]
+            .culled[static_cast<std::size_t>(CullReason::OutsideFrustum)];
       continue;
     }
     node.bounds = bounds;

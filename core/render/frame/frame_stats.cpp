@@ -47,20 +47,25 @@ void printNode(const FrameStats& stats, const std::vector<std::vector<int>>& chi
         n.gpuMs);
   }
   out << line;
-  // Culled children, grouped by reason, then the rendered ones in drawing order.
+  // Culled children, counted by reason (named as far as they are listed), then the rendered
+  // ones in drawing order.
   std::map<int, std::vector<int>> culled;
   for (int c : children[static_cast<std::size_t>(index)]) {
     const NodeStats& child = stats.nodes[static_cast<std::size_t>(c)];
     if (child.status == NodeStatus::Culled) culled[static_cast<int>(child.reason)].push_back(c);
   }
-  for (const auto& [reason, list] : culled) {
-    out << indent << "  culled, " << toString(static_cast<CullReason>(reason)) << ": "
-        << list.size();
+  for (int reason = 0; reason < kCullReasonCount; ++reason) {
+    const std::vector<int>& list = culled[reason];
+    // The tree's counts; statistics made by hand may have left them out: at least the list.
+    const std::size_t count =
+        std::max(list.size(), static_cast<std::size_t>(n.culled[static_cast<std::size_t>(reason)]));
+    if (count == 0) continue;
+    out << indent << "  culled, " << toString(static_cast<CullReason>(reason)) << ": " << count;
     out << " (";
     for (std::size_t k = 0; k < list.size() && k < 6; ++k) {
       out << (k ? ", " : "") << stats.nodes[static_cast<std::size_t>(list[k])].name;
     }
-    out << (list.size() > 6 ? ", ...)" : ")") << "\n";
+    out << (count > std::min<std::size_t>(list.size(), 6) ? ", ...)" : ")") << "\n";
   }
   for (int c : children[static_cast<std::size_t>(index)]) {
     if (stats.nodes[static_cast<std::size_t>(c)].status == NodeStatus::Rendered) {
@@ -200,8 +205,7 @@ std::size_t predictTextureBytes(ReflectionMethod method, const ReflectionTree& t
                              static_cast<std::size_t>(tree.settings.mapHeight);
   switch (method) {
     case ReflectionMethod::ReflectionTracing:
-      if (tree.planarReflectors.empty() && tree.curvedReflectors.empty()) return 0;
-      return static_cast<std::size_t>(tree.settings.maxDepth) * texels *
+      return static_cast<std::size_t>(tree.deepestLevel()) * texels *
              (mapColorBytesPerTexel() + mapDepthBytesPerTexel());
     case ReflectionMethod::Stencil: return 0;
     case ReflectionMethod::Traditional: {
@@ -244,6 +248,8 @@ FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, Reflect
     n.bounds = node.bounds;
     n.contribution = node.contribution();
     n.scaleStep = node.scaleStep;
+    n.culled = node.culled;
+    n.unlistedCulled = node.unlistedCulled;
     if (node.view >= 0) {
       const TreeView& view = tree.views[static_cast<std::size_t>(node.view)];
       // The traditional method renders whole textures, whatever the scissor.
@@ -313,6 +319,8 @@ std::string formatStatsText(const FrameStats& stats) {
       << stats.predictedTextureBytes << "\n";
   out << "            " << stats.mapLevels << " map levels held, " << stats.plannedLevels
       << " planned\n";
+  out << "            tree: " << stats.nodes.size() << " nodes, " << stats.treeBytes << " bytes ("
+      << bytesText(static_cast<double>(stats.treeBytes)) << ") of CPU memory\n";
   out << "            traditional: " << stats.reflections << " textures, " << stats.traditionalBytes
       << " bytes (" << bytesText(static_cast<double>(stats.traditionalBytes)) << "); worst case "
       << stats.traditionalWorstCaseTextures << " textures, "
@@ -437,6 +445,7 @@ std::string formatStatsJson(const FrameStats& stats) {
   j["compileMs"] = stats.compileMs;
   j["gpuMs"] = stats.gpuMs;
   j["treeMs"] = stats.treeMs;
+  j["treeBytes"] = stats.treeBytes;
   j["cpuMs"] = stats.cpuMs;
   nlohmann::json nodes = nlohmann::json::array();
   for (const NodeStats& n : stats.nodes) {
@@ -455,6 +464,7 @@ std::string formatStatsJson(const FrameStats& stats) {
     node["oblique"] = n.oblique;
     node["objectsDrawn"] = n.objectsDrawn;
     node["gpuMs"] = n.gpuMs;
+    node["unlistedCulled"] = n.unlistedCulled;
     nodes.push_back(std::move(node));
   }
   j["nodes"] = std::move(nodes);

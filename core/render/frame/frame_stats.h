@@ -8,6 +8,7 @@
 // header.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -41,6 +42,10 @@ struct NodeStats {
   // (core/render/planar/reflection_tree.h).
   float contribution = 0.0f;
   int scaleStep = -1;
+  // Culled children by CullReason, and those of them not in `nodes` (ReflectionNode::culled,
+  // unlistedCulled: a view keeps TreeSettings::listedCulled culled children as nodes).
+  std::array<int, kCullReasonCount> culled{};
+  int unlistedCulled = 0;
 };
 
 // One timed pass of the frame (core/render/passes/gpu_timeline.h), in the order it began.
@@ -124,8 +129,9 @@ struct FrameStats {
   int proxyBoxReflectors = 0;
   int distanceReflectors = 0;
   int directionReflectors = 0;
-  // Reflection-map levels the render plan asked for (core/render/frame/render_plan.h) and those the
-  // reflection tracer holds after this frame (0 for the other methods).
+  // Reflection-map levels the render plan allows (core/render/frame/render_plan.h: an upper
+  // bound) and those the reflection tracer holds after this frame: the levels this frame's tree
+  // renders into (0 for the other methods).
   int plannedLevels = 0;
   int mapLevels = 0;
   // Triangles the forward pass drew this frame, every view and environment-map face included
@@ -147,6 +153,7 @@ struct FrameStats {
   double compileMs = 0.0;
   double gpuMs = 0.0;                      // time of the whole frame (passTiming)
   double treeMs = 0.0;                     // CPU time building the reflection tree
+  std::size_t treeBytes = 0;  // CPU memory of the frame's reflection tree (ReflectionTree::bytes)
   double cpuMs = 0.0;  // CPU time of the whole frame, the GPU finished, read-back excluded
 };
 
@@ -155,9 +162,9 @@ std::size_t mapColorBytesPerTexel();
 std::size_t mapDepthBytesPerTexel();
 
 // The method's texture memory for a frame with this tree (the figure a test compares with what
-// was allocated): reflection tracing: maxDepth maps when the scene has a traceable reflector
-// (SceneRenderer replaces it with the render plan's levels, core/render/frame/render_plan.h);
-// stencil: none; traditional: one colour texture per rendered reflection plus one depth buffer.
+// was allocated): reflection tracing: one map (colour + depth) per level the tree renders into,
+// ReflectionTree::deepestLevel(), whatever the depth setting or the render plan allow; stencil:
+// none; traditional: one colour texture per rendered reflection plus one depth buffer.
 std::size_t predictTextureBytes(ReflectionMethod method, const ReflectionTree& tree);
 
 // The name statistics give Scene::objects[object]: its node's (its mesh's where the node has
@@ -168,7 +175,7 @@ std::string statsObjectName(const Scene& scene, int object);
 FrameStats statsFromTree(const Scene& scene, const ReflectionTree& tree, ReflectionMethod method);
 
 // The tree indented by level with a summary (reflections per level, texels, memory, times).
-// Culled nodes are listed under their parent, grouped by reason.
+// Culled nodes are counted under their parent by reason, with the first names.
 std::string formatStatsText(const FrameStats& stats);
 // How the view-dependent sphere maps are projected, for the text outputs: "ball" or
 // "perspective, 150 degrees".

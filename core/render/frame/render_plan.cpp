@@ -94,7 +94,8 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings) {
   const std::size_t texels =
       static_cast<std::size_t>(plan.mapWidth) * static_cast<std::size_t>(plan.mapHeight);
   if (tracing) {
-    plan.mapLevels = plan.reachableDepth;
+    // A chain of L levels takes L traced reflections: never more levels than the budget.
+    plan.mapLevels = std::min(plan.reachableDepth, std::max(settings.maxReflections, 0));
     plan.mapBytes = static_cast<std::size_t>(plan.mapLevels) * texels *
                     (mapColorBytesPerTexel() + mapDepthBytesPerTexel());
   }

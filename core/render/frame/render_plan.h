@@ -35,8 +35,11 @@ struct RenderPlan {
   // reach. With view-independent maps curved reflectors are not part of the chain (their maps
   // are made apart); with view-dependent ones they are.
   int reachableDepth = 0;
-  // Reflection-map levels the planar method allocates: reachableDepth with reflection tracing
-  // when anything is traced, else 0; the stencil and traditional methods allocate per frame.
+  // Reflection-map levels the planar method may allocate: reachableDepth (at most
+  // RenderSettings::maxReflections) with reflection tracing, else 0. An upper bound: the
+  // renderer holds one map per level the frame's reflection tree renders into
+  // (ReflectionTree::deepestLevel()), which culling, the budget and the cut-off may keep far
+  // below it. The stencil and traditional methods allocate per frame.
   int mapLevels = 0;
   int mapWidth = 0, mapHeight = 0;
   // View-independent environment maps: one (double-buffered) per curved reflector, each looked
@@ -51,7 +54,7 @@ struct RenderPlan {
   int traceTriangles = 0;
   std::size_t traceBytes = 0;
   bool animated = false;     // the scene has animations: maps may regenerate every frame
-  // Bytes: planar maps (colour + depth per level), environment maps (estimate: two buffers of
+  // Bytes (upper bounds, as mapLevels): planar maps (colour + depth per level), environment maps (estimate: two buffers of
   // six faces, or two paraboloids, at envSize), the gloss intermediate (one map's colour).
   std::size_t mapBytes = 0;
   std::size_t envBytes = 0;

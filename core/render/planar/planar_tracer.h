@@ -2,7 +2,7 @@
 // view at recursion level L, each traced planar reflector first gets its mirrored view rendered
 // into the reflection map of level L (recursively, with the maps of the deeper levels), then is
 // drawn sampling it. One map per level, reused through the frame: texture memory depends only on
-// the depth. Depends on core/render and core/gl; includes no GL header.
+// how deep the frame's tree goes (ReflectionTree::deepestLevel()), not on the depth asked for. Depends on core/render and core/gl; includes no GL header.
 #pragma once
 
 #include <cstddef>
@@ -21,8 +21,8 @@ class PlanarTracer {
   Status prepare(int levels, int width, int height);
 
   // Renders ctx.tree into `screen`: clears it to the background, draws the main view and every
-  // reflection. Precondition: prepare() with the tree's depth (when it traces anything) and
-  // map size.
+  // reflection. Precondition: prepare() with at least ctx.tree.deepestLevel() levels and the
+  // tree's map size.
   void render(FrameContext& ctx, RenderTarget& screen);
 
   std::size_t bytes() const;  // the maps' colour and depth storage

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -42,6 +43,31 @@ int ReflectionTree::renderedReflections() const {
   int count = 0;
   for (const ReflectionNode& n : nodes) count += n.status == NodeStatus::Rendered && n.level > 0;
   return count;
+}
+
+int ReflectionNode::culledCount() const {
+  int count = 0;
+  for (int c : culled) count += c;
+  return count;
+}
+
+int ReflectionTree::deepestLevel() const {
+  int deepest = 0;
+  for (const ReflectionNode& n : nodes)
+    if (n.status == NodeStatus::Rendered) deepest = std::max(deepest, n.level);
+  return deepest;
+}
+
+std::size_t ReflectionTree::bytes() const {
+  std::size_t total = sizeof(ReflectionTree) + nodes.capacity() * sizeof(ReflectionNode) +
+                      views.capacity() * sizeof(TreeView) +
+                      (planarReflectors.capacity() + curvedReflectors.capacity()) * sizeof(int);
+  for (const ReflectionNode& n : nodes) total += n.children.capacity() * sizeof(int);
+  for (const TreeView& v : views) {
+    total += v.frustum.capacity() * sizeof(glm::vec4) + v.plain.capacity() * sizeof(int);
+    if (v.lens.name.capacity() > std::string().capacity()) total += v.lens.name.capacity();
+  }
+  return total;
 }
 
 NodePath ReflectionTree::pathOf(int node) const {
@@ -708,6 +734,15 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
       }
       const int childIndex = static_cast<int>(tree.nodes.size());
       const bool rendered = child.status == NodeStatus::Rendered;
+      if (!rendered) {
+        ReflectionNode& parentNode = tree.nodes[static_cast<std::size_t>(index)];
+        ++parentNode.culled[static_cast<std::size_t>(child.reason)];
+        // Counted, not kept: a node per culled child would make the tree rendered x reflectors.
+        if (parentNode.culledCount() - parentNode.unlistedCulled > settings.listedCulled) {
+          ++parentNode.unlistedCulled;
+          continue;
+        }
+      }
       tree.nodes.push_back(std::move(child));
       tree.nodes[static_cast<std::size_t>(index)].children.push_back(childIndex);
       if (rendered) queue.push_back(childIndex);

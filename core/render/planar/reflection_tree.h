@@ -13,6 +13,7 @@
 // Pixel rectangles are GL window coordinates (y up) of the grid they are in.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <glm/glm.hpp>
 #include <map>
@@ -36,6 +37,7 @@ enum class CullReason {
   Budget,          // visible, but RenderSettings::maxReflections were already traced
   Contribution,    // visible, but ReflectionNode::contribution() < TreeSettings::cutoff
 };
+inline constexpr int kCullReasonCount = 7;  // None .. Contribution, for arrays indexed by reason
 // "self", "back-facing", "outside frustum", "depth limit", "budget", "below cut-off".
 const char* toString(CullReason reason);
 
@@ -83,6 +85,11 @@ struct TreeSettings {
   // Glossy reflections are filtered (RenderSettings::gloss): with area scaling, a glossy planar
   // reflector's map is drawn at the grid its lobe needs; without, it is a mirror's.
   bool gloss = true;
+  // Culled children kept as nodes per view (ReflectionNode::culled counts them all): a view that
+  // sees thousands of reflectors would otherwise hold a node for each of them, and the tree would
+  // grow with rendered reflections times reflectors. The first ones in reflector order are kept.
+  static constexpr int kListedCulledChildren = 64;
+  int listedCulled = kListedCulledChildren;
 };
 
 // A view of the tree: the main view (node 0) or a mirrored view (a rendered reflection).
@@ -133,7 +140,14 @@ struct ReflectionNode {
   // empty when culled before they were known.
   PixelRect bounds;
   int view = -1;              // index into ReflectionTree::views; rendered nodes only
-  std::vector<int> children;  // node indices in drawing order, rendered and culled
+  // Node indices in drawing order: every rendered child and the first TreeSettings::listedCulled
+  // culled ones.
+  std::vector<int> children;
+  // Culled children by CullReason (index: the reason's value), those in `children` and those
+  // only counted.
+  std::array<int, kCullReasonCount> culled{};
+  int unlistedCulled = 0;  // culled children not in `children` (counted in `culled` only)
+  int culledCount() const;  // all culled children: the sum of `culled`
   // The contribution cut-off's measure (the paper's "accumulated specular contribution"):
   // reflectance = the product of r * max(tint) * max(base colour factor) of every reflector on
   // the path from the main view to this node, this one included (the factor r * tint * A the
@@ -166,7 +180,13 @@ struct ReflectionTree {
   // Rendered reflections per level: [L - 1] for level L = 1..maxDepth.
   std::vector<int> reflectionsPerLevel() const;
   int renderedReflections() const;  // rendered nodes except the root
+  // The deepest level of a rendered reflection (0: none): the reflection maps reflection
+  // tracing draws this tree with, one per level 0..deepestLevel() - 1.
+  int deepestLevel() const;
   NodePath pathOf(int node) const;  // the reflectors from the main view to `node`
+  // Bytes the tree holds on the heap (capacities of its nodes, views and their lists): what a
+  // frame's tree costs in CPU memory, for FrameStats::treeBytes and tests.
+  std::size_t bytes() const;
 };
 
 // The steps of `tree`'s rendered reflections, for the next frame's TreeSettings::scaleHistory.

@@ -91,6 +91,11 @@ TEST(RenderPlan, OneMirrorNeedsOneLevelWhateverTheDepth) {
   test::finish(scene);
   settings.maxDepth = 5;
   EXPECT_EQ(planRender(scene, settings).mapLevels, 5);
+  // A chain of L levels takes L traced reflections: the budget bounds the levels too.
+  settings.maxReflections = 3;
+  EXPECT_EQ(planRender(scene, settings).mapLevels, 3);
+  EXPECT_EQ(planRender(scene, settings).reachableDepth, 5);
+  settings.maxReflections = 4096;
   // Back to back (the second faces away): neither can see the other.
   Scene apart;
   test::addQuad(apart, 1.0f, 1.0f, test::addMaterial(apart, glm::vec3(0.9f), 1.0f, 0.0f),

@@ -410,10 +410,11 @@ TEST_F(PlanarReflectionsGlTest, EveryStiffSceneRendersCleanlyWithMemoryAsPredict
       EXPECT_EQ(r.stats.textureBytes, r.stats.predictedTextureBytes);
       const std::size_t texels = static_cast<std::size_t>(r.stats.mapWidth) * r.stats.mapHeight;
       if (method == ReflectionMethod::ReflectionTracing) {
-        // The render plan's levels: the longest chain of mirrors that see one another, at
-        // most the depth (one mirror: one level), none without planar reflectors.
+        // The levels the frame's tree renders into, within the render plan's bound (the
+        // longest chain of mirrors that see one another, at most the depth: one mirror, one
+        // level), none without planar reflectors.
         const auto maps = static_cast<std::size_t>(r.stats.mapLevels);
-        EXPECT_EQ(r.stats.mapLevels, r.stats.plannedLevels);
+        EXPECT_LE(r.stats.mapLevels, r.stats.plannedLevels);
         EXPECT_LE(r.stats.mapLevels, r.stats.maxDepth);
         if (r.stats.planarReflectors == 0) {
           EXPECT_EQ(maps, 0u);

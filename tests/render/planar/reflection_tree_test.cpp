@@ -700,5 +700,66 @@ TEST(ReflectionTree, AreaScalingDrawsWhatASphereMapSeesAtItsDensity) {
   EXPECT_EQ(sharp.nodes[sharp.nodes[0].children[0]].scaleStep, -1);
 }
 
+// A view keeps TreeSettings::listedCulled culled children as nodes and counts the rest, so the
+// tree's memory per rendered reflection does not grow with the reflectors in the scene (it did:
+// a node for every reflector every view did not trace, about 1.2 MB per reflection with 4000
+// mirrors).
+TEST(ReflectionTree, MemoryPerReflectionDoesNotGrowWithTheReflectors) {
+  std::vector<double> perReflection;
+  for (int perWall : {100, 600}) {
+    SCOPED_TRACE(perWall);
+    const Scene scene = test::wallsOfMirrors(perWall);
+    TreeSettings settings = treeSettings(2, true, 128, 96);
+    settings.maxReflections = 400;
+    const ReflectionTree tree = buildReflectionTree(scene, scene.cameraView(0), settings);
+    const int rendered = tree.renderedReflections();
+    ASSERT_GT(rendered, 100);
+    // Nodes: the rendered ones and at most listedCulled culled children of each view.
+    EXPECT_LE(tree.nodes.size(), static_cast<std::size_t>(rendered + 1) *
+                                     static_cast<std::size_t>(1 + settings.listedCulled));
+    // Every culled child is counted, listed or not: each view looked at every reflector.
+    for (const ReflectionNode& n : tree.nodes) {
+      if (n.status != NodeStatus::Rendered) continue;
+      int listed = 0, renderedChildren = 0;
+      for (int c : n.children) {
+        const ReflectionNode& child = tree.nodes[static_cast<std::size_t>(c)];
+        listed += child.status == NodeStatus::Culled;
+        renderedChildren += child.status == NodeStatus::Rendered;
+      }
+      EXPECT_EQ(listed + n.unlistedCulled, n.culledCount());
+      EXPECT_LE(listed, settings.listedCulled);
+      EXPECT_EQ(renderedChildren + n.culledCount(), 2 * perWall);
+    }
+    // What is left per reflection: its node, its view and the view's draw list (one int per
+    // object it draws), a few kilobytes.
+    const double bytes = static_cast<double>(tree.bytes()) / rendered;
+    EXPECT_LT(bytes, 12.0 * 1024.0 + 4.0 * static_cast<double>(scene.objects.size()));
+    perReflection.push_back(bytes);
+  }
+  // Six times the reflectors: the draw lists grow, the rest does not.
+  EXPECT_LT(perReflection[1], 2.0 * perReflection[0]);
+}
+
+TEST(FrameStats, UnlistedCulledChildrenAreCountedInTheText) {
+  const Scene scene = test::wallsOfMirrors(100);
+  TreeSettings settings = treeSettings(1, true, 128, 96);
+  settings.listedCulled = 3;
+  const ReflectionTree tree = buildReflectionTree(scene, scene.cameraView(0), settings);
+  const FrameStats stats = statsFromTree(scene, tree, ReflectionMethod::ReflectionTracing);
+  ASSERT_GT(stats.nodes[0].unlistedCulled, 0);
+  int culled = 0;
+  for (int c : stats.nodes[0].culled) culled += c;
+  EXPECT_EQ(culled + stats.reflections, 200);
+  const std::string text = formatStatsText(stats);
+  // The counts are the tree's, whatever was listed.
+  const int outside = stats.nodes[0].culled[static_cast<std::size_t>(CullReason::OutsideFrustum)];
+  ASSERT_GT(outside, 3);
+  EXPECT_NE(text.find("culled, outside frustum: " + std::to_string(outside) + " ("),
+            std::string::npos)
+      << text;
+  const auto json = nlohmann::json::parse(formatStatsJson(stats));
+  EXPECT_EQ(json["nodes"][0]["unlistedCulled"].get<int>(), stats.nodes[0].unlistedCulled);
+}
+
 }  // namespace
 }  // namespace specula
