@@ -229,6 +229,7 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   if (!status) return status;
   status = mGpu->checkMatches(scene);
   if (!status) return status;
+  if (settings.lod) mGpu->buildLod(scene);  // the first frame that asks for it pays for it
   mGpu->updateLights(scene.placedLights());
 
   // The reflection tree, then the method that renders it.

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/render/scene_renderer.h"
+#include "core/scene/mesh_lod.h"
 #include "core/scene/gltf_loader.h"
 #include "tests/support/curved_scenes.h"
 #include "tests/support/gl_test_context.h"
@@ -70,15 +71,15 @@ TEST_F(LodGlTest, ReflectionsOfADenseSphereDrawFewerTriangles) {
   const Scene scene = sphereBetweenMirrors();
   auto renderer = SceneRenderer::create(scene);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-  const GpuMeshRange& sphere = (*renderer)->gpuScene().mesh(2);
-  ASSERT_GE(sphere.levels.size(), 3u);  // the sphere has a chain; the mirror quads do not
-  EXPECT_EQ((*renderer)->gpuScene().mesh(0).levels.size(), 1u);
+  const GpuScene& gpu = (*renderer)->gpuScene();
   const View view = scene.cameraView(0);
   constexpr int kDepth = 4;
 
   auto full = (*renderer)->render(scene, view, settings(false, kDepth));
   ASSERT_TRUE(full.ok()) << full.error().message;
   const FrameStats off = (*renderer)->lastStats();
+  // Built the first time a frame asks for LOD, not at upload (tests below).
+  EXPECT_FALSE(gpu.lodBuilt());
   EXPECT_EQ(off.trianglesDrawn, off.trianglesFull);
   EXPECT_EQ(off.lodReducedObjects, 0);
   ASSERT_EQ(off.reflections, kDepth);  // one chain: far mirror, near mirror, ...
@@ -86,6 +87,9 @@ TEST_F(LodGlTest, ReflectionsOfADenseSphereDrawFewerTriangles) {
   auto reduced = (*renderer)->render(scene, view, settings(true, kDepth));
   ASSERT_TRUE(reduced.ok()) << reduced.error().message;
   const FrameStats on = (*renderer)->lastStats();
+  ASSERT_TRUE(gpu.lodBuilt());
+  ASSERT_GE(gpu.mesh(2).levels.size(), 3u);  // the sphere has a chain; the mirror quads do not
+  EXPECT_EQ(gpu.mesh(0).levels.size(), 1u);
   EXPECT_EQ(on.objectsDrawn, off.objectsDrawn);
   EXPECT_EQ(on.trianglesFull, off.trianglesFull);
   EXPECT_GT(on.lodReducedObjects, 0);
@@ -148,6 +152,47 @@ TEST_F(LodGlTest, PaperSceneCKeepsItsPsnrWithFewerTriangles) {
   const double psnrOn = test::reflectivePsnr(*reduced, ref, "lod_paper_c_on", 15.0);
   EXPECT_GE(psnrOn, psnrOff - 0.5) << "off " << psnrOff << " dB, on " << psnrOn << " dB";
   EXPECT_EQ(differingOutsideReflections(*full, *reduced, ref.mask), 0);
+  EXPECT_EQ(newGlErrors(), 0u);
+}
+
+// LOD chains cost most of a dense mesh's upload: a renderer that never draws with LOD never
+// builds one; the first frame with LOD builds them all, once, and draws as before.
+TEST_F(LodGlTest, ChainsAreBuiltTheFirstTimeLodIsUsed) {
+  const Scene scene = sphereBetweenMirrors();
+  auto renderer = SceneRenderer::create(scene);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const GpuScene& gpu = (*renderer)->gpuScene();
+  EXPECT_FALSE(gpu.lodBuilt());
+  EXPECT_EQ(gpu.lodLevelCount(), 0u);
+  for (std::size_t m = 0; m < gpu.meshCount(); ++m)
+    EXPECT_EQ(gpu.mesh(static_cast<int>(m)).levels.size(), 1u);
+  const View view = scene.cameraView(0);
+  for (int frame = 0; frame < 2; ++frame)
+    ASSERT_TRUE((*renderer)->render(scene, view, settings(false, 4)).ok());
+  EXPECT_FALSE(gpu.lodBuilt());
+  EXPECT_EQ(gpu.lodLevelCount(), 0u);
+
+  auto first = (*renderer)->render(scene, view, settings(true, 4));
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  EXPECT_TRUE(gpu.lodBuilt());
+  const std::size_t levels = gpu.lodLevelCount();
+  // The sphere's chain, exactly what buildLodChain makes of it; the quads have none.
+  const Mesh& sphere = scene.meshes[2];
+  EXPECT_EQ(levels, buildLodChain(sphere.positions, sphere.indices).levels.size() - 1);
+  EXPECT_GE(levels, 2u);
+  EXPECT_GT((*renderer)->lastStats().lodReducedObjects, 0);
+  // Built once: a later frame, with LOD or without, neither rebuilds nor drops the chains, and
+  // draws the same image.
+  auto second = (*renderer)->render(scene, view, settings(true, 4));
+  ASSERT_TRUE(second.ok());
+  EXPECT_EQ(gpu.lodLevelCount(), levels);
+  int differing = 0;
+  for (std::size_t i = 0; i < first->pixelCount(); ++i)
+    differing += first->data()[i] != second->data()[i];
+  EXPECT_EQ(differing, 0);
+  ASSERT_TRUE((*renderer)->render(scene, view, settings(false, 4)).ok());
+  EXPECT_EQ(gpu.lodLevelCount(), levels);
+  EXPECT_EQ((*renderer)->lastStats().lodReducedObjects, 0);
   EXPECT_EQ(newGlErrors(), 0u);
 }
 

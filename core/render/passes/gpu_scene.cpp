@@ -118,13 +118,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
     if (!status) return status.error();
     vertexCount += scene.meshes[i].positions.size();
   }
-  // LOD chains: every level's indices behind the mesh's own, in the same buffer.
-  std::vector<MeshLodChain> chains;
-  chains.reserve(scene.meshes.size());
-  for (const Mesh& mesh : scene.meshes) {
-    chains.push_back(buildLodChain(mesh.positions, mesh.indices));
-    indexCount += chains.back().indices.size();
-  }
+  for (const Mesh& mesh : scene.meshes) indexCount += mesh.indices.size();
   if (vertexCount > static_cast<std::size_t>(INT32_MAX) || indexCount > static_cast<std::size_t>(INT32_MAX)) {
     return makeError("scene too large: " + std::to_string(vertexCount) + " vertices, " +
                      std::to_string(indexCount) + " indices (at most 2^31 - 1 of each)");
@@ -139,8 +133,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
     range.firstIndex = indices.size();
     range.indexCount = static_cast<int>(mesh.indices.size());
     range.baseVertex = static_cast<int>(vertices.size());
-    range.levels = chains[m].levels;
-    for (LodLevel& level : range.levels) level.firstIndex += range.firstIndex;
+    range.levels = {LodLevel{range.firstIndex, mesh.indices.size(), 0.0f}};
     // From the positions themselves: meshes built in memory may leave boundsMin/Max unset.
     glm::vec3 lo = mesh.positions.empty() ? glm::vec3(0.0f) : mesh.positions[0], hi = lo;
     for (const glm::vec3& p : mesh.positions) {
@@ -159,7 +152,7 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
       vertex.color = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[v];
       vertices.push_back(vertex);
     }
-    indices.insert(indices.end(), chains[m].indices.begin(), chains[m].indices.end());
+    indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
     gpu->mMeshes.push_back(std::move(range));
   }
   gpu->mVertices = gl::Buffer::create(vertices.size() * sizeof(Vertex), vertices.data(),
@@ -227,6 +220,34 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
           }
   gpu->updateLights({});
   return gpu;
+}
+
+void GpuScene::buildLod(const Scene& scene) {
+  if (mLodBuilt) return;
+  mLodBuilt = true;
+  // Every level's indices behind the mesh's own (level 0, unchanged), in one new buffer.
+  std::vector<std::uint32_t> indices;
+  for (std::size_t m = 0; m < mMeshes.size() && m < scene.meshes.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    MeshLodChain chain = buildLodChain(mesh.positions, mesh.indices);
+    // Draw offsets are 32-bit: a chain that would not fit leaves its mesh at full detail.
+    if (indices.size() + chain.indices.size() > static_cast<std::size_t>(INT32_MAX))
+      chain = MeshLodChain{mesh.indices, {LodLevel{0, mesh.indices.size(), 0.0f}}};
+    GpuMeshRange& range = mMeshes[m];
+    range.firstIndex = indices.size();
+    range.levels = std::move(chain.levels);
+    for (LodLevel& level : range.levels) level.firstIndex += range.firstIndex;
+    indices.insert(indices.end(), chain.indices.begin(), chain.indices.end());
+  }
+  mIndices = gl::Buffer::create(indices.size() * sizeof(std::uint32_t), indices.data(),
+                                gl::BufferUsage::Static, "scene indices with LOD levels");
+  mVertexArray.setIndexBuffer(mIndices);
+}
+
+std::size_t GpuScene::lodLevelCount() const {
+  std::size_t count = 0;
+  for (const GpuMeshRange& range : mMeshes) count += range.levels.size() - 1;
+  return count;
 }
 
 Status GpuScene::checkMatches(const Scene& scene) const {

@@ -34,7 +34,8 @@ struct GpuMeshRange {
   int indexCount = 0;
   int baseVertex = 0;
   // The mesh's LOD chain (core/scene/mesh_lod.h), firstIndex into the shared index buffer:
-  // levels[0] is the range above; a mesh that is not simplified has that level only.
+  // levels[0] is the range above; a mesh that is not simplified, or any mesh before
+  // GpuScene::buildLod(), has that level only.
   std::vector<LodLevel> levels;
   // Local-space bounding sphere of the positions (the LOD choice's distance).
   glm::vec3 centre{0.0f};
@@ -56,9 +57,18 @@ class GpuScene {
   // SRGB8_ALPHA8 texture (row 0 at t = 0): one level, or a full mip chain made by
   // glGenerateTextureMipmap when a material samples it with a mipmap filter. Fails on inconsistent
   // meshes (attribute counts, indices out of range), unusable images (size, byte count) and
-  // material texture references to missing images. Every mesh's LOD chain is built here
-  // (buildLodChain) and uploaded behind its indices. Precondition: a current context.
+  // material texture references to missing images. No LOD chain is built here: buildLod() does,
+  // the first time LOD is used. Precondition: a current context.
   static Result<std::unique_ptr<GpuScene>> create(const Scene& scene);
+
+  // Builds every mesh's LOD chain (buildLodChain) and uploads the index buffer again with the
+  // levels behind each mesh's indices; nothing the second time. Simplification is most of the
+  // upload's time for a dense mesh (a 10M-triangle mesh: 96%), and a scene drawn without LOD
+  // never needs it. `scene` must be the one given to create() (checkMatches()).
+  void buildLod(const Scene& scene);
+  bool lodBuilt() const { return mLodBuilt; }
+  // Simplified levels over every mesh (levels beyond level 0): 0 before buildLod().
+  std::size_t lodLevelCount() const;
 
   // Checks that `scene` is still the one uploaded (same meshes and images) before a draw.
   Status checkMatches(const Scene& scene) const;
@@ -89,6 +99,7 @@ class GpuScene {
   gl::Buffer mIndices;
   gl::VertexArray mVertexArray;
   std::vector<GpuMeshRange> mMeshes;
+  bool mLodBuilt = false;
   std::vector<gl::Texture> mImages;
   gl::Texture mWhite;
   // Every combination, made up front (108 small objects): [samplerIndex(wrapS, wrapT, min,
