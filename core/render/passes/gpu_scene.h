@@ -62,9 +62,9 @@ class GpuScene {
   static Result<std::unique_ptr<GpuScene>> create(const Scene& scene);
 
   // Builds every mesh's LOD chain (buildLodChain) and uploads the index buffer again with the
-  // levels behind each mesh's indices; nothing the second time. Simplification is most of the
-  // upload's time for a dense mesh (a 10M-triangle mesh: 96%), and a scene drawn without LOD
-  // never needs it. `scene` must be the one given to create() (checkMatches()).
+  // levels behind each mesh's indices; nothing the second time. Simplification is most of a
+  // dense mesh's load (about nine tenths for 1M triangles, docs/memory.md), and a scene drawn
+  // without LOD never needs it. `scene` must be the one given to create() (checkMatches()).
   void buildLod(const Scene& scene);
   bool lodBuilt() const { return mLodBuilt; }
   // Simplified levels over every mesh (levels beyond level 0): 0 before buildLod().
