@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -31,11 +32,15 @@ void addViewOptions(CLI::App& command, ViewOptions& options) {
       ->check(cameraIndexValidator());
   command.add_option("--look-at", options.lookAt,
                      "Camera from EYE to TARGET: ex,ey,ez,tx,ty,tz (world space)")
-      ->check(floatsValidator(6, "EX,EY,EZ,TX,TY,TZ"));
-  command.add_option("--time", options.time, "Animation time in seconds")->default_str("0");
+      ->check(floatsValidator(6, "EX,EY,EZ,TX,TY,TZ", kCoordinateRange));
+  command.add_option("--time", options.time, "Animation time in seconds")
+      ->default_str("0")
+      ->check(rangeValidator(kTimeRange));
   command.add_option("--background", options.background,
-                     "Background colour R,G,B (linear), overriding the scene's")
-      ->check(floatsValidator(3, "R,G,B"));
+                     "Background colour R,G,B (linear radiance, each 0 to " +
+                         std::to_string(static_cast<int>(kMaxRadiance)) +
+                         ", the half-float maximum), overriding the scene's")
+      ->check(floatsValidator(3, "R,G,B", kRadianceRange));
 }
 
 std::vector<std::string> defaultSceneCandidates() {
@@ -74,8 +79,21 @@ Result<Size> parseSize(const std::string& text) {
   return size;
 }
 
+namespace {
+
+// `text` as a number (strtod's forms: leading spaces, "+", "inf"; a magnitude beyond a double
+// is Inf, for the range check to refuse), else nothing when characters are left over.
+std::optional<double> wholeNumber(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0') return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
 Result<std::vector<float>> parseFloats(const std::string& text, std::size_t count,
-                                       const std::string& option) {
+                                       const std::string& option, const ValueRange& range) {
   std::vector<float> values;
   std::stringstream stream(text);
   std::string item;
@@ -84,14 +102,10 @@ Result<std::vector<float>> parseFloats(const std::string& text, std::size_t coun
                      " comma-separated numbers, got '" + text + "'");
   };
   while (std::getline(stream, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const float v = std::stof(item, &used);
-      if (used != item.size() || !std::isfinite(v)) return fail();
-      values.push_back(v);
-    } catch (const std::exception&) {
-      return fail();
-    }
+    const std::optional<double> v = wholeNumber(item);
+    if (!v) return fail();
+    if (Status in = checkRange(range, *v, option); !in) return in.error();
+    values.push_back(static_cast<float>(*v));
   }
   if (values.size() != count) return fail();
   return values;
@@ -103,6 +117,26 @@ Status writeTextFile(const std::string& path, const std::string& text, bool over
     return makeError(path + ": file exists; use --force to overwrite it");
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
   return writeFileAtomically(path, text, overwrite);
+}
+
+Status checkFinitePixels(const Image& image, const std::string& path) {
+  // EXR files hold half floats (core/image/image_io.h): a larger magnitude would be read back
+  // as Inf. PNG clamps every finite value.
+  const bool half = fs::path(path).extension() != ".png";
+  const float limit = half ? static_cast<float>(kMaxRadiance) : std::numeric_limits<float>::max();
+  std::size_t bad = 0;
+  const glm::vec4* pixels = image.data();
+  for (std::size_t i = 0; i < image.pixelCount(); ++i) {
+    const glm::vec4 m = glm::abs(pixels[i]);
+    bad += !(m.r <= limit && m.g <= limit && m.b <= limit && m.a <= limit);  // NaN fails too
+  }
+  if (bad == 0) return Ok{};
+  const std::string beyond =
+      half ? " or above the half-float maximum " + std::to_string(static_cast<int>(kMaxRadiance))
+           : "";
+  return makeError(path + ": " + std::to_string(bad) + " of " + std::to_string(image.pixelCount()) +
+                   " pixels are Inf or NaN" + beyond +
+                   " (lights or emission too strong for the render targets); not written");
 }
 
 namespace {
@@ -167,11 +201,11 @@ Result<Scene> loadSceneFor(const ViewOptions& options) {
   }
   std::optional<glm::vec3> background;
   if (!options.background.empty()) {
-    auto rgb = parseFloats(options.background, 3, "--background");
+    auto rgb = parseFloats(options.background, 3, "--background", kRadianceRange);
     if (!rgb) return rgb.error();
     background = glm::vec3((*rgb)[0], (*rgb)[1], (*rgb)[2]);
   }
-  if (!std::isfinite(options.time)) return makeError("--time: must be a finite number");
+  if (Status in = checkRange(kTimeRange, options.time, "--time"); !in) return in.error();
   auto scene = loadScene(path);
   if (!scene) return scene.error();
   if (background) scene->background = *background;
@@ -183,7 +217,7 @@ Result<View> viewFor(const Scene& scene, const ViewOptions& options, const Size&
   const float aspect = static_cast<float>(size.width) / static_cast<float>(size.height);
   if (!options.lookAt.empty()) {
     if (options.camera >= 0) return makeError("--look-at and --camera exclude each other");
-    auto v = parseFloats(options.lookAt, 6, "--look-at");
+    auto v = parseFloats(options.lookAt, 6, "--look-at", kCoordinateRange);
     if (!v) return v.error();
     const glm::vec3 eye((*v)[0], (*v)[1], (*v)[2]), target((*v)[3], (*v)[4], (*v)[5]);
     if (eye == target) return makeError("--look-at: eye and target are the same point");
@@ -345,13 +379,36 @@ CLI::Validator cameraIndexValidator() {
       "INT >= 0", "camera index");
 }
 
-CLI::Validator floatsValidator(std::size_t count, const std::string& shape) {
+CLI::Validator floatsValidator(std::size_t count, const std::string& shape,
+                               const ValueRange& range) {
   return CLI::Validator(
-      [count](std::string& text) -> std::string {
-        const auto values = parseFloats(text, count, "-");
+      [count, range](std::string& text) -> std::string {
+        const auto values = parseFloats(text, count, "-", range);
         return values ? "" : reasonOf(values.error().message);
       },
       shape, "floats");
+}
+
+namespace {
+
+// "FLOAT in [-100000 - 100000]", as CLI11 shows its own ranges in --help.
+std::string rangeTypeName(const ValueRange& range) {
+  char text[96];
+  std::snprintf(text, sizeof text, "FLOAT in [%g - %g]", range.min, range.max);
+  return text;
+}
+
+}  // namespace
+
+CLI::Validator rangeValidator(const ValueRange& range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        const std::optional<double> value = wholeNumber(text);
+        if (!value) return "expected a number, got '" + text + "'";
+        const Status in = checkRange(range, *value, "-");
+        return in ? "" : reasonOf(in.error().message);
+      },
+      rangeTypeName(range), "range");
 }
 
 CLI::Validator positiveNumberValidator() {

@@ -17,11 +17,13 @@
 #include "core/base/output_file.h"
 #include "core/base/result.h"
 #include "core/bench/value_text.h"
+#include "core/image/image.h"
 #include "core/render/frame/render_settings.h"
 #include "core/scene/scene.h"
 
 namespace specula {
 struct SettingField;
+struct ValueRange;
 }
 
 namespace specula::app {
@@ -62,15 +64,21 @@ using Size = bench::ImageSize;
 // --size's value: bench::parseSizeText (the one WxH parser), its error naming the option
 // ("--size: expected WxH ...").
 Result<Size> parseSize(const std::string& text);
-// Comma-separated floats; exactly `count` of them, all finite.
+// Comma-separated numbers; exactly `count` of them, each within `range` (settings_io.h, the
+// ranges settings files obey too). Errors name `option`.
 Result<std::vector<float>> parseFloats(const std::string& text, std::size_t count,
-                                       const std::string& option);
+                                       const std::string& option, const ValueRange& range);
 
 // Writes `text` through a temporary file beside `path` and a rename, like the images, so that
 // a failed write never damages a file the user already had. An existing file is an error
 // ("... exists; use --force to overwrite it") unless `overwrite`, also one that another run
 // published while this one worked (the move never replaces without `overwrite`).
 Status writeTextFile(const std::string& path, const std::string& text, bool overwrite);
+
+// The last guard of the commands that write a rendered image (render, reference): an image
+// with Inf or NaN pixels, or for an EXR (half floats) magnitudes above kMaxRadiance, is refused
+// rather than written. Error: "out.exr: 3 of 262144 pixels are Inf or NaN ...; not written".
+Status checkFinitePixels(const Image& image, const std::string& path);
 
 // Refuses two of a command's outputs that name one file, before any work: `outputs` pairs an
 // option's name with its path ("" = not given). Paths are compared absolute and normalised
@@ -130,9 +138,12 @@ void addRenderSettingOptions(CLI::App& command, RenderSettingOptions& options,
 CLI::Validator sizeValidator();
 // --camera: an integer 0 or more (-1, the "not given" value, is refused as text).
 CLI::Validator cameraIndexValidator();
-// `count` comma-separated finite numbers (parseFloats' rule; "" is refused): --look-at,
-// --background. `shape` is the type shown in --help ("R,G,B").
-CLI::Validator floatsValidator(std::size_t count, const std::string& shape);
+// `count` comma-separated numbers within `range` (parseFloats' rule; "" is refused):
+// --look-at, --background. `shape` is the type shown in --help ("R,G,B").
+CLI::Validator floatsValidator(std::size_t count, const std::string& shape,
+                               const ValueRange& range);
+// One number within `range` (checkRange's rule and message): --time.
+CLI::Validator rangeValidator(const ValueRange& range);
 // A finite number greater than 0 (no 0, NaN or Inf): --diff-scale.
 CLI::Validator positiveNumberValidator();
 

@@ -7,6 +7,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "core/render/frame/render_plan.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::app {
 namespace {
@@ -214,7 +215,8 @@ Command addInfoCommand(CLI::App& app) {
       "info", "Print a scene's triangles, objects, lights, cameras and reflectors");
   cmd->add_option("scene", options->scene, "glTF scene (.gltf or .glb); default: the default scene");
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
-  cmd->add_option("--time", options->time, "Animation time in seconds (moves the planes)");
+  cmd->add_option("--time", options->time, "Animation time in seconds (moves the planes)")
+      ->check(rangeValidator(kTimeRange));
   cmd->add_option("--size", options->size, "The render plan's output size")
       ->default_str("512x512")
       ->check(sizeValidator());

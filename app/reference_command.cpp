@@ -87,6 +87,9 @@ int writeReferenceOutputs(const ReferenceOptions& options, const ReferenceResult
     outputs.add(std::move(written).value());
     return true;
   };
+  if (!options.out.empty())
+    if (Status finite = checkFinitePixels(result.image, options.out); !finite)
+      return fail(kExitFailure, finite.error().message);
   if (!add(options.out, result.image)) return kExitFailure;
   if (!options.mask.empty() && !add(options.mask, result.mask.toImage())) return kExitFailure;
   return publishOutputs(outputs, options.force);

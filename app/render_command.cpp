@@ -229,6 +229,10 @@ int drawFrames(const RenderOptions& options, RenderJob& job, RenderRun& run) {
 // A name another run took meanwhile is an error (exit 2), or for a default name the next free
 // one (job.out is then that). Returns kExitOk, or the exit code after an error.
 int writeOutputs(const RenderOptions& options, RenderJob& job, const RenderRun& run) {
+  if (Status finite = checkFinitePixels(run.image, job.out); !finite) {
+    std::fprintf(stderr, "specula: %s\n", finite.error().message.c_str());
+    return kExitFailure;
+  }
   OutputSet outputs;
   auto image = writeImageTemporary(job.out, run.image);
   if (!image) {

@@ -5,6 +5,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/view_viewer.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula::app {
 
@@ -27,7 +28,8 @@ Command addViewCommand(CLI::App& app) {
   cmd->add_option("--out-dir", options->outDir, "Folder for screenshots; default: the current folder");
   cmd->add_option("--camera", options->camera, "Start at glTF camera N (0-based)")
       ->check(cameraIndexValidator());
-  cmd->add_option("--time", options->time, "Animation time in seconds at the start");
+  cmd->add_option("--time", options->time, "Animation time in seconds at the start")
+      ->check(rangeValidator(kTimeRange));
   // The render settings to start with (over the --settings file's): the settings table's.
   addRenderSettingOptions(*cmd, options->settings);
   return [options, cmd] {

@@ -14,14 +14,15 @@ namespace {
 
 struct ViewerSetting {
   const char* name;
-  std::vector<const char*> values;  // empty: a number
+  std::vector<const char*> values;  // empty: a number within `range`
+  ValueRange range = {};
 };
 
 const std::vector<ViewerSetting>& viewerSettings() {
   static const std::vector<ViewerSetting> kSettings = {
       {"exr", {"on", "off"}},
       {"camera-mode", {"orbit", "fly"}},
-      {"time", {}},
+      {"time", {}, kTimeRange},  // --time's and the settings files' range
       {"play", {"on", "off"}},
       {"panels", {"on", "off"}},
       {"help", {"on", "off"}},
@@ -71,7 +72,11 @@ std::string check(const ScriptCommand& c) {
     }
     for (const ViewerSetting& s : viewerSettings()) {
       if (name != s.name) continue;
-      if (s.values.empty()) return isNumber(value, false) ? "" : name + ": expected a number, got '" + value + "'";
+      if (s.values.empty()) {
+        if (!isNumber(value, false)) return name + ": expected a number, got '" + value + "'";
+        const Status in = checkRange(s.range, std::stod(value), name);
+        return in ? "" : in.error().message;
+      }
       std::string allowed;
       for (const char* v : s.values) {
         if (value == v) return "";

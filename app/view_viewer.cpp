@@ -179,7 +179,6 @@ Status Viewer::loadInitial(const ViewerOptions& options, glm::ivec2& windowSize)
   mScene = std::make_unique<Scene>(std::move(scene).value());
   mDuration = longestAnimation(*mScene);
   mTime = options.timeGiven ? options.time : (file && file->time ? *file->time : 0.0f);
-  if (!std::isfinite(mTime)) return makeError("--time: must be a finite number");
   mScene->setTime(mTime);
 
   if (!options.size.empty()) {

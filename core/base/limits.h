@@ -11,4 +11,9 @@ inline constexpr int kMaxReflectionDepth = 64;
 // limit assumed here): --size's maximum, the settings table's and the settings files' limit.
 inline constexpr int kMaxImageSize = 16384;
 
+// The largest radiance a pixel can hold: the maximum of a half float, the format of the render
+// targets and reflection maps (RGBA16F). A colour that is itself a radiance (a background, an
+// ambient term, an emitted radiance) above it would be stored as Inf.
+inline constexpr double kMaxRadiance = 65504.0;
+
 }  // namespace specula

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "core/base/limits.h"
 #include "core/scene/gltf_images.h"
 
 namespace specula::gltf {
@@ -23,12 +24,23 @@ bool finiteNumber(const tinygltf::Value& v) {
   return v.IsNumber() && std::isfinite(v.GetNumberAsDouble());
 }
 
-// [r, g, b] with three finite non-negative numbers.
+// A colour component: 0 to kMaxRadiance. Larger ones are refused rather than clamped: a
+// background or ambient radiance beyond it can only be stored as Inf, and clamping would
+// change the image without saying so.
+bool colorComponent(const tinygltf::Value& c) {
+  return finiteNumber(c) && c.GetNumberAsDouble() >= 0.0 && c.GetNumberAsDouble() <= kMaxRadiance;
+}
+
+// What colorComponent takes, for errors.
+const std::string kColorText =
+    "3 numbers from 0 to " + std::to_string(static_cast<int>(kMaxRadiance));
+
+// [r, g, b] with three colorComponent()s.
 bool readColor(const tinygltf::Value& v, glm::vec3& out) {
   if (!v.IsArray() || v.ArrayLen() != 3) return false;
   for (int i = 0; i < 3; ++i) {
     const tinygltf::Value& c = v.Get(i);
-    if (!finiteNumber(c) || c.GetNumberAsDouble() < 0.0) return false;
+    if (!colorComponent(c)) return false;
     out[i] = f(c.GetNumberAsDouble());
   }
   return true;
@@ -112,16 +124,18 @@ Status parseSceneSettings(const tinygltf::Value& extras, const std::string& wher
     const std::string name = base + "." + key;
     if (key == "background") {
       glm::vec3 c(0.0f);
-      if (!readColor(v, c)) return makeError(name + ": expected [r, g, b] with 3 numbers >= 0");
+      if (!readColor(v, c)) return makeError(name + ": expected [r, g, b] with " + kColorText);
       out.background = c;
     } else if (key == "ambient") {
       glm::vec3 c(0.0f);
-      if (finiteNumber(v) && v.GetNumberAsDouble() >= 0.0) {
+      if (colorComponent(v)) {
         out.ambient = glm::vec3(f(v.GetNumberAsDouble()));
       } else if (readColor(v, c)) {
         out.ambient = c;
       } else {
-        return makeError(name + ": expected a number >= 0 or [r, g, b]");
+        return makeError(name + ": expected a number from 0 to " +
+                         std::to_string(static_cast<int>(kMaxRadiance)) + " or [r, g, b] with " +
+                         kColorText);
       }
     } else if (key == "depth") {
       const double d = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
@@ -678,7 +692,7 @@ Status parseReflectorOverride(const tinygltf::Value& extras, const std::string& 
       (key == "reflectivity" ? out.reflectivity : out.roughness) = f(d);
     } else if (key == "tint") {
       glm::vec3 c(0.0f);
-      if (!readColor(v, c)) return makeError(name + ": expected [r, g, b] with 3 numbers >= 0");
+      if (!readColor(v, c)) return makeError(name + ": expected [r, g, b] with " + kColorText);
       out.tint = c;
     } else if (key == "proxyBox") {
       Aabb box;

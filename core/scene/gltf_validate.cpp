@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/base/limits.h"
+
 namespace specula::gltf {
 namespace {
 
@@ -552,6 +554,26 @@ Status checkTextureInfo(const tinygltf::Model& model, int index, int texCoord,
   return checkTextureTransform(extensions, name);
 }
 
+// The emitted radiance, emissiveFactor times KHR_materials_emissive_strength, is a pixel's
+// value wherever the surface is seen: above kMaxRadiance the half-float render targets hold
+// Inf, so it is refused (clamping would change the image silently). Call after both are
+// checked finite.
+Status checkEmittedRadiance(const tinygltf::Material& m, const std::string& name) {
+  double strength = 1.0;
+  if (const auto it = m.extensions.find("KHR_materials_emissive_strength");
+      it != m.extensions.end() && it->second.Has("emissiveStrength"))
+    strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
+  for (std::size_t c = 0; c < m.emissiveFactor.size(); ++c) {
+    const double radiance = m.emissiveFactor[c] * strength;
+    if (radiance > kMaxRadiance)
+      return makeError(name + ".emissiveFactor: component " + std::to_string(c) + " " +
+                       num(m.emissiveFactor[c]) + " times emissiveStrength " + num(strength) +
+                       " emits " + num(radiance) + ", above " + num(kMaxRadiance) +
+                       " (the largest value of the half-float render targets)");
+  }
+  return Ok{};
+}
+
 Status checkMaterials(const tinygltf::Model& model) {
   for (std::size_t i = 0; i < model.materials.size(); ++i) {
     const tinygltf::Material& m = model.materials[i];
@@ -601,6 +623,7 @@ Status checkMaterials(const tinygltf::Model& model) {
         }
       }
     }
+    if (auto s = checkEmittedRadiance(m, name); !s) return s;
   }
   return Ok{};
 }

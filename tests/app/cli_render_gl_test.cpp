@@ -61,6 +61,33 @@ TEST(CliRender, BackgroundOptionOverridesAndExrIsLinear) {
   EXPECT_NEAR(image->at(0, 0).g, 0.5f, 1e-3f);
 }
 
+// A light far too strong for the RGBA16F targets: an EXR would hold Inf, so nothing is written
+// (exit 1); a PNG clamps every finite value and is written.
+TEST(CliRender, PixelsAFileCannotHoldAreNeverWritten) {
+  const std::string dir = test::freshTestDir();
+  test::TestScene scene;
+  scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
+  scene.cameraEye = glm::vec3(0, 0, 3);
+  scene.pointLight = glm::vec3(0, 0, 1);
+  scene.lightIntensity = 1e38f;
+  const std::string path = test::writeTestGltf(dir + "/bright.gltf", scene);
+  const std::string exr = dir + "/bright.exr";
+  auto r = runSpecula({"render", path, "--out", exr, "--size", "32x32"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("bright.exr: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pixels are Inf or NaN or above the half-float maximum 65504"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_FALSE(fs::exists(exr));
+  const std::string png = dir + "/bright.png";
+  r = runSpecula({"render", path, "--out", png, "--size", "32x32"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto image = readImage(png);
+  ASSERT_TRUE(image) << image.error().message;
+  EXPECT_EQ(image->at(16, 16), glm::vec4(1.0f));  // the lit quad, clamped
+}
+
 TEST(CliRender, NeverOverwritesWithoutForce) {
   const std::string dir = test::freshTestDir();
   const std::string scene = writeQuad(dir);

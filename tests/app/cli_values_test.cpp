@@ -1,7 +1,9 @@
 // Bad values on the command line and in the files it names: each is exit 2 with one line
-// naming the option or file (a settings file that is a FIFO, a PNG header claiming 30000x30000,
-// soak counts whose products overflow, --camera -1, empty --look-at, --diff-scale 0, a NaN
-// mask), and a failed write to standard output is exit 1. No GL: every case fails first.
+// naming the option or file (settings-file values out of the ranges the options have, a
+// scene's radiance above the half-float maximum, a settings file that is a FIFO, a PNG header
+// claiming 30000x30000, soak counts whose products overflow, --camera -1, empty --look-at,
+// --diff-scale 0, a NaN mask), and a failed write to standard output is exit 1. No GL: every
+// case fails first.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -12,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/cli_common.h"
 #include "core/image/image_io.h"
 #include "tests/support/png_header.h"
 #include "tests/support/process.h"
@@ -175,6 +178,101 @@ TEST(CliValues, BadViewValuesAreRefusedInEveryCommand) {
   }
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(dir + "/a.exr"));
+}
+
+// The values beside the render settings have one range each (core/render/frame/settings_io.h):
+// a settings file's error names the file and the key, the option's names the option.
+TEST(CliValues, SettingsFileValuesAreRangedLikeTheOptions) {
+  const std::string dir = test::freshTestDir();
+  const std::string scene = writeQuad(dir);
+  const std::string out = dir + "/a.png";
+  const auto file = [&](const std::string& name, const std::string& json) {
+    std::ofstream(dir + "/" + name) << json;
+    return dir + "/" + name;
+  };
+  const std::string eye = R"("camera": {"eye": [0, 0, 3], "target": [0, 0, 0])";
+  struct Case {
+    std::string name, json, expected;
+  };
+  const std::vector<Case> files = {
+      {"time.json", R"({"time": 1e300})",
+       "time.json: time: 1e+300 is out of range [-100000, 100000]"},
+      {"eye.json", R"({"camera": {"eye": [1e300, 0, 3], "target": [0, 0, 0]}})",
+       "eye.json: camera.eye[0]: 1e+300 is out of range [-1e+18, 1e+18]"},
+      {"planes.json", "{" + eye + R"(, "znear": 10, "zfar": 1}})",
+       "planes.json: camera.zfar: 1 must be greater than znear 10"},
+      {"fov.json", "{" + eye + R"(, "yfov": 1e-46}})",
+       "fov.json: camera.yfov: 1e-46 is out of range"},
+      {"version.json", R"({"version": 4294967297})", "version.json: version: expected 1"},
+  };
+  for (const Case& c : files) {
+    const std::string path = file(c.name, c.json);
+    const auto r = runGuarded({"render", scene, "--settings", path, "--out", out});
+    expectBadInput(r, {c.expected}, "render --settings " + c.name);
+    EXPECT_EQ(r.err.find("--time"), std::string::npos) << r.err;
+    expectBadInput(runGuarded({"view", "--settings", path}), {c.expected},
+                   "view --settings " + c.name);
+  }
+  const std::vector<Case> options = {
+      {"--time", "1e300", "--time: 1e+300 is out of range [-100000, 100000]"},
+      {"--time", "nan", "--time: nan is out of range"},
+      {"--look-at", "1e300,0,3,0,0,0", "--look-at: 1e+300 is out of range [-1e+18, 1e+18]"},
+      {"--look-at", "1e30,0,3,0,0,0", "--look-at: 1e+30 is out of range"},
+      // The half-float maximum: a larger background would be Inf in the render targets.
+      {"--background", "1e6,0,0", "--background: 1e+06 is out of range [0, 65504]"},
+      {"--background", "0,-1,0", "--background: -1 is out of range [0, 65504]"},
+  };
+  for (const Case& c : options) {
+    expectBadInput(runGuarded({"render", scene, c.name, c.json, "--out", out}), {c.expected},
+                   "render " + c.name + " " + c.json);
+    expectBadInput(runGuarded({"reference", scene, c.name, c.json, "--out", dir + "/a.exr"}),
+                   {c.expected}, "reference " + c.name + " " + c.json);
+  }
+  // Every command with --time.
+  for (const std::string command : {"info", "view"})
+    expectBadInput(runGuarded({command, scene, "--time", "1e300"}),
+                   {"--time: 1e+300 is out of range"}, command + " --time 1e300");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir + "/a.exr"));
+}
+
+// Scene content whose radiance the render targets cannot hold is refused by the loader, the
+// file and the element named, before any GL.
+TEST(CliValues, RadiancesBeyondHalfFloatsInTheSceneAreRefused) {
+  const std::string dir = test::freshTestDir();
+  test::TestScene bright;
+  bright.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
+  bright.sceneExtras = R"({"specula": {"ambient": 1e38}})";
+  const std::string ambient = test::writeTestGltf(dir + "/ambient.gltf", bright);
+  expectBadInput(runGuarded({"render", ambient, "--out", dir + "/a.png"}),
+                 {"ambient.gltf",
+                  "scenes[0].extras.specula.ambient: expected a number from 0 to 65504"},
+                 "render ambient 1e38");
+  expectBadInput(runGuarded({"reference", ambient, "--out", dir + "/a.exr"}),
+                 {"ambient.gltf", "extras.specula.ambient"}, "reference ambient 1e38");
+  EXPECT_FALSE(fs::exists(dir + "/a.png"));
+  EXPECT_FALSE(fs::exists(dir + "/a.exr"));
+}
+
+// render's and reference's last guard: a file never receives pixels it would hold as Inf.
+TEST(CliValues, TheLastGuardRefusesPixelsAFileCannotHold) {
+  Image image(4, 2, glm::vec4(0.5f));
+  EXPECT_TRUE(app::checkFinitePixels(image, "a.png"));
+  EXPECT_TRUE(app::checkFinitePixels(image, "a.exr"));
+  image.at(1, 1).g = 1e6f;  // PNG clamps it; a half float cannot hold it
+  EXPECT_TRUE(app::checkFinitePixels(image, "a.png"));
+  const Status exr = app::checkFinitePixels(image, "a.exr");
+  ASSERT_FALSE(exr);
+  EXPECT_EQ(exr.error().message.rfind(
+                "a.exr: 1 of 8 pixels are Inf or NaN or above the half-float maximum 65504", 0),
+            0u)
+      << exr.error().message;
+  image.at(3, 0).a = std::numeric_limits<float>::quiet_NaN();
+  image.at(0, 0).r = std::numeric_limits<float>::infinity();
+  const Status png = app::checkFinitePixels(image, "a.png");
+  ASSERT_FALSE(png);
+  EXPECT_EQ(png.error().message.rfind("a.png: 2 of 8 pixels are Inf or NaN (", 0), 0u)
+      << png.error().message;
 }
 
 TEST(CliValues, CompareRefusesABadDiffScaleAndANonFiniteMask) {

@@ -50,6 +50,8 @@ TEST(ViewCli, ScriptMistakesAreRefusedWithTheirLineBeforeAnyWindow) {
       {"screenshot-window\n", "bad.txt:1: usage: screenshot-window FILE"},
       {"quit now\n", "bad.txt:1: usage: quit"},
       {"set reference-view sideways\n", "bad.txt:1: reference-view: expected render or side-by-side or difference"},
+      // --time's range (core/render/frame/settings_io.h); 1e300 once reached std::stof.
+      {"set time 1e300\n", "bad.txt:1: time: 1e+300 is out of range [-100000, 100000]"},
   };
   for (const Case& c : cases) {
     const std::string script = writeFile(dir + "/bad.txt", c.script);

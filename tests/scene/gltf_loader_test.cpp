@@ -1099,7 +1099,7 @@ TEST(GltfExtras, BadTypesAreErrors) {
       {{{"reflector", "shiny"}},
        "materials[0].extras.specula.reflector: expected \"planar\", \"curved\" or \"none\""},
       {{{"tint", {1, 2}}},
-       "materials[0].extras.specula.tint: expected [r, g, b] with 3 numbers >= 0"},
+       "materials[0].extras.specula.tint: expected [r, g, b] with 3 numbers from 0 to 65504"},
       {"planar", "materials[0].extras.specula: expected an object"},
   };
   for (const Case& c : cases) {
@@ -1173,6 +1173,44 @@ TEST(GltfExtras, BadProxyBoxesAreErrors) {
     const std::string path = g.write();
     EXPECT_EQ(errorOf(path), path + ": " + c.expected);
   }
+}
+
+// A radiance above the half-float maximum 65504 would be Inf in the render targets: refused
+// with the file and the element, never clamped.
+TEST(GltfExtras, RadiancesBeyondTheRenderTargetsAreRefused) {
+  {
+    Gltf g;
+    g.triangle();
+    g.j["scenes"][0]["extras"] = {{"specula", {{"ambient", 1e38}}}};
+    const std::string error = errorOf(g.write());
+    EXPECT_CONTAINS(error, "scene.gltf");
+    EXPECT_CONTAINS(error, "scenes[0].extras.specula.ambient: expected a number from 0 to 65504");
+    g.j["scenes"][0]["extras"] = {{"specula", {{"ambient", {0, 1e5, 0}}}}};
+    EXPECT_CONTAINS(errorOf(g.write()), "scenes[0].extras.specula.ambient: expected");
+    g.j["scenes"][0]["extras"] = {{"specula", {{"background", {65505, 0, 0}}}}};
+    EXPECT_CONTAINS(errorOf(g.write()),
+                    "scenes[0].extras.specula.background: expected [r, g, b] with 3 numbers "
+                    "from 0 to 65504");
+    g.j["scenes"][0]["extras"] = {{"specula", {{"background", {65504, 0, 0}}, {"ambient", 65504}}}};
+    EXPECT_EQ(load(g.write()).ambient, glm::vec3(65504.0f));
+  }
+  Gltf g;
+  g.triangle();
+  g.j["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+  g.j["meshes"][0]["primitives"][0]["material"] = 0;
+  g.j["materials"] = {{{"emissiveFactor", {1e30, 0, 0}}}};
+  const std::string error = errorOf(g.write());
+  EXPECT_CONTAINS(error, "scene.gltf");
+  EXPECT_CONTAINS(error, "materials[0].emissiveFactor: component 0 1e+30 times emissiveStrength 1 "
+                         "emits 1e+30, above 65504");
+  // The product counts: each factor alone is in range.
+  g.j["materials"] = {{{"emissiveFactor", {0, 0, 1}},
+                       {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 1e30}}}}}}};
+  EXPECT_CONTAINS(errorOf(g.write()),
+                  "materials[0].emissiveFactor: component 2 1 times emissiveStrength 1e+30");
+  g.j["materials"] = {{{"emissiveFactor", {1, 0.5, 0}},
+                       {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 1000}}}}}}};
+  EXPECT_EQ(load(g.write()).materials[0].emissiveStrength, 1000.0f);
 }
 
 TEST(GltfExtras, SceneSettings) {

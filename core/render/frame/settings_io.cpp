@@ -297,12 +297,23 @@ class Reader {
     return v;
   }
 
+  // A number within `range` (settings_io.h), refused as checkRange says it everywhere.
+  Result<double> ranged(const json& value, const std::string& where,
+                        const ValueRange& range) const {
+    auto v = number(value, where);
+    if (!v) return v;
+    if (Status in = checkRange(range, *v, mSource + ": " + where); !in) return in.error();
+    return v;
+  }
+
+  // Three coordinates (kCoordinateRange).
   Result<glm::vec3> vec3(const json& value, const std::string& where) const {
     if (!value.is_array() || value.size() != 3)
       return fail(where, "expected an array of 3 numbers, got " + value.dump());
     glm::vec3 v(0.0f);
     for (int i = 0; i < 3; ++i) {
-      auto c = number(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]");
+      auto c = ranged(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]",
+                      kCoordinateRange);
       if (!c) return c.error();
       v[i] = static_cast<float>(*c);
     }
@@ -314,7 +325,8 @@ class Reader {
       return fail(where, "expected an array of 16 numbers (column-major), got " + value.dump());
     glm::mat4 m(0.0f);
     for (int i = 0; i < 16; ++i) {
-      auto c = number(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]");
+      auto c = ranged(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]",
+                      kCoordinateRange);
       if (!c) return c.error();
       m[i / 4][i % 4] = static_cast<float>(*c);
     }
@@ -376,6 +388,38 @@ class Reader {
     return Ok{};
   }
 
+  // The lens' numbers, each in its range (settings_io.h), after "perspective". 0 is also taken
+  // for zfar (infinite) and an orthographic znear (glTF allows both); zfar is otherwise beyond
+  // znear.
+  Status lensNumbers(const json& object, Camera& lens) const {
+    struct Number {
+      const char* key;
+      float* value;
+      const ValueRange& range;
+      bool zero;
+    };
+    for (const Number& n : {Number{"yfov", &lens.yfov, kYfovRange, false},
+                            Number{"ymag", &lens.ymag, kLensSizeRange, false},
+                            Number{"xmag", &lens.xmag, kLensSizeRange, false},
+                            Number{"znear", &lens.znear, kLensSizeRange, !lens.perspective},
+                            Number{"zfar", &lens.zfar, kLensSizeRange, true}}) {
+      if (!object.contains(n.key)) continue;
+      const json& value = object[n.key];
+      if (n.zero && value.is_number() && value.get<double>() == 0.0) {
+        *n.value = 0.0f;
+        continue;
+      }
+      const std::string where = std::string("camera.") + n.key;
+      auto v = ranged(value, where, n.range);
+      if (!v) return v.error();
+      *n.value = static_cast<float>(*v);
+    }
+    if (lens.zfar != 0.0f && !(lens.zfar > lens.znear))
+      return fail("camera.zfar", formatNumber(lens.zfar) + " must be greater than znear " +
+                                     formatNumber(lens.znear) + " (or 0 = infinite)");
+    return Ok{};
+  }
+
   Result<View> camera(const json& object) const {
     if (!object.is_object()) return fail("camera", "expected an object");
     Status keys = checkKeys(object, "camera",
@@ -393,25 +437,8 @@ class Reader {
         return fail("camera.perspective", "expected true or false");
       lens.perspective = object["perspective"].get<bool>();
     }
-    struct Positive {
-      const char* key;
-      float* value;
-      bool allowZero;
-    };
-    for (const Positive& p : {Positive{"yfov", &lens.yfov, false}, Positive{"ymag", &lens.ymag, false},
-                              Positive{"xmag", &lens.xmag, false}, Positive{"znear", &lens.znear, false},
-                              Positive{"zfar", &lens.zfar, true}}) {
-      if (!object.contains(p.key)) continue;
-      auto v = number(object[p.key], std::string("camera.") + p.key);
-      if (!v) return v.error();
-      if (*v < 0.0 || (*v == 0.0 && !p.allowZero))
-        return fail(std::string("camera.") + p.key,
-                    std::string("expected a number > 0") + (p.allowZero ? " (or 0 = infinite)" : "") +
-                        ", got " + object[p.key].dump());
-      *p.value = static_cast<float>(*v);
-    }
-    if (lens.perspective && lens.yfov >= 3.14159f)
-      return fail("camera.yfov", "expected radians below pi, got " + formatNumber(lens.yfov));
+    Status numbers = lensNumbers(object, lens);
+    if (!numbers) return numbers.error();
 
     const bool hasMatrix = object.contains("viewMatrix");
     const bool hasTarget = object.contains("target");
@@ -469,6 +496,12 @@ const SettingField* findSettingField(std::string_view keyOrName) {
   for (const SettingField& field : fieldTable())
     if (keyOrName == field.key || keyOrName == field.name) return &field;
   return nullptr;
+}
+
+Status checkRange(const ValueRange& range, double value, const std::string& name) {
+  if (value >= range.min && value <= range.max) return Ok{};
+  return makeError(name + ": " + formatNumber(value) + " is out of range [" +
+                   formatNumber(range.min) + ", " + formatNumber(range.max) + "]");
 }
 
 bool isSizeField(const SettingField& field) {
@@ -581,7 +614,8 @@ Result<SettingsFile> parseSettingsJson(std::string_view text, const std::string&
   if (root.contains("format") &&
       (!root["format"].is_string() || root["format"].get<std::string>() != "specula-settings"))
     return reader.fail("format", "expected \"specula-settings\", got " + root["format"].dump());
-  if (root.contains("version") && (!root["version"].is_number_integer() || root["version"].get<int>() != 1))
+  // Compared as JSON: get<int>() would wrap 4294967297 to 1.
+  if (root.contains("version") && (!root["version"].is_number_integer() || root["version"] != 1))
     return reader.fail("version", "expected 1 (this version of specula), got " + root["version"].dump());
 
   SettingsFile file;
@@ -592,7 +626,7 @@ Result<SettingsFile> parseSettingsJson(std::string_view text, const std::string&
     file.scene = root["scene"].get<std::string>();
   }
   if (root.contains("time")) {
-    auto t = reader.number(root["time"], "time");
+    auto t = reader.ranged(root["time"], "time", kTimeRange);
     if (!t) return t.error();
     file.time = static_cast<float>(*t);
   }

@@ -14,7 +14,8 @@
 //                 "perspective": true, "yfov": 0.8, "ymag": 1, "znear": 0.05, "zfar": 0,
 //                 "name": "..." } }
 // The camera is placed by "viewMatrix" (world -> view; "eye" is then optional and derived when
-// missing) or by "eye" + "target" (+ "up", default +Y). Unknown keys are errors naming the key.
+// missing) or by "eye" + "target" (+ "up", default +Y). Unknown keys are errors naming the key;
+// so are numbers outside their ranges (the table's, and kTimeRange and the others below).
 // "maxDepth" is a number or "scene" (the scene's depth; files of earlier versions wrote -1 for
 // it, still read).
 #pragma once
@@ -83,6 +84,34 @@ std::string settingText(const SettingField& field, const RenderSettings& setting
 // "<name>: expected ..., got '<text>'" when out of range or malformed (a specialValue given as
 // a number, e.g. depth -1, is out of range: only its name is accepted).
 Status setSettingFromText(const SettingField& field, RenderSettings& settings, std::string_view text);
+
+// ---- The ranges of the values beside RenderSettings --------------------------------------
+// The animation time, the camera's numbers and the background colour, which settings files and
+// CLI options (--time, --look-at, --background) and the viewer script's `set time` all give:
+// each range is written here once and every source checks it with checkRange, so that a value
+// refused on the command line is refused in a file too. Inclusive bounds.
+
+struct ValueRange {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+// Seconds. Beyond it a float's step exceeds half a 60 Hz frame.
+inline constexpr ValueRange kTimeRange{-1e5, 1e5};
+// World-space coordinates (eye, target, up, view matrix entries) and lens sizes (ymag, xmag,
+// znear, zfar). The camera's maths squares differences of coordinates: 3 * (2e18)^2 stays well
+// inside a float.
+inline constexpr ValueRange kCoordinateRange{-1e18, 1e18};
+inline constexpr ValueRange kLensSizeRange{1e-18, 1e18};  // > 0
+// A perspective camera's vertical field of view, radians: tan(yfov / 2) finite and above 0 as
+// a float (the glTF loader clamps its cameras to the same 3.1).
+inline constexpr ValueRange kYfovRange{1e-6, 3.1};
+// Colours that are radiances (--background): what the half-float render targets hold.
+inline constexpr ValueRange kRadianceRange{0.0, kMaxRadiance};
+
+// "NAME: VALUE is out of range [MIN, MAX]" when `value` (NaN and Inf included) is outside
+// `range`; `name` says where it came from ("--time", "shot.json: time").
+Status checkRange(const ValueRange& range, double value, const std::string& name);
 
 // ---- Files ---------------------------------------------------------------------------------
 

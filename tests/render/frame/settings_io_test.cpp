@@ -1,5 +1,6 @@
 // Settings files (core/render/frame/settings_io.h): round trips of every field and of the camera,
 // fields missing from a file, and the errors for unknown keys, wrong types and bad ranges.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -177,7 +178,26 @@ TEST(SettingsIo, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
       {R"({"camera": {"viewMatrix": [1,2,3]}})", "camera.viewMatrix: expected an array of 16 numbers"},
       {R"({"camera": {"eye": [0,0], "target": [0,0,0]}})", "camera.eye: expected an array of 3 numbers"},
       {R"({"camera": {"eye": [0,0,1], "target": [0,0,1]}})", "camera.target: the target equals the eye"},
-      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "znear": -1}})", "camera.znear: expected a number > 0"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "znear": -1}})",
+       "bad.json: camera.znear: -1 is out of range [1e-18, 1e+18]"},
+      // The ranges beside the settings (settings_io.h), those of the CLI's --time and --look-at.
+      {R"({"time": 1e300})", "bad.json: time: 1e+300 is out of range [-100000, 100000]"},
+      {R"({"camera": {"eye": [1e300,0,1], "target": [0,0,0]}})",
+       "bad.json: camera.eye[0]: 1e+300 is out of range [-1e+18, 1e+18]"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,-1e19,0]}})", "bad.json: camera.target[1]: -1e+19 is out of range"},
+      {R"({"camera": {"viewMatrix": [1,0,0,0,0,1,0,0,0,0,1,0,0,0,1e30,1]}})",
+       "bad.json: camera.viewMatrix[14]: 1e+30 is out of range"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "znear": 10, "zfar": 1}})",
+       "bad.json: camera.zfar: 1 must be greater than znear 10 (or 0 = infinite)"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "zfar": 1e300}})", "bad.json: camera.zfar: 1e+300 is out of range"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "yfov": 1e-46}})",
+       "bad.json: camera.yfov: 1e-46 is out of range [1e-06, 3.1]"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "yfov": 3.14}})", "bad.json: camera.yfov: 3.14 is out of range"},
+      {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "perspective": false, "ymag": 0}})",
+       "bad.json: camera.ymag: 0 is out of range"},
+      // get<int>() wraps 2^32 + 1 to 1.
+      {R"({"version": 4294967297})", "bad.json: version: expected 1 (this version of specula), got 4294967297"},
+      {R"({"version": 1.0})", "bad.json: version: expected 1"},
       {R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "up": [0,0,1]}})", "camera.up: must not be zero or parallel"},
       {R"([1, 2])", "expected a JSON object at the top level"},
       {R"({"settings": {)", "bad.json: invalid JSON: parse error"},
@@ -189,6 +209,22 @@ TEST(SettingsIo, ErrorsNameTheFileTheKeyAndWhatWasExpected) {
         << c.json << "\n  message: " << r.error().message << "\n  expected: " << c.expected;
     EXPECT_EQ(r.error().message.find('\n'), std::string::npos) << r.error().message;
   }
+}
+
+TEST(SettingsIo, RangesBesideTheSettingsTakeTheirEndsAndTheirZeros) {
+  for (const char* text :
+       {R"({"time": 100000, "camera": {"eye": [1e18,0,1], "target": [0,0,0], "yfov": 3.1, "zfar": 0}})",
+        R"({"time": -100000, "camera": {"eye": [0,0,1], "target": [0,0,0], "yfov": 1e-6, "znear": 1, "zfar": 2}})",
+        R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "perspective": false, "ymag": 2, "znear": 0, "zfar": 5}})"}) {
+    auto r = parseSettingsJson(text, "ok.json");
+    EXPECT_TRUE(r) << text << ": " << r.error().message;
+  }
+  EXPECT_TRUE(checkRange(kTimeRange, 0.0, "--time"));
+  const Status nan = checkRange(kTimeRange, std::nan(""), "--time");
+  ASSERT_FALSE(nan);
+  EXPECT_EQ(nan.error().message, "--time: nan is out of range [-100000, 100000]");
+  // A perspective camera's znear is never 0 (its projection divides by it).
+  EXPECT_FALSE(parseSettingsJson(R"({"camera": {"eye": [0,0,1], "target": [0,0,0], "znear": 0}})", "z.json"));
 }
 
 TEST(SettingsIo, TextValuesForTheViewerScript) {
