@@ -17,4 +17,9 @@ inline constexpr int kMaxImageSize = 16384;
 // millions is refused up front instead of growing until the machine runs out.
 inline constexpr long long kMaxSweepConfigurations = 4096;
 
+// The largest radiance a pixel can hold: the maximum of a half float, the format of the render
+// targets and reflection maps (RGBA16F). A colour that is itself a radiance (a background, an
+// ambient term, an emitted radiance) above it would be stored as Inf.
+inline constexpr double kMaxRadiance = 65504.0;
+
 }  // namespace specula
