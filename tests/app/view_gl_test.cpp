@@ -194,6 +194,43 @@ TEST_F(ViewGl, MethodKeyAndSettingsChangeTheNextFrame) {
 // The traced curved method from the settings table: its frames render (the maps panel shows its
 // rays and buffers, and no environment maps left from the method before it), the screenshot's
 // JSON says traced, and rendering that JSON headless gives the same image.
+// The default curved method, auto, traces; a live view whose traced frames are over the frame
+// budget swaps in view-independent maps, and its screenshot's settings say so, so that `render`
+// reproduces the image. Without a budget it keeps tracing.
+TEST_F(ViewGl, AutoOverTheFrameBudgetDrawsMapsAndItsScreenshotSaysSo) {
+  const std::string ball =
+      std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/stiff_ball_in_room.gltf";
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set frame-budget 0\n"
+                                       "wait 6\n"
+                                       "screenshot unbounded.png\n"
+                                       "set frame-budget 0.001\n"
+                                       "wait 12\n"
+                                       "screenshot maps.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({ball, "--size", "96x72", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto unbounded = readSettingsFile(dir + "/unbounded.json");
+  ASSERT_TRUE(unbounded) << unbounded.error().message;
+  EXPECT_EQ(unbounded->settings.curved, CurvedMethod::Auto);
+  auto maps = readSettingsFile(dir + "/maps.json");
+  ASSERT_TRUE(maps) << maps.error().message;
+  EXPECT_EQ(maps->settings.curved, CurvedMethod::ViewIndependent);
+
+  const std::string traced = dir + "/traced.png", cube = dir + "/cube.png";
+  auto render = test::runSpecula({"render", "--settings", dir + "/unbounded.json", "--out", traced});
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_NE(render.out.find("curved      traced, "), std::string::npos) << render.out;
+  render = test::runSpecula({"render", "--settings", dir + "/maps.json", "--out", cube});
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_NE(render.out.find("curved      view-independent, "), std::string::npos) << render.out;
+  for (const auto& [shot, headless] : {std::pair{"unbounded.png", traced}, {"maps.png", cube}}) {
+    auto same = compareImages(read(dir + "/" + shot), read(headless));
+    ASSERT_TRUE(same) << same.error().message;
+    EXPECT_EQ(same->all.max, 0.0) << shot << ": PSNR " << same->all.psnr;
+  }
+}
+
 TEST_F(ViewGl, TracedCurvedMethodRendersAndItsScreenshotSaysTraced) {
   const std::string ball =
       std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/stiff_ball_in_room.gltf";
