@@ -665,7 +665,8 @@ Status writeSettingsFile(const std::string& path, const SettingsFile& file, bool
   std::error_code ec;
   if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
   if (fs::exists(path, ec) && !overwrite) return makeError(path + ": file exists; not overwriting it");
-  return writeFileAtomically(path, formatSettingsJson(file));
+  // Without overwrite the publish itself refuses a file that appeared since the check.
+  return writeFileAtomically(path, formatSettingsJson(file), overwrite);
 }
 
 }  // namespace specula
