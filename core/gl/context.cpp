@@ -2,16 +2,17 @@
 // (see context.h). The only file that talks to EGL.
 #include "core/gl/context.h"
 
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
 #include <vector>
 
-#include <epoxy/egl.h>
-#include <epoxy/gl.h>
-
 #include "core/base/log.h"
+#include "core/gl/out_of_memory.h"
 
 namespace specula::gl {
 namespace {
@@ -307,7 +308,7 @@ void Context::onDebugMessage(unsigned source, unsigned type, unsigned id, unsign
     logDebug(line);
   } else if (type == GL_DEBUG_TYPE_ERROR) {
     mErrorCount.fetch_add(1);
-    logError(line);
+    if (!holdDebugError(line)) logError(line);
   } else if (type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR || type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR ||
              severity == GL_DEBUG_SEVERITY_HIGH) {
     logWarning(line);

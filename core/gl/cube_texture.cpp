@@ -26,6 +26,7 @@ Result<CubeTexture> CubeTexture::create(int size, TextureFormat format, const st
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   GLuint id = 0;
   glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &id);
+  beginAllocation();
   glTextureStorage2D(id, levels, toGL(format), size, size);
   if (takeOutOfMemory()) {
     glDeleteTextures(1, &id);

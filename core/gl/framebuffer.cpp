@@ -26,6 +26,7 @@ Result<Renderbuffer> Renderbuffer::create(TextureFormat format, int width, int h
   }
   GLuint id = 0;
   glCreateRenderbuffers(1, &id);
+  beginAllocation();
   glNamedRenderbufferStorage(id, toGL(format), width, height);
   if (takeOutOfMemory()) {
     glDeleteRenderbuffers(1, &id);

@@ -49,6 +49,7 @@ Result<Texture> Texture::create2D(const TextureDesc& desc) {
   }
   GLuint id = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &id);
+  beginAllocation();
   glTextureStorage2D(id, desc.levels, toGL(desc.format), desc.width, desc.height);
   if (takeOutOfMemory()) {
     glDeleteTextures(1, &id);

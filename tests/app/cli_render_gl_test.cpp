@@ -162,9 +162,11 @@ TEST(CliRender, OutOfMemoryIsExitOneWithAMessage) {
       "/bin/sh", {"-c", "ulimit -v 1500000; exec \"$0\" \"$@\"", SPECULA_BINARY, "render",
                   scene, "--size", "16384x16384", "--out", dir + "/big.png"});
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  const std::size_t last = r.err.rfind("specula: ");
-  ASSERT_NE(last, std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("out of", last), std::string::npos) << r.err;
+  // One line: the driver's own KHR_debug message about the failed allocation is not printed
+  // beside the error that says it.
+  EXPECT_EQ(r.err.rfind("specula: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line expected:\n" << r.err;
+  EXPECT_NE(r.err.find("out of"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/big.png"));
 #endif
 }
