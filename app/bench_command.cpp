@@ -16,12 +16,14 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "core/base/file_check.h"
+#include "core/base/message_text.h"
+#include "core/base/text_file.h"
 #include "core/bench/chart.h"
 #include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
 #include "core/bench/sweep.h"
-#include "core/base/text_file.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
@@ -149,7 +151,8 @@ int prepareBench(const BenchOptions& options, BenchJob& job) {
   if (!size) return fail(kExitBadInput, size.error().message);
   auto chartSize = parseSizeText(options.chartSize);
   if (!chartSize || chartSize->width < 200 || chartSize->height < 150)
-    return fail(kExitBadInput, "--chart-size: expected WxH of at least 200x150, got '" + options.chartSize + "'");
+    return fail(kExitBadInput, "--chart-size: expected WxH of at least 200x150, got '" +
+                                   printableForMessage(options.chartSize) + "'");
   if (options.frames < 1 || options.frames > 100000)
     return fail(kExitBadInput, "--frames must be between 1 and 100000");
   if (options.warmup < 0 || options.warmup > 1000)
@@ -167,8 +170,8 @@ int prepareBench(const BenchOptions& options, BenchJob& job) {
   for (const std::string& name : job.names)
     job.outputs.push_back(outDirFile(options.outDir, "chart-" + name + ".png"));
   for (const fs::path& path : job.outputs)
-    if (fs::exists(path) && !options.force)
-      return fail(kExitBadInput, path.string() + ": file exists; use --force to overwrite it");
+    if (Status target = checkOutputFile(path.string(), options.force); !target)
+      return fail(kExitBadInput, target.error().message);
 
   for (const std::string& path : paths) {
     ViewOptions viewOptions;

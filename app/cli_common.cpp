@@ -14,7 +14,10 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/base/file_check.h"
+#include "core/base/message_text.h"
 #include "core/base/text_file.h"
+#include "core/image/image_io.h"
 #include "core/render/frame/settings_io.h"
 #include "core/scene/gltf_loader.h"
 
@@ -99,7 +102,7 @@ Result<std::vector<float>> parseFloats(const std::string& text, std::size_t coun
   std::string item;
   auto fail = [&] {
     return makeError(option + ": expected " + std::to_string(count) +
-                     " comma-separated numbers, got '" + text + "'");
+                     " comma-separated numbers, got '" + printableForMessage(text) + "'");
   };
   while (std::getline(stream, item, ',')) {
     const std::optional<double> v = wholeNumber(item);
@@ -111,11 +114,15 @@ Result<std::vector<float>> parseFloats(const std::string& text, std::size_t coun
   return values;
 }
 
+Status checkImageOutput(const std::string& path, bool force) {
+  if (Status target = checkOutputFile(path, force); !target) return target;
+  if (!isWritableImagePath(path))
+    return makeError(printableForMessage(path) + ": unsupported output format (use .png or .exr)");
+  return Ok{};
+}
+
 Status writeTextFile(const std::string& path, const std::string& text, bool overwrite) {
-  std::error_code ec;
-  if (fs::exists(path, ec) && !overwrite)
-    return makeError(path + ": file exists; use --force to overwrite it");
-  if (fs::is_directory(path, ec)) return makeError(path + ": is a directory");
+  if (Status target = checkOutputFile(path, overwrite); !target) return target;
   return writeFileAtomically(path, text, overwrite);
 }
 
@@ -373,7 +380,8 @@ CLI::Validator cameraIndexValidator() {
         const char* end = text.data() + text.size();
         const auto [ptr, ec] = std::from_chars(text.data(), end, index);
         if (text.empty() || ec != std::errc() || ptr != end || index < 0)
-          return "expected a camera index, an integer 0 or more, got '" + text + "'";
+          return "expected a camera index, an integer 0 or more, got '" +
+                 printableForMessage(text) + "'";
         return "";
       },
       "INT >= 0", "camera index");
@@ -404,7 +412,7 @@ CLI::Validator rangeValidator(const ValueRange& range) {
   return CLI::Validator(
       [range](std::string& text) -> std::string {
         const std::optional<double> value = wholeNumber(text);
-        if (!value) return "expected a number, got '" + text + "'";
+        if (!value) return "expected a number, got '" + printableForMessage(text) + "'";
         const Status in = checkRange(range, *value, "-");
         return in ? "" : reasonOf(in.error().message);
       },
@@ -419,7 +427,7 @@ CLI::Validator positiveNumberValidator() {
         const auto [ptr, ec] = std::from_chars(text.data(), end, value);
         if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value) ||
             !(value > 0.0))
-          return "expected a finite number greater than 0, got '" + text + "'";
+          return "expected a finite number greater than 0, got '" + printableForMessage(text) + "'";
         return "";
       },
       "FLOAT > 0", "positive number");

@@ -69,6 +69,11 @@ Result<Size> parseSize(const std::string& text);
 Result<std::vector<float>> parseFloats(const std::string& text, std::size_t count,
                                        const std::string& option, const ValueRange& range);
 
+// An image output (--out, --mask, --diff), checked before any work (exit 2 when refused): a
+// .png or .exr name, not a directory, FIFO or device, and not an existing file unless `force`
+// (checkOutputFile). Error: "x.bmp: unsupported output format (use .png or .exr)".
+Status checkImageOutput(const std::string& path, bool force);
+
 // Writes `text` through a temporary file beside `path` and a rename, like the images, so that
 // a failed write never damages a file the user already had. An existing file is an error
 // ("... exists; use --force to overwrite it") unless `overwrite`, also one that another run

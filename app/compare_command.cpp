@@ -39,10 +39,12 @@ std::size_t nonFinitePixels(const Image& image) {
 }
 
 int runCompare(const CompareOptions& o) {
-  if (!o.diff.empty() && std::filesystem::exists(o.diff) && !o.force) {
-    std::fprintf(stderr, "specula: %s: file exists; use --force to overwrite it\n", o.diff.c_str());
-    return kExitBadInput;
-  }
+  // Before reading anything: a --diff that cannot be written is a bad option (exit 2).
+  if (!o.diff.empty())
+    if (Status diff = checkImageOutput(o.diff, o.force); !diff) {
+      std::fprintf(stderr, "specula: %s\n", diff.error().message.c_str());
+      return kExitBadInput;
+    }
   auto a = readImage(o.a);
   if (!a) {
     std::fprintf(stderr, "specula: %s\n", a.error().message.c_str());

@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -11,10 +12,9 @@
 #include <new>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "core/base/message_text.h"
 #include "core/base/output_file.h"
 
 namespace {
@@ -90,7 +90,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return finish(app.exit(e));
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "specula: %s\n", e.what());
+    // CLI11 echoes values itself ("The following argument was not expected: ..."); the
+    // message as a whole is escaped, with room for the validators' own cut values.
+    const std::string message =
+        specula::printableForMessage(e.what(), 4 * specula::kMaxEchoedChars);
+    std::fprintf(stderr, "specula: %s\n", message.c_str());
     return kExitBadInput;
   }
   // SIGINT, SIGTERM, SIGHUP: every live temporary output file is removed, exit 128 + signal.
@@ -103,7 +107,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "specula: out of memory\n");
     return finish(kExitFailure);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "specula: internal error: %s\n", e.what());
+    const std::string message = specula::printableForMessage(e.what());
+    std::fprintf(stderr, "specula: internal error: %s\n", message.c_str());
     return finish(kExitFailure);
   }
   return kExitBadInput;

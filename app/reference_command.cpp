@@ -44,10 +44,8 @@ int prepareReference(const ReferenceOptions& options, ReferenceJob& job) {
     return fail(kExitBadInput, distinct.error().message);
   for (const std::string& path : {options.out, options.mask}) {
     if (path.empty()) continue;
-    if (!isWritableImagePath(path))
-      return fail(kExitBadInput, path + ": unsupported output format (use .png or .exr)");
-    if (std::filesystem::exists(path) && !options.force)
-      return fail(kExitBadInput, path + ": file exists; use --force to overwrite it");
+    if (Status out = checkImageOutput(path, options.force); !out)
+      return fail(kExitBadInput, out.error().message);
   }
   if (options.spp < 1 || options.spp > 4096 || options.glossSamples < 1 ||
       options.glossSamples > 4096)

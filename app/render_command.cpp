@@ -14,6 +14,8 @@
 
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "core/base/file_check.h"
+#include "core/base/message_text.h"
 #include "core/base/text_file.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
@@ -48,7 +50,7 @@ struct RenderOptions {
 std::string defaultOutput(const std::string& scenePath) {
   const std::string stem = fs::path(scenePath).stem().string();
   std::string candidate = stem + ".png";
-  for (int n = 1; fs::exists(candidate); ++n) candidate = stem + "-" + std::to_string(n) + ".png";
+  for (int n = 1; pathExists(candidate); ++n) candidate = stem + "-" + std::to_string(n) + ".png";
   return candidate;
 }
 
@@ -130,7 +132,7 @@ int prepareRender(const RenderOptions& given, RenderJob& job) {
     const std::optional<PassTiming> parsed = parsePassTiming(options.statsTiming);
     if (!parsed)
       return fail("--stats-timing: expected auto, fenced or gpu-timestamps, got '" +
-                  options.statsTiming + "'");
+                  printableForMessage(options.statsTiming) + "'");
     job.passTiming = *parsed;
   }
   if (options.frames < 0 || options.frames > 100000)
@@ -138,15 +140,13 @@ int prepareRender(const RenderOptions& given, RenderJob& job) {
   if (options.out.empty())
     job.defaultFor = options.view.scene.empty() ? defaultScenePath() : options.view.scene;
   job.out = options.out.empty() ? defaultOutput(job.defaultFor) : options.out;
-  if (!isWritableImagePath(job.out))
-    return fail(job.out + ": unsupported output format (use .png or .exr)");
+  if (Status out = checkImageOutput(job.out, options.force); !out) return fail(out.error().message);
+  if (!options.statsJson.empty())
+    if (Status stats = checkOutputFile(options.statsJson, options.force); !stats)
+      return fail(stats.error().message);
   if (Status distinct = checkDistinctOutputs({{"--out", job.out}, {"--stats-json", options.statsJson}});
       !distinct)
     return fail(distinct.error().message);
-  for (const std::string& path : {job.out, options.statsJson}) {
-    if (!path.empty() && fs::exists(path) && !options.force)
-      return fail(path + ": file exists; use --force to overwrite it");
-  }
   auto scene = loadSceneFor(options.view);
   if (!scene) return fail(scene.error().message);
   const bool fileView = file && file->view && options.command->count("--camera") == 0 &&

@@ -16,6 +16,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/progress_bar.h"
+#include "core/base/file_check.h"
 #include "core/base/text_file.h"
 #include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
@@ -136,8 +137,9 @@ int checkStabilityOptions(const StabilityOptions& options, StabilityJob& job) {
       !distinct)
     return fail(kExitBadInput, distinct.error().message);
   for (const std::string& path : {options.csv, options.json, options.markdown})
-    if (!path.empty() && fs::exists(path) && !options.force)
-      return fail(kExitBadInput, path + ": file exists; use --force to overwrite it");
+    if (!path.empty())
+      if (Status target = checkOutputFile(path, options.force); !target)
+        return fail(kExitBadInput, target.error().message);
   job.depths = std::move(depths).value();
   job.methods = std::move(methods).value();
   job.size = *size;

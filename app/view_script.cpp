@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/window.h"
+#include "core/base/message_text.h"
 #include "core/base/text_file.h"
 #include "core/render/frame/settings_io.h"
 
@@ -73,7 +74,8 @@ std::string check(const ScriptCommand& c) {
     for (const ViewerSetting& s : viewerSettings()) {
       if (name != s.name) continue;
       if (s.values.empty()) {
-        if (!isNumber(value, false)) return name + ": expected a number, got '" + value + "'";
+        if (!isNumber(value, false))
+          return name + ": expected a number, got '" + printableForMessage(value) + "'";
         const Status in = checkRange(s.range, std::stod(value), name);
         return in ? "" : in.error().message;
       }
@@ -82,7 +84,7 @@ std::string check(const ScriptCommand& c) {
         if (value == v) return "";
         allowed += allowed.empty() ? v : std::string(" or ") + v;
       }
-      return name + ": expected " + allowed + ", got '" + value + "'";
+      return name + ": expected " + allowed + ", got '" + printableForMessage(value) + "'";
     }
     std::string names;
     for (const SettingField& f : settingFields()) names += std::string(names.empty() ? "" : ", ") + f.name;

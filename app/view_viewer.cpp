@@ -15,7 +15,9 @@
 
 #include "app/cli_common.h"
 #include "app/view_screenshot.h"
+#include "core/base/file_check.h"
 #include "core/base/log.h"
+#include "core/base/message_text.h"
 #include "core/base/text_file.h"
 #include "core/image/image_io.h"
 #include "core/scene/gltf_loader.h"
@@ -122,8 +124,10 @@ int Viewer::run(const ViewerOptions& options) {
     mScript = std::move(script).value();
   }
   mOutDir = options.outDir;
-  if (!mOutDir.empty() && !fs::is_directory(mOutDir)) {
-    std::fprintf(stderr, "specula: --out-dir %s: not a folder\n", mOutDir.c_str());
+  std::error_code ec;
+  if (!mOutDir.empty() && !fs::is_directory(mOutDir, ec)) {
+    std::fprintf(stderr, "specula: --out-dir %s: not a folder\n",
+                 printableForMessage(mOutDir).c_str());
     return kExitBadInput;
   }
   glm::ivec2 windowSize(1280, 720);
@@ -793,7 +797,7 @@ void Viewer::requestBench(const std::string& csvPath, int scriptLine) {
   mBenchCsv = csvPath;
   mBenchScriptLine = scriptLine;
   // Refused before minutes of measuring, and again when writing (the file may appear meanwhile).
-  if (!mBenchCsv.empty() && fs::exists(benchCsvPath())) {
+  if (!mBenchCsv.empty() && pathExists(benchCsvPath().string())) {
     benchFailed(benchCsvPath().string() + ": file exists; the bench does not overwrite");
     return;
   }
@@ -862,9 +866,11 @@ void Viewer::stepBench() {
   message("Bench done: " + std::to_string(mBench.rows().size()) + " configurations");
   if (mBenchCsv.empty()) return;
   const fs::path path = benchCsvPath();
-  Status written = fs::exists(path) ? Status(makeError(path.string() + ": file exists; the bench does not overwrite"))
-                                    : writeFileAtomically(path.string(), bench::formatCsv(mBench.rows()),
-                                                          /*replace=*/false);
+  Status written =
+      pathExists(path.string())
+          ? Status(makeError(path.string() + ": file exists; the bench does not overwrite"))
+          : writeFileAtomically(path.string(), bench::formatCsv(mBench.rows()),
+                                /*replace=*/false);
   if (!written) {
     benchFailed(written.error().message);
     return;

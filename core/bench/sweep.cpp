@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/base/limits.h"
+#include "core/base/message_text.h"
 #include "core/render/frame/settings_io.h"
 
 namespace specula::bench {
@@ -51,7 +52,7 @@ Status applyOne(const std::string& key, const std::string& value, RenderSettings
   }
   if (key == "savings") {
     if (value != "on" && value != "off")
-      return makeError("savings: expected on or off, got '" + value + "'");
+      return makeError("savings: expected on or off, got '" + printableForMessage(value) + "'");
     applySavings(value == "on", settings);
     return Ok{};
   }
@@ -82,7 +83,7 @@ void applySavings(bool on, RenderSettings& settings) {
 Result<SweepAxis> parseSweep(std::string_view text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0)
-    return makeError("--sweep: expected KEY=V1,V2,..., got '" + std::string(text) + "'");
+    return makeError("--sweep: expected KEY=V1,V2,..., got '" + printableForMessage(text) + "'");
   SweepAxis axis;
   axis.key = std::string(text.substr(0, eq));
   const SettingField* field = findSettingField(axis.key);

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/base/message_text.h"
 #include "core/render/frame/render_settings.h"
 
 namespace specula::bench {
@@ -13,7 +14,7 @@ namespace specula::bench {
 Result<ImageSize> parseSizeText(std::string_view text) {
   const auto fail = [&] {
     return makeError("size: expected WxH with 1 <= W, H <= " + std::to_string(kMaxImageSize) +
-                     ", got '" + std::string(text) + "'");
+                     ", got '" + printableForMessage(text) + "'");
   };
   const std::size_t x = text.find_first_of("xX");
   if (x == std::string_view::npos) return fail();
@@ -31,7 +32,8 @@ Result<ImageSize> parseSizeText(std::string_view text) {
 Result<std::vector<int>> parseDepthList(std::string_view text, DepthRepeats repeats) {
   const auto fail = [&] {
     return makeError("depths: expected comma-separated depths 0.." +
-                     std::to_string(kMaxReflectionDepth) + ", got '" + std::string(text) + "'");
+                     std::to_string(kMaxReflectionDepth) + ", got '" + printableForMessage(text) +
+                     "'");
   };
   std::vector<int> depths;
   std::stringstream stream{std::string(text)};

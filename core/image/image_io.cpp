@@ -1,16 +1,23 @@
 // Image files through OpenImageIO (see image_io.h). The only OpenImageIO user besides metrics.
 #include "core/image/image_io.h"
 
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <vector>
 
-#include <OpenImageIO/imageio.h>
+#include "core/base/file_check.h"
+#include "core/base/log.h"
+#include "core/base/message_text.h"
 
 namespace specula {
 namespace {
@@ -24,14 +31,84 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+// OpenImageIO's errors, one a line, as one line: "first; second".
+std::string oneLine(std::string message) {
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  for (std::size_t at; (at = message.find('\n')) != std::string::npos;)
+    message.replace(at, 1, "; ");
+  return message;
+}
+
 std::string oiioError(const std::string& fallback) {
-  std::string message = OIIO::geterror();
-  std::replace(message.begin(), message.end(), '\n', ' ');
+  std::string message = oneLine(OIIO::geterror());
   return message.empty() ? fallback : message;
 }
 
+// libpng, inside OpenImageIO's PNG reader, prints "libpng error: ..." and "libpng warning: ..."
+// straight to stderr, past OpenImageIO's error mechanism, which would put a second line beside
+// the one-line error. While one of these lives, descriptor 2 goes to a temporary file; finish()
+// puts it back and returns libpng's lines, and writes any other line (another thread's) to
+// stderr after all. One at a time: descriptor 2 is the process's.
+class LibpngCapture {
+ public:
+  LibpngCapture() : mLock(gMutex) {
+    std::fflush(stderr);
+    mFile = std::tmpfile();
+    if (mFile == nullptr) return;
+    mSaved = ::dup(2);
+    if (mSaved < 0 || ::dup2(::fileno(mFile), 2) < 0) restore();
+  }
+  ~LibpngCapture() { finish(); }
+  LibpngCapture(const LibpngCapture&) = delete;
+  LibpngCapture& operator=(const LibpngCapture&) = delete;
+
+  // libpng's lines without their "libpng error: " prefixes, joined by "; ".
+  std::string finish() {
+    if (mFile == nullptr) return "";
+    std::fflush(stderr);
+    restore();
+    std::string captured, libpng, other;
+    std::rewind(mFile);
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, mFile)) > 0;)
+      captured.append(buffer, n);
+    std::fclose(mFile);
+    mFile = nullptr;
+    std::size_t start = 0;
+    while (start < captured.size()) {
+      const std::size_t end = std::min(captured.find('\n', start), captured.size());
+      std::string line = captured.substr(start, end - start);
+      start = end + 1;
+      if (line.rfind("libpng ", 0) != 0) {
+        other += line + "\n";
+        continue;
+      }
+      const std::size_t colon = line.find(": ");
+      libpng += (libpng.empty() ? "" : "; ") +
+                (colon == std::string::npos ? line : line.substr(colon + 2));
+    }
+    if (!other.empty()) std::fputs(other.c_str(), stderr);
+    return libpng;
+  }
+
+ private:
+  void restore() {
+    if (mSaved >= 0) {
+      ::dup2(mSaved, 2);
+      ::close(mSaved);
+    }
+    mSaved = -1;
+  }
+
+  static inline std::mutex gMutex;
+  std::lock_guard<std::mutex> mLock;
+  std::FILE* mFile = nullptr;
+  int mSaved = -1;
+};
+
 // True when `path` opens as a w x h image and every pixel decodes.
 bool readsBack(const std::string& path, int w, int h) {
+  LibpngCapture capture;  // a truncated file makes libpng talk; the caller words the error
   auto in = OIIO::ImageInput::open(path);
   bool ok = in && in->spec().width == w && in->spec().height == h;
   if (ok) {
@@ -113,23 +190,24 @@ Result<PendingFile> writeImageTemporary(const std::string& path, const Image& im
   return file;
 }
 
-Result<Image> readImage(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return makeError(path + ": no such file");
+namespace {
+
+Result<Image> readImageUncaptured(const std::string& path) {
+  const std::string shown = printableForMessage(path);
   auto in = OIIO::ImageInput::open(path);
-  if (!in) return makeError(path + ": cannot read image: " + oiioError("unknown format"));
+  if (!in) return makeError(shown + ": cannot read image: " + oiioError("unknown format"));
   const OIIO::ImageSpec& spec = in->spec();
   const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    return makeError(path + ": unsupported image size " + size + " with " +
+    return makeError(shown + ": unsupported image size " + size + " with " +
                      std::to_string(spec.nchannels) + " channels");
   // Before any pixel memory: a 109-byte PNG header may claim 30000x30000 (18 GB decoded).
   if (spec.width > kMaxReadImageSize || spec.height > kMaxReadImageSize)
-    return makeError(path + ": image is " + size + "; at most " +
+    return makeError(shown + ": image is " + size + "; at most " +
                      std::to_string(kMaxReadImageSize) + "x" + std::to_string(kMaxReadImageSize) +
                      " pixels are read");
   if (spec.depth > 1)
-    return makeError(path + ": a volume image (depth " + std::to_string(spec.depth) +
+    return makeError(shown + ": a volume image (depth " + std::to_string(spec.depth) +
                      "), not a 2D image");
   const int channels = std::min(spec.nchannels, 4);
   const bool linear = spec.format.is_floating_point();
@@ -142,9 +220,13 @@ Result<Image> readImage(const std::string& path) {
     image = Image(spec.width, spec.height);
     decoded = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data());
   } catch (const std::bad_alloc&) {
-    return makeError(path + ": out of memory reading a " + size + " image");
+    return makeError(shown + ": out of memory reading a " + size + " image");
   }
-  if (!decoded) return makeError(path + ": cannot decode image: " + oiioError("read failed"));
+  if (!decoded) {
+    std::string reason = oneLine(in->geterror());  // the reader's own error, not the global one
+    return makeError(
+        shown + ": cannot decode image: " + (reason.empty() ? oiioError("read failed") : reason));
+  }
   in->close();
 
   for (std::size_t i = 0; i < image.pixelCount(); ++i) {
@@ -160,6 +242,25 @@ Result<Image> readImage(const std::string& path) {
     image.data()[i] = v;
   }
   return image;
+}
+
+}  // namespace
+
+Result<Image> readImage(const std::string& path) {
+  if (Status file = checkInputFile(path); !file) return file.error();
+  LibpngCapture capture;
+  Result<Image> image = readImageUncaptured(path);
+  const std::string libpng = capture.finish();
+  if (libpng.empty()) return image;
+  if (image) {
+    logDebug(path + ": libpng: " + libpng);  // warnings on an image that read
+    return image;
+  }
+  // The reason OpenImageIO gives is often vaguer ("read failed") than libpng's own.
+  std::string message = image.error().message;
+  if (message.find(libpng) == std::string::npos)
+    message += " (libpng: " + printableForMessage(libpng) + ")";
+  return makeError(message);
 }
 
 }  // namespace specula

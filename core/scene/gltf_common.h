@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/base/log.h"
+#include "core/base/message_text.h"
 
 namespace specula::gltf {
 
@@ -23,7 +24,7 @@ inline std::string elem(std::string_view array, int index) {
 struct Diagnostics {
   std::string path;
   void warn(const std::string& element, const std::string& what) const {
-    logWarning(path + ": " + element + ": " + what);
+    logWarning(printableForMessage(path) + ": " + printableForMessage(element) + ": " + what);
   }
 };
 
@@ -40,15 +41,9 @@ inline bool mulAdd(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint6
   return !__builtin_mul_overflow(a, b, &product) && !__builtin_add_overflow(product, c, &out);
 }
 
-// Text from the file, made safe for a one-line message: control characters become spaces and
-// long text (a whole data: URI) is cut.
-inline std::string oneLine(std::string_view s) {
-  constexpr std::size_t kMax = 80;
-  std::string out;
-  for (char c : s.substr(0, kMax)) out.push_back(static_cast<unsigned char>(c) < 0x20 ? ' ' : c);
-  if (s.size() > kMax) out += "...";
-  return out;
-}
+// Text from the file, made safe for a one-line message: control characters escaped and long
+// text (a whole data: URI) cut (core/base/message_text.h).
+inline std::string oneLine(std::string_view s) { return printableForMessage(s); }
 
 inline std::string quote(std::string_view s) { return "'" + oneLine(s) + "'"; }
 

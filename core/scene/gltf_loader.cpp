@@ -18,6 +18,7 @@
 #include <new>
 #include <nlohmann/json.hpp>
 
+#include "core/base/message_text.h"
 #include "core/scene/gltf_accessor.h"
 #include "core/scene/gltf_common.h"
 #include "core/scene/gltf_convert.h"
@@ -97,7 +98,9 @@ std::string firstLine(const std::string& text) {
 
 Result<Scene> load(const std::string& path, const LoadOptions& options) {
   const Diagnostics diag{path};
-  auto fail = [&](const std::string& message) { return makeError(path + ": " + message); };
+  auto fail = [&](const std::string& message) {
+    return makeError(printableForMessage(path) + ": " + message);
+  };
 
   SceneFiles files(path, options.maxFileBytes, options.maxTotalBytes);
   auto bytes = files.readSceneFile(path);
@@ -205,11 +208,13 @@ Result<Scene> loadScene(const std::string& path, const LoadOptions& options) {
   try {
     return load(path, options);
   } catch (const std::bad_alloc&) {
-    return makeError(path + ": file: out of memory while loading");
+    return makeError(printableForMessage(path) + ": file: out of memory while loading");
   } catch (const std::exception& e) {
-    return makeError(path + ": glTF: loading failed: " + std::string(e.what()));
+    return makeError(printableForMessage(path) +
+                     ": glTF: loading failed: " + printableForMessage(e.what()));
   } catch (...) {
-    return makeError(path + ": glTF: loading failed with an unknown exception");
+    return makeError(printableForMessage(path) +
+                     ": glTF: loading failed with an unknown exception");
   }
 }
 

@@ -7,13 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
+#include <limits>
 
 #include "core/base/check.h"
 #include "core/base/log.h"
+#include "core/base/message_text.h"
 #include "core/scene/plane_fit.h"
 #include "core/scene/world_box.h"
 
@@ -120,14 +120,15 @@ void classify(const Scene& scene, Object& object) {
   const auto forced = effective.override_.reflector;
   if (fit.degenerate) {
     // Zero-area geometry reflects nothing; keep it diffuse rather than inventing a plane.
-    logWarning(mesh.name + ": reflective but has no area; drawn without reflections");
+    logWarning(printableForMessage(mesh.name) +
+               ": reflective but has no area; drawn without reflections");
     object.reflectivity = 0.0f;
     return;
   }
   if (forced && *forced != ReflectorClass::None) {
     object.reflector = *forced;
     if (*forced == ReflectorClass::Planar && !fit.planar()) {
-      logWarning(mesh.name + ": forced planar but deviates " +
+      logWarning(printableForMessage(mesh.name) + ": forced planar but deviates " +
                  std::to_string(fit.relativeDeviation() * 100.0f) +
                  "% of its size from its best-fit plane");
     }

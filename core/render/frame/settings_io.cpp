@@ -3,21 +3,20 @@
 // Sections: the field table · text values · JSON writing · JSON reading · files.
 #include "core/render/frame/settings_io.h"
 
-#include "core/base/text_file.h"
-
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <initializer_list>
-#include <iterator>
-#include <system_error>
-
-
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <initializer_list>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "core/base/message_text.h"
+#include "core/base/text_file.h"
 
 namespace specula {
 namespace {
@@ -551,7 +550,7 @@ std::string settingText(const SettingField& field, const RenderSettings& setting
 }
 
 Status setSettingFromText(const SettingField& field, RenderSettings& settings, std::string_view text) {
-  const std::string got = ", got '" + std::string(text) + "'";
+  const std::string got = ", got '" + printableForMessage(text) + "'";
   switch (field.kind) {
     case SettingKind::Int: {
       if (field.specialName != nullptr && text == field.specialName) {

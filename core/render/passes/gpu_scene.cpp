@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/base/check.h"
+#include "core/base/message_text.h"
 #include "core/scene/mipmapped_images.h"
 
 namespace specula {
@@ -55,7 +56,8 @@ std::size_t samplerIndex(Wrap s, Wrap t, TextureFilter min, MipmapFilter mipmap,
 }
 
 std::string meshName(const Mesh& mesh, std::size_t index) {
-  return mesh.name.empty() ? "meshes[" + std::to_string(index) + "]" : "mesh '" + mesh.name + "'";
+  return mesh.name.empty() ? "meshes[" + std::to_string(index) + "]"
+                           : "mesh '" + printableForMessage(mesh.name) + "'";
 }
 
 Status checkMesh(const Mesh& mesh, std::size_t index) {
@@ -84,8 +86,9 @@ Status checkMesh(const Mesh& mesh, std::size_t index) {
 Status checkTextureRef(const Scene& scene, const Material& material, std::size_t index,
                        const TextureRef& ref, const char* slot) {
   if (!ref.valid() || static_cast<std::size_t>(ref.image) < scene.images.size()) return Ok{};
-  const std::string name =
-      material.name.empty() ? "materials[" + std::to_string(index) + "]" : "material '" + material.name + "'";
+  const std::string name = material.name.empty()
+                               ? "materials[" + std::to_string(index) + "]"
+                               : "material '" + printableForMessage(material.name) + "'";
   return makeError(name + ": " + slot + " refers to image " + std::to_string(ref.image) + " but the scene has " +
                    std::to_string(scene.images.size()) + " images");
 }
@@ -175,7 +178,8 @@ Result<std::unique_ptr<GpuScene>> GpuScene::create(const Scene& scene) {
   const std::vector<bool> mipmapped = mipmappedImages(scene);
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const ImageData& data = scene.images[i];
-    const std::string label = data.name.empty() ? "images[" + std::to_string(i) + "]" : data.name;
+    const std::string label =
+        data.name.empty() ? "images[" + std::to_string(i) + "]" : printableForMessage(data.name);
     const std::size_t expected =
         static_cast<std::size_t>(std::max(data.width, 0)) * static_cast<std::size_t>(std::max(data.height, 0)) * 4;
     if (data.rgba.size() != expected || expected == 0) {
