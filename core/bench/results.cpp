@@ -189,8 +189,8 @@ const std::vector<PaperFigures>& paperTable1() {
 
 std::string formatPaperTable(const std::vector<BenchRow>& rows) {
   std::string table =
-      "| scene | method | culling | reflections (paper) | fps (paper) | memory MB (paper) | "
-      "traditional's memory MB (paper) | PSNR dB |\n|---|---|---|---|---|---|---|---|\n";
+      "| scene | config | method | culling | reflections (paper) | fps (paper) | memory MB (paper) | "
+      "traditional's memory MB (paper) | PSNR dB |\n|---|---|---|---|---|---|---|---|---|\n";
   bool any = false;
   for (const PaperFigures& paper : paperTable1()) {
     for (const BenchRow& r : rows) {
@@ -221,7 +221,9 @@ std::string formatPaperTable(const std::vector<BenchRow>& rows) {
                     number(paper.vdTraditionalMB, "%.1f") + ")";
       }
       const std::string method = traditional ? "traditional" : (vd ? "view-dependent" : "view-independent");
-      table += "| " + r.scene + " | " + method + " | " + (r.culling ? "on" : "off") + " | " +
+      // The config column tells rows apart that share method and culling but differ in a
+      // swept key (distance correction, map size, ...).
+      table += "| " + r.scene + " | " + r.config + " | " + method + " | " + (r.culling ? "on" : "off") + " | " +
                reflections + " | " + paperFps + " | " + paperMem + " | " + paperTrad + " | " +
                number(r.psnr, "%.2f") + " |\n";
       any = true;

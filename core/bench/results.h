@@ -113,7 +113,8 @@ const std::vector<PaperFigures>& paperTable1();
 
 // A markdown table: every row of a paper scene rendered at the paper's depth by reflection
 // tracing (view-dependent or view-independent) or the traditional method, beside the paper's
-// figures for that method. Empty when no row qualifies.
+// figures for that method, each with its config (the swept keys and values, combinationLabel())
+// so that rows of one method that differ in another key read apart. Empty when no row qualifies.
 std::string formatPaperTable(const std::vector<BenchRow>& rows);
 
 // Every row as a markdown table (scene, config, times, x plain, reflections, memory, PSNR).

@@ -174,12 +174,32 @@ TEST(BenchResults, PaperTableMatchesPaperScenesAtTheirDepth) {
   vd.curved = "view-dependent";
   vd.reflections = 40;
   vd.cpuMs.median = 50.0;
+  vd.config = "curved=view-dependent distance-correction=off";
   BenchRow shallow = vd;
   shallow.depth = 1;  // not the paper's depth: left out
   const std::string table = formatPaperTable({vd, shallow});
-  EXPECT_NE(table.find("| paper_d | view-dependent | on | 40 (46) | 20.0 (13) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_d | curved=view-dependent distance-correction=off | view-dependent | on | 40 (46) | 20.0 (13) |"), std::string::npos) << table;
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
   EXPECT_TRUE(formatPaperTable({shallow}).empty());
+}
+
+TEST(BenchResults, PaperTableRowsOfOneMethodShowTheirSweptKeys) {
+  BenchRow on;
+  on.scene = "paper_b";
+  on.depth = 2;
+  on.method = "reflection-tracing";
+  on.curved = "view-independent";
+  on.config = "curved=view-independent distance-correction=auto";
+  on.combination = {{"curved", "view-independent"}, {"distance-correction", "auto"}};
+  BenchRow off = on;
+  off.config = "curved=view-independent distance-correction=off";
+  off.combination = {{"curved", "view-independent"}, {"distance-correction", "off"}};
+  const std::string table = formatPaperTable({on, off});
+  EXPECT_NE(table.find("| scene | config | method |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_b | curved=view-independent distance-correction=auto | view-independent | on |"),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_b | curved=view-independent distance-correction=off | view-independent | on |"),
+            std::string::npos) << table;
 }
 
 TEST(BenchReferenceCache, KeyChangesWithEveryInput) {
