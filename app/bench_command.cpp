@@ -3,7 +3,9 @@
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
 // under the output folder (core/bench/reference_cache.h). Per scene and size a plain row first:
 // the same view at depth 0 by core/render/passes/plain_pass.h, the floor every row's time is
-// divided by (x plain). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
+// divided by (x plain). Configurations whose effective settings are equal for a scene
+// (core/bench/effective_settings.h) are measured once, the others' rows name the one they equal
+// (BenchRow::sameAs). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
 // scene with the plain pass as a vertical line (core/bench/chart.h). The loop over frames is
 // core/bench/measure.h, shared with `specula stability`.
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include "app/commands.h"
 #include "app/progress_bar.h"
 #include "core/bench/chart.h"
+#include "core/bench/effective_settings.h"
 #include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
@@ -25,6 +28,7 @@
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
+#include "core/render/curved/traced_reflections.h"
 #include "core/render/passes/gpu_scene.h"
 #include "core/render/passes/plain_pass.h"
 #include "core/render/scene_renderer.h"
@@ -338,16 +342,55 @@ BenchRow configurationRow(const BenchOptions& options, const std::string& name,
   return row;
 }
 
+// A combination's settings at the job's size (unless it sweeps the size).
+Result<RenderSettings> combinationSettings(const BenchJob& job, const Combination& combination) {
+  RenderSettings settings;
+  settings.width = job.size.width;
+  settings.height = job.size.height;
+  if (auto applied = applyCombination(combination, settings); !applied) return applied.error();
+  return settings;
+}
+
+// For every scene, each combination's index of the first one with the same effective settings
+// (core/bench/effective_settings.h): only that one is measured. Needs the current GL: curved
+// auto resolves as the renderer will resolve it on this GL.
+Result<std::vector<std::vector<std::size_t>>> benchGroups(const BenchJob& job) {
+  std::vector<RenderSettings> settings;
+  for (const Combination& combination : job.combinations) {
+    auto s = combinationSettings(job, combination);
+    if (!s) return s.error();
+    settings.push_back(*s);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  for (const Scene& scene : job.scenes) groups.push_back(sameAsFirst(scene, settings, tracingSupported()));
+  return groups;
+}
+
+// The row of a combination whose frame is that of the row at `measured`: its numbers, its own
+// name, and sameAs naming the measured one. Not a chart point: it would sit on the measured one.
+void addSameRow(const Combination& combination, const RenderSettings& settings,
+                std::size_t measured, BenchProgress& progress, BenchRun& run) {
+  BenchRow row = run.rows[measured];
+  row.sameAs = row.config;
+  row.config = combinationLabel(combination);
+  row.combination = combination;
+  row.method = toString(settings.method);
+  row.culling = settings.culling;
+  progress.bar.finish();
+  std::printf("%-11s %s: the same frame as %s, not measured again\n", row.scene.c_str(),
+              row.config.c_str(), row.sameAs.c_str());
+  std::fflush(stdout);
+  run.rows.push_back(row);
+}
+
 // One configuration of one scene: its plain row and reference where they are new, a warm-up
 // (maps allocated, shaders compiled, environment maps converged), then the timed frames.
 int measureCombination(const BenchOptions& options, const BenchJob& job, BenchScene& at,
                        PlainPass& plainPass, const Combination& combination,
                        BenchProgress& progress, BenchRun& run) {
-  RenderSettings settings;
-  settings.width = job.size.width;
-  settings.height = job.size.height;
-  if (auto applied = applyCombination(combination, settings); !applied)
-    return fail(kExitBadInput, applied.error().message);
+  auto combined = combinationSettings(job, combination);
+  if (!combined) return fail(kExitBadInput, combined.error().message);
+  const RenderSettings settings = *combined;
   const int depth = settings.effectiveDepth(at.scene->defaultDepth);
   ViewOptions viewOptions;
   viewOptions.scene = at.scene->sourcePath;
@@ -386,20 +429,32 @@ int measureCombination(const BenchOptions& options, const BenchJob& job, BenchSc
 // Every scene with every configuration, the rows in run.rows.
 int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run) {
   run.styles.resize(job.scenes.size());
+  auto groups = benchGroups(job);
+  if (!groups) return fail(kExitBadInput, groups.error().message);
   BenchProgress progress;
   // Frames of the plain rows are not counted: one per size, cheap beside the configurations.
-  progress.total = static_cast<long long>(job.scenes.size() * job.combinations.size()) *
-                   (options.warmup + options.frames);
+  for (const std::vector<std::size_t>& first : *groups)
+    for (std::size_t ci = 0; ci < first.size(); ++ci)
+      if (first[ci] == ci) progress.total += options.warmup + options.frames;
   auto plainPass = PlainPass::create();
   if (!plainPass) return fail(kExitFailure, plainPass.error().message);
   const fs::path referenceDir = outDirFile(options.outDir, kReferenceFolder);
   for (std::size_t si = 0; si < job.scenes.size(); ++si) {
     BenchScene at;
     if (const int code = openBenchScene(job, si, referenceDir, at); code != kExitOk) return code;
-    for (const Combination& combination : job.combinations)
+    const std::vector<std::size_t>& first = (*groups)[si];
+    std::vector<std::size_t> rowOf(first.size());  // each measured combination's row
+    for (std::size_t ci = 0; ci < first.size(); ++ci) {
+      const Combination& combination = job.combinations[ci];
+      if (first[ci] != ci) {
+        addSameRow(combination, *combinationSettings(job, combination), rowOf[first[ci]], progress, run);
+        continue;
+      }
       if (const int code = measureCombination(options, job, at, *plainPass, combination, progress, run);
           code != kExitOk)
         return code;
+      rowOf[ci] = run.rows.size() - 1;
+    }
   }
   return kExitOk;
 }
@@ -417,6 +472,7 @@ Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
       lines.push_back({row.cpuMs.median, plainLabel(run.rows, row)});
       continue;
     }
+    if (!row.sameAs.empty()) continue;  // drawn as the row it equals
     const std::string label = row.kind == RowKind::Reference ? "reference ray tracer" : shortLabel(row.combination);
     points.push_back({row.cpuMs.median, row.psnr, label, run.styles[si][k++], row.pareto});
   }

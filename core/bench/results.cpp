@@ -97,6 +97,10 @@ void markPareto(std::vector<BenchRow>& rows) {
   }
 }
 
+std::string configText(const BenchRow& row) {
+  return row.sameAs.empty() ? row.config : row.config + " (same as " + row.sameAs + ")";
+}
+
 const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& row) {
   for (const BenchRow& r : rows)
     if (r.kind == RowKind::Plain && r.scene == row.scene && r.width == row.width &&
@@ -121,7 +125,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       "cpu_ms_median,cpu_ms_min,cpu_ms_max,cpu_ms_q1,cpu_ms_q3,"
       "gpu_ms_median,gpu_ms_min,gpu_ms_max,reflections,cube_faces,texels,texture_bytes,"
       "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto,reflected_samples,"
-      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n";
+      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as\n";
   for (const BenchRow& r : rows) {
     const std::vector<std::string> fields = {
         kindName(r.kind), r.scene, r.config, r.method, r.curved, r.culling ? "on" : "off",
@@ -135,7 +139,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
         std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f"),
         std::isfinite(r.plainRatio) ? number(r.plainRatio, "%.4g") : std::string(),
         std::isfinite(r.curvedPsnr) ? number(r.curvedPsnr) : std::string(),
-        std::to_string(r.curvedPixels)};
+        std::to_string(r.curvedPixels), r.sameAs};
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv += ',';
       csv += csvField(fields[i]);
@@ -169,9 +173,10 @@ std::string formatJson(const std::vector<BenchRow>& rows, const std::string& not
                     {"rmse", num(r.rmse)}, {"reflectivePixels", r.reflectivePixels},
                     {"pareto", r.pareto}, {"reflectedSamples", r.reflectedSamples},
                     {"texelEfficiency", num(r.texelEfficiency)}, {"xPlain", num(r.plainRatio)},
-                    {"psnrCurved", num(r.curvedPsnr)}, {"curvedPixels", r.curvedPixels}});
+                    {"psnrCurved", num(r.curvedPsnr)}, {"curvedPixels", r.curvedPixels},
+                    {"sameAs", r.sameAs.empty() ? json(nullptr) : json(r.sameAs)}});
   }
-  json root{{"format", "specula-bench"}, {"version", 2}, {"note", note}};
+  json root{{"format", "specula-bench"}, {"version", 3}, {"note", note}};
   if (!gl.empty()) root["gl"] = gl;
   root["rows"] = list;
   return root.dump(2) + "\n";
@@ -223,7 +228,7 @@ std::string formatPaperTable(const std::vector<BenchRow>& rows) {
       const std::string method = traditional ? "traditional" : (vd ? "view-dependent" : "view-independent");
       // The config column tells rows apart that share method and culling but differ in a
       // swept key (distance correction, map size, ...).
-      table += "| " + r.scene + " | " + r.config + " | " + method + " | " + (r.culling ? "on" : "off") + " | " +
+      table += "| " + r.scene + " | " + configText(r) + " | " + method + " | " + (r.culling ? "on" : "off") + " | " +
                reflections + " | " + paperFps + " | " + paperMem + " | " + paperTrad + " | " +
                number(r.psnr, "%.2f") + " |\n";
       any = true;
@@ -239,7 +244,7 @@ std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchRow& r : rows) {
     const bool reference = r.kind == RowKind::Reference, plain = r.kind == RowKind::Plain;
-    table += "| " + r.scene + " | " + r.config + " | " + number(r.cpuMs.median, "%.2f") + " [" +
+    table += "| " + r.scene + " | " + configText(r) + " | " + number(r.cpuMs.median, "%.2f") + " [" +
              number(r.cpuMs.min, "%.2f") + ", " + number(r.cpuMs.max, "%.2f") + "] | " +
              ratioText(r.plainRatio) + " | " +
              (reference ? std::string("-") : number(r.gpuMs.median, "%.2f")) +

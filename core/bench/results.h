@@ -61,7 +61,14 @@ struct BenchRow {
   // cpuMs.median over the cpuMs.median of the plain row of the same scene and size, measured in
   // the same run (1 for the plain row itself); NaN where there is none (setPlainRatios).
   double plainRatio = NAN;
+  // Not empty: the config of the row measured for this one, whose effective settings are the
+  // same (core/bench/effective_settings.h), so is its frame; every number is that row's, copied.
+  std::string sameAs;
 };
+
+// The config cell of the markdown tables: "curved=auto distance-correction=off (same as
+// curved=auto distance-correction=auto)" for a row measured as another.
+std::string configText(const BenchRow& row);
 
 // For each point (time, psnr): true when no other point is at least as fast and at least as
 // accurate and strictly better in one of them. Points with a non-finite coordinate are never on
@@ -84,12 +91,12 @@ const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& r
 std::string csvField(const std::string& text);
 
 // One header line and one line per row; strings quoted where they contain a comma or quote.
-// The last column, x_plain, is plainRatio, empty where it is NaN.
+// x_plain is plainRatio, empty where it is NaN; the last column, same_as, is sameAs.
 std::string formatCsv(const std::vector<BenchRow>& rows);
 // {"format": "specula-bench", "version": 2, "note": ..., "gl": ..., "rows": [...]},
 // pretty-printed; "gl" (the GL renderer, version and context platform) only where `gl` is not
-// empty; each row's xPlain is plainRatio (null where NaN). Version 2 added plain rows, xPlain
-// and gl.
+// empty; each row's xPlain is plainRatio (null where NaN), sameAs its sameAs (null where empty).
+// Version 2 added plain rows, xPlain and gl; version 3 sameAs.
 std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note,
                        const std::string& gl = "");
 

@@ -2,8 +2,8 @@
 // finite PSNR, a plain row per scene and size whose median every row's x plain divides by, and
 // a chart of the asked size with the plain pass's line; a rerun reads the cached reference,
 // existing outputs are kept without --force, a sweep over every curved method counts the traced
-// method's buffers in the memory column, and bad sweeps exit 2 with the settings table's
-// message.
+// method's buffers in the memory column, configurations with the same frame are measured once,
+// and bad sweeps exit 2 with the settings table's message.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -85,7 +85,7 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   const std::string text = csvText.str();
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 4);
   EXPECT_NE(text.find("method=traditional curved=view-dependent"), std::string::npos) << text;
-  EXPECT_NE(text.find(",x_plain,psnr_curved_db,curved_pixels\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",x_plain,psnr_curved_db,curved_pixels,same_as\n"), std::string::npos) << text;
   EXPECT_NE(text.find("\nplain,paper_c,plain,"), std::string::npos) << text;
   std::ifstream md(out + "/bench.md");
   std::stringstream mdText;
@@ -178,6 +178,46 @@ TEST(CliBench, CurvedSweepWithTracedCountsItsBuffers) {
             frame["textureBytes"].get<double>() + frame["cubeBytes"].get<double>() +
                 frame["glossBytes"].get<double>() + frame["traceBytes"].get<double>())
       << byCurved.at("traced").dump() << "\n" << frame.dump();
+}
+
+// With curved auto the plan traces, which reads no distance correction: of the sweep's four
+// configurations two give the same frame, measured once.
+TEST(CliBench, RedundantSweepMeasuresTheSameFrameOnce) {
+  const std::string out = test::freshTestDir() + "/bench";
+  const auto run = runSpecula({"bench", kScene, "--sweep", "curved=auto,view-independent",
+                               "--sweep", "distance-correction=auto,off", "--no-baselines",
+                               "--size", "48x36", "--frames", "1", "--warmup", "0", "--out-dir",
+                               out, "--chart-size", "400x300"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+  const std::string measuredAs = "curved=auto distance-correction=auto";
+  EXPECT_NE(run.out.find("curved=auto distance-correction=off: the same frame as " + measuredAs +
+                         ", not measured again"),
+            std::string::npos)
+      << run.out;
+  EXPECT_EQ(run.out.find(measuredAs + ": "), run.out.rfind(measuredAs + ": ")) << run.out;
+  std::ifstream in(out + "/bench.json");
+  const auto json = nlohmann::json::parse(in);
+  std::map<std::string, nlohmann::json> byConfig;
+  for (const auto& row : json["rows"])
+    if (row["kind"] == "renderer") byConfig[row["config"].get<std::string>()] = row;
+  ASSERT_EQ(byConfig.size(), 4u) << json.dump();
+  int same = 0;
+  for (const auto& [config, row] : byConfig) {
+    if (row["sameAs"].is_null()) continue;
+    ++same;
+    EXPECT_EQ(config, "curved=auto distance-correction=off");
+    EXPECT_EQ(row["sameAs"], measuredAs);
+    EXPECT_EQ(row["cpuMs"], byConfig.at(measuredAs)["cpuMs"]);  // the measurement, copied
+    EXPECT_EQ(row["psnr"], byConfig.at(measuredAs)["psnr"]);
+  }
+  EXPECT_EQ(same, 1);
+  std::ifstream md(out + "/bench.md");
+  std::stringstream mdText;
+  mdText << md.rdbuf();
+  EXPECT_NE(mdText.str().find("| paper_c | curved=auto distance-correction=off (same as " +
+                              measuredAs + ") |"),
+            std::string::npos)
+      << mdText.str();
 }
 
 TEST(CliBench, BadSweepExitsTwoWithOneLine) {

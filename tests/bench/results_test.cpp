@@ -67,6 +67,24 @@ TEST(BenchResults, CsvAndJsonHaveEveryRow) {
   EXPECT_EQ(json["rows"][1]["kind"], "reference");
 }
 
+TEST(BenchResults, RowsMeasuredAsAnotherNameItEverywhere) {
+  std::vector<BenchRow> rows(2);
+  rows[0].scene = rows[1].scene = "s";
+  rows[0].config = "curved=auto distance-correction=auto";
+  rows[1].config = "curved=auto distance-correction=off";
+  rows[1].sameAs = rows[0].config;
+  const std::string csv = formatCsv(rows);
+  EXPECT_NE(csv.find(",curved_pixels,same_as\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,curved=auto distance-correction=auto\n"), std::string::npos) << csv;
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  EXPECT_TRUE(json["rows"][0]["sameAs"].is_null());
+  EXPECT_EQ(json["rows"][1]["sameAs"], rows[0].config);
+  EXPECT_NE(formatMarkdownRows(rows).find(
+                "| s | curved=auto distance-correction=off (same as curved=auto "
+                "distance-correction=auto) |"),
+            std::string::npos);
+}
+
 TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   std::vector<BenchRow> rows(1);
   rows[0].scene = "s";
@@ -74,9 +92,9 @@ TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   rows[0].reflectedSamples = 2000;
   rows[0].texelEfficiency = 1.5;
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n"),
+  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as\n"),
             std::string::npos);
-  EXPECT_NE(csv.find(",2000,1.500,,,0\n"), std::string::npos);  // no plain row: x_plain empty
+  EXPECT_NE(csv.find(",2000,1.500,,,0,\n"), std::string::npos);  // no plain row: x_plain empty
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
   EXPECT_EQ(json["rows"][0]["reflectedSamples"], 2000);
   EXPECT_DOUBLE_EQ(json["rows"][0]["texelEfficiency"].get<double>(), 1.5);
@@ -132,23 +150,24 @@ TEST(BenchPlain, RatioIsAColumnInCsvJsonAndMarkdown) {
   std::vector<BenchRow> rows = rowsWithPlain();
   setPlainRatios(rows);
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n"), std::string::npos)
+  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as\n"),
+            std::string::npos)
       << csv;
   std::vector<std::string> lines;
   for (std::size_t at = 0, next; (next = csv.find('\n', at)) != std::string::npos; at = next + 1)
     lines.push_back(csv.substr(at, next - at));
   ASSERT_EQ(lines.size(), 1 + rows.size());
   EXPECT_EQ(lines[1].substr(0, 14), "plain,a,plain,");
-  // x_plain, then psnr_curved_db (empty: not compared) and curved_pixels.
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",1,,0");
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 5), ",3,,0");
-  EXPECT_EQ(lines[3].substr(lines[3].size() - 6), ",25,,0");
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 4), ",,,0");  // no ratio: an empty field
+  // x_plain, then psnr_curved_db (empty: not compared), curved_pixels and same_as (empty).
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 6), ",1,,0,");
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 6), ",3,,0,");
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 7), ",25,,0,");
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 5), ",,,0,");  // no ratio: an empty field
   const auto header = std::count(lines[0].begin(), lines[0].end(), ',');
   for (const std::string& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), header);
 
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
-  EXPECT_EQ(json["version"], 2);
+  EXPECT_EQ(json["version"], 3);
   EXPECT_EQ(json["rows"][0]["kind"], "plain");
   EXPECT_DOUBLE_EQ(json["rows"][0]["xPlain"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(json["rows"][1]["xPlain"].get<double>(), 3.0);
