@@ -461,7 +461,8 @@ int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run
 
 // A scene's chart: its rows as points, its plain rows as vertical lines. The reference sits above
 // everything: 200 dB would squash the axis, so it is drawn at the best renderer's PSNR + 10 dB and
-// labelled exact.
+// labelled exact; its triangle and legend entry set it apart from the configurations' front
+// (markPareto leaves it out).
 Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
   std::vector<ChartPoint> points;
   std::vector<ChartLine> lines;
@@ -482,7 +483,7 @@ Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
   for (ChartPoint& p : points)
     if (p.style == PointStyle::Reference) {
       p.psnr = best + 10.0;
-      p.label += " (exact, at +10 dB)";
+      p.label += " (exact, at +10 dB; not on the front)";
     }
   return drawChart(points, job.names[si] + ": reflective-pixel PSNR against frame time",
                    job.chartSize.width, job.chartSize.height, lines);

@@ -87,9 +87,11 @@ void markPareto(std::vector<BenchRow>& rows) {
   for (const auto& [scene, indices] : byScene) {
     std::vector<double> times, psnrs;
     for (std::size_t i : indices) {
-      // The plain pass is the floor, not a configuration: a non-finite point is out of the front.
-      const bool plain = rows[i].kind == RowKind::Plain;
-      times.push_back(plain ? NAN : rows[i].cpuMs.median);
+      // The plain pass is the floor and the tracer the goal, neither a configuration: a
+      // non-finite point is out of the front. With the tracer in, a tracer faster than every
+      // configuration would be the whole front and say nothing about the configurations.
+      const bool outside = rows[i].kind != RowKind::Renderer;
+      times.push_back(outside ? NAN : rows[i].cpuMs.median);
       psnrs.push_back(rows[i].psnr);
     }
     const std::vector<bool> front = paretoFront(times, psnrs);

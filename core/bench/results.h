@@ -52,7 +52,7 @@ struct BenchRow {
   // The same over the pixels that show a curved reflector (NaN: none, or not compared).
   double curvedPsnr = NAN;
   long long curvedPixels = 0;
-  bool pareto = false;        // on the Pareto front of its scene (see markPareto)
+  bool pareto = false;        // on its scene's front of configurations (see markPareto)
   // The reflected rays the reference needs for one sample per pixel (reflectedSamples() of
   // its mask) and texels / that (core/render/README.md, "Area-scaled maps"); 0 for the
   // reference's own row.
@@ -75,8 +75,9 @@ std::string configText(const BenchRow& row);
 // the front and dominate nothing.
 std::vector<bool> paretoFront(const std::vector<double>& times, const std::vector<double>& psnrs);
 
-// Sets BenchRow::pareto per scene from cpuMs.median and psnr. Plain rows are never on the front
-// and dominate nothing.
+// Sets BenchRow::pareto per scene from cpuMs.median and psnr: the front of the renderer's
+// configurations among themselves. Plain and reference rows are never on it and dominate
+// nothing (the chart draws the tracer apart, as its own marker).
 void markPareto(std::vector<BenchRow>& rows);
 
 // Sets BenchRow::plainRatio of every row: cpuMs.median over that of the first plain row with the

@@ -37,6 +37,21 @@ TEST(BenchPareto, MarksPerScene) {
   EXPECT_TRUE(rows[2].pareto);
 }
 
+TEST(BenchPareto, TheFrontIsOfConfigurationsEvenWhereTheTracerBeatsThemAll) {
+  // The tracer at 1 ms and 200 dB dominates every configuration; the front is still theirs.
+  std::vector<BenchRow> rows(4);
+  for (BenchRow& r : rows) r.scene = "a";
+  rows[0].kind = RowKind::Reference, rows[0].cpuMs.median = 1.0, rows[0].psnr = 200.0;
+  rows[1].cpuMs.median = 5.0, rows[1].psnr = 20.0;
+  rows[2].cpuMs.median = 9.0, rows[2].psnr = 30.0;
+  rows[3].cpuMs.median = 9.5, rows[3].psnr = 25.0;  // slower and worse than rows[2]
+  markPareto(rows);
+  EXPECT_FALSE(rows[0].pareto);
+  EXPECT_TRUE(rows[1].pareto);
+  EXPECT_TRUE(rows[2].pareto);
+  EXPECT_FALSE(rows[3].pareto);
+}
+
 TEST(BenchResults, SpreadMedianAndQuartiles) {
   const Spread s = spreadOf({5.0, 1.0, 3.0, 2.0, 4.0});
   EXPECT_DOUBLE_EQ(s.median, 3.0);
@@ -141,7 +156,7 @@ TEST(BenchPlain, PlainRowIsNeverOnTheParetoFront) {
   markPareto(rows);
   EXPECT_FALSE(rows[0].pareto);
   EXPECT_FALSE(rows[1].pareto);  // dominated by rows[3], not by the plain row
-  EXPECT_TRUE(rows[2].pareto);
+  EXPECT_FALSE(rows[2].pareto);  // the reference: not a configuration
   EXPECT_TRUE(rows[3].pareto);
   EXPECT_TRUE(rows[4].pareto);
 }
