@@ -23,6 +23,7 @@
 #include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
+#include "core/bench/stability.h"
 #include "core/bench/sweep.h"
 #include "core/base/text_file.h"
 #include "core/gl/context.h"
@@ -199,8 +200,10 @@ void describeGl(const gl::Context& context, BenchRun& run) {
                                          : "") +
       "; x plain: median cpu ms over that of the plain row of the same scene and size (the same "
       "view at depth 0 by a minimal Lambert shader, measured in this run: the floor); psnr: "
-      "reflective pixels against the reference ray tracer (200 = identical); reference rows: the "
-      "tracer's own time for the image.";
+      "reflective pixels against the reference ray tracer (200 = identical; the stencil method, "
+      "which has no curved path, against the reference with curved reflectors at R = 0); "
+      "reference rows: the tracer's own time for the image; same as: measured once for an "
+      "earlier configuration with the same effective settings.";
   if (softwareGl)
     std::printf("note        GPU times come from timer queries, unreliable on %s: compare CPU "
                 "times\n", glRenderer.c_str());
@@ -208,7 +211,9 @@ void describeGl(const gl::Context& context, BenchRun& run) {
 
 // What a scene's configurations share: its renderer, the plain pass's own upload of the scene
 // (the renderer's is read-only outside it; the plain rows are measured before any of the
-// renderer's frames) and its cached references.
+// renderer's frames) and its cached references: of the scene, and of the scene with its curved
+// reflectors at R = 0 (withoutCurvedReflections(), core/bench/stability.h) for the stencil
+// method, which has no curved path: scored as `specula stability` scores it, on what it draws.
 struct BenchScene {
   std::size_t index = 0;
   const Scene* scene = nullptr;
@@ -216,6 +221,9 @@ struct BenchScene {
   std::unique_ptr<SceneRenderer> renderer;
   std::unique_ptr<GpuScene> plainGpu;
   std::optional<SceneReferences> references;
+  Scene withoutCurved;  // referencesWithoutCurved's scene: BenchScene is never moved
+  std::optional<SceneReferences> referencesWithoutCurved;
+  bool hasCurved = false;
 };
 
 int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenceDir,
@@ -233,6 +241,12 @@ int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenc
   open.renderer = std::move(renderer).value();
   open.plainGpu = std::move(plainGpu).value();
   open.references.emplace(*open.scene, *open.name, *sceneHash, referenceDir);
+  open.hasCurved = std::any_of(open.scene->objects.begin(), open.scene->objects.end(),
+                               [](const Object& o) { return o.reflector == ReflectorClass::Curved; });
+  open.withoutCurved = withoutCurvedReflections(*open.scene);
+  // The key of stability's R = 0 references, so that both commands share a cache folder's files.
+  open.referencesWithoutCurved.emplace(open.withoutCurved, *open.name + "-curved-r0",
+                                       fnv1a("curved reflectors R = 0", *sceneHash), referenceDir);
   return kExitOk;
 }
 
@@ -273,21 +287,25 @@ int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plai
 }
 
 // The reference for this view, size and depth; its first lookup adds a reference row.
+// `withoutCurved`: the one with curved reflectors at R = 0, a yardstick rather than a goal: no row.
 Result<const CachedReference*> referenceFor(const BenchOptions& options, BenchScene& at,
                                             const View& view, const RenderSettings& settings,
-                                            int depth, BenchProgress& progress, BenchRun& run) {
+                                            int depth, bool withoutCurved, BenchProgress& progress,
+                                            BenchRun& run) {
   ProgressBar referenceBar("reference " + *at.name);  // shown only while tracing
-  auto lookup = at.references->get(view, settings.width, settings.height, depth,
-                                   options.glossSamples,
-                                   [&referenceBar](float f) { referenceBar.update(f); });
+  SceneReferences& references = withoutCurved ? *at.referencesWithoutCurved : *at.references;
+  auto lookup = references.get(view, settings.width, settings.height, depth, options.glossSamples,
+                               [&referenceBar](float f) { referenceBar.update(f); });
   referenceBar.finish();
   if (!lookup) return lookup.error();
   const CachedReference& reference = *lookup->reference;
   if (!lookup->first) return lookup->reference;
   progress.bar.finish();
-  std::printf("reference %s %s %dx%d depth %d: %s (%.1f ms to trace)\n",
+  std::printf("reference %s %s %dx%d depth %d%s: %s (%.1f ms to trace)\n",
               reference.cached ? "cached" : "traced", at.name->c_str(), settings.width,
-              settings.height, depth, lookup->file.string().c_str(), reference.seconds * 1e3);
+              settings.height, depth, withoutCurved ? ", curved R = 0" : "",
+              lookup->file.string().c_str(), reference.seconds * 1e3);
+  if (withoutCurved) return lookup->reference;
   BenchRow row;
   row.kind = RowKind::Reference;
   row.scene = *at.name;
@@ -400,8 +418,12 @@ int measureCombination(const BenchOptions& options, const BenchJob& job, BenchSc
   if (const int code = measurePlainRow(options, at, plainPass, *view, settings, progress, run);
       code != kExitOk)
     return code;
-  auto reference = referenceFor(options, at, *view, settings, depth, progress, run);
+  auto reference = referenceFor(options, at, *view, settings, depth, false, progress, run);
   if (!reference) return fail(kExitFailure, reference.error().message);
+  const bool curvedR0 = at.hasCurved && settings.method == ReflectionMethod::Stencil;
+  auto scoredAgainst = curvedR0 ? referenceFor(options, at, *view, settings, depth, true, progress, run)
+                                : reference;
+  if (!scoredAgainst) return fail(kExitFailure, scoredAgainst.error().message);
 
   MeasureOptions measureOptions;
   measureOptions.warmup = options.warmup;
@@ -409,16 +431,18 @@ int measureCombination(const BenchOptions& options, const BenchJob& job, BenchSc
   measureOptions.onFrame = [&] {
     progress.bar.update(static_cast<float>(++progress.done) / static_cast<float>(progress.total));
   };
-  auto measured = measureConfiguration(*at.renderer, *at.scene, *view, settings, *reference, measureOptions);
+  auto measured = measureConfiguration(*at.renderer, *at.scene, *view, settings, *scoredAgainst, measureOptions);
   progress.bar.finish();
   if (!measured) return fail(kExitFailure, *at.name + ": " + combinationLabel(combination) + ": " + measured.error().message);
-  const BenchRow row =
-      configurationRow(options, *at.name, combination, settings, depth, *measured, **reference);
+  BenchRow row =
+      configurationRow(options, *at.name, combination, settings, depth, *measured, **scoredAgainst);
+  row.curvedR0 = curvedR0;
   std::printf("%-11s %s: %.2f ms [%.2f, %.2f]%s, gpu %.2f ms, %d reflections, %.2f MB, "
-              "PSNR %.2f dB, texel efficiency %.2f\n",
+              "PSNR %.2f dB%s, texel efficiency %.2f\n",
               at.name->c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
               row.cpuMs.max, ratioNote(run.rows, row).c_str(), row.gpuMs.median,
-              row.reflections, row.textureBytes / 1048576.0, row.psnr, row.texelEfficiency);
+              row.reflections, row.textureBytes / 1048576.0, row.psnr,
+              curvedR0 ? " (against curved R = 0)" : "", row.texelEfficiency);
   std::fflush(stdout);
   run.rows.push_back(row);
   run.styles[at.index].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline

@@ -100,7 +100,10 @@ void markPareto(std::vector<BenchRow>& rows) {
 }
 
 std::string configText(const BenchRow& row) {
-  return row.sameAs.empty() ? row.config : row.config + " (same as " + row.sameAs + ")";
+  std::string text = row.config;
+  if (!row.sameAs.empty()) text += " (same as " + row.sameAs + ")";
+  if (row.curvedR0) text += " (PSNR against curved R = 0)";
+  return text;
 }
 
 const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& row) {
@@ -127,7 +130,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       "cpu_ms_median,cpu_ms_min,cpu_ms_max,cpu_ms_q1,cpu_ms_q3,"
       "gpu_ms_median,gpu_ms_min,gpu_ms_max,reflections,cube_faces,texels,texture_bytes,"
       "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto,reflected_samples,"
-      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as\n";
+      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n";
   for (const BenchRow& r : rows) {
     const std::vector<std::string> fields = {
         kindName(r.kind), r.scene, r.config, r.method, r.curved, r.culling ? "on" : "off",
@@ -141,7 +144,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
         std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f"),
         std::isfinite(r.plainRatio) ? number(r.plainRatio, "%.4g") : std::string(),
         std::isfinite(r.curvedPsnr) ? number(r.curvedPsnr) : std::string(),
-        std::to_string(r.curvedPixels), r.sameAs};
+        std::to_string(r.curvedPixels), r.sameAs, r.curvedR0 ? "1" : "0"};
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv += ',';
       csv += csvField(fields[i]);
@@ -176,7 +179,8 @@ std::string formatJson(const std::vector<BenchRow>& rows, const std::string& not
                     {"pareto", r.pareto}, {"reflectedSamples", r.reflectedSamples},
                     {"texelEfficiency", num(r.texelEfficiency)}, {"xPlain", num(r.plainRatio)},
                     {"psnrCurved", num(r.curvedPsnr)}, {"curvedPixels", r.curvedPixels},
-                    {"sameAs", r.sameAs.empty() ? json(nullptr) : json(r.sameAs)}});
+                    {"sameAs", r.sameAs.empty() ? json(nullptr) : json(r.sameAs)},
+                    {"curvedR0", r.curvedR0}});
   }
   json root{{"format", "specula-bench"}, {"version", 3}, {"note", note}};
   if (!gl.empty()) root["gl"] = gl;

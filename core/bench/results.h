@@ -64,10 +64,15 @@ struct BenchRow {
   // Not empty: the config of the row measured for this one, whose effective settings are the
   // same (core/bench/effective_settings.h), so is its frame; every number is that row's, copied.
   std::string sameAs;
+  // psnr, rmse and curvedPsnr are against the reference of the scene with its curved reflectors
+  // at R = 0 (withoutCurvedReflections(), core/bench/stability.h), as `specula stability` scores
+  // them: the stencil method has no curved path, so it is scored on what it means to draw.
+  bool curvedR0 = false;
 };
 
 // The config cell of the markdown tables: "curved=auto distance-correction=off (same as
-// curved=auto distance-correction=auto)" for a row measured as another.
+// curved=auto distance-correction=auto)" for a row measured as another, "method=stencil
+// (PSNR against curved R = 0)" for a row with curvedR0.
 std::string configText(const BenchRow& row);
 
 // For each point (time, psnr): true when no other point is at least as fast and at least as
@@ -92,12 +97,12 @@ const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& r
 std::string csvField(const std::string& text);
 
 // One header line and one line per row; strings quoted where they contain a comma or quote.
-// x_plain is plainRatio, empty where it is NaN; the last column, same_as, is sameAs.
+// x_plain is plainRatio, empty where it is NaN; then same_as (sameAs) and curved_r0 (1 or 0).
 std::string formatCsv(const std::vector<BenchRow>& rows);
 // {"format": "specula-bench", "version": 2, "note": ..., "gl": ..., "rows": [...]},
 // pretty-printed; "gl" (the GL renderer, version and context platform) only where `gl` is not
-// empty; each row's xPlain is plainRatio (null where NaN), sameAs its sameAs (null where empty).
-// Version 2 added plain rows, xPlain and gl; version 3 sameAs.
+// empty; each row's xPlain is plainRatio (null where NaN), sameAs its sameAs (null where empty),
+// curvedR0 its curvedR0. Version 2 added plain rows, xPlain and gl; version 3 sameAs and curvedR0.
 std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note,
                        const std::string& gl = "");
 

@@ -3,7 +3,8 @@
 // a chart of the asked size with the plain pass's line; a rerun reads the cached reference,
 // existing outputs are kept without --force, a sweep over every curved method counts the traced
 // method's buffers in the memory column, configurations with the same frame are measured once,
-// and bad sweeps exit 2 with the settings table's message.
+// the stencil baseline is scored against curved R = 0, and bad sweeps exit 2 with the settings
+// table's message.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -85,7 +86,7 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   const std::string text = csvText.str();
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 4);
   EXPECT_NE(text.find("method=traditional curved=view-dependent"), std::string::npos) << text;
-  EXPECT_NE(text.find(",x_plain,psnr_curved_db,curved_pixels,same_as\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n"), std::string::npos) << text;
   EXPECT_NE(text.find("\nplain,paper_c,plain,"), std::string::npos) << text;
   std::ifstream md(out + "/bench.md");
   std::stringstream mdText;
@@ -216,6 +217,35 @@ TEST(CliBench, RedundantSweepMeasuresTheSameFrameOnce) {
   mdText << md.rdbuf();
   EXPECT_NE(mdText.str().find("| paper_c | curved=auto distance-correction=off (same as " +
                               measuredAs + ") |"),
+            std::string::npos)
+      << mdText.str();
+}
+
+// The stencil method has no curved path: scored against the reference with curved reflectors
+// at R = 0, which is traced beside the other and adds no row.
+TEST(CliBench, StencilIsScoredAgainstCurvedRAtZero) {
+  const std::string out = test::freshTestDir() + "/bench";
+  const auto run = runSpecula({"bench", kScene, "--sweep", "method=stencil,traditional",
+                               "--size", "48x36", "--frames", "1", "--warmup", "0", "--out-dir",
+                               out, "--chart-size", "400x300"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+  EXPECT_NE(run.out.find("depth 2, curved R = 0: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("(against curved R = 0)"), std::string::npos) << run.out;
+  std::ifstream in(out + "/bench.json");
+  const auto json = nlohmann::json::parse(in);
+  int references = 0, renderers = 0;
+  for (const auto& row : json["rows"]) {
+    references += row["kind"] == "reference";
+    if (row["kind"] != "renderer") continue;
+    ++renderers;
+    EXPECT_EQ(row["curvedR0"].get<bool>(), row["method"] == "stencil") << row.dump();
+  }
+  EXPECT_EQ(references, 1);
+  EXPECT_EQ(renderers, 2);
+  std::ifstream md(out + "/bench.md");
+  std::stringstream mdText;
+  mdText << md.rdbuf();
+  EXPECT_NE(mdText.str().find("| paper_c | method=stencil (PSNR against curved R = 0) |"),
             std::string::npos)
       << mdText.str();
 }

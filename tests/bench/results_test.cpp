@@ -89,8 +89,8 @@ TEST(BenchResults, RowsMeasuredAsAnotherNameItEverywhere) {
   rows[1].config = "curved=auto distance-correction=off";
   rows[1].sameAs = rows[0].config;
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find(",curved_pixels,same_as\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",0,curved=auto distance-correction=auto\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",curved_pixels,same_as,curved_r0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,curved=auto distance-correction=auto,0\n"), std::string::npos) << csv;
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
   EXPECT_TRUE(json["rows"][0]["sameAs"].is_null());
   EXPECT_EQ(json["rows"][1]["sameAs"], rows[0].config);
@@ -100,6 +100,24 @@ TEST(BenchResults, RowsMeasuredAsAnotherNameItEverywhere) {
             std::string::npos);
 }
 
+TEST(BenchResults, StencilRowsSayTheirReferenceHasCurvedRAtZero) {
+  std::vector<BenchRow> rows(2);
+  rows[0].scene = rows[1].scene = "s";
+  rows[0].config = "method=stencil";
+  rows[0].curvedR0 = true;
+  rows[1].config = "method=traditional";
+  const std::string csv = formatCsv(rows);
+  EXPECT_NE(csv.find("\nrenderer,s,method=stencil,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",1\nrenderer,s,method=traditional,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.substr(csv.size() - 3), ",0\n");
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  EXPECT_TRUE(json["rows"][0]["curvedR0"].get<bool>());
+  EXPECT_FALSE(json["rows"][1]["curvedR0"].get<bool>());
+  const std::string md = formatMarkdownRows(rows);
+  EXPECT_NE(md.find("| s | method=stencil (PSNR against curved R = 0) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s | method=traditional |"), std::string::npos) << md;
+}
+
 TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   std::vector<BenchRow> rows(1);
   rows[0].scene = "s";
@@ -107,9 +125,9 @@ TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   rows[0].reflectedSamples = 2000;
   rows[0].texelEfficiency = 1.5;
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as\n"),
+  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n"),
             std::string::npos);
-  EXPECT_NE(csv.find(",2000,1.500,,,0,\n"), std::string::npos);  // no plain row: x_plain empty
+  EXPECT_NE(csv.find(",2000,1.500,,,0,,0\n"), std::string::npos);  // no plain row: x_plain empty
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
   EXPECT_EQ(json["rows"][0]["reflectedSamples"], 2000);
   EXPECT_DOUBLE_EQ(json["rows"][0]["texelEfficiency"].get<double>(), 1.5);
@@ -165,7 +183,7 @@ TEST(BenchPlain, RatioIsAColumnInCsvJsonAndMarkdown) {
   std::vector<BenchRow> rows = rowsWithPlain();
   setPlainRatios(rows);
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as\n"),
+  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n"),
             std::string::npos)
       << csv;
   std::vector<std::string> lines;
@@ -173,11 +191,12 @@ TEST(BenchPlain, RatioIsAColumnInCsvJsonAndMarkdown) {
     lines.push_back(csv.substr(at, next - at));
   ASSERT_EQ(lines.size(), 1 + rows.size());
   EXPECT_EQ(lines[1].substr(0, 14), "plain,a,plain,");
-  // x_plain, then psnr_curved_db (empty: not compared), curved_pixels and same_as (empty).
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 6), ",1,,0,");
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 6), ",3,,0,");
-  EXPECT_EQ(lines[3].substr(lines[3].size() - 7), ",25,,0,");
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 5), ",,,0,");  // no ratio: an empty field
+  // x_plain, then psnr_curved_db (empty: not compared), curved_pixels, same_as (empty) and
+  // curved_r0.
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 8), ",1,,0,,0");
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 8), ",3,,0,,0");
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 9), ",25,,0,,0");
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 7), ",,,0,,0");  // no ratio: an empty field
   const auto header = std::count(lines[0].begin(), lines[0].end(), ',');
   for (const std::string& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), header);
 
