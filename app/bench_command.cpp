@@ -3,7 +3,9 @@
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
 // under the output folder (core/bench/reference_cache.h). Per scene and size a plain row first:
 // the same view at depth 0 by core/render/passes/plain_pass.h, the floor every row's time is
-// divided by (x plain). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
+// divided by (x plain). Configurations whose effective settings are equal for a scene
+// (core/bench/effective_settings.h) are measured once, the others' rows name the one they equal
+// (BenchRow::sameAs). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
 // scene with the plain pass as a vertical line (core/bench/chart.h). The loop over frames is
 // core/bench/measure.h, shared with `specula stability`.
 #include <algorithm>
@@ -20,13 +22,16 @@
 #include "core/base/message_text.h"
 #include "core/base/text_file.h"
 #include "core/bench/chart.h"
+#include "core/bench/effective_settings.h"
 #include "core/bench/measure.h"
 #include "core/bench/reference_cache.h"
 #include "core/bench/results.h"
+#include "core/bench/stability.h"
 #include "core/bench/sweep.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
 #include "core/metrics/metrics.h"
+#include "core/render/curved/traced_reflections.h"
 #include "core/render/passes/gpu_scene.h"
 #include "core/render/passes/plain_pass.h"
 #include "core/render/scene_renderer.h"
@@ -198,8 +203,10 @@ void describeGl(const gl::Context& context, BenchRun& run) {
                                          : "") +
       "; x plain: median cpu ms over that of the plain row of the same scene and size (the same "
       "view at depth 0 by a minimal Lambert shader, measured in this run: the floor); psnr: "
-      "reflective pixels against the reference ray tracer (200 = identical); reference rows: the "
-      "tracer's own time for the image.";
+      "reflective pixels against the reference ray tracer (200 = identical; the stencil method, "
+      "which has no curved path, against the reference with curved reflectors at R = 0); "
+      "reference rows: the tracer's own time for the image; same as: measured once for an "
+      "earlier configuration with the same effective settings.";
   if (softwareGl)
     std::printf("note        GPU times come from timer queries, unreliable on %s: compare CPU "
                 "times\n", glRenderer.c_str());
@@ -207,7 +214,9 @@ void describeGl(const gl::Context& context, BenchRun& run) {
 
 // What a scene's configurations share: its renderer, the plain pass's own upload of the scene
 // (the renderer's is read-only outside it; the plain rows are measured before any of the
-// renderer's frames) and its cached references.
+// renderer's frames) and its cached references: of the scene, and of the scene with its curved
+// reflectors at R = 0 (withoutCurvedReflections(), core/bench/stability.h) for the stencil
+// method, which has no curved path: scored as `specula stability` scores it, on what it draws.
 struct BenchScene {
   std::size_t index = 0;
   const Scene* scene = nullptr;
@@ -215,6 +224,9 @@ struct BenchScene {
   std::unique_ptr<SceneRenderer> renderer;
   std::unique_ptr<GpuScene> plainGpu;
   std::optional<SceneReferences> references;
+  Scene withoutCurved;  // referencesWithoutCurved's scene: BenchScene is never moved
+  std::optional<SceneReferences> referencesWithoutCurved;
+  bool hasCurved = false;
 };
 
 int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenceDir,
@@ -232,6 +244,12 @@ int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenc
   open.renderer = std::move(renderer).value();
   open.plainGpu = std::move(plainGpu).value();
   open.references.emplace(*open.scene, *open.name, *sceneHash, referenceDir);
+  open.hasCurved = std::any_of(open.scene->objects.begin(), open.scene->objects.end(),
+                               [](const Object& o) { return o.reflector == ReflectorClass::Curved; });
+  open.withoutCurved = withoutCurvedReflections(*open.scene);
+  // The key of stability's R = 0 references, so that both commands share a cache folder's files.
+  open.referencesWithoutCurved.emplace(open.withoutCurved, *open.name + "-curved-r0",
+                                       fnv1a("curved reflectors R = 0", *sceneHash), referenceDir);
   return kExitOk;
 }
 
@@ -272,21 +290,25 @@ int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plai
 }
 
 // The reference for this view, size and depth; its first lookup adds a reference row.
+// `withoutCurved`: the one with curved reflectors at R = 0, a yardstick rather than a goal: no row.
 Result<const CachedReference*> referenceFor(const BenchOptions& options, BenchScene& at,
                                             const View& view, const RenderSettings& settings,
-                                            int depth, BenchProgress& progress, BenchRun& run) {
+                                            int depth, bool withoutCurved, BenchProgress& progress,
+                                            BenchRun& run) {
   ProgressBar referenceBar("reference " + *at.name);  // shown only while tracing
-  auto lookup = at.references->get(view, settings.width, settings.height, depth,
-                                   options.glossSamples,
-                                   [&referenceBar](float f) { referenceBar.update(f); });
+  SceneReferences& references = withoutCurved ? *at.referencesWithoutCurved : *at.references;
+  auto lookup = references.get(view, settings.width, settings.height, depth, options.glossSamples,
+                               [&referenceBar](float f) { referenceBar.update(f); });
   referenceBar.finish();
   if (!lookup) return lookup.error();
   const CachedReference& reference = *lookup->reference;
   if (!lookup->first) return lookup->reference;
   progress.bar.finish();
-  std::printf("reference %s %s %dx%d depth %d: %s (%.1f ms to trace)\n",
+  std::printf("reference %s %s %dx%d depth %d%s: %s (%.1f ms to trace)\n",
               reference.cached ? "cached" : "traced", at.name->c_str(), settings.width,
-              settings.height, depth, lookup->file.string().c_str(), reference.seconds * 1e3);
+              settings.height, depth, withoutCurved ? ", curved R = 0" : "",
+              lookup->file.string().c_str(), reference.seconds * 1e3);
+  if (withoutCurved) return lookup->reference;
   BenchRow row;
   row.kind = RowKind::Reference;
   row.scene = *at.name;
@@ -341,16 +363,55 @@ BenchRow configurationRow(const BenchOptions& options, const std::string& name,
   return row;
 }
 
+// A combination's settings at the job's size (unless it sweeps the size).
+Result<RenderSettings> combinationSettings(const BenchJob& job, const Combination& combination) {
+  RenderSettings settings;
+  settings.width = job.size.width;
+  settings.height = job.size.height;
+  if (auto applied = applyCombination(combination, settings); !applied) return applied.error();
+  return settings;
+}
+
+// For every scene, each combination's index of the first one with the same effective settings
+// (core/bench/effective_settings.h): only that one is measured. Needs the current GL: curved
+// auto resolves as the renderer will resolve it on this GL.
+Result<std::vector<std::vector<std::size_t>>> benchGroups(const BenchJob& job) {
+  std::vector<RenderSettings> settings;
+  for (const Combination& combination : job.combinations) {
+    auto s = combinationSettings(job, combination);
+    if (!s) return s.error();
+    settings.push_back(*s);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  for (const Scene& scene : job.scenes) groups.push_back(sameAsFirst(scene, settings, tracingSupported()));
+  return groups;
+}
+
+// The row of a combination whose frame is that of the row at `measured`: its numbers, its own
+// name, and sameAs naming the measured one. Not a chart point: it would sit on the measured one.
+void addSameRow(const Combination& combination, const RenderSettings& settings,
+                std::size_t measured, BenchProgress& progress, BenchRun& run) {
+  BenchRow row = run.rows[measured];
+  row.sameAs = row.config;
+  row.config = combinationLabel(combination);
+  row.combination = combination;
+  row.method = toString(settings.method);
+  row.culling = settings.culling;
+  progress.bar.finish();
+  std::printf("%-11s %s: the same frame as %s, not measured again\n", row.scene.c_str(),
+              row.config.c_str(), row.sameAs.c_str());
+  std::fflush(stdout);
+  run.rows.push_back(row);
+}
+
 // One configuration of one scene: its plain row and reference where they are new, a warm-up
 // (maps allocated, shaders compiled, environment maps converged), then the timed frames.
 int measureCombination(const BenchOptions& options, const BenchJob& job, BenchScene& at,
                        PlainPass& plainPass, const Combination& combination,
                        BenchProgress& progress, BenchRun& run) {
-  RenderSettings settings;
-  settings.width = job.size.width;
-  settings.height = job.size.height;
-  if (auto applied = applyCombination(combination, settings); !applied)
-    return fail(kExitBadInput, applied.error().message);
+  auto combined = combinationSettings(job, combination);
+  if (!combined) return fail(kExitBadInput, combined.error().message);
+  const RenderSettings settings = *combined;
   const int depth = settings.effectiveDepth(at.scene->defaultDepth);
   ViewOptions viewOptions;
   viewOptions.scene = at.scene->sourcePath;
@@ -360,8 +421,12 @@ int measureCombination(const BenchOptions& options, const BenchJob& job, BenchSc
   if (const int code = measurePlainRow(options, at, plainPass, *view, settings, progress, run);
       code != kExitOk)
     return code;
-  auto reference = referenceFor(options, at, *view, settings, depth, progress, run);
+  auto reference = referenceFor(options, at, *view, settings, depth, false, progress, run);
   if (!reference) return fail(kExitFailure, reference.error().message);
+  const bool curvedR0 = at.hasCurved && settings.method == ReflectionMethod::Stencil;
+  auto scoredAgainst = curvedR0 ? referenceFor(options, at, *view, settings, depth, true, progress, run)
+                                : reference;
+  if (!scoredAgainst) return fail(kExitFailure, scoredAgainst.error().message);
 
   MeasureOptions measureOptions;
   measureOptions.warmup = options.warmup;
@@ -369,16 +434,18 @@ int measureCombination(const BenchOptions& options, const BenchJob& job, BenchSc
   measureOptions.onFrame = [&] {
     progress.bar.update(static_cast<float>(++progress.done) / static_cast<float>(progress.total));
   };
-  auto measured = measureConfiguration(*at.renderer, *at.scene, *view, settings, *reference, measureOptions);
+  auto measured = measureConfiguration(*at.renderer, *at.scene, *view, settings, *scoredAgainst, measureOptions);
   progress.bar.finish();
   if (!measured) return fail(kExitFailure, *at.name + ": " + combinationLabel(combination) + ": " + measured.error().message);
-  const BenchRow row =
-      configurationRow(options, *at.name, combination, settings, depth, *measured, **reference);
+  BenchRow row =
+      configurationRow(options, *at.name, combination, settings, depth, *measured, **scoredAgainst);
+  row.curvedR0 = curvedR0;
   std::printf("%-11s %s: %.2f ms [%.2f, %.2f]%s, gpu %.2f ms, %d reflections, %.2f MB, "
-              "PSNR %.2f dB, texel efficiency %.2f\n",
+              "PSNR %.2f dB%s, texel efficiency %.2f\n",
               at.name->c_str(), row.config.c_str(), row.cpuMs.median, row.cpuMs.min,
               row.cpuMs.max, ratioNote(run.rows, row).c_str(), row.gpuMs.median,
-              row.reflections, row.textureBytes / 1048576.0, row.psnr, row.texelEfficiency);
+              row.reflections, row.textureBytes / 1048576.0, row.psnr,
+              curvedR0 ? " (against curved R = 0)" : "", row.texelEfficiency);
   std::fflush(stdout);
   run.rows.push_back(row);
   run.styles[at.index].push_back(isBaselineMethod(settings.method) ? PointStyle::Baseline
@@ -389,27 +456,40 @@ int measureCombination(const BenchOptions& options, const BenchJob& job, BenchSc
 // Every scene with every configuration, the rows in run.rows.
 int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run) {
   run.styles.resize(job.scenes.size());
+  auto groups = benchGroups(job);
+  if (!groups) return fail(kExitBadInput, groups.error().message);
   BenchProgress progress;
   // Frames of the plain rows are not counted: one per size, cheap beside the configurations.
-  progress.total = static_cast<long long>(job.scenes.size() * job.combinations.size()) *
-                   (options.warmup + options.frames);
+  for (const std::vector<std::size_t>& first : *groups)
+    for (std::size_t ci = 0; ci < first.size(); ++ci)
+      if (first[ci] == ci) progress.total += options.warmup + options.frames;
   auto plainPass = PlainPass::create();
   if (!plainPass) return fail(kExitFailure, plainPass.error().message);
   const fs::path referenceDir = outDirFile(options.outDir, kReferenceFolder);
   for (std::size_t si = 0; si < job.scenes.size(); ++si) {
     BenchScene at;
     if (const int code = openBenchScene(job, si, referenceDir, at); code != kExitOk) return code;
-    for (const Combination& combination : job.combinations)
+    const std::vector<std::size_t>& first = (*groups)[si];
+    std::vector<std::size_t> rowOf(first.size());  // each measured combination's row
+    for (std::size_t ci = 0; ci < first.size(); ++ci) {
+      const Combination& combination = job.combinations[ci];
+      if (first[ci] != ci) {
+        addSameRow(combination, *combinationSettings(job, combination), rowOf[first[ci]], progress, run);
+        continue;
+      }
       if (const int code = measureCombination(options, job, at, *plainPass, combination, progress, run);
           code != kExitOk)
         return code;
+      rowOf[ci] = run.rows.size() - 1;
+    }
   }
   return kExitOk;
 }
 
 // A scene's chart: its rows as points, its plain rows as vertical lines. The reference sits above
 // everything: 200 dB would squash the axis, so it is drawn at the best renderer's PSNR + 10 dB and
-// labelled exact.
+// labelled exact; its triangle and legend entry set it apart from the configurations' front
+// (markPareto leaves it out).
 Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
   std::vector<ChartPoint> points;
   std::vector<ChartLine> lines;
@@ -420,6 +500,7 @@ Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
       lines.push_back({row.cpuMs.median, plainLabel(run.rows, row)});
       continue;
     }
+    if (!row.sameAs.empty()) continue;  // drawn as the row it equals
     const std::string label = row.kind == RowKind::Reference ? "reference ray tracer" : shortLabel(row.combination);
     points.push_back({row.cpuMs.median, row.psnr, label, run.styles[si][k++], row.pareto});
   }
@@ -429,7 +510,7 @@ Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
   for (ChartPoint& p : points)
     if (p.style == PointStyle::Reference) {
       p.psnr = best + 10.0;
-      p.label += " (exact, at +10 dB)";
+      p.label += " (exact, at +10 dB; not on the front)";
     }
   return drawChart(points, job.names[si] + ": reflective-pixel PSNR against frame time",
                    job.chartSize.width, job.chartSize.height, lines);

@@ -87,14 +87,23 @@ void markPareto(std::vector<BenchRow>& rows) {
   for (const auto& [scene, indices] : byScene) {
     std::vector<double> times, psnrs;
     for (std::size_t i : indices) {
-      // The plain pass is the floor, not a configuration: a non-finite point is out of the front.
-      const bool plain = rows[i].kind == RowKind::Plain;
-      times.push_back(plain ? NAN : rows[i].cpuMs.median);
+      // The plain pass is the floor and the tracer the goal, neither a configuration: a
+      // non-finite point is out of the front. With the tracer in, a tracer faster than every
+      // configuration would be the whole front and say nothing about the configurations.
+      const bool outside = rows[i].kind != RowKind::Renderer;
+      times.push_back(outside ? NAN : rows[i].cpuMs.median);
       psnrs.push_back(rows[i].psnr);
     }
     const std::vector<bool> front = paretoFront(times, psnrs);
     for (std::size_t k = 0; k < indices.size(); ++k) rows[indices[k]].pareto = front[k];
   }
+}
+
+std::string configText(const BenchRow& row) {
+  std::string text = row.config;
+  if (!row.sameAs.empty()) text += " (same as " + row.sameAs + ")";
+  if (row.curvedR0) text += " (PSNR against curved R = 0)";
+  return text;
 }
 
 const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& row) {
@@ -121,7 +130,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
       "cpu_ms_median,cpu_ms_min,cpu_ms_max,cpu_ms_q1,cpu_ms_q3,"
       "gpu_ms_median,gpu_ms_min,gpu_ms_max,reflections,cube_faces,texels,texture_bytes,"
       "traditional_bytes,psnr_db,rmse,reflective_pixels,pareto,reflected_samples,"
-      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n";
+      "texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n";
   for (const BenchRow& r : rows) {
     const std::vector<std::string> fields = {
         kindName(r.kind), r.scene, r.config, r.method, r.curved, r.culling ? "on" : "off",
@@ -135,7 +144,7 @@ std::string formatCsv(const std::vector<BenchRow>& rows) {
         std::to_string(r.reflectedSamples), number(r.texelEfficiency, "%.3f"),
         std::isfinite(r.plainRatio) ? number(r.plainRatio, "%.4g") : std::string(),
         std::isfinite(r.curvedPsnr) ? number(r.curvedPsnr) : std::string(),
-        std::to_string(r.curvedPixels)};
+        std::to_string(r.curvedPixels), r.sameAs, r.curvedR0 ? "1" : "0"};
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i > 0) csv += ',';
       csv += csvField(fields[i]);
@@ -169,9 +178,11 @@ std::string formatJson(const std::vector<BenchRow>& rows, const std::string& not
                     {"rmse", num(r.rmse)}, {"reflectivePixels", r.reflectivePixels},
                     {"pareto", r.pareto}, {"reflectedSamples", r.reflectedSamples},
                     {"texelEfficiency", num(r.texelEfficiency)}, {"xPlain", num(r.plainRatio)},
-                    {"psnrCurved", num(r.curvedPsnr)}, {"curvedPixels", r.curvedPixels}});
+                    {"psnrCurved", num(r.curvedPsnr)}, {"curvedPixels", r.curvedPixels},
+                    {"sameAs", r.sameAs.empty() ? json(nullptr) : json(r.sameAs)},
+                    {"curvedR0", r.curvedR0}});
   }
-  json root{{"format", "specula-bench"}, {"version", 2}, {"note", note}};
+  json root{{"format", "specula-bench"}, {"version", 3}, {"note", note}};
   if (!gl.empty()) root["gl"] = gl;
   root["rows"] = list;
   return root.dump(2) + "\n";
@@ -189,8 +200,8 @@ const std::vector<PaperFigures>& paperTable1() {
 
 std::string formatPaperTable(const std::vector<BenchRow>& rows) {
   std::string table =
-      "| scene | method | culling | reflections (paper) | fps (paper) | memory MB (paper) | "
-      "traditional's memory MB (paper) | PSNR dB |\n|---|---|---|---|---|---|---|---|\n";
+      "| scene | config | method | culling | reflections (paper) | fps (paper) | memory MB (paper) | "
+      "traditional's memory MB (paper) | PSNR dB |\n|---|---|---|---|---|---|---|---|---|\n";
   bool any = false;
   for (const PaperFigures& paper : paperTable1()) {
     for (const BenchRow& r : rows) {
@@ -221,7 +232,9 @@ std::string formatPaperTable(const std::vector<BenchRow>& rows) {
                     number(paper.vdTraditionalMB, "%.1f") + ")";
       }
       const std::string method = traditional ? "traditional" : (vd ? "view-dependent" : "view-independent");
-      table += "| " + r.scene + " | " + method + " | " + (r.culling ? "on" : "off") + " | " +
+      // The config column tells rows apart that share method and culling but differ in a
+      // swept key (distance correction, map size, ...).
+      table += "| " + r.scene + " | " + configText(r) + " | " + method + " | " + (r.culling ? "on" : "off") + " | " +
                reflections + " | " + paperFps + " | " + paperMem + " | " + paperTrad + " | " +
                number(r.psnr, "%.2f") + " |\n";
       any = true;
@@ -237,7 +250,7 @@ std::string formatMarkdownRows(const std::vector<BenchRow>& rows) {
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchRow& r : rows) {
     const bool reference = r.kind == RowKind::Reference, plain = r.kind == RowKind::Plain;
-    table += "| " + r.scene + " | " + r.config + " | " + number(r.cpuMs.median, "%.2f") + " [" +
+    table += "| " + r.scene + " | " + configText(r) + " | " + number(r.cpuMs.median, "%.2f") + " [" +
              number(r.cpuMs.min, "%.2f") + ", " + number(r.cpuMs.max, "%.2f") + "] | " +
              ratioText(r.plainRatio) + " | " +
              (reference ? std::string("-") : number(r.gpuMs.median, "%.2f")) +

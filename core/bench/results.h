@@ -52,7 +52,7 @@ struct BenchRow {
   // The same over the pixels that show a curved reflector (NaN: none, or not compared).
   double curvedPsnr = NAN;
   long long curvedPixels = 0;
-  bool pareto = false;        // on the Pareto front of its scene (see markPareto)
+  bool pareto = false;        // on its scene's front of configurations (see markPareto)
   // The reflected rays the reference needs for one sample per pixel (reflectedSamples() of
   // its mask) and texels / that (core/render/README.md, "Area-scaled maps"); 0 for the
   // reference's own row.
@@ -61,15 +61,28 @@ struct BenchRow {
   // cpuMs.median over the cpuMs.median of the plain row of the same scene and size, measured in
   // the same run (1 for the plain row itself); NaN where there is none (setPlainRatios).
   double plainRatio = NAN;
+  // Not empty: the config of the row measured for this one, whose effective settings are the
+  // same (core/bench/effective_settings.h), so is its frame; every number is that row's, copied.
+  std::string sameAs;
+  // psnr, rmse and curvedPsnr are against the reference of the scene with its curved reflectors
+  // at R = 0 (withoutCurvedReflections(), core/bench/stability.h), as `specula stability` scores
+  // them: the stencil method has no curved path, so it is scored on what it means to draw.
+  bool curvedR0 = false;
 };
+
+// The config cell of the markdown tables: "curved=auto distance-correction=off (same as
+// curved=auto distance-correction=auto)" for a row measured as another, "method=stencil
+// (PSNR against curved R = 0)" for a row with curvedR0.
+std::string configText(const BenchRow& row);
 
 // For each point (time, psnr): true when no other point is at least as fast and at least as
 // accurate and strictly better in one of them. Points with a non-finite coordinate are never on
 // the front and dominate nothing.
 std::vector<bool> paretoFront(const std::vector<double>& times, const std::vector<double>& psnrs);
 
-// Sets BenchRow::pareto per scene from cpuMs.median and psnr. Plain rows are never on the front
-// and dominate nothing.
+// Sets BenchRow::pareto per scene from cpuMs.median and psnr: the front of the renderer's
+// configurations among themselves. Plain and reference rows are never on it and dominate
+// nothing (the chart draws the tracer apart, as its own marker).
 void markPareto(std::vector<BenchRow>& rows);
 
 // Sets BenchRow::plainRatio of every row: cpuMs.median over that of the first plain row with the
@@ -84,12 +97,12 @@ const BenchRow* plainRowFor(const std::vector<BenchRow>& rows, const BenchRow& r
 std::string csvField(const std::string& text);
 
 // One header line and one line per row; strings quoted where they contain a comma or quote.
-// The last column, x_plain, is plainRatio, empty where it is NaN.
+// x_plain is plainRatio, empty where it is NaN; then same_as (sameAs) and curved_r0 (1 or 0).
 std::string formatCsv(const std::vector<BenchRow>& rows);
 // {"format": "specula-bench", "version": 2, "note": ..., "gl": ..., "rows": [...]},
 // pretty-printed; "gl" (the GL renderer, version and context platform) only where `gl` is not
-// empty; each row's xPlain is plainRatio (null where NaN). Version 2 added plain rows, xPlain
-// and gl.
+// empty; each row's xPlain is plainRatio (null where NaN), sameAs its sameAs (null where empty),
+// curvedR0 its curvedR0. Version 2 added plain rows, xPlain and gl; version 3 sameAs and curvedR0.
 std::string formatJson(const std::vector<BenchRow>& rows, const std::string& note,
                        const std::string& gl = "");
 
@@ -113,7 +126,8 @@ const std::vector<PaperFigures>& paperTable1();
 
 // A markdown table: every row of a paper scene rendered at the paper's depth by reflection
 // tracing (view-dependent or view-independent) or the traditional method, beside the paper's
-// figures for that method. Empty when no row qualifies.
+// figures for that method, each with its config (the swept keys and values, combinationLabel())
+// so that rows of one method that differ in another key read apart. Empty when no row qualifies.
 std::string formatPaperTable(const std::vector<BenchRow>& rows);
 
 // Every row as a markdown table (scene, config, times, x plain, reflections, memory, PSNR).

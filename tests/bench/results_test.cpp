@@ -37,6 +37,21 @@ TEST(BenchPareto, MarksPerScene) {
   EXPECT_TRUE(rows[2].pareto);
 }
 
+TEST(BenchPareto, TheFrontIsOfConfigurationsEvenWhereTheTracerBeatsThemAll) {
+  // The tracer at 1 ms and 200 dB dominates every configuration; the front is still theirs.
+  std::vector<BenchRow> rows(4);
+  for (BenchRow& r : rows) r.scene = "a";
+  rows[0].kind = RowKind::Reference, rows[0].cpuMs.median = 1.0, rows[0].psnr = 200.0;
+  rows[1].cpuMs.median = 5.0, rows[1].psnr = 20.0;
+  rows[2].cpuMs.median = 9.0, rows[2].psnr = 30.0;
+  rows[3].cpuMs.median = 9.5, rows[3].psnr = 25.0;  // slower and worse than rows[2]
+  markPareto(rows);
+  EXPECT_FALSE(rows[0].pareto);
+  EXPECT_TRUE(rows[1].pareto);
+  EXPECT_TRUE(rows[2].pareto);
+  EXPECT_FALSE(rows[3].pareto);
+}
+
 TEST(BenchResults, SpreadMedianAndQuartiles) {
   const Spread s = spreadOf({5.0, 1.0, 3.0, 2.0, 4.0});
   EXPECT_DOUBLE_EQ(s.median, 3.0);
@@ -67,6 +82,42 @@ TEST(BenchResults, CsvAndJsonHaveEveryRow) {
   EXPECT_EQ(json["rows"][1]["kind"], "reference");
 }
 
+TEST(BenchResults, RowsMeasuredAsAnotherNameItEverywhere) {
+  std::vector<BenchRow> rows(2);
+  rows[0].scene = rows[1].scene = "s";
+  rows[0].config = "curved=auto distance-correction=auto";
+  rows[1].config = "curved=auto distance-correction=off";
+  rows[1].sameAs = rows[0].config;
+  const std::string csv = formatCsv(rows);
+  EXPECT_NE(csv.find(",curved_pixels,same_as,curved_r0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,curved=auto distance-correction=auto,0\n"), std::string::npos) << csv;
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  EXPECT_TRUE(json["rows"][0]["sameAs"].is_null());
+  EXPECT_EQ(json["rows"][1]["sameAs"], rows[0].config);
+  EXPECT_NE(formatMarkdownRows(rows).find(
+                "| s | curved=auto distance-correction=off (same as curved=auto "
+                "distance-correction=auto) |"),
+            std::string::npos);
+}
+
+TEST(BenchResults, StencilRowsSayTheirReferenceHasCurvedRAtZero) {
+  std::vector<BenchRow> rows(2);
+  rows[0].scene = rows[1].scene = "s";
+  rows[0].config = "method=stencil";
+  rows[0].curvedR0 = true;
+  rows[1].config = "method=traditional";
+  const std::string csv = formatCsv(rows);
+  EXPECT_NE(csv.find("\nrenderer,s,method=stencil,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",1\nrenderer,s,method=traditional,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.substr(csv.size() - 3), ",0\n");
+  const auto json = nlohmann::json::parse(formatJson(rows, "note"));
+  EXPECT_TRUE(json["rows"][0]["curvedR0"].get<bool>());
+  EXPECT_FALSE(json["rows"][1]["curvedR0"].get<bool>());
+  const std::string md = formatMarkdownRows(rows);
+  EXPECT_NE(md.find("| s | method=stencil (PSNR against curved R = 0) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| s | method=traditional |"), std::string::npos) << md;
+}
+
 TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   std::vector<BenchRow> rows(1);
   rows[0].scene = "s";
@@ -74,9 +125,9 @@ TEST(BenchResults, TexelEfficiencyIsAColumnEverywhere) {
   rows[0].reflectedSamples = 2000;
   rows[0].texelEfficiency = 1.5;
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n"),
+  EXPECT_NE(csv.find("reflected_samples,texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n"),
             std::string::npos);
-  EXPECT_NE(csv.find(",2000,1.500,,,0\n"), std::string::npos);  // no plain row: x_plain empty
+  EXPECT_NE(csv.find(",2000,1.500,,,0,,0\n"), std::string::npos);  // no plain row: x_plain empty
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
   EXPECT_EQ(json["rows"][0]["reflectedSamples"], 2000);
   EXPECT_DOUBLE_EQ(json["rows"][0]["texelEfficiency"].get<double>(), 1.5);
@@ -123,7 +174,7 @@ TEST(BenchPlain, PlainRowIsNeverOnTheParetoFront) {
   markPareto(rows);
   EXPECT_FALSE(rows[0].pareto);
   EXPECT_FALSE(rows[1].pareto);  // dominated by rows[3], not by the plain row
-  EXPECT_TRUE(rows[2].pareto);
+  EXPECT_FALSE(rows[2].pareto);  // the reference: not a configuration
   EXPECT_TRUE(rows[3].pareto);
   EXPECT_TRUE(rows[4].pareto);
 }
@@ -132,23 +183,25 @@ TEST(BenchPlain, RatioIsAColumnInCsvJsonAndMarkdown) {
   std::vector<BenchRow> rows = rowsWithPlain();
   setPlainRatios(rows);
   const std::string csv = formatCsv(rows);
-  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels\n"), std::string::npos)
+  EXPECT_NE(csv.find(",texel_efficiency,x_plain,psnr_curved_db,curved_pixels,same_as,curved_r0\n"),
+            std::string::npos)
       << csv;
   std::vector<std::string> lines;
   for (std::size_t at = 0, next; (next = csv.find('\n', at)) != std::string::npos; at = next + 1)
     lines.push_back(csv.substr(at, next - at));
   ASSERT_EQ(lines.size(), 1 + rows.size());
   EXPECT_EQ(lines[1].substr(0, 14), "plain,a,plain,");
-  // x_plain, then psnr_curved_db (empty: not compared) and curved_pixels.
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",1,,0");
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 5), ",3,,0");
-  EXPECT_EQ(lines[3].substr(lines[3].size() - 6), ",25,,0");
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 4), ",,,0");  // no ratio: an empty field
+  // x_plain, then psnr_curved_db (empty: not compared), curved_pixels, same_as (empty) and
+  // curved_r0.
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 8), ",1,,0,,0");
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 8), ",3,,0,,0");
+  EXPECT_EQ(lines[3].substr(lines[3].size() - 9), ",25,,0,,0");
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 7), ",,,0,,0");  // no ratio: an empty field
   const auto header = std::count(lines[0].begin(), lines[0].end(), ',');
   for (const std::string& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), header);
 
   const auto json = nlohmann::json::parse(formatJson(rows, "note"));
-  EXPECT_EQ(json["version"], 2);
+  EXPECT_EQ(json["version"], 3);
   EXPECT_EQ(json["rows"][0]["kind"], "plain");
   EXPECT_DOUBLE_EQ(json["rows"][0]["xPlain"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(json["rows"][1]["xPlain"].get<double>(), 3.0);
@@ -174,12 +227,32 @@ TEST(BenchResults, PaperTableMatchesPaperScenesAtTheirDepth) {
   vd.curved = "view-dependent";
   vd.reflections = 40;
   vd.cpuMs.median = 50.0;
+  vd.config = "curved=view-dependent distance-correction=off";
   BenchRow shallow = vd;
   shallow.depth = 1;  // not the paper's depth: left out
   const std::string table = formatPaperTable({vd, shallow});
-  EXPECT_NE(table.find("| paper_d | view-dependent | on | 40 (46) | 20.0 (13) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_d | curved=view-dependent distance-correction=off | view-dependent | on | 40 (46) | 20.0 (13) |"), std::string::npos) << table;
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 3);
   EXPECT_TRUE(formatPaperTable({shallow}).empty());
+}
+
+TEST(BenchResults, PaperTableRowsOfOneMethodShowTheirSweptKeys) {
+  BenchRow on;
+  on.scene = "paper_b";
+  on.depth = 2;
+  on.method = "reflection-tracing";
+  on.curved = "view-independent";
+  on.config = "curved=view-independent distance-correction=auto";
+  on.combination = {{"curved", "view-independent"}, {"distance-correction", "auto"}};
+  BenchRow off = on;
+  off.config = "curved=view-independent distance-correction=off";
+  off.combination = {{"curved", "view-independent"}, {"distance-correction", "off"}};
+  const std::string table = formatPaperTable({on, off});
+  EXPECT_NE(table.find("| scene | config | method |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_b | curved=view-independent distance-correction=auto | view-independent | on |"),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("| paper_b | curved=view-independent distance-correction=off | view-independent | on |"),
+            std::string::npos) << table;
 }
 
 TEST(BenchReferenceCache, KeyChangesWithEveryInput) {
