@@ -15,6 +15,15 @@ namespace {
 
 class MemoryGlTest : public test::GlTest {};
 
+// AddressSanitizer keeps freed memory resident (its quarantine, redzones and shadow), so the
+// process's resident memory says nothing of the renderer's there: only its byte accounting is
+// checked under it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kResidentMemoryIsTheRenderers = false;
+#else
+constexpr bool kResidentMemoryIsTheRenderers = true;
+#endif
+
 // 2000 mirrors facing 2000 more: every traced reflection's view sees the 4000 reflectors. The
 // tree, the statistics and the frame's bookkeeping must cost a few kilobytes per reflection,
 // not one node (and one NodeStats, one timing mark) per reflector seen.
@@ -39,7 +48,7 @@ TEST_F(MemoryGlTest, AReflectionCostsKilobytesWhateverTheReflectorCount) {
       << stats.treeBytes << " bytes of tree";
   // Resident memory: with a node per culled child (4 million) this frame grew the peak by about
   // 1.2 GB (docs/memory.md); a generous bound leaves room for the driver's first-frame growth.
-  if (const auto peakAfter = peakResidentBytes()) {
+  if (const auto peakAfter = peakResidentBytes(); peakAfter && kResidentMemoryIsTheRenderers) {
     EXPECT_LT(*peakAfter - peakBefore, std::int64_t{256} << 20)
         << "peak RSS grew by " << (*peakAfter - peakBefore) << " bytes";
   }
