@@ -42,6 +42,11 @@ Result<ScreenshotFiles> saveScreenshot(const std::string& base, const Image& ima
     if (wanted && fs::exists(base + ext, ec))
       return makeError(base + ext + ": file exists; screenshots never overwrite");
   }
+  // No file for pixels it cannot hold (Inf or NaN; an EXR's half floats above 65504), as render.
+  for (const auto& [wanted, ext] : {std::pair{png, ".png"}, std::pair{exr, ".exr"}}) {
+    if (!wanted) continue;
+    if (Status finite = checkFinitePixels(image, base + ext); !finite) return finite.error();
+  }
   ScreenshotFiles files;
   WriteOptions options;
   options.overwrite = false;
