@@ -13,6 +13,7 @@ set(SPECULA_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize
 add_library(specula_fuzz_loader STATIC
   ${SPECULA_FUZZ_SCENE_SOURCES}
   ${PROJECT_SOURCE_DIR}/core/base/log.cpp
+  ${PROJECT_SOURCE_DIR}/core/base/message_text.cpp
   third_party_impl.cpp)
 target_include_directories(specula_fuzz_loader PUBLIC ${PROJECT_SOURCE_DIR})
 # Every file that includes tiny_gltf.h must agree on its configuration (one definition rule).
