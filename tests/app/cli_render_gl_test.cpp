@@ -65,12 +65,7 @@ TEST(CliRender, BackgroundOptionOverridesAndExrIsLinear) {
 // (exit 1); a PNG clamps every finite value and is written.
 TEST(CliRender, PixelsAFileCannotHoldAreNeverWritten) {
   const std::string dir = test::freshTestDir();
-  test::TestScene scene;
-  scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
-  scene.cameraEye = glm::vec3(0, 0, 3);
-  scene.pointLight = glm::vec3(0, 0, 1);
-  scene.lightIntensity = 1e38f;
-  const std::string path = test::writeTestGltf(dir + "/bright.gltf", scene);
+  const std::string path = test::writeSaturatingQuad(dir + "/bright.gltf");
   const std::string exr = dir + "/bright.exr";
   auto r = runSpecula({"render", path, "--out", exr, "--size", "32x32"});
   EXPECT_EQ(r.exitCode, 1) << r.err;

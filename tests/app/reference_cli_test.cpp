@@ -61,12 +61,7 @@ TEST(CliReference, RefusesToOverwriteAndRejectsBadDepth) {
 // EXR, so nothing is written (exit 1).
 TEST(CliReference, PixelsAnExrCannotHoldAreNeverWritten) {
   const std::string dir = test::freshTestDir();
-  test::TestScene scene;
-  scene.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
-  scene.cameraEye = glm::vec3(0, 0, 3);
-  scene.pointLight = glm::vec3(0, 0, 1);
-  scene.lightIntensity = 1e38f;
-  const std::string path = test::writeTestGltf(dir + "/bright.gltf", scene);
+  const std::string path = test::writeSaturatingQuad(dir + "/bright.gltf");
   const auto r = runSpecula({"reference", path, "--size", "16x16", "--out", dir + "/bright.exr"});
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("bright.exr: "), std::string::npos) << r.err;

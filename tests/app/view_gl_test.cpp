@@ -322,12 +322,7 @@ TEST_F(ViewGl, TimestampedScreenshotsNeverOverwrite) {
 // A screenshot of pixels its file cannot hold (a light of 1e38 saturates the half floats) is
 // refused as `render` refuses it: no file, the script fails with one line.
 TEST_F(ViewGl, ScreenshotsOfPixelsAFileCannotHoldAreNeverWritten) {
-  test::TestScene bright;
-  bright.meshes = {test::quadFacingZ(1.0f, glm::vec4(1.0f))};
-  bright.cameraEye = glm::vec3(0, 0, 3);
-  bright.pointLight = glm::vec3(0, 0, 1);
-  bright.lightIntensity = 1e38f;
-  const std::string path = test::writeTestGltf(dir + "/bright.gltf", bright);
+  const std::string path = test::writeSaturatingQuad(dir + "/bright.gltf");
   const std::string script = writeFile(dir + "/script.txt", "screenshot bright.exr\nquit\n");
   const auto r = viewUnderXvfb({path, "--size", "32x32", "--script", script, "--out-dir", dir});
   EXPECT_EQ(r.exitCode, 1) << r.err;

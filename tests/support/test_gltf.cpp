@@ -131,4 +131,13 @@ std::string writeTestGltf(const std::string& path, const TestScene& scene) {
   return path;
 }
 
+std::string writeSaturatingQuad(const std::string& path) {
+  TestScene scene;
+  scene.meshes = {quadFacingZ(1.0f, glm::vec4(1.0f))};
+  scene.cameraEye = glm::vec3(0, 0, 3);
+  scene.pointLight = glm::vec3(0, 0, 1);
+  scene.lightIntensity = 1e38f;
+  return writeTestGltf(path, scene);
+}
+
 }  // namespace specula::test

@@ -37,4 +37,8 @@ struct TestScene {
 // Writes `scene` to `path` as .gltf and returns path.
 std::string writeTestGltf(const std::string& path, const TestScene& scene);
 
+// A white quad lit by a point light of 1e38 in front of it, seen by its camera: every pixel a
+// renderer draws of it is beyond a half float (the last guard before an image is written).
+std::string writeSaturatingQuad(const std::string& path);
+
 }  // namespace specula::test
