@@ -44,6 +44,11 @@ void LiveBench::cancel() {
   mErrors.clear();
 }
 
+void LiveBench::forgetScene() {
+  cancel();
+  mRenderer.reset();
+}
+
 bool LiveBench::step(const Scene& scene) {
   if (!running()) return false;
   const bench::Combination& combination = mCombinations[mNext++];

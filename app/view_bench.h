@@ -32,6 +32,8 @@ class LiveBench {
   Status start(const Scene& scene, const View& view, const RenderSettings& settings,
                const Image& reference, const Image& mask);
   void cancel();
+  // Cancels and drops the renderer made for the scene the bench ran on: for a new scene.
+  void forgetScene();
 
   // Measures the next configuration (kWarmupFrames + kTimedFrames frames). False when nothing
   // was left to do. A configuration that fails becomes a row without a point and its message.

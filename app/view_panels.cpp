@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include "app/view_viewer.h"
+#include "core/bench/effective_settings.h"
+#include "core/render/curved/traced_reflections.h"
+#include "core/render/frame/render_plan.h"
 #include "core/gl/pipeline.h"
 
 namespace specula::app {
@@ -52,6 +55,21 @@ void addCircle(ui::DrawList& list, glm::vec2 c, float r, ui::Color color, bool f
     }
     prev = p;
   }
+}
+
+// A table field's slider: its drag span ends at sliderMax where the accepted range is too wide
+// to drag, typing reaches max; a special value (depth's "scene") is the span's first value.
+ui::SliderLimits sliderLimits(const SettingField& field) {
+  ui::SliderLimits limits;
+  limits.min = limits.typedMin = field.min;
+  limits.typedMax = field.max;
+  limits.max = field.sliderMax > 0.0 ? std::min(field.sliderMax, field.max) : field.max;
+  limits.step = field.sliderStep;
+  if (field.specialName != nullptr) {
+    limits.min = std::min(limits.min, static_cast<double>(field.specialValue));
+    limits.typedMin = limits.min;
+  }
+  return limits;
 }
 
 }  // namespace
@@ -126,43 +144,64 @@ void Viewer::frameSummary() {
   }
 }
 
-// Every render setting from the one table, so a new RenderSettings field shows up here.
+// Every render setting from the one table, so a new RenderSettings field shows up here. Beside
+// each, what is in effect where it differs (curved "auto" drawn as traced; the stencil method
+// draws no curved reflections), or that it has no effect on this scene with these settings.
 void Viewer::settingWidgets() {
+  // What this frame is drawn with: the viewer's frame budget swaps in maps for auto.
+  const RenderSettings drawn = mCurvedBudget.apply(mSettings);
+  const bool canTrace = tracingSupported();
+  const RenderSettings effective = bench::effectiveSettings(*mScene, drawn, canTrace);
   for (const SettingField& field : settingFields()) {
     if (isSizeField(field)) continue;
-    switch (field.kind) {
-      case SettingKind::Int: {
-        int& value = mSettings.*field.intMember;
-        int lo = static_cast<int>(field.min);
-        const int hi = static_cast<int>(std::min(field.max, 4096.0));
-        // A value with a name (depth's "scene") sits at the slider's end, shown by its name:
-        // "scene (2)" with the depth it stands for.
-        std::string named;
-        if (field.specialName != nullptr) {
-          lo = std::min(lo, field.specialValue);
-          if (value == field.specialValue) {
-            named = field.specialName;
-            if (field.intMember == &RenderSettings::maxDepth)
-              named +=
-                  " (" + std::to_string(mSettings.effectiveDepth(mScene->defaultDepth)) + ")";
-          }
-        }
-        mUi->sliderInt(field.label, &value, lo, hi, named);
-        break;
-      }
-      case SettingKind::Float:
-        mUi->sliderFloat(field.label, &(mSettings.*field.floatMember), static_cast<float>(field.min),
-                         static_cast<float>(field.max));
-        break;
-      case SettingKind::Bool: mUi->checkbox(field.label, &(mSettings.*field.boolMember)); break;
-      case SettingKind::Enum: {
-        int index = field.getIndex(mSettings);
-        if (mUi->combo(field.label, &index, std::span<const std::string_view>(field.choices)))
-          field.setIndex(mSettings, index);
-        break;
-      }
-    }
+    settingWidget(field);
     mUi->tooltip(field.help);
+    // The budget is the viewer's own: it matters while auto would trace.
+    const bool budget = field.floatMember == &RenderSettings::frameBudget;
+    const bool inEffect =
+        budget ? mSettings.curved == CurvedMethod::Auto &&
+                     chooseCurved(*mScene, mSettings, canTrace).method == CurvedMethod::Traced
+               : bench::settingHasEffect(*mScene, drawn, field, canTrace);
+    // A value the settings force (the stencil method's curved "none", auto's choice) is shown;
+    // one merely reset to its default by effectiveSettings is not in effect at all.
+    const std::string set = settingText(field, mSettings), used = settingText(field, effective);
+    const bool forced = used != set && used != settingText(field, RenderSettings{});
+    std::string note;
+    if (!budget && field.specialName == nullptr && used != set && (inEffect || forced))
+      note = "= " + used;
+    else if (!inEffect)
+      note = "(no effect)";
+    if (note.empty()) continue;
+    mUi->sameLine();
+    mUi->textColored(mUi->style().textDisabled, note);
+  }
+}
+
+void Viewer::settingWidget(const SettingField& field) {
+  switch (field.kind) {
+    case SettingKind::Int: {
+      int& value = mSettings.*field.intMember;
+      // A value with a name (depth's "scene") sits at the slider's start, shown by its name:
+      // "scene (2)" with the depth it stands for.
+      std::string named;
+      if (field.specialName != nullptr && value == field.specialValue) {
+        named = field.specialName;
+        if (field.intMember == &RenderSettings::maxDepth)
+          named += " (" + std::to_string(mSettings.effectiveDepth(mScene->defaultDepth)) + ")";
+      }
+      mUi->sliderInt(field.label, &value, sliderLimits(field), named);
+      break;
+    }
+    case SettingKind::Float:
+      mUi->sliderFloat(field.label, &(mSettings.*field.floatMember), sliderLimits(field));
+      break;
+    case SettingKind::Bool: mUi->checkbox(field.label, &(mSettings.*field.boolMember)); break;
+    case SettingKind::Enum: {
+      int index = field.getIndex(mSettings);
+      if (mUi->combo(field.label, &index, std::span<const std::string_view>(field.choices)))
+        field.setIndex(mSettings, index);
+      break;
+    }
   }
 }
 
@@ -511,14 +550,15 @@ void Viewer::benchPanel() {
   desc.position = {330.0f, 150.0f};
   if (mUi->beginPanel("Bench", desc)) {
     if (mBenchPending) {
-      mUi->text("waiting for the reference of this view...");
+      mUi->textf("tracing its reference of this view: %.0f%%",
+                 100.0f * std::clamp(mBenchReference.progress(), 0.0f, 1.0f));
     } else {
       mUi->textf("%zu of %zu configurations%s", mBench.done(), mBench.total(),
                  mBench.running() ? " (one per frame)" : "");
-      if (mReferenceResult)
+      if (mBenchReferenceResult)
         mUi->textColored(mUi->style().textDisabled,
                          "PSNR: reflective pixels against the ray tracer at depth " +
-                             std::to_string(mReferenceResult->depth));
+                             std::to_string(mBenchReferenceResult->depth));
       if (mBenchChartTex.valid()) mUi->image({mBenchChartTex, 0}, {480.0f, 360.0f});
       for (const bench::BenchRow& row : mBench.rows()) {
         if (std::isfinite(row.psnr)) {

@@ -110,8 +110,9 @@ int runViewer(const ViewerOptions& options) {
 // Set-up
 
 Viewer::~Viewer() {
-  // The reference thread holds no GL; stop it before anything else goes.
+  // The reference threads hold no GL; stop them before anything else goes.
   mReference.cancel();
+  mBenchReference.cancel();
 }
 
 int Viewer::run(const ViewerOptions& options) {
@@ -246,6 +247,10 @@ Status Viewer::adoptScene(std::unique_ptr<Scene> scene) {
   if (!renderer) return renderer.error();
   mReference.cancel();
   mReferenceResult.reset();
+  mBenchReference.cancel();
+  mBenchReferenceResult.reset();
+  mBenchPending = false;
+  mBench.forgetScene();
   mReferenceView = ReferenceView::Render;
   mHoveredNode = -1;
   mRenderer = std::move(renderer).value();  // the old renderer's GL objects go first
@@ -802,13 +807,21 @@ void Viewer::requestBench(const std::string& csvPath, int scriptLine) {
     return;
   }
   mPlaying = false;  // every configuration is measured at the same moment of the animation
-  if (referenceMatchesView(benchReferenceDepth())) {
-    startBench();
+  const int depth = benchReferenceDepth();
+  if (referenceMatchesView(mReferenceResult, depth)) {
+    mBenchReferenceResult = mReferenceResult;
+  } else if (!referenceMatchesView(mBenchReferenceResult, depth)) {
+    if (!mFrameOk) {
+      benchFailed("no frame to compare with: the bench needs a rendered frame");
+      return;
+    }
+    mBenchReferenceResult.reset();
+    mBenchReference.start(*mScene, mView, depth, mRenderer->readColor());
+    mBenchPending = true;
+    message("Bench: tracing its reference of this view first (depth " + std::to_string(depth) + ")");
     return;
   }
-  mBenchPending = true;
-  startReference(benchReferenceDepth());
-  message("Bench: tracing the reference of this view first");
+  startBench();
 }
 
 void Viewer::benchFailed(const std::string& what) {
@@ -825,18 +838,19 @@ int Viewer::benchReferenceDepth() const {
   return std::min(mStats.maxDepth + 1, kMaxReflectionDepth);
 }
 
-bool Viewer::referenceMatchesView(int depth) const {
-  if (!mReferenceResult || !mReferenceResult->error.empty() || !mFrameOk) return false;
-  const ReferenceOutcome& r = *mReferenceResult;
+bool Viewer::referenceMatchesView(const std::optional<ReferenceOutcome>& outcome,
+                                  int depth) const {
+  if (!outcome || !outcome->error.empty() || !mFrameOk) return false;
+  const ReferenceOutcome& r = *outcome;
   return r.reference.width() == mStats.width && r.reference.height() == mStats.height &&
          r.depth == depth && r.time == mScene->time && r.view == mView;
 }
 
 void Viewer::startBench() {
   mBenchPending = false;
-  Status started = mReferenceResult ? mBench.start(*mScene, mReferenceResult->view, mSettings,
-                                                   mReferenceResult->reference, mReferenceResult->mask)
-                                    : Status(makeError("bench: no reference"));
+  const std::optional<ReferenceOutcome>& ref = mBenchReferenceResult;
+  Status started = ref ? mBench.start(*mScene, ref->view, mSettings, ref->reference, ref->mask)
+                       : Status(makeError("bench: no reference"));
   if (!started) {
     benchFailed(started.error().message);
     return;
@@ -845,10 +859,10 @@ void Viewer::startBench() {
 }
 
 void Viewer::stepBench() {
-  if (mBenchPending && !mReference.running()) {
+  if (mBenchPending && !mBenchReference.running()) {
     // The reference came back or failed: its outcome is stored before running() turns false.
-    pollReference();
-    if (referenceMatchesView(benchReferenceDepth())) {
+    mBenchReferenceResult = mBenchReference.takeOutcome();
+    if (referenceMatchesView(mBenchReferenceResult, benchReferenceDepth())) {
       startBench();
     } else {
       mBenchPending = false;

@@ -97,8 +97,9 @@ class Viewer {
   void recordHistory();
   // The live bench (app/view_bench.h): started once the reference of this view exists.
   void requestBench(const std::string& csvPath, int scriptLine);
-  // The reference the bench compares with: of this view and size, `depth` bounces.
-  bool referenceMatchesView(int depth) const;
+  // Whether `outcome` is the reference the bench compares with: of this view, size and time,
+  // `depth` bounces.
+  bool referenceMatchesView(const std::optional<ReferenceOutcome>& outcome, int depth) const;
   int benchReferenceDepth() const;
   std::filesystem::path benchCsvPath() const;  // mBenchCsv under mOutDir
   void benchFailed(const std::string& what);   // a script failure or a message
@@ -110,6 +111,7 @@ class Viewer {
   void settingsPanel();
   void frameSummary();           // the scene, the frame's numbers, the render plan
   void settingWidgets();         // one widget per field of the settings table
+  void settingWidget(const SettingField& field);  // its slider, checkbox or combo
   void cameraAndTimeWidgets();   // camera mode, glTF camera, animation time
   void helpPanel();
   void mapsPanel();
@@ -209,6 +211,10 @@ class Viewer {
   // Live bench.
   LiveBench mBench;
   bool mBenchPending = false;  // asked for; waits for the reference of this view
+  // The bench's own reference, one bounce deeper than the view: traced beside the user's
+  // (mReference), which it never replaces; the user's is used when it is the same.
+  ReferenceJob mBenchReference;
+  std::optional<ReferenceOutcome> mBenchReferenceResult;
   std::string mBenchCsv;       // where its rows go when it ends ("" = nowhere)
   int mBenchScriptLine = 0;    // > 0: asked by the script, whose failure ends the viewer
   ImageTexture mBenchChart;

@@ -53,6 +53,17 @@ struct PanelDesc {
   bool collapsible = true;      // the title bar's triangle collapses it to the title bar
 };
 
+// A slider's ranges (Ui::sliderInt, sliderFloat): what dragging covers and what typing reaches.
+struct SliderLimits {
+  double min = 0.0, max = 1.0;            // the drag span, min <= max
+  double typedMin = 0.0, typedMax = 1.0;  // typing and arrows, typedMin <= min, max <= typedMax
+  double step = 0.0;                      // dragged values are multiples of it; 0: any (integers: 1)
+  // Dragging and typing reach the same [min, max] in steps of `step`.
+  static SliderLimits span(double min, double max, double step = 0.0) {
+    return {min, max, min, max, step};
+  }
+};
+
 struct PlotDesc {
   // Vertical range; NaN: from the values (both series). Values outside are clamped.
   float min = std::numeric_limits<float>::quiet_NaN();
@@ -123,6 +134,15 @@ class Ui {
                  std::string_view valueText = {});
   bool sliderFloat(std::string_view label, float* value, float min, float max,
                    const char* format = "%.3f");
+  // The same over a drag span narrower than what typing reaches: dragging covers
+  // [limits.min, limits.max] in steps of limits.step (a slider of a value whose accepted range
+  // is too wide to drag: a depth of 0 to 64 drags over 0 to 16, one step per ten pixels);
+  // typing and the arrows reach [limits.typedMin, limits.typedMax]. A value beyond the drag
+  // span is shown with its grab at that end.
+  bool sliderInt(std::string_view label, int* value, const SliderLimits& limits,
+                 std::string_view valueText = {});
+  bool sliderFloat(std::string_view label, float* value, const SliderLimits& limits,
+                   const char* format = "%.3f");
   // A box showing items[*current]; a click opens a list drawn over everything, a click on an
   // item selects it and closes it. True when *current changed.
   bool combo(std::string_view label, int* current, std::span<const std::string_view> items);
@@ -177,8 +197,8 @@ class Ui {
     bool pressed = false;  // released over the item after being pressed on it
   };
   ButtonState buttonBehavior(Id id, const Rect& rect);
-  bool sliderScalar(std::string_view label, double* value, double min, double max, bool integer,
-                    const char* format, std::string_view valueText = {});
+  bool sliderScalar(std::string_view label, double* value, const SliderLimits& limits,
+                    bool integer, const char* format, std::string_view valueText = {});
   bool comboImpl(std::string_view label, int* current, int count,
                  std::string_view (*itemAt)(const void*, int), const void* items);
   void drawTooltip(std::string_view text);

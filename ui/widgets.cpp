@@ -129,24 +129,36 @@ bool Ui::checkbox(std::string_view label, bool* value) {
 
 bool Ui::sliderInt(std::string_view label, int* value, int min, int max,
                    std::string_view valueText) {
-  SPECULA_CHECK(value != nullptr && min <= max);
-  double v = *value;
-  const bool changed = sliderScalar(label, &v, min, max, true, "%d", valueText);
-  if (changed) *value = static_cast<int>(v);
-  return changed;
+  return sliderInt(label, value, SliderLimits::span(min, max, 1.0), valueText);
 }
 
 bool Ui::sliderFloat(std::string_view label, float* value, float min, float max,
                      const char* format) {
-  SPECULA_CHECK(value != nullptr && min <= max && format != nullptr);
+  return sliderFloat(label, value, SliderLimits::span(min, max), format);
+}
+
+bool Ui::sliderInt(std::string_view label, int* value, const SliderLimits& limits,
+                   std::string_view valueText) {
+  SPECULA_CHECK(value != nullptr);
   double v = *value;
-  const bool changed = sliderScalar(label, &v, min, max, false, format);
+  const bool changed = sliderScalar(label, &v, limits, true, "%d", valueText);
+  if (changed) *value = static_cast<int>(v);
+  return changed;
+}
+
+bool Ui::sliderFloat(std::string_view label, float* value, const SliderLimits& limits,
+                     const char* format) {
+  SPECULA_CHECK(value != nullptr && format != nullptr);
+  double v = *value;
+  const bool changed = sliderScalar(label, &v, limits, false, format);
   if (changed) *value = static_cast<float>(v);
   return changed;
 }
 
-bool Ui::sliderScalar(std::string_view label, double* value, double min, double max, bool integer,
-                      const char* format, std::string_view valueText) {
+bool Ui::sliderScalar(std::string_view label, double* value, const SliderLimits& limits,
+                      bool integer, const char* format, std::string_view valueText) {
+  SPECULA_CHECK(limits.typedMin <= limits.min && limits.min <= limits.max &&
+                limits.max <= limits.typedMax);
   Panel& p = current();
   if (p.collapsed) return false;
   const Id id = makeId(label);
@@ -157,10 +169,12 @@ bool Ui::sliderScalar(std::string_view label, double* value, double min, double 
   const bool hovered = itemAdd(id, frame);
   mFocusOrder.push_back(id);
 
+  const double min = limits.min, max = limits.max;
+  const double step = limits.step > 0.0 ? limits.step : integer ? 1.0 : 0.0;
   const double range = max - min;
   bool changed = false;
-  const auto set = [&](double v) {
-    v = std::clamp(v, min, max);
+  const auto set = [&](double v, double lo, double hi) {
+    v = std::clamp(v, lo, hi);
     if (integer) v = std::round(v);
     if (v != *value) {
       *value = v;
@@ -182,7 +196,9 @@ bool Ui::sliderScalar(std::string_view label, double* value, double min, double 
       const float usable = std::max(1.0f, frame.width() - grab);
       const float t =
           std::clamp((mInput.mousePos.x - frame.min.x - grab * 0.5f) / usable, 0.0f, 1.0f);
-      set(min + static_cast<double>(t) * range);
+      double dragged = min + static_cast<double>(t) * range;
+      if (step > 0.0) dragged = std::round(dragged / step) * step;
+      set(dragged, min, max);
     } else {
       mActiveId = 0;
     }
@@ -203,7 +219,8 @@ bool Ui::sliderScalar(std::string_view label, double* value, double min, double 
       if (mEditing && !mEditText.empty()) {
         char* end = nullptr;
         const double typed = std::strtod(mEditText.c_str(), &end);
-        if (end != mEditText.c_str() && std::isfinite(typed)) set(typed);
+        if (end != mEditText.c_str() && std::isfinite(typed))
+          set(typed, limits.typedMin, limits.typedMax);
       }
       mEditing = false;
       mFocusId = 0;
@@ -214,9 +231,9 @@ bool Ui::sliderScalar(std::string_view label, double* value, double min, double 
       const int direction = (mInput.keyPressed(Key::Right) || mInput.keyPressed(Key::Up) ? 1 : 0) -
                             (mInput.keyPressed(Key::Left) || mInput.keyPressed(Key::Down) ? 1 : 0);
       if (direction != 0) {
-        double step = integer ? 1.0 : range * static_cast<double>(mStyle.sliderKeyStep);
-        if (mInput.shift) step *= 10.0;
-        set(*value + direction * step);
+        double keyStep = step > 0.0 ? step : range * static_cast<double>(mStyle.sliderKeyStep);
+        if (mInput.shift) keyStep *= 10.0;
+        set(*value + direction * keyStep, limits.typedMin, limits.typedMax);
       }
     }
   }

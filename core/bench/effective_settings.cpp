@@ -64,6 +64,52 @@ RenderSettings effectiveSettings(const Scene& scene, const RenderSettings& setti
   return s;
 }
 
+namespace {
+
+// Other values of `field` than the one in `settings`, in range: every other choice of an enum,
+// the other boolean, and a number moved towards the far end of its range.
+std::vector<RenderSettings> otherValues(const RenderSettings& settings, const SettingField& field) {
+  std::vector<RenderSettings> others;
+  RenderSettings s = settings;
+  switch (field.kind) {
+    case SettingKind::Bool:
+      s.*field.boolMember = !(settings.*field.boolMember);
+      others.push_back(s);
+      break;
+    case SettingKind::Enum:
+      for (int i = 0; i < static_cast<int>(field.choices.size()); ++i) {
+        if (i == field.getIndex(settings)) continue;
+        field.setIndex(s, i);
+        others.push_back(s);
+      }
+      break;
+    case SettingKind::Int: {
+      const int v = settings.*field.intMember;
+      s.*field.intMember = v < field.max ? v + 1 : v - 1;
+      others.push_back(s);
+      break;
+    }
+    case SettingKind::Float: {
+      const float v = settings.*field.floatMember;
+      s.*field.floatMember = v < 0.5 * (field.min + field.max) ? static_cast<float>(field.max)
+                                                               : static_cast<float>(field.min);
+      others.push_back(s);
+      break;
+    }
+  }
+  return others;
+}
+
+}  // namespace
+
+bool settingHasEffect(const Scene& scene, const RenderSettings& settings, const SettingField& field,
+                      bool canTrace) {
+  const RenderSettings now = effectiveSettings(scene, settings, canTrace);
+  for (const RenderSettings& other : otherValues(settings, field))
+    if (effectiveSettings(scene, other, canTrace) != now) return true;
+  return false;
+}
+
 std::vector<std::size_t> sameAsFirst(const Scene& scene, const std::vector<RenderSettings>& settings,
                                      bool canTrace) {
   std::vector<RenderSettings> effective;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/render/frame/render_settings.h"
+#include "core/render/frame/settings_io.h"
 #include "core/scene/scene.h"
 
 namespace specula::bench {
@@ -28,6 +29,11 @@ namespace specula::bench {
 //   - frame-budget always (an image made once is not timed against it).
 RenderSettings effectiveSettings(const Scene& scene, const RenderSettings& settings,
                                  bool canTrace = true);
+
+// Whether the field can change `scene`'s frame under `settings`: some other value of it gives
+// other effective settings (the viewer greys a setting that cannot).
+bool settingHasEffect(const Scene& scene, const RenderSettings& settings, const SettingField& field,
+                      bool canTrace = true);
 
 // For each of `settings`, the index of the first one with equal effective settings (its own
 // index where it is the first): the one measured for the group.

@@ -379,6 +379,31 @@ TEST_F(ViewGl, LiveBenchMeasuresTheViewAndItsNeighboursAgainstItsReference) {
   EXPECT_FALSE(has("nan")) << "every configuration measured";
 }
 
+TEST_F(ViewGl, ABenchTracesItsOwnReferenceAndLeavesTheUsersAlone) {
+  // The user's reference at depth 1; the bench's is one bounce deeper (depth 2), traced beside
+  // it, once: a second bench of the same view reuses it.
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set depth 1\n"
+                                       "reference\n"
+                                       "wait-reference\n"
+                                       "bench\n"
+                                       "wait-bench\n"
+                                       "bench\n"
+                                       "wait-bench\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "64x48", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = r.err.find(what); at != std::string::npos; at = r.err.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("Tracing the reference of this view (64x48, depth 1)"), 1u) << r.err;
+  EXPECT_EQ(count("Reference done"), 1u) << r.err;  // the user's, reported; never replaced
+  EXPECT_EQ(count("Bench: tracing its reference of this view first (depth 2)"), 1u) << r.err;
+  EXPECT_EQ(count("Bench done"), 2u) << r.err;
+}
+
 TEST_F(ViewGl, SettingsFileRestoresTheView) {
   const std::string first = writeFile(dir + "/first.txt", "set depth 1\norbit 40 -20\nscreenshot one.png\nquit\n");
   auto r = viewUnderXvfb({scene, "--size", "120x90", "--script", first, "--out-dir", dir});

@@ -119,5 +119,32 @@ TEST(BenchEffectiveSettings, SameAsFirstPointsEachAtItsGroupsFirst) {
   EXPECT_EQ(sameAsFirst(scene, all), (std::vector<std::size_t>{0, 0, 2, 3}));
 }
 
+TEST(BenchEffectiveSettings, ASettingHasAnEffectWhereAnotherValueChangesTheFrame) {
+  const Scene scene = test::committedScene("paper_b");  // planar and curved, a glossy floor
+  const auto has = [&](const RenderSettings& s, const char* name) {
+    return settingHasEffect(scene, s, *findSettingField(name));
+  };
+  const RenderSettings defaults;
+  for (const char* name : {"depth", "method", "curved", "culling", "gloss", "cutoff", "lod"})
+    EXPECT_TRUE(has(defaults, name)) << name;
+  // Auto traces here: the maps' options are not read; lod-pixels only with lod on.
+  for (const char* name : {"env-size", "distance-correction", "sphere-fov", "lod-pixels"})
+    EXPECT_FALSE(has(defaults, name)) << name;
+  RenderSettings lod;
+  lod.lod = true;
+  EXPECT_TRUE(has(lod, "lod-pixels"));
+  // The stencil method draws no curved reflections and no maps, whatever they are set to.
+  RenderSettings stencil;
+  stencil.method = ReflectionMethod::Stencil;
+  stencil.curved = CurvedMethod::ViewIndependent;
+  for (const char* name : {"curved", "env-size", "map-size", "gloss-filter"})
+    EXPECT_FALSE(has(stencil, name)) << name;
+  EXPECT_EQ(effectiveSettings(scene, stencil).curved, CurvedMethod::None);
+  RenderSettings noGloss;
+  noGloss.gloss = false;
+  EXPECT_FALSE(has(noGloss, "gloss-filter"));
+  EXPECT_TRUE(has(RenderSettings{}, "gloss-filter"));
+}
+
 }  // namespace
 }  // namespace specula::bench

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -108,28 +109,55 @@ std::vector<std::string> temporaryFilesIn(const std::string& dir) {
   return found;
 }
 
+namespace {
+
+// The entries directly under each folder of `dirs` that exists.
+std::set<std::filesystem::path> entriesIn(const std::vector<std::string>& dirs) {
+  std::set<std::filesystem::path> found;
+  for (const std::string& dir : dirs) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) found.insert(e.path());
+  }
+  return found;
+}
+
+}  // namespace
+
 ProcessResult runSpecula(const std::vector<std::string>& args, const std::string& workingDir) {
   // Under LeakSanitizer a child's exit check can fail in LSan itself while llvmpipe's and
   // TBB's worker threads are torn down ("LeakSanitizer has encountered a fatal error",
   // scripts/sanitize.sh): the command has done its work and no leak was found. Such a run is
-  // repeated, up to twice; a leak report or any other failure is returned as it is.
+  // repeated, up to twice; a leak report or any other failure is returned as it is. What the
+  // failed run wrote into the test's folder (or its working folder) is removed first, so that
+  // the repeat meets the files the first run met: an output that run published would make the
+  // repeat refuse to overwrite it.
+  const std::vector<std::string> watched = {testDirPath(), workingDir};
   ProcessResult result;
   for (int attempt = 0; attempt < 3; ++attempt) {
+    const std::set<std::filesystem::path> before = entriesIn(watched);
     result = runProcess(SPECULA_BINARY, args, workingDir);
     if (result.exitCode == 0 ||
         result.err.find("LeakSanitizer has encountered a fatal error") == std::string::npos ||
         result.err.find("detected memory leaks") != std::string::npos)
       return result;
+    for (const std::filesystem::path& entry : entriesIn(watched)) {
+      std::error_code ec;
+      if (!before.count(entry)) std::filesystem::remove_all(entry, ec);
+    }
   }
   return result;
 }
 
-std::string freshTestDir() {
+std::string testDirPath() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = std::string(info->test_suite_name()) + "." + info->name();
   for (char& c : name)
     if (c == '/') c = '_';
-  const std::filesystem::path dir = std::filesystem::path(SPECULA_TEST_OUTPUT_DIR) / name;
+  return (std::filesystem::path(SPECULA_TEST_OUTPUT_DIR) / name).string();
+}
+
+std::string freshTestDir() {
+  const std::filesystem::path dir = testDirPath();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -18,7 +18,8 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
                          const std::string& workingDir = "");
 
 // Runs SPECULA_BINARY with `args`; again (up to twice) where LeakSanitizer itself failed at
-// the child's exit (tests/support/process.cpp).
+// the child's exit, after removing what the failed run wrote into the test's folder or
+// `workingDir` (tests/support/process.cpp).
 ProcessResult runSpecula(const std::vector<std::string>& args, const std::string& workingDir = "");
 
 // Runs SPECULA_BINARY with `args` and SPECULA_TEST_STOP_BEFORE_PUBLISH=1 in its environment:
@@ -33,7 +34,10 @@ ProcessResult runSpeculaStopping(const std::vector<std::string>& args,
 // The temporary files (".NAME.tmpPID...") in `dir`.
 std::vector<std::string> temporaryFilesIn(const std::string& dir);
 
-// A fresh empty folder under SPECULA_TEST_OUTPUT_DIR named after the current test.
+// The folder under SPECULA_TEST_OUTPUT_DIR named after the current test (it may not exist).
+std::string testDirPath();
+
+// testDirPath(), made fresh and empty.
 std::string freshTestDir();
 
 }  // namespace specula::test

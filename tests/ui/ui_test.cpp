@@ -378,6 +378,60 @@ TEST_F(UiTest, TypingIntoAFocusedSliderEntersAValue) {
   EXPECT_FLOAT_EQ(value, 4.0f);
 }
 
+TEST_F(UiTest, AWideSliderDragsOverItsSpanInStepsAndTypingReachesTheRest) {
+  // The viewer's depth: -1 ("scene") to 16 by dragging, typing up to 64; map size in 64s.
+  int depth = 2, mapSize = 512;
+  Rect depthRect, mapRect;
+  const auto frame = [&] {
+    run([&] {
+      ui->beginPanel("Panel", at(20, 20));
+      ui->sliderInt("Depth", &depth, SliderLimits{-1, 16, -1, 64, 0});
+      depthRect = ui->lastItemRect();
+      ui->sliderInt("Map size", &mapSize, SliderLimits{0, 2048, 0, 16384, 64});
+      mapRect = ui->lastItemRect();
+      ui->endPanel();
+    });
+  };
+  frame();
+  // Dragging across the whole frame: each value is held over several pixels, none skipped.
+  moveTo({depthRect.min.x, depthRect.center().y});
+  frame();
+  press();
+  frame();
+  EXPECT_EQ(depth, -1);
+  std::vector<int> seen{depth};
+  for (float x = depthRect.min.x; x <= depthRect.max.x + 20.0f; x += 1.0f) {
+    moveTo({x, depthRect.center().y});
+    frame();
+    if (depth != seen.back()) seen.push_back(depth);
+  }
+  release();
+  frame();
+  ASSERT_EQ(seen.size(), 18u);  // -1 .. 16, one by one
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], static_cast<int>(i) - 1);
+  EXPECT_GE((ui->style().itemWidth - ui->style().grabWidth) / 17.0f, 5.0f);  // pixels per value
+  // Typed beyond the drag span: kept, up to the typed limit.
+  moveTo(depthRect.center());
+  frame();
+  press();
+  frame();
+  release();
+  frame();
+  input.text = U"40";
+  input.pressKey(Key::Enter);
+  frame();
+  EXPECT_EQ(depth, 40);
+  // The stepped slider lands on multiples of its step.
+  moveTo({mapRect.min.x + 0.3f * mapRect.width(), mapRect.center().y});
+  frame();
+  press();
+  frame();
+  release();
+  frame();
+  EXPECT_EQ(mapSize % 64, 0) << mapSize;
+  EXPECT_GT(mapSize, 0);
+}
+
 TEST_F(UiTest, SliderShowsANamedValueInsteadOfItsNumber) {
   // The viewer's depth slider at the scene's depth: "scene (2)", not -1.
   int value = -1;

@@ -60,19 +60,19 @@ const std::vector<SettingField>& fieldTable() {
        .setIndex = &setEnumIndex<ReflectionMethod, &RenderSettings::method>},
       {.key = "maxDepth", .name = "depth", .label = "Max depth",
        .help = "recursion depth: 0 = no reflections; scene = the scene's default, else 2",
-       .kind = SettingKind::Int, .min = 0, .max = kMaxReflectionDepth, .specialName = "scene",
-       .specialValue = RenderSettings::kSceneDepth, .intMember = &RenderSettings::maxDepth},
+       .kind = SettingKind::Int, .min = 0, .max = kMaxReflectionDepth, .sliderMax = 16,
+       .specialName = "scene", .specialValue = RenderSettings::kSceneDepth, .intMember = &RenderSettings::maxDepth},
       {.key = "mapSize", .name = "map-size", .label = "Map size",
        .help = "reflection map size (larger dimension, texels); 0 = the screen's",
-       .kind = SettingKind::Int, .min = 0, .max = kMaxImageSize,
-       .intMember = &RenderSettings::mapSize},
+       .kind = SettingKind::Int, .min = 0, .max = kMaxImageSize, .sliderMax = 2048,
+       .sliderStep = 64, .intMember = &RenderSettings::mapSize},
       {.key = "culling", .name = "culling", .label = "Culling",
        .help = "frustum culling and narrowing of every reflection view", .kind = SettingKind::Bool,
        .boolMember = &RenderSettings::culling},
       {.key = "maxReflections", .name = "max-reflections", .label = "Max reflections",
        .help = "at most this many reflections per frame (breadth first)",
-       .kind = SettingKind::Int, .min = 0, .max = 1 << 30,
-       .intMember = &RenderSettings::maxReflections},
+       .kind = SettingKind::Int, .min = 0, .max = 1 << 30, .sliderMax = 4096,
+       .sliderStep = 128, .intMember = &RenderSettings::maxReflections},
       {.key = "curved", .name = "curved", .label = "Curved method",
        .help = "curved reflectors: none (R = 0), view-dependent (a sphere map per view), "
                "view-independent (an environment map each), traced (each pixel's mirror ray "
@@ -103,7 +103,8 @@ const std::vector<SettingField>& fieldTable() {
        .setIndex = &setEnumIndex<EnvMap, &RenderSettings::envMap>},
       {.key = "envSize", .name = "env-size", .label = "Env map size",
        .help = "environment map face (or paraboloid) size in texels", .kind = SettingKind::Int,
-       .min = 1, .max = kMaxImageSize, .intMember = &RenderSettings::envSize},
+       .min = 1, .max = kMaxImageSize, .sliderMax = 1024, .sliderStep = 32,
+       .intMember = &RenderSettings::envSize},
       {.key = "envCorrection", .name = "distance-correction", .label = "Env correction",
        .help = "environment lookups: off (direction only), distance (distance impostors), box "
                "(the reflector's proxy box) or auto (per reflector, what its surroundings need: "
@@ -131,20 +132,22 @@ const std::vector<SettingField>& fieldTable() {
       {.key = "traceSamples", .name = "trace-samples", .label = "Trace samples",
        .help = "traced curved reflections: paths per pixel where glossy reflectors are met "
                "(one lobe sample per glossy hit each)",
-       .kind = SettingKind::Int, .min = 1, .max = 1024,
+       .kind = SettingKind::Int, .min = 1, .max = 1024, .sliderMax = 64,
        .intMember = &RenderSettings::traceSamples},
       {.key = "frameBudget", .name = "frame-budget", .label = "Frame budget",
        .help = "curved auto in the viewer: view-independent maps once traced frames take "
                "longer than this, ms (0: no budget; images made once are not timed)",
-       .kind = SettingKind::Float, .min = 0, .max = 60000,
+       .kind = SettingKind::Float, .min = 0, .max = 60000, .sliderMax = 200,
        .floatMember = &RenderSettings::frameBudget},
       {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
        .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
-       .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},
+       .kind = SettingKind::Int, .min = 1, .max = 64, .sliderMax = 12,
+       .intMember = &RenderSettings::envSlice},
       {.key = "cutoff", .name = "cutoff", .label = "Cut-off",
        .help = "end a reflection branch when reflectance times screen area is below this many "
                "pixels; 0 = off",
-       .kind = SettingKind::Float, .min = 0, .max = 1e6, .floatMember = &RenderSettings::cutoff},
+       .kind = SettingKind::Float, .min = 0, .max = 1e6, .sliderMax = 100,
+       .floatMember = &RenderSettings::cutoff},
       {.key = "areaScaling", .name = "area-scaling", .label = "Area scaling",
        .help = "scale each reflection's part of its map to the screen pixels that can show it "
                "(a glossy one to the texels its blur needs)",
@@ -155,7 +158,7 @@ const std::vector<SettingField>& fieldTable() {
        .kind = SettingKind::Bool, .boolMember = &RenderSettings::lod},
       {.key = "lodPixels", .name = "lod-pixels", .label = "LOD pixels",
        .help = "LOD error budget at reflection level 1, map texels (doubling per level)",
-       .kind = SettingKind::Float, .min = 0.01, .max = 64,
+       .kind = SettingKind::Float, .min = 0.01, .max = 64, .sliderMax = 8,
        .floatMember = &RenderSettings::lodPixels},
   };
   return kFields;

@@ -50,6 +50,12 @@ struct SettingField {
   SettingKind kind = SettingKind::Int;
   double min = 0.0;   // Int, Float: the accepted range (inclusive)
   double max = 0.0;
+  // Int, Float: the viewer slider's drag span ends here where the accepted range is too wide to
+  // drag (typing still reaches max); 0: max. `sliderStep`: its dragged values are multiples of
+  // this (0: integers step by one, floats are continuous). Together they keep an integer
+  // slider at a few pixels per value.
+  double sliderMax = 0.0;
+  double sliderStep = 0.0;
   // Int: one value outside [min, max] that stands for something and is spelled by name
   // (maxDepth's RenderSettings::kSceneDepth is "scene"). Text and files use the name; files
   // also read the number, which earlier versions wrote.

@@ -54,6 +54,23 @@ TEST(SettingsIo, TableCoversTheKnownFieldsWithUniqueKeysAndNames) {
     }
 }
 
+TEST(SettingsIo, EveryViewerSliderDragsOverAFewDozenValuesAtMost) {
+  // The viewer's sliders are Style::itemWidth (180 px) wide: at most 64 dragged values keeps
+  // each at about 2.5 pixels or more; wider ranges are reached by typing.
+  for (const SettingField& field : settingFields()) {
+    if (isSizeField(field) || (field.kind != SettingKind::Int && field.kind != SettingKind::Float))
+      continue;
+    SCOPED_TRACE(field.name);
+    const double top = field.sliderMax > 0.0 ? field.sliderMax : field.max;
+    EXPECT_LE(top, field.max);
+    EXPECT_GT(top, field.min);
+    if (field.kind != SettingKind::Int) continue;
+    const double step = field.sliderStep > 0.0 ? field.sliderStep : 1.0;
+    const double bottom = field.specialName != nullptr ? std::min<double>(field.min, field.specialValue) : field.min;
+    EXPECT_LE((top - bottom) / step + 1.0, 64.0);
+  }
+}
+
 TEST(SettingsIo, EnumAliasesReadAsTheirValue) {
   // Files written before view-dependent maps existed say "cube" for view-independent.
   RenderSettings s;
