@@ -8,6 +8,7 @@
 
 #include "core/gl/pipeline.h"
 #include "core/render/frame/render_plan.h"
+#include "core/render/frame/settings_io.h"
 
 namespace specula {
 namespace {
@@ -210,7 +211,8 @@ Status SceneRenderer::updateCurved(const Scene& scene, std::uint64_t sceneHash,
                                   .map = settings.envMap,
                                   .update = settings.envUpdate,
                                   .slice = settings.envSlice,
-                                  .gloss = settings.gloss};
+                                  .gloss = settings.gloss,
+                                  .settingsHash = envMapSettingsHash(settings)};
   Status status = mCubes.update(scene, sceneHash, *mGpu, mForward, mTimeline, cubeSettings);
   if (!status) return status;
   cubeEnd = mTimeline.mark();

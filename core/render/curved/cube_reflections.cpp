@@ -438,6 +438,7 @@ Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, cons
   h.value(settings.maxDepth);
   h.value(settings.culling);
   h.value(settings.maxReflections);
+  h.value(settings.settingsHash);
   // The faces look the other reflectors' maps up with these.
   for (const Entry& e : mEntries) {
     h.value(e.env.correction);

@@ -54,6 +54,10 @@ struct CubeSettings {
   // map completes, and the lookup reads the level whose texels match the lobe. Perfect
   // mirrors: one level, no mipmaps.
   bool gloss = true;
+  // What else the faces depend on that these fields do not say (the forward pass's LOD): the
+  // caller's hash of it, envMapSettingsHash(RenderSettings) for SceneRenderer. A change
+  // regenerates the maps like a change of the scene.
+  std::uint64_t settingsHash = 0;
 };
 
 // The mipmap level of a prefiltered environment map whose base level spans `texelAngle`

@@ -3,6 +3,7 @@
 // Sections: the field table · text values · JSON writing · JSON reading · files.
 #include "core/render/frame/settings_io.h"
 
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -48,16 +49,16 @@ const std::vector<SettingField>& fieldTable() {
   static const std::vector<SettingField> kFields = {
       {.key = "width", .name = "width", .label = "Width", .help = "output width in pixels",
        .kind = SettingKind::Int, .min = 1, .max = kMaxImageSize,
-       .intMember = &RenderSettings::width},
+       .intMember = &RenderSettings::width, .envMaps = false},
       {.key = "height", .name = "height", .label = "Height", .help = "output height in pixels",
        .kind = SettingKind::Int, .min = 1, .max = kMaxImageSize,
-       .intMember = &RenderSettings::height},
+       .intMember = &RenderSettings::height, .envMaps = false},
       {.key = "method", .name = "method", .label = "Method",
        .help = "planar reflections: reflection-tracing (one map per level), stencil, traditional",
        .kind = SettingKind::Enum, .choices = choicesOf({ReflectionMethod::ReflectionTracing, ReflectionMethod::Stencil,
                                    ReflectionMethod::Traditional}),
        .getIndex = &enumIndex<ReflectionMethod, &RenderSettings::method>,
-       .setIndex = &setEnumIndex<ReflectionMethod, &RenderSettings::method>},
+       .setIndex = &setEnumIndex<ReflectionMethod, &RenderSettings::method>, .envMaps = false},
       {.key = "maxDepth", .name = "depth", .label = "Max depth",
        .help = "recursion depth: 0 = no reflections; scene = the scene's default, else 2",
        .kind = SettingKind::Int, .min = 0, .max = kMaxReflectionDepth, .specialName = "scene",
@@ -65,7 +66,7 @@ const std::vector<SettingField>& fieldTable() {
       {.key = "mapSize", .name = "map-size", .label = "Map size",
        .help = "reflection map size (larger dimension, texels); 0 = the screen's",
        .kind = SettingKind::Int, .min = 0, .max = kMaxImageSize,
-       .intMember = &RenderSettings::mapSize},
+       .intMember = &RenderSettings::mapSize, .envMaps = false},
       {.key = "culling", .name = "culling", .label = "Culling",
        .help = "frustum culling and narrowing of every reflection view", .kind = SettingKind::Bool,
        .boolMember = &RenderSettings::culling},
@@ -84,18 +85,19 @@ const std::vector<SettingField>& fieldTable() {
                              CurvedMethod::Auto}),
        .aliases = {{"cube", static_cast<int>(CurvedMethod::ViewIndependent)}},
        .getIndex = &enumIndex<CurvedMethod, &RenderSettings::curved>,
-       .setIndex = &setEnumIndex<CurvedMethod, &RenderSettings::curved>},
+       .setIndex = &setEnumIndex<CurvedMethod, &RenderSettings::curved>, .envMaps = false},
       {.key = "sphereProjection", .name = "sphere-projection", .label = "Sphere projection",
        .help = "view-dependent sphere maps: ball (the mirror-ball mapping towards the eye, "
                "covering the whole reflector) or perspective (the paper's, sphere-fov wide)",
        .kind = SettingKind::Enum,
        .choices = choicesOf({SphereProjection::Ball, SphereProjection::Perspective}),
        .getIndex = &enumIndex<SphereProjection, &RenderSettings::sphereProjection>,
-       .setIndex = &setEnumIndex<SphereProjection, &RenderSettings::sphereProjection>},
+       .setIndex = &setEnumIndex<SphereProjection, &RenderSettings::sphereProjection>,
+       .envMaps = false},
       {.key = "sphereFov", .name = "sphere-fov", .label = "Sphere map FOV",
        .help = "field of view of perspective view-dependent sphere maps, degrees",
        .kind = SettingKind::Float, .min = 1, .max = 170,
-       .floatMember = &RenderSettings::sphereFov},
+       .floatMember = &RenderSettings::sphereFov, .envMaps = false},
       {.key = "envMap", .name = "env", .label = "Environment map",
        .help = "view-independent maps: cube (six faces) or paraboloid (two hemispheres)",
        .kind = SettingKind::Enum, .choices = choicesOf({EnvMap::Cube, EnvMap::Paraboloid}),
@@ -118,7 +120,7 @@ const std::vector<SettingField>& fieldTable() {
        .kind = SettingKind::Enum,
        .choices = choicesOf({EnvUpdate::OnChange, EnvUpdate::EveryFrame, EnvUpdate::TimeSliced}),
        .getIndex = &enumIndex<EnvUpdate, &RenderSettings::envUpdate>,
-       .setIndex = &setEnumIndex<EnvUpdate, &RenderSettings::envUpdate>},
+       .setIndex = &setEnumIndex<EnvUpdate, &RenderSettings::envUpdate>, .envMaps = false},
       {.key = "gloss", .name = "gloss", .label = "Gloss",
        .help = "glossy reflections: filter the maps of reflectors with roughness > 0",
        .kind = SettingKind::Bool, .boolMember = &RenderSettings::gloss},
@@ -127,28 +129,30 @@ const std::vector<SettingField>& fieldTable() {
        .kind = SettingKind::Enum,
        .choices = choicesOf({GlossFilter::Gaussian, GlossFilter::Uniform}),
        .getIndex = &enumIndex<GlossFilter, &RenderSettings::glossFilter>,
-       .setIndex = &setEnumIndex<GlossFilter, &RenderSettings::glossFilter>},
+       .setIndex = &setEnumIndex<GlossFilter, &RenderSettings::glossFilter>, .envMaps = false},
       {.key = "traceSamples", .name = "trace-samples", .label = "Trace samples",
        .help = "traced curved reflections: paths per pixel where glossy reflectors are met "
                "(one lobe sample per glossy hit each)",
        .kind = SettingKind::Int, .min = 1, .max = 1024,
-       .intMember = &RenderSettings::traceSamples},
+       .intMember = &RenderSettings::traceSamples, .envMaps = false},
       {.key = "frameBudget", .name = "frame-budget", .label = "Frame budget",
        .help = "curved auto in the viewer: view-independent maps once traced frames take "
                "longer than this, ms (0: no budget; images made once are not timed)",
        .kind = SettingKind::Float, .min = 0, .max = 60000,
-       .floatMember = &RenderSettings::frameBudget},
+       .floatMember = &RenderSettings::frameBudget, .envMaps = false},
       {.key = "envSlice", .name = "env-slice", .label = "Faces per frame",
        .help = "time-sliced updates: faces (or paraboloid halves) rendered per frame",
-       .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice},
+       .kind = SettingKind::Int, .min = 1, .max = 64, .intMember = &RenderSettings::envSlice,
+       .envMaps = false},
       {.key = "cutoff", .name = "cutoff", .label = "Cut-off",
        .help = "end a reflection branch when reflectance times screen area is below this many "
                "pixels; 0 = off",
-       .kind = SettingKind::Float, .min = 0, .max = 1e6, .floatMember = &RenderSettings::cutoff},
+       .kind = SettingKind::Float, .min = 0, .max = 1e6, .floatMember = &RenderSettings::cutoff,
+       .envMaps = false},
       {.key = "areaScaling", .name = "area-scaling", .label = "Area scaling",
        .help = "scale each reflection's part of its map to the screen pixels that can show it "
                "(a glossy one to the texels its blur needs)",
-       .kind = SettingKind::Bool, .boolMember = &RenderSettings::areaScaling},
+       .kind = SettingKind::Bool, .boolMember = &RenderSettings::areaScaling, .envMaps = false},
       {.key = "lod", .name = "lod", .label = "LOD",
        .help = "level of detail in reflection views: simplified meshes where their error is "
                "below lod-pixels",
@@ -512,6 +516,25 @@ Status checkRange(const ValueRange& range, double value, const std::string& name
 
 bool isSizeField(const SettingField& field) {
   return field.intMember == &RenderSettings::width || field.intMember == &RenderSettings::height;
+}
+
+std::uint64_t envMapSettingsHash(const RenderSettings& settings) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over each marked field's value
+  auto mix = [&h](std::int64_t value) {
+    const auto bits = static_cast<std::uint64_t>(value);
+    for (int shift = 0; shift < 64; shift += 8)
+      h = (h ^ ((bits >> shift) & 0xffu)) * 1099511628211ull;
+  };
+  for (const SettingField& field : fieldTable()) {
+    if (!field.envMaps) continue;
+    switch (field.kind) {
+      case SettingKind::Int: mix(settings.*field.intMember); break;
+      case SettingKind::Float: mix(std::bit_cast<std::int32_t>(settings.*field.floatMember)); break;
+      case SettingKind::Bool: mix(settings.*field.boolMember ? 1 : 0); break;
+      case SettingKind::Enum: mix(field.getIndex(settings)); break;
+    }
+  }
+  return h;
 }
 
 std::vector<std::string_view> settingWords(const SettingField& field) {

@@ -20,6 +20,7 @@
 // it, still read).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -64,6 +65,12 @@ struct SettingField {
   std::vector<std::pair<std::string_view, int>> aliases = {};
   int (*getIndex)(const RenderSettings&) = nullptr;
   void (*setIndex)(RenderSettings&, int) = nullptr;
+  // Whether the view-independent environment maps hold something else once the field changes
+  // (their faces' trees, LOD, lookups): SceneRenderer regenerates them when any such field
+  // changed (envMapSettingsHash). True unless the faces never read it, so that a new field
+  // regenerates the maps until shown otherwise (tests/render/curved/env_map_settings_gl_test.cpp
+  // checks every field both ways).
+  bool envMaps = true;
 };
 
 // Every RenderSettings field, in the order files list them.
@@ -72,6 +79,9 @@ std::span<const SettingField> settingFields();
 const SettingField* findSettingField(std::string_view keyOrName);
 // Width and height: set together by size (--size WxH, `--sweep size=`), not one at a time.
 bool isSizeField(const SettingField& field);
+// A hash of the fields marked envMaps: equal for two settings whose view-independent
+// environment maps hold the same (CubeSettings::settingsHash).
+std::uint64_t envMapSettingsHash(const RenderSettings& settings);
 
 // The words setSettingFromText accepts for a field besides numbers: an Enum's choices and then
 // its aliases, a Bool's "true", "false", "on", "off", "1", "0", an Int's specialName.
