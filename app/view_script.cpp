@@ -6,12 +6,16 @@
 #include <sstream>
 
 #include "app/window.h"
+#include "core/base/limits.h"
 #include "core/base/message_text.h"
 #include "core/base/text_file.h"
 #include "core/render/frame/settings_io.h"
 
 namespace specula::app {
 namespace {
+
+// Window positions and drags: far beyond any window, still exact as floats.
+constexpr double kMaxPixels = 1e6;
 
 struct ViewerSetting {
   const char* name;
@@ -48,9 +52,21 @@ bool isNumber(const std::string& text, bool integer) {
   return used == text.size();
 }
 
+// A number within [lo, hi] (window positions and drags: std::stof must hold it).
+bool isNumberIn(const std::string& text, double lo, double hi) {
+  if (!isNumber(text, false)) return false;
+  const double v = std::stod(text);
+  return v >= lo && v <= hi;
+}
+
 std::string verbList() {
-  return "set, wait, wait-reference, camera, orbit, key, mouse, open, reference, bench, "
-         "wait-bench, screenshot, screenshot-window, quit";
+  return "set, wait, wait-reference, camera, orbit, pan, key, hold, mouse, click, wheel, "
+         "resize, open, reference, bench, wait-bench, screenshot, screenshot-window, quit";
+}
+
+std::string unknownKey(const std::string& name) {
+  return "unknown key '" + printableForMessage(name) +
+         "' (letters, digits, F1-F12, Space, Escape, Tab, Enter, [, ], arrows)";
 }
 
 // Checks one command; returns "" or what is wrong.
@@ -100,14 +116,36 @@ std::string check(const ScriptCommand& c) {
     if (n != 1 || !isNumber(c.args[0], true) || std::stoll(c.args[0]) < 0) return "usage: camera N (0-based)";
     return "";
   }
-  if (c.verb == "orbit" || c.verb == "mouse") {
-    if (n != 2 || !isNumber(c.args[0], false) || !isNumber(c.args[1], false))
-      return "usage: " + c.verb + (c.verb == "orbit" ? " DX DY" : " X Y");
+  if (c.verb == "orbit" || c.verb == "pan" || c.verb == "mouse" || c.verb == "click") {
+    const bool drag = c.verb == "orbit" || c.verb == "pan";
+    if (n != 2 || !isNumberIn(c.args[0], -kMaxPixels, kMaxPixels) ||
+        !isNumberIn(c.args[1], -kMaxPixels, kMaxPixels))
+      return "usage: " + c.verb + (drag ? " DX DY" : " X Y") + " (logical pixels, -1e6 to 1e6)";
+    return "";
+  }
+  if (c.verb == "wheel") {
+    if (n != 1 || !isNumberIn(c.args[0], -1000.0, 1000.0))
+      return "usage: wheel NOTCHES (-1000 to 1000, positive away from the user)";
     return "";
   }
   if (c.verb == "key") {
     if (n != 1) return "usage: key NAME";
-    return keyFromName(c.args[0]) < 0 ? "unknown key '" + c.args[0] + "' (letters, digits, F1-F12, Space, Escape, Tab, Enter, [, ], arrows)" : "";
+    return keyFromName(c.args[0]) < 0 ? unknownKey(c.args[0]) : "";
+  }
+  if (c.verb == "hold") {
+    if (n != 2 || !isNumber(c.args[1], true) || std::stoll(c.args[1]) < 1 ||
+        std::stoll(c.args[1]) > 1000000)
+      return "usage: hold KEY FRAMES (1 to 1000000)";
+    return keyFromName(c.args[0]) < 0 ? unknownKey(c.args[0]) : "";
+  }
+  if (c.verb == "resize") {
+    const std::string usage =
+        "usage: resize WIDTH HEIGHT (logical pixels, 1 to " + std::to_string(kMaxImageSize) + ")";
+    if (n != 2) return usage;
+    for (const std::string& a : c.args) {
+      if (!isNumber(a, true) || std::stoll(a) < 1 || std::stoll(a) > kMaxImageSize) return usage;
+    }
+    return "";
   }
   if (c.verb == "open") return count(1, 1, "open FILE");
   if (c.verb == "screenshot") return count(0, 1, "screenshot [FILE]");

@@ -6,15 +6,27 @@
 //   set NAME VALUE               a render setting by key or name (set depth 2, set depth scene,
 //                                set method stencil, set culling off, set map-size 256), as the
 //                                settings table spells it (core/render/frame/settings_io.h), or a
-// viewer                                setting: exr on|off, camera-mode orbit|fly, time SECONDS,
-// play                                on|off, panels on|off, help on|off, reference-view
-//                                render|side-by-side|difference
+//                                viewer setting: exr on|off, camera-mode orbit|fly, time
+//                                SECONDS, play on|off, panels on|off, help on|off,
+//                                reference-view render|side-by-side|difference
 //   wait N                       N frames
 //   wait-reference               until the reference started by `reference` is done
 //   camera N                     glTF camera N (0-based)
 //   orbit DX DY                  a drag of DX, DY logical pixels with the current camera mode
-//   key NAME                     a key press as if typed (P, F1, Space, [, 2, Escape)
+//   pan DX DY                    a right (or middle) drag of DX, DY logical pixels
+//   key NAME                     a key pressed and released in one frame (P, F1, Space, [, 2,
+//                                Escape); W A S D Q E move the camera one frame's step
+//   hold KEY FRAMES              KEY pressed, held for FRAMES frames (the fly keys move the
+//                                camera each of them), then released; the script waits
 //   mouse X Y                    moves the mouse to logical pixel (X, Y) (hover a tree node)
+//   click X Y                    moves the mouse to (X, Y) and clicks the left button there: a
+//                                press, and the release on the next frame (a widget acts on
+//                                it); the next command runs on the frame after
+//   wheel NOTCHES                the mouse wheel at the mouse (over the scene: dolly; over a
+//                                panel: scroll), positive away from the user
+//   resize WIDTH HEIGHT          resizes the window (logical pixels); the next command runs once
+//                                the window has that size, and fails the script when the window
+//                                system refuses it
 //   open FILE                    opens a scene as a drop would
 //   reference                    starts the ray-traced reference of the current view
 //   bench [FILE.csv]             the live bench of the current view (tracing its reference
@@ -24,6 +36,9 @@
 //                                beside it; no FILE: a timestamped name
 //   screenshot-window FILE       the whole window with its panels, as a PNG
 //   quit                         closes the viewer (exit code 0)
+//
+// While a script runs the mouse is the script's (mouse, click, wheel): the real one is ignored,
+// so that a run gives the same frames wherever the pointer is.
 #pragma once
 
 #include <string>

@@ -330,9 +330,16 @@ void Viewer::frame() {
 
   mWindow->pollEvents();
   WindowInput input = mWindow->takeInput();
-  if (mScript) runScriptStep(input);
+  if (mScript) {
+    // The script's mouse only (mouse, click, wheel): a run gives the same frames wherever the
+    // real pointer is.
+    input.mouseDelta = glm::vec2(0.0f);
+    for (int b = 0; b < 3; ++b) input.buttons[b] = input.pressed[b] = false;
+    input.wheel = 0.0f;
+    runScriptStep(input);
+    input.mouse = mScriptMouse.value_or(glm::vec2(-1e30f));
+  }
   if (mQuit) return;
-  if (mScriptMouse) input.mouse = *mScriptMouse;
   mMouse = input.mouse;
   if (!input.drops.empty()) {
     if (input.drops.size() > 1) message("Several files dropped: opening the first");
@@ -349,7 +356,7 @@ void Viewer::frame() {
     for (const KeyEvent& k : input.keys) handleKey(k);
     mRig.fly(flyDirection(input.heldKeys), mFrameSeconds, input.shift);
   }
-  if (!mUi->wantsMouse() && !mScript) handleMouse(input, mFrameSeconds);
+  if (!mUi->wantsMouse()) handleMouse(input, mFrameSeconds);
 
   if (mPlaying && mDuration > 0.0f) mTime = std::fmod(mTime + mFrameSeconds, mDuration);
   renderScene();
@@ -423,7 +430,34 @@ void Viewer::scriptFailed(int line, const std::string& what) {
   mQuit = true;
 }
 
+bool Viewer::scriptBusy(WindowInput& input) {
+  if (mScriptHeldFrames > 0) {
+    --mScriptHeldFrames;
+    input.heldKeys.push_back(mScriptHeldKey);
+    return true;
+  }
+  if (mScriptResize) {
+    const glm::ivec2 size = mWindow->windowSize();
+    // The window system applies a resize after a round trip or a few; one that has not after
+    // this many frames refused it (or gave another size).
+    constexpr int kResizeFrames = 300;
+    if (size != *mScriptResize && ++mScriptResizeFrames < kResizeFrames) return true;
+    const glm::ivec2 wanted = *mScriptResize;
+    mScriptResize.reset();
+    if (size != wanted) {
+      scriptFailed(mScriptResizeLine,
+                   "resize " + std::to_string(wanted.x) + " " + std::to_string(wanted.y) +
+                       ": the window stayed " + std::to_string(size.x) + "x" +
+                       std::to_string(size.y) + " (the window system refused the size)");
+    }
+    // This frame is drawn at the new size; the next command sees a window drawn at it.
+    return true;
+  }
+  return false;
+}
+
 void Viewer::runScriptStep(WindowInput& input) {
+  if (scriptBusy(input)) return;
   if (mScriptWaitReference) {
     if (mReference.running()) return;
     mScriptWaitReference = false;
@@ -478,16 +512,42 @@ Status Viewer::runCommand(const ScriptCommand& c, WindowInput& input) {
     selectCamera(static_cast<int>(index));
     return Ok{};
   }
-  if (c.verb == "orbit") {
-    mRig.rotate(glm::vec2(std::stof(a[0]), std::stof(a[1])));
+  if (c.verb == "orbit" || c.verb == "pan") {
+    const glm::vec2 delta(std::stof(a[0]), std::stof(a[1]));
+    if (c.verb == "orbit") {
+      mRig.rotate(delta);
+    } else {
+      mRig.pan(delta);
+    }
     return Ok{};
   }
-  if (c.verb == "key") {
-    input.keys.push_back({keyFromName(a[0]), 0, false});
+  if (c.verb == "key" || c.verb == "hold") {
+    // A press, held this frame (and `hold`'s further ones): the fly keys are read as held.
+    const int key = keyFromName(a[0]);
+    input.keys.push_back({key, 0, false});
+    input.heldKeys.push_back(key);
+    mScriptHeldKey = key;
+    mScriptHeldFrames = c.verb == "hold" ? std::stoll(a[1]) - 1 : 0;
     return Ok{};
   }
-  if (c.verb == "mouse") {
+  if (c.verb == "mouse" || c.verb == "click") {
     mScriptMouse = glm::vec2(std::stof(a[0]), std::stof(a[1]));
+    if (c.verb == "click") {
+      // Down this frame, up the next, when a widget acts on the release.
+      input.buttons[0] = input.pressed[0] = true;
+      mScriptWait = 1;
+    }
+    return Ok{};
+  }
+  if (c.verb == "wheel") {
+    input.wheel += std::stof(a[0]);
+    return Ok{};
+  }
+  if (c.verb == "resize") {
+    mScriptResize = glm::ivec2(std::stoi(a[0]), std::stoi(a[1]));
+    mScriptResizeLine = c.line;
+    mScriptResizeFrames = 0;
+    mWindow->requestSize(*mScriptResize);
     return Ok{};
   }
   if (c.verb == "open") {

@@ -84,6 +84,8 @@ class Viewer {
   // ---- One frame -----------------------------------------------------------------------------
   void frame();
   void runScriptStep(WindowInput& input);
+  // The frames `hold` and `resize` take; false once the script may go on.
+  bool scriptBusy(WindowInput& input);
   Status runCommand(const ScriptCommand& command, WindowInput& input);
   void handleKey(const KeyEvent& key);
   void handleMouse(const WindowInput& input, float seconds);
@@ -221,6 +223,11 @@ class Viewer {
   long long mScriptWait = 0;
   bool mScriptWaitReference = false;
   std::optional<glm::vec2> mScriptMouse;
+  int mScriptHeldKey = -1;       // `hold`: the key held through the next mScriptHeldFrames
+  long long mScriptHeldFrames = 0;
+  std::optional<glm::ivec2> mScriptResize;  // `resize`: the size the script waits for
+  int mScriptResizeLine = 0;
+  int mScriptResizeFrames = 0;   // frames waited for it so far
   bool mQuit = false;
   int mExitCode = 0;
 };

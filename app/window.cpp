@@ -120,6 +120,7 @@ WindowInput Window::takeInput() {
 bool Window::shouldClose() const { return glfwWindowShouldClose(mWindow) == GLFW_TRUE; }
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(mWindow, title.c_str()); }
 void Window::swapBuffers() { glfwSwapBuffers(mWindow); }
+void Window::requestSize(glm::ivec2 size) { glfwSetWindowSize(mWindow, size.x, size.y); }
 
 glm::ivec2 Window::windowSize() const {
   int w = 0, h = 0;

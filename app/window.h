@@ -60,6 +60,9 @@ class Window {
   WindowInput takeInput();  // everything gathered since the last call
   bool shouldClose() const;
   void setTitle(const std::string& title);
+  // Asks for a client area of `size` logical pixels. The window system may apply it later or
+  // not at all: windowSize() says what it is.
+  void requestSize(glm::ivec2 size);
   void swapBuffers();
 
   glm::ivec2 windowSize() const;       // logical pixels

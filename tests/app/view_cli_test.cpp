@@ -52,6 +52,23 @@ TEST(ViewCli, ScriptMistakesAreRefusedWithTheirLineBeforeAnyWindow) {
       {"set reference-view sideways\n", "bad.txt:1: reference-view: expected render or side-by-side or difference"},
       // --time's range (core/render/frame/settings_io.h); 1e300 once reached std::stof.
       {"set time 1e300\n", "bad.txt:1: time: 1e+300 is out of range [-100000, 100000]"},
+      // The verbs that act as a user does: each argument checked, one line each.
+      {"hold W\n", "bad.txt:1: usage: hold KEY FRAMES (1 to 1000000)"},
+      {"hold W 0\n", "bad.txt:1: usage: hold KEY FRAMES (1 to 1000000)"},
+      {"hold W 2.5\n", "bad.txt:1: usage: hold KEY FRAMES (1 to 1000000)"},
+      {"hold Hyper 3\n", "bad.txt:1: unknown key 'Hyper'"},
+      {"wheel\n", "bad.txt:1: usage: wheel NOTCHES (-1000 to 1000"},
+      {"wheel up\n", "bad.txt:1: usage: wheel NOTCHES"},
+      {"wheel 1e9\n", "bad.txt:1: usage: wheel NOTCHES"},
+      {"pan 10\n", "bad.txt:1: usage: pan DX DY (logical pixels, -1e6 to 1e6)"},
+      {"pan 10 nan\n", "bad.txt:1: usage: pan DX DY"},
+      {"orbit 1e300 0\n", "bad.txt:1: usage: orbit DX DY"},  // once reached std::stof
+      {"click 10\n", "bad.txt:1: usage: click X Y (logical pixels, -1e6 to 1e6)"},
+      {"click 10 20 30\n", "bad.txt:1: usage: click X Y"},
+      {"resize 640\n", "bad.txt:1: usage: resize WIDTH HEIGHT (logical pixels, 1 to 16384)"},
+      {"resize 0 480\n", "bad.txt:1: usage: resize WIDTH HEIGHT"},
+      {"resize 640 99999\n", "bad.txt:1: usage: resize WIDTH HEIGHT"},
+      {"resize 640.5 480\n", "bad.txt:1: usage: resize WIDTH HEIGHT"},
   };
   for (const Case& c : cases) {
     const std::string script = writeFile(dir + "/bad.txt", c.script);

@@ -395,5 +395,178 @@ TEST_F(ViewGl, SettingsFileRestoresTheView) {
   EXPECT_EQ(two->settings.width, 120);
 }
 
+// Every pixel of `a` and `b` equal (same size); otherwise the PSNR says how far.
+void expectSameImage(const Image& a, const Image& b, const std::string& what) {
+  auto same = compareImages(a, b);
+  ASSERT_TRUE(same) << what << ": " << same.error().message;
+  EXPECT_EQ(same->all.max, 0.0) << what << ": PSNR " << same->all.psnr;
+}
+
+bool imagesDiffer(const Image& a, const Image& b) {
+  auto same = compareImages(a, b);
+  return !same || same->all.max > 0.0;
+}
+
+SettingsFile readSettings(const std::string& path) {
+  auto file = readSettingsFile(path);
+  EXPECT_TRUE(file) << (file ? "" : file.error().message);
+  return file ? std::move(file).value() : SettingsFile{};
+}
+
+// The rotation part of a view matrix: the direction the camera looks and its roll.
+glm::mat3 orientation(const SettingsFile& file) {
+  return file.view ? glm::mat3(file.view->viewMatrix) : glm::mat3(0.0f);
+}
+
+// A setting that changes what the environment maps hold (LOD in their faces) regenerates them:
+// the screenshot after it is the image `render` makes from its settings file, pixel for pixel.
+TEST_F(ViewGl, LodPixelsRegenerateTheMapsAndTheScreenshotReproduces) {
+  const std::string defaultScene = std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/default.gltf";
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set curved view-independent\n"
+                                       "wait 8\n"
+                                       "screenshot off.png\n"
+                                       "set lod on\n"
+                                       "set lod-pixels 50\n"
+                                       "wait 8\n"
+                                       "screenshot lod.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({defaultScene, "--size", "160x120", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const SettingsFile lod = readSettings(dir + "/lod.json");
+  EXPECT_TRUE(lod.settings.lod);
+  EXPECT_EQ(lod.settings.lodPixels, 50.0f);
+  EXPECT_TRUE(imagesDiffer(read(dir + "/off.png"), read(dir + "/lod.png")));
+  for (const char* shot : {"off", "lod"}) {
+    const std::string headless = dir + "/" + shot + "_render.png";
+    const auto render = test::runSpecula(
+        {"render", "--settings", dir + "/" + shot + ".json", "--out", headless});
+    ASSERT_EQ(render.exitCode, 0) << render.err;
+    expectSameImage(read(headless), read(dir + "/" + shot + ".png"), shot);
+  }
+}
+
+// `key W` is a press and release: one frame of flight (1/30 s); `hold W 5` five frames of it.
+// `pan` moves eye and target across the view; `wheel` dollies toward the target, and back.
+TEST_F(ViewGl, ScriptedKeysPanAndWheelMoveTheCameraAsAUsersDo) {
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "screenshot start.png\n"
+                                       "key W\n"
+                                       "screenshot one.png\n"
+                                       "hold W 5\n"
+                                       "screenshot six.png\n"
+                                       "pan 100 0\n"
+                                       "screenshot pan.png\n"
+                                       "wheel 3\n"
+                                       "screenshot in.png\n"
+                                       "wheel -3\n"
+                                       "screenshot out.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "160x120", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const SettingsFile start = readSettings(dir + "/start.json");
+  const SettingsFile one = readSettings(dir + "/one.json");
+  const SettingsFile six = readSettings(dir + "/six.json");
+  const SettingsFile pan = readSettings(dir + "/pan.json");
+  const SettingsFile in = readSettings(dir + "/in.json");
+  const SettingsFile out = readSettings(dir + "/out.json");
+  for (const SettingsFile* f : {&start, &one, &six, &pan, &in, &out}) ASSERT_TRUE(f->view);
+
+  // Forward is -Z here (the camera at z = 3 looks at the mirror at the origin).
+  const glm::vec3 step = one.view->eye - start.view->eye;
+  EXPECT_LT(step.z, -1e-3f);
+  EXPECT_NEAR(step.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(step.y, 0.0f, 1e-5f);
+  const glm::vec3 steps = six.view->eye - start.view->eye;
+  EXPECT_NEAR(steps.z, 6.0f * step.z, 1e-4f) << "hold W 5 flies five frames";
+  EXPECT_TRUE(imagesDiffer(read(dir + "/start.png"), read(dir + "/one.png")));
+  EXPECT_TRUE(imagesDiffer(read(dir + "/one.png"), read(dir + "/six.png")));
+
+  // A pan to the right: the eye moves left (-X), the view turns not at all.
+  const glm::vec3 across = pan.view->eye - six.view->eye;
+  EXPECT_LT(across.x, -1e-3f);
+  EXPECT_NEAR(across.y, 0.0f, 1e-5f);
+  EXPECT_NEAR(across.z, 0.0f, 1e-5f);
+  const glm::mat3 looking = orientation(six);
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(orientation(pan)[c][k], looking[c][k], 1e-5f);
+  EXPECT_TRUE(imagesDiffer(read(dir + "/six.png"), read(dir + "/pan.png")));
+
+  // Three notches toward the target shorten the orbit distance to 0.9^3 of it, three away
+  // give it back.
+  const glm::vec3 dolly = in.view->eye - pan.view->eye;
+  EXPECT_LT(dolly.z, -1e-3f);
+  EXPECT_NEAR(dolly.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(dolly.y, 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::distance(out.view->eye, pan.view->eye), 0.0f, 1e-4f);
+  EXPECT_TRUE(imagesDiffer(read(dir + "/pan.png"), read(dir + "/in.png")));
+}
+
+// `resize` changes the window: the frame, its screenshot and settings, and the window shot
+// follow, and `render` reproduces the resized frame from its settings file.
+TEST_F(ViewGl, ResizeChangesTheFrameAndEverythingSizedToIt) {
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "screenshot before.png\n"
+                                       "resize 200 150\n"
+                                       "screenshot after.png\n"
+                                       "screenshot-window window.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "160x120", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Image before = read(dir + "/before.png");
+  const Image after = read(dir + "/after.png");
+  EXPECT_EQ(before.width(), 160);
+  EXPECT_EQ(before.height(), 120);
+  EXPECT_EQ(after.width(), 200);
+  EXPECT_EQ(after.height(), 150);
+  const Image window = read(dir + "/window.png");
+  EXPECT_EQ(window.width(), 200);
+  EXPECT_EQ(window.height(), 150);
+  const SettingsFile settings = readSettings(dir + "/after.json");
+  EXPECT_EQ(settings.settings.width, 200);
+  EXPECT_EQ(settings.settings.height, 150);
+  // The mirror still fills the middle, showing the red wall.
+  EXPECT_GT(after.at(100, 75).r, 0.5f);
+  const std::string headless = dir + "/headless.png";
+  const auto render = test::runSpecula({"render", "--settings", dir + "/after.json", "--out", headless});
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  expectSameImage(read(headless), after, "after resize");
+}
+
+// `click X Y` presses the left button there and releases it on the next frame, as a user's
+// click: the settings panel's Culling checkbox toggles, and the screenshot's settings say so.
+TEST_F(ViewGl, ClickOnACheckboxTogglesItsSetting) {
+  // Where the Culling checkbox's box is in a 640x480 window (the settings panel at the top
+  // left: the scene's summary, the method, depth and map-size rows, then Culling).
+  const int x = 28, y = 219;
+  const std::string click = "click " + std::to_string(x) + " " + std::to_string(y) + "\n";
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "wait 1\n"
+                                       "screenshot-window before.png\n"
+                                       "screenshot on.png\n" +
+                                       click +
+                                       "screenshot off.png\n" +
+                                       click +
+                                       "screenshot again.png\n"
+                                       "click 630 470\n"  // the scene: no widget, no drag
+                                       "screenshot scene.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "640x480", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The check mark (the style's blue) at the click: the layout is still the one above.
+  const glm::vec4 mark = read(dir + "/before.png").at(x, y);
+  ASSERT_GT(mark.b, 0.3f) << "no checked box at (" << x << ", " << y << "): the panel's layout moved";
+  ASSERT_GT(mark.b, 1.5f * mark.r);
+  EXPECT_TRUE(readSettings(dir + "/on.json").settings.culling);
+  EXPECT_FALSE(readSettings(dir + "/off.json").settings.culling);
+  EXPECT_TRUE(readSettings(dir + "/again.json").settings.culling);
+  const SettingsFile sceneClick = readSettings(dir + "/scene.json");
+  EXPECT_TRUE(sceneClick.settings.culling);
+  ASSERT_TRUE(sceneClick.view);
+  const SettingsFile on = readSettings(dir + "/on.json");
+  ASSERT_TRUE(on.view);
+  EXPECT_EQ(sceneClick.view->viewMatrix, on.view->viewMatrix) << "a click is not a drag";
+}
+
 }  // namespace
 }  // namespace specula
