@@ -35,6 +35,7 @@ nlohmann::json planJson(const RenderPlan& plan) {
           {"animated", plan.animated},
           {"mapBytes", plan.mapBytes},
           {"envBytes", plan.envBytes},
+          {"envFaceBytes", plan.envFaceBytes},
           {"glossBytes", plan.glossBytes},
           {"totalBytes", plan.totalBytes()}};
 }

@@ -34,7 +34,7 @@ using namespace specula::bench;
 
 struct StabilityOptions {
   std::vector<std::string> scenes;
-  std::string depths = "1,2,4,8";
+  std::string depths = "1,2,4,8,16";
   std::string methods;  // "" = all
   std::string size = "128x96";
   int frames = 5;
@@ -177,13 +177,14 @@ std::string stabilityNote(const StabilityOptions& options, const StabilityJob& j
               : std::string("1 warm-up frame (view-independent: depth; traced: 1)")) +
          ", env maps " + std::to_string(job.base.envSize) + ", GL " + glRenderer +
          ". nan/inf: pixels of the last frame (every frame is checked; a row fails on any); gl err: "
-         "KHR_debug errors while drawing the row; psnr: reflective pixels against the reference "
+         "KHR_debug errors while drawing the row; levels: the deepest level with a rendered "
+         "reflection in the last frame; psnr: reflective pixels against the reference "
          "ray tracer at the same depth (a 'p' suffix: methods that leave curved reflectors without "
          "reflection, against the reference of the scene with R = 0 on them; n/a: no reflective "
-         "pixel); maps: planar "
-         "reflection-map KiB allocated/planned (env: environment maps against the plan's estimate, "
-         "which leaves out the face target; trace: the traced method's buffers against the plan's "
-         "upper bound); ms: median wall time per frame.";
+         "pixel); maps: planar reflection-map KiB allocated/planned (env: environment maps, face "
+         "target and planar maps inside faces against the plan's maps + its bound on the rest; "
+         "trace: the traced method's buffers against the plan's upper bound); ms: median wall "
+         "time per frame.";
 }
 
 // What a scene's rows share: its renderer, its view and its cached references, with those of the
@@ -247,10 +248,13 @@ void fillRow(const Measurement& measured, StabilityRow& row) {
     row.reflectivePixels = static_cast<long long>(measured.comparison->masked->pixels);
   }
   row.reflections = stats.reflections;
+  for (std::size_t level = 0; level < stats.reflectionsPerLevel.size(); ++level)
+    if (stats.reflectionsPerLevel[level] > 0) row.levels = static_cast<int>(level) + 1;
   row.mapBytes = stats.textureBytes;
   row.mapPlanBytes = stats.predictedTextureBytes;
   row.envBytes = stats.cubeBytes;
   row.envPlanBytes = measured.plan.envBytes;
+  row.envFacePlanBytes = measured.plan.envFaceBytes;
   row.glossBytes = stats.glossBytes;
   row.glossPlanBytes = measured.plan.glossBytes;
   row.traceBytes = stats.traceBytes;
@@ -389,7 +393,7 @@ Command addStabilityCommand(CLI::App& app) {
   cmd->add_option("scenes", options->scenes, "glTF scenes; default: assets/scenes/stiff_*.gltf");
   cmd->footer("Exit 1 when a row has NaN/Inf pixels, a GL error or a failed frame (the tables are "
               "still written); memory off the plan and PSNR under --psnr-floor are warnings.");
-  cmd->add_option("--depths", options->depths, "Comma-separated recursion depths")->default_str("1,2,4,8");
+  cmd->add_option("--depths", options->depths, "Comma-separated recursion depths")->default_str("1,2,4,8,16");
   // The list from the table, so that a new method shows up here.
   cmd->add_option("--methods", options->methods,
                   "Comma-separated subset of " + stabilityMethodNames() +

@@ -83,8 +83,9 @@ BuiltScene finish(GltfDocument doc, const std::string& fileName, const SceneSett
 // ---------------------------------------------------------------------------------------------
 // Recursion and viewing angles
 
-BuiltScene corridor() {
-  GltfDocument doc("stiff_corridor");
+// The corridor: two parallel framed mirrors (tint 0.9) 3 m apart along x and props between them,
+// shared by stiff_corridor (an oblique camera) and stiff_corridor_axis (a camera on the axis).
+void corridorLayout(GltfDocument& doc) {
   const Kit k = makeKit(doc, glm::vec3(0.9f));
   addFloor(doc, k, glm::vec3(0.0f), {3.0f, 10.0f});
   addObject(doc, "end_wall", makeBox({3.0f, 2.8f, 0.1f}), k.blue, {0.0f, 1.4f, -5.05f});
@@ -98,12 +99,69 @@ BuiltScene corridor() {
   addObject(doc, "red_box", makeBox(glm::vec3(0.5f)), k.red, {0.0f, 0.25f, 0.0f}, yawRotation(30.0f));
   addObject(doc, "blue_ball", makeSphere(0.25f, 16, 8), k.blue, {0.5f, 0.25f, 1.2f});
   addObject(doc, "green_cylinder", makeCylinder(0.2f, 0.9f, 16), k.green, {-0.6f, 0.0f, -1.2f});
+}
+
+// The corridor's light, added after its camera (the committed stiff_corridor's order).
+void addCorridorLight(GltfDocument& doc) { addPointLight(doc, "light", {0.0f, 2.5f, 0.5f}, 8.0f); }
+
+BuiltScene corridor() {
+  GltfDocument doc("stiff_corridor");
+  corridorLayout(doc);
+  // Oblique: each deeper image lies further to the side, so culling prunes the tree after a
+  // few levels whatever the depth (stiff_corridor_axis keeps them all in view).
   addCamera(doc, "camera", {0.6f, 1.5f, 3.0f}, {-1.5f, 1.2f, -0.5f}, 0.9f);
-  addPointLight(doc, "light", {0.0f, 2.5f, 0.5f}, 8.0f);
+  addCorridorLight(doc);
   return finish(std::move(doc), "stiff_corridor.gltf",
                 stiffSettings(10, "two parallel facing mirrors 3 m apart (tint 0.9), depth 10: the corridor of "
                                   "images recedes without cracks, each level 0.9x dimmer; map memory grows "
                                   "linearly with depth and culling prunes the reflection tree"));
+}
+
+BuiltScene corridorAxis() {
+  GltfDocument doc("stiff_corridor_axis");
+  corridorLayout(doc);
+  // Midway between the mirrors, looking at the left one along its normal: the images of the two
+  // mirrors nest inside one another around the view's centre, so every level stays in view. A
+  // slight tilt keeps the nested frames off pixel centres.
+  addCamera(doc, "camera", {0.0f, 1.45f, 0.0f}, {-1.5f, 1.5f, 0.03f}, 0.9f);
+  addCorridorLight(doc);
+  return finish(std::move(doc), "stiff_corridor_axis.gltf",
+                stiffSettings(16, "stiff_corridor's mirrors seen along their common normal, depth 16: "
+                                  "each level is one nested image, all in view, so every depth up to "
+                                  "16 renders one more reflection (0.9x dimmer) than the one before; "
+                                  "no crack or seam between the nested images"));
+}
+
+// Three mirrors (tint 0.9) standing on the sides of an equilateral triangle, facing its centre:
+// a closed kaleidoscope whose images tile the floor in every direction, so every recursion level
+// has images in view and the tree branches at each of them.
+BuiltScene kaleidoscope() {
+  GltfDocument doc("stiff_kaleidoscope");
+  const Kit k = makeKit(doc, glm::vec3(0.9f));
+  addFloor(doc, k, glm::vec3(0.0f), {6.0f, 6.0f});
+  const float inradius = 1.2f;
+  const float height = 2.5f;
+  // The side of the triangle, 2 sqrt(3) r, and 2 cm more so the mirrors overlap at the edges
+  // (the overlap lies behind the neighbouring mirror) and no crack opens there.
+  const float side = 2.0f * 1.7320508f * inradius + 0.02f;
+  const char* names[3] = {"mirror_back", "mirror_left", "mirror_right"};
+  for (int i = 0; i < 3; ++i) {
+    const double yaw = 120.0 * i;  // +Z turned by yaw: the mirror's normal
+    const double radians = yaw * kPiD / 180.0;
+    const glm::vec3 normal(static_cast<float>(detSin(radians)), 0.0f, static_cast<float>(detCos(radians)));
+    addObject(doc, names[i], mirrorQuad(side, height), k.mirror,
+              -inradius * normal + glm::vec3(0.0f, 0.5f * height, 0.0f), yawRotation(static_cast<float>(yaw)));
+  }
+  addProps(doc, k, {0.0f, 0.0f, -0.1f}, 0.8f);
+  addPointLight(doc, "light", {0.0f, 2.3f, 0.3f}, 6.0f);
+  // Near the front corner, looking at the back mirror past the props.
+  addCamera(doc, "camera", {0.1f, 1.4f, 1.7f}, {0.0f, 0.8f, -1.2f}, 0.9f);
+  return finish(std::move(doc), "stiff_kaleidoscope.gltf",
+                stiffSettings(16, "three mirrors (tint 0.9) on the sides of an equilateral triangle, "
+                                  "facing in, depth 16: a closed kaleidoscope, every level has images "
+                                  "in view and the tree branches at each; the images must meet at the "
+                                  "mirrors' edges without cracks, and deeper levels add reflections "
+                                  "up to depth 16"));
 }
 
 BuiltScene grazing() {
@@ -454,6 +512,8 @@ BuiltScene noReflectors() {
 std::vector<BuiltScene> buildStiffScenes() {
   std::vector<BuiltScene> out;
   out.push_back(corridor());
+  out.push_back(corridorAxis());
+  out.push_back(kaleidoscope());
   out.push_back(grazing());
   out.push_back(cameraNearMirror());
   out.push_back(cameraOnMirror());

@@ -28,12 +28,13 @@ std::string psnrText(const StabilityRow& row) {
   return format("%.2f", *row.psnr) + (row.curvedWithoutR ? "p" : "");
 }
 
-// "maps 96/96 env 0/0 gloss 0/0" in KiB, allocated/planned.
+// "96/96 env 432/384+48 gloss 0/0" in KiB, allocated/planned (env: the maps + the face bound).
 std::string memoryText(const StabilityRow& row) {
   if (!row.error.empty()) return "-";
   std::string text = kib(row.mapBytes) + "/" + kib(row.mapPlanBytes);
   if (row.envBytes > 0 || row.envPlanBytes > 0)
-    text += " env " + kib(row.envBytes) + "/" + kib(row.envPlanBytes);
+    text += " env " + kib(row.envBytes) + "/" + kib(row.envPlanBytes) + "+" +
+            kib(row.envFacePlanBytes);
   if (row.glossBytes > 0 || row.glossPlanBytes > 0)
     text += " gloss " + kib(row.glossBytes) + "/" + kib(row.glossPlanBytes);
   if (row.traceBytes > 0 || row.tracePlanBytes > 0)
@@ -134,6 +135,9 @@ RowVerdict judgeRow(const StabilityRow& row, double psnrFloor) {
     warn("maps " + kib(row.mapBytes) + " KiB, planned " + kib(row.mapPlanBytes) + " KiB");
   if (row.envBytes < row.envPlanBytes || (row.envPlanBytes == 0 && row.envBytes > 0))
     warn("env maps " + kib(row.envBytes) + " KiB, planned " + kib(row.envPlanBytes) + " KiB");
+  else if (row.envBytes > row.envPlanBytes + row.envFacePlanBytes)
+    warn("env maps " + kib(row.envBytes) + " KiB, planned at most " +
+         kib(row.envPlanBytes + row.envFacePlanBytes) + " KiB");
   if (row.glossBytes > row.glossPlanBytes)
     warn("gloss " + kib(row.glossBytes) + " KiB, planned " + kib(row.glossPlanBytes) + " KiB");
   if (row.traceBytes > row.tracePlanBytes || (row.tracePlanBytes > 0 && row.traceBytes == 0))
@@ -152,13 +156,13 @@ bool anyFailure(const std::vector<StabilityRow>& rows, double psnrFloor) {
 
 std::string formatStabilityText(const std::vector<StabilityRow>& rows, double psnrFloor) {
   std::vector<std::vector<std::string>> cells = {
-      {"scene", "method", "depth", "nan/inf", "gl err", "psnr dB", "maps KiB alloc/plan", "ms",
-       "status"}};
+      {"scene", "method", "depth", "levels", "nan/inf", "gl err", "psnr dB",
+       "maps KiB alloc/plan", "ms", "status"}};
   int counts[3] = {0, 0, 0};
   for (const StabilityRow& r : rows) {
     const RowVerdict v = judgeRow(r, psnrFloor);
     ++counts[static_cast<int>(v.status)];
-    cells.push_back({r.scene, r.method, std::to_string(r.depth),
+    cells.push_back({r.scene, r.method, std::to_string(r.depth), std::to_string(r.levels),
                      std::to_string(r.nonFinitePixels), std::to_string(r.glErrors), psnrText(r),
                      memoryText(r), r.error.empty() ? format("%.2f", r.medianMs) : "-", v.text()});
   }
@@ -180,8 +184,8 @@ std::string formatStabilityText(const std::vector<StabilityRow>& rows, double ps
 std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psnrFloor) {
   std::string out =
       "scene,method,depth,width,height,frames,nonFinitePixels,nonFiniteFrames,glErrors,psnr,"
-      "reflectivePixels,curvedWithoutR,reflections,mapBytes,mapPlanBytes,envBytes,envPlanBytes,"
-      "glossBytes,glossPlanBytes,traceBytes,tracePlanBytes,medianMs,status,reasons,error\n";
+      "reflectivePixels,curvedWithoutR,reflections,levels,mapBytes,mapPlanBytes,envBytes,"
+      "envPlanBytes,envFacePlanBytes,glossBytes,glossPlanBytes,traceBytes,tracePlanBytes,medianMs,status,reasons,error\n";
   for (const StabilityRow& r : rows) {
     const RowVerdict v = judgeRow(r, psnrFloor);
     const std::string psnr = r.psnr ? format("%.4f", *r.psnr) : "";
@@ -190,9 +194,10 @@ std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psn
            std::to_string(r.frames) + "," + std::to_string(r.nonFinitePixels) + "," +
            std::to_string(r.nonFiniteFrames) + "," + std::to_string(r.glErrors) + "," + psnr +
            "," + std::to_string(r.reflectivePixels) + "," + (r.curvedWithoutR ? "1" : "0") +
-           "," + std::to_string(r.reflections) + "," + std::to_string(r.mapBytes) + "," +
-           std::to_string(r.mapPlanBytes) + "," + std::to_string(r.envBytes) + "," +
-           std::to_string(r.envPlanBytes) + "," + std::to_string(r.glossBytes) + "," +
+           "," + std::to_string(r.reflections) + "," + std::to_string(r.levels) + "," +
+           std::to_string(r.mapBytes) + "," + std::to_string(r.mapPlanBytes) + "," +
+           std::to_string(r.envBytes) + "," + std::to_string(r.envPlanBytes) + "," +
+           std::to_string(r.envFacePlanBytes) + "," + std::to_string(r.glossBytes) + "," +
            std::to_string(r.glossPlanBytes) + "," + std::to_string(r.traceBytes) + "," +
            std::to_string(r.tracePlanBytes) + "," + format("%.3f", r.medianMs) + "," +
            toString(v.status) + "," + csvField(v.reasons.empty() ? "" : v.text()) + "," +
@@ -220,10 +225,12 @@ std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double ps
                     {"reflectivePixels", r.reflectivePixels},
                     {"curvedWithoutR", r.curvedWithoutR},
                     {"reflections", r.reflections},
+                    {"levels", r.levels},
                     {"mapBytes", r.mapBytes},
                     {"mapPlanBytes", r.mapPlanBytes},
                     {"envBytes", r.envBytes},
                     {"envPlanBytes", r.envPlanBytes},
+                    {"envFacePlanBytes", r.envFacePlanBytes},
                     {"glossBytes", r.glossBytes},
                     {"glossPlanBytes", r.glossPlanBytes},
                     {"traceBytes", r.traceBytes},
@@ -238,11 +245,12 @@ std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double ps
 
 std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor) {
   std::string out =
-      "| scene | method | depth | NaN/Inf px | GL errors | PSNR dB | maps KiB alloc/plan | "
-      "frame ms | status |\n|---|---|---|---|---|---|---|---|---|\n";
+      "| scene | method | depth | levels | NaN/Inf px | GL errors | PSNR dB | maps KiB alloc/plan | "
+      "frame ms | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const StabilityRow& r : rows) {
     const RowVerdict v = judgeRow(r, psnrFloor);
     out += "| " + r.scene + " | " + r.method + " | " + std::to_string(r.depth) + " | " +
+           std::to_string(r.levels) + " | " +
            std::to_string(r.nonFinitePixels) + " | " + std::to_string(r.glErrors) + " | " +
            psnrText(r) + " | " + memoryText(r) + " | " +
            (r.error.empty() ? format("%.2f", r.medianMs) : "-") + " | " +
@@ -256,7 +264,7 @@ std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, doubl
 std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor) {
   struct Group {
     std::string scene, method;
-    std::string depths, psnr, ms;
+    std::string depths, levels, psnr, ms;
     long long nonFinite = 0;
     unsigned long long glErrors = 0;
     bool memoryAsPlanned = true;
@@ -269,7 +277,7 @@ std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows
       return g.scene == r.scene && g.method == r.method;
     });
     if (it == groups.end()) {
-      groups.push_back({r.scene, r.method, "", "", "", 0, 0, true, RowStatus::Clean, {}});
+      groups.push_back({r.scene, r.method, "", "", "", "", 0, 0, true, RowStatus::Clean, {}});
       it = groups.end() - 1;
     }
     const RowVerdict v = judgeRow(r, psnrFloor);
@@ -277,6 +285,7 @@ std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows
       list += (list.empty() ? "" : " / ") + item;
     };
     add(it->depths, std::to_string(r.depth));
+    add(it->levels, r.error.empty() ? std::to_string(r.levels) : "-");
     add(it->psnr, psnrText(r));
     add(it->ms, r.error.empty() ? format("%.1f", r.medianMs) : "-");
     it->nonFinite += r.nonFinitePixels + (r.nonFinitePixels == 0 && r.nonFiniteFrames > 0 ? 1 : 0);
@@ -292,15 +301,15 @@ std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows
     }
   }
   std::string out =
-      "| scene | method | depths | NaN/Inf px | GL errors | PSNR dB | memory as planned | "
-      "frame ms | status |\n|---|---|---|---|---|---|---|---|---|\n";
+      "| scene | method | depths | levels | NaN/Inf px | GL errors | PSNR dB | memory as planned | "
+      "frame ms | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Group& g : groups) {
     std::string status = toString(g.status);
     if (!g.reasons.empty()) {
       status += ":";
       for (std::size_t i = 0; i < g.reasons.size(); ++i) status += (i ? "; " : " ") + g.reasons[i];
     }
-    out += "| " + g.scene + " | " + g.method + " | " + g.depths + " | " +
+    out += "| " + g.scene + " | " + g.method + " | " + g.depths + " | " + g.levels + " | " +
            std::to_string(g.nonFinite) + " | " + std::to_string(g.glErrors) + " | " + g.psnr +
            " | " + (g.memoryAsPlanned ? "yes" : "no") + " | " + g.ms + " | " + status + " |\n";
   }

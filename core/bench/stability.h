@@ -66,15 +66,19 @@ struct StabilityRow {
   long long reflectivePixels = 0;
   bool curvedWithoutR = false;  // against withoutCurvedReflections()'s reference
   int reflections = 0;            // planar reflections (and sphere maps) in the last frame
+  // The deepest level of the last frame's reflection tree with a rendered reflection
+  // (FrameStats::reflectionsPerLevel); 0 when none was rendered.
+  int levels = 0;
   // Texture memory after the last frame against the render plan's prediction:
   // planar maps (FrameStats::textureBytes against predictedTextureBytes: one map per level the
   // frame's tree renders into for reflection tracing, one texture per rendered reflection for
   // traditional, none for stencil),
-  // environment maps (FrameStats::cubeBytes against RenderPlan::envBytes, which leaves out the
-  // face render target and the planar maps used inside faces), the gloss intermediate and the
+  // environment maps (FrameStats::cubeBytes, which holds the maps, the face render target and
+  // the planar maps used inside faces, against RenderPlan::envBytes, the maps, and
+  // RenderPlan::envFaceBytes, an upper bound of the rest), the gloss intermediate and the
   // traced method's storage buffers (FrameStats::traceBytes against RenderPlan::traceBytes).
   std::size_t mapBytes = 0, mapPlanBytes = 0;
-  std::size_t envBytes = 0, envPlanBytes = 0;
+  std::size_t envBytes = 0, envPlanBytes = 0, envFacePlanBytes = 0;
   std::size_t glossBytes = 0, glossPlanBytes = 0;
   std::size_t traceBytes = 0, tracePlanBytes = 0;
   double medianMs = 0.0;  // wall time per timed frame, median
@@ -94,8 +98,8 @@ struct RowVerdict {
 };
 
 // The checks, in order: a failed frame, NaN/Inf pixels, GL errors (failures); planar maps not
-// equal to the plan, environment maps allocated below the plan's estimate or where it plans
-// none, a gloss intermediate larger than planned, traced buffers above the plan's estimate (an
+// equal to the plan, environment maps allocated below the plan's maps, above the maps and the
+// face bound together, or where it plans none, a gloss intermediate larger than planned, traced buffers above the plan's estimate (an
 // upper bound: every mesh tree at its largest) or missing where it plans them (warnings); PSNR
 // under `psnrFloor` (warning).
 RowVerdict judgeRow(const StabilityRow& row, double psnrFloor);
@@ -110,10 +114,12 @@ std::string formatStabilityCsv(const std::vector<StabilityRow>& rows, double psn
 // {"note": ..., "psnrFloor": ..., "rows": [...]}, pretty-printed.
 std::string formatStabilityJson(const std::vector<StabilityRow>& rows, double psnrFloor,
                                 const std::string& note);
-// One markdown table (scene, method, depth, NaN/Inf, GL errors, PSNR, memory, ms, status).
+// One markdown table (scene, method, depth, levels, NaN/Inf, GL errors, PSNR, memory, ms,
+// status).
 std::string formatStabilityMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
 // The same folded to one line per scene and method (in the order they first appear): NaN/Inf
-// pixels and GL errors summed over the depths, PSNR and frame time per depth ("a / b / ..."),
+// pixels and GL errors summed over the depths, levels, PSNR and frame time per depth
+// ("a / b / ..."),
 // whether memory matched the plan at every depth, the worst status and the distinct reasons.
 std::string formatStabilitySummaryMarkdown(const std::vector<StabilityRow>& rows, double psnrFloor);
 // Folded further to one line per scene: rows, NaN/Inf pixels and GL errors summed, the PSNR

@@ -126,6 +126,7 @@ TEST(SceneGenerator, EverySceneHasACameraLightsAndADepth) {
 TEST(SceneGenerator, StiffSuiteCountsAreWhatEachSceneIsAbout) {
   const std::map<std::string, std::pair<int, int>> expected = {  // planar, curved
       {"stiff_corridor.gltf", {2, 0}},           {"stiff_faceted_ball.gltf", {100, 0}},
+      {"stiff_corridor_axis.gltf", {2, 0}},      {"stiff_kaleidoscope.gltf", {3, 0}},
       {"stiff_bent_0p1.gltf", {1, 0}},           {"stiff_bent_5.gltf", {0, 1}},
       {"stiff_degenerate_triangles.gltf", {1, 0}}, {"stiff_inside_sphere.gltf", {0, 1}},
       {"stiff_ball_in_room.gltf", {0, 1}},
@@ -141,6 +142,14 @@ TEST(SceneGenerator, StiffSuiteCountsAreWhatEachSceneIsAbout) {
   const SceneInfo* corridor = findScene("stiff_corridor.gltf");
   ASSERT_NE(corridor, nullptr);
   EXPECT_EQ(corridor->stats.depth, 10);
+  // The deep views: depth 16, every level in view (tests/render/planar/deep_recursion_gl_test.cpp).
+  for (const char* deep : {"stiff_corridor_axis.gltf", "stiff_kaleidoscope.gltf"}) {
+    const SceneInfo* s = findScene(deep);
+    ASSERT_NE(s, nullptr) << deep;
+    EXPECT_EQ(s->stats.depth, 16) << deep;
+  }
+  // The axis view is the corridor's layout with another camera: the same geometry.
+  EXPECT_EQ(findScene("stiff_corridor_axis.gltf")->stats.triangles, corridor->stats.triangles);
 }
 
 TEST(SceneGenerator, ScaleScenesDifferOnlyInScale) {

@@ -82,12 +82,19 @@ TEST(StabilityVerdict, LowPsnrAndMemoryOffThePlanAreWarnings) {
   EXPECT_EQ(judgeRow(maps, 30.0).text(), "maps 8 KiB, planned 4 KiB");
   EXPECT_FALSE(anyFailure({maps, low}, 30.0));
 
-  // Environment maps: the plan's estimate leaves out the face target, so more is fine; less,
-  // or any where none is planned, is not.
+  // Environment maps: the maps as planned, and the face target with the faces' planar maps
+  // within the plan's bound on them, is clean; more than both, less than the maps, or any where
+  // none is planned, is not.
   StabilityRow env = cleanRow();
   env.envBytes = 3 * 1024;
   env.envPlanBytes = 2 * 1024;
+  env.envFacePlanBytes = 1024;
   EXPECT_EQ(judgeRow(env, 30.0).status, RowStatus::Clean);
+  env.envBytes = 4 * 1024;
+  EXPECT_EQ(judgeRow(env, 30.0).text(), "env maps 4 KiB, planned at most 3 KiB");
+  env.envFacePlanBytes = 0;
+  env.envBytes = 3 * 1024;
+  EXPECT_EQ(judgeRow(env, 30.0).text(), "env maps 3 KiB, planned at most 2 KiB");
   env.envBytes = 1024;
   EXPECT_EQ(judgeRow(env, 30.0).text(), "env maps 1 KiB, planned 2 KiB");
   env.envPlanBytes = 0;
@@ -237,26 +244,64 @@ TEST(StabilityTables, TracedRowsShowTheirBuffersAgainstThePlan) {
   EXPECT_EQ(formatStabilitySceneMarkdown({traced}, 30.0).find(" | no | "), std::string::npos);
 }
 
+// Environment maps above the plan (its maps and its bound on the face target and the faces'
+// planar maps together) are memory off the plan: "no" in both folded tables, whatever the
+// planar maps do; at the bound they are as planned.
+TEST(StabilityTables, EnvMapsOverThePlanAreNotAsPlanned) {
+  StabilityRow atBound = cleanRow();
+  atBound.method = "view-independent-cube";
+  atBound.envPlanBytes = 384 * 1024;
+  atBound.envFacePlanBytes = 48 * 1024;
+  atBound.envBytes = atBound.envPlanBytes + atBound.envFacePlanBytes;
+  StabilityRow over = atBound;
+  over.depth = 4;
+  over.envBytes = 480 * 1024;
+  EXPECT_EQ(judgeRow(atBound, 30.0).status, RowStatus::Clean);
+  EXPECT_EQ(judgeRow(over, 30.0).status, RowStatus::Warning);
+  EXPECT_EQ(judgeRow(over, 30.0).text(), "env maps 480 KiB, planned at most 432 KiB");
+  EXPECT_FALSE(anyFailure({atBound, over}, 30.0));  // a warning, not a failure
+
+  const std::string summary = formatStabilitySummaryMarkdown({atBound, over}, 30.0);
+  EXPECT_NE(summary.find("| 45.00 / 45.00 | no | "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("env maps 480 KiB, planned at most 432 KiB |"), std::string::npos)
+      << summary;
+  const std::string scenes = formatStabilitySceneMarkdown({atBound, over}, 30.0);
+  EXPECT_NE(scenes.find(" | no | "), std::string::npos) << scenes;
+  EXPECT_EQ(formatStabilitySceneMarkdown({atBound}, 30.0).find(" | no | "), std::string::npos);
+  EXPECT_EQ(formatStabilitySummaryMarkdown({atBound}, 30.0).find(" | no | "), std::string::npos);
+
+  // The tables show the maps and the bound apart; the CSV and JSON carry the bound.
+  EXPECT_NE(formatStabilityText({over}, 30.0).find("4/4 env 480/384+48 "), std::string::npos);
+  const std::string csv = formatStabilityCsv({over}, 30.0);
+  EXPECT_NE(csv.find(",envBytes,envPlanBytes,envFacePlanBytes,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",491520,393216,49152,"), std::string::npos) << csv;
+  const auto json = nlohmann::json::parse(formatStabilityJson({over}, 30.0, ""));
+  EXPECT_EQ(json["rows"][0]["envFacePlanBytes"], 49152);
+}
+
 TEST(StabilityTables, SummaryFoldsTheDepthsOfASceneAndMethod) {
   StabilityRow d1 = cleanRow();
   d1.depth = 1;
+  d1.levels = 1;
   StabilityRow d2 = cleanRow();
   d2.psnr = 20.0;
   d2.medianMs = 2.25;
+  d2.levels = 2;
   StabilityRow d4 = cleanRow();
   d4.depth = 4;
+  d4.levels = 3;
   d4.psnr = 21.0;
   d4.mapBytes = 8192;
   StabilityRow other = cleanRow();
   other.method = "stencil";
   const std::string md = formatStabilitySummaryMarkdown({d1, d2, other, d4}, 30.0);
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4) << md;  // header, rule, two groups
-  EXPECT_NE(md.find("| stiff_corridor | reflection-tracing | 1 / 2 / 4 | 0 | 0 | "
+  EXPECT_NE(md.find("| stiff_corridor | reflection-tracing | 1 / 2 / 4 | 1 / 2 / 3 | 0 | 0 | "
                     "45.00 / 20.00 / 21.00 | no | 1.5 / 2.2 / 1.5 | warning: PSNR < 30 dB; "
                     "maps 8 KiB, planned 4 KiB |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| stiff_corridor | stencil | 2 | 0 | 0 | 45.00 | yes | 1.5 | clean |"),
+  EXPECT_NE(md.find("| stiff_corridor | stencil | 2 | 0 | 0 | 0 | 45.00 | yes | 1.5 | clean |"),
             std::string::npos)
       << md;
 }

@@ -122,6 +122,14 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings, bool c
         static_cast<std::size_t>(settings.envSize) * static_cast<std::size_t>(settings.envSize);
     const std::size_t perMap = (settings.envMap == EnvMap::Cube ? 6 : 2) * face * 8;  // RGBA16F
     plan.envBytes = static_cast<std::size_t>(plan.envMaps) * 2 * perMap;
+    // One face target and one planar tracer serve every map (CubeReflections::renderFace); the
+    // face itself is the first bounce, so its trees go depth - 1 levels deeper.
+    if (plan.envMaps > 0) {
+      const std::size_t levels =
+          plan.planarReflectors > 0 ? static_cast<std::size_t>(plan.depth - 1) : 0;
+      plan.envFaceBytes =
+          face * (mapColorBytesPerTexel() + mapDepthBytesPerTexel()) * (1 + levels);
+    }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const Object& o = scene.objects[i];
       if (!traceableCurved(scene, o)) continue;
@@ -154,8 +162,10 @@ std::string formatPlanText(const RenderPlan& plan) {
   std::snprintf(line, sizeof line, "            reflection maps: %d levels at %dx%d, %zu bytes\n",
                 plan.mapLevels, plan.mapWidth, plan.mapHeight, plan.mapBytes);
   out += line;
-  std::snprintf(line, sizeof line, "            environment maps: %d, %zu bytes\n", plan.envMaps,
-                plan.envBytes);
+  std::snprintf(line, sizeof line,
+                "            environment maps: %d, %zu bytes (+ at most %zu for the face target "
+                "and the planar maps inside faces)\n",
+                plan.envMaps, plan.envBytes, plan.envFaceBytes);
   out += line;
   for (const CurvedLookup& l : plan.lookups) {
     out += "            lookup [" + std::to_string(l.object) + "] " + l.name + ": " +

@@ -72,8 +72,15 @@ struct RenderPlan {
   // six faces, or two paraboloids, at envSize), the gloss intermediate (one map's colour).
   std::size_t mapBytes = 0;
   std::size_t envBytes = 0;
+  // What rendering the faces needs besides the maps (an upper bound): the face render target
+  // (RGBA16F colour + 32-bit depth at envSize) and, when the scene has a planar reflector, the
+  // planar maps of the faces' reflection trees (depth - 1 levels at envSize; a face's tree may
+  // see none of them, and then holds none).
+  std::size_t envFaceBytes = 0;
   std::size_t glossBytes = 0;
-  std::size_t totalBytes() const { return mapBytes + envBytes + glossBytes + traceBytes; }
+  std::size_t totalBytes() const {
+    return mapBytes + envBytes + envFaceBytes + glossBytes + traceBytes;
+  }
 };
 
 // The plan for `scene` at its current time with `settings` (width, height, method, depth,

@@ -18,6 +18,7 @@
 #include "core/reference/reference_tracer.h"
 #include "core/render/curved/cube_reflections.h"
 #include "core/render/curved/paraboloid.h"
+#include "core/render/frame/render_plan.h"
 #include "core/render/scene_renderer.h"
 #include "core/scene/gltf_loader.h"
 #include "tests/support/curved_scenes.h"
@@ -433,6 +434,29 @@ TEST_F(CurvedReflectionsGlTest, CubeMemoryIsTwoMapsPerReflectorPlusTheFaceTarget
   EXPECT_NE(json.find("\"envMap\": \"paraboloid\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"cubeFacesRendered\": 4"), std::string::npos) << json;
   EXPECT_NE(json.find("\"envMapsCompleted\": 2"), std::string::npos) << json;
+}
+
+// The render plan's environment-map figures hold what the frame allocates: the maps exactly
+// (envBytes), the face target and the faces' planar maps within envFaceBytes, which they reach
+// when a face sees a planar mirror (stiff_scale_1mm: one planar, one curved reflector).
+TEST_F(CurvedReflectionsGlTest, EnvMemoryIsTheRenderPlansMapsAndFaceBound) {
+  auto loaded = loadScene(std::string(SPECULA_SOURCE_DIR) + "/assets/scenes/stiff_scale_1mm.gltf");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Scene scene = std::move(loaded).value();
+  for (EnvMap map : {EnvMap::Cube, EnvMap::Paraboloid}) {
+    for (int depth : {1, 4, 8}) {
+      SCOPED_TRACE(std::string(toString(map)) + " depth " + std::to_string(depth));
+      auto renderer = SceneRenderer::create(scene);
+      ASSERT_TRUE(renderer.ok());
+      RenderSettings settings = cubeSettings(depth, 64);
+      settings.envMap = map;
+      ASSERT_TRUE((*renderer)->render(scene, scene.cameraView(0), settings).ok());
+      const RenderPlan plan = planRender(scene, settings);
+      const std::size_t texels = 64u * 64u;
+      EXPECT_EQ(plan.envFaceBytes, texels * 12u * static_cast<std::size_t>(depth));
+      EXPECT_EQ((*renderer)->lastStats().cubeBytes, plan.envBytes + plan.envFaceBytes);
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -35,6 +35,8 @@ TEST(RenderPlan, PaperAndStiffScenesGetExactlyWhatTheyNeed) {
       {"stiff_faceted_ball", 100, 0, 0, 1, 0, false},  // convex: no facet sees another
       {"stiff_bent_0p1", 1, 0, 0, 1, 0, false},        // one mirror, whatever the depth
       {"stiff_corridor", 2, 0, 0, 10, 0, false},       // two facing mirrors: all 10 levels
+      {"stiff_corridor_axis", 2, 0, 0, 16, 0, false},  // the same mirrors at depth 16
+      {"stiff_kaleidoscope", 3, 0, 0, 16, 0, false},   // each mirror sees the other two
       {"stiff_no_reflectors", 0, 0, 0, 0, 0, false},
       {"stiff_inside_sphere", 0, 1, 0, 0, 1, false},   // a cube map, no planar maps
       {"stiff_ball_in_room", 0, 1, 0, 0, 1, false},
@@ -127,6 +129,17 @@ TEST(RenderPlan, MethodsAndCurvedModesChangeWhatIsAllocated) {
   settings.envSize = 64;
   plan = planRender(scene, settings);
   EXPECT_EQ(plan.envBytes, 2u * 2u * (2u * 64u * 64u) * 8u);  // 2 reflectors x 2 buffers
+  // Besides the maps: one face target and the faces' planar maps, depth - 1 levels (paper_c
+  // has planar mirrors; depth 2), colour RGBA16F + 32-bit depth.
+  EXPECT_EQ(plan.envFaceBytes, 64u * 64u * 12u * (1u + 1u));
+  EXPECT_EQ(plan.totalBytes(),
+            plan.mapBytes + plan.envBytes + plan.envFaceBytes + plan.glossBytes + plan.traceBytes);
+  settings.maxDepth = 5;
+  EXPECT_EQ(planRender(scene, settings).envFaceBytes, 64u * 64u * 12u * (1u + 4u));
+  settings.maxDepth = -1;
+  // No planar reflector: the face target alone.
+  EXPECT_EQ(planRender(test::committedScene("stiff_inside_sphere"), settings).envFaceBytes,
+            64u * 64u * 12u);
   settings.gloss = false;
   EXPECT_FALSE(planRender(test::committedScene("paper_b"), settings).glossFilter);
 }

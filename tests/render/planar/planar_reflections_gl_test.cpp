@@ -387,7 +387,8 @@ TEST_F(PlanarReflectionsGlTest, ConvexFacetedBallCullsEveryLevelTwoReflection) {
 
 TEST_F(PlanarReflectionsGlTest, EveryStiffSceneRendersCleanlyWithMemoryAsPredicted) {
   for (const char* name :
-       {"stiff_corridor", "stiff_grazing", "stiff_camera_near_mirror", "stiff_camera_on_mirror",
+       {"stiff_corridor", "stiff_corridor_axis", "stiff_kaleidoscope", "stiff_grazing",
+        "stiff_camera_near_mirror", "stiff_camera_on_mirror",
         "stiff_mirror_behind", "stiff_scale_1mm", "stiff_scale_10km", "stiff_depth_range",
         "stiff_sphere_touching_wall", "stiff_inside_sphere", "stiff_close_to_curved",
         "stiff_faceted_ball", "stiff_bent_0p1", "stiff_bent_5", "stiff_degenerate_triangles",
