@@ -45,12 +45,14 @@ TEST(CliStability, TwoStiffScenesOneDepthGiveCleanRows) {
       ASSERT_TRUE(row["psnr"].is_number()) << row.dump();
       EXPECT_GT(row["psnr"].get<double>(), 25.0) << row.dump();
       EXPECT_GT(row["reflections"].get<int>(), 0) << row.dump();
+      EXPECT_EQ(row["levels"], 2) << row.dump();  // both levels of depth 2 render
       EXPECT_EQ(row["mapBytes"], row["mapPlanBytes"]) << row.dump();
     } else {
       // The eye in the mirror plane: the mirror covers no pixel, nothing is reflected.
       EXPECT_EQ(row["scene"], "stiff_camera_on_mirror");
       EXPECT_TRUE(row["psnr"].is_null()) << row.dump();
       EXPECT_EQ(row["reflections"], 0) << row.dump();
+      EXPECT_EQ(row["levels"], 0) << row.dump();
     }
   }
   EXPECT_TRUE(fs::exists(dir + "/stability.md"));
