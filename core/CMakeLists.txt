@@ -21,6 +21,15 @@ target_compile_definitions(specula_core_options INTERFACE
 target_link_libraries(specula_core_options INTERFACE glm::glm Threads::Threads)
 
 specula_layer(base)
+# The TrueType font of the overlay and of the charts (core/base/font_path.h): Debian's
+# fonts-dejavu-core. SPECULA_UI_FONT_PATH, its earlier name, still sets it.
+set(SPECULA_FONT_DEFAULT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+if(DEFINED SPECULA_UI_FONT_PATH)
+  set(SPECULA_FONT_DEFAULT "${SPECULA_UI_FONT_PATH}")
+endif()
+set(SPECULA_FONT_PATH "${SPECULA_FONT_DEFAULT}" CACHE FILEPATH
+  "TrueType font the overlay and the bench charts draw their text with")
+target_compile_definitions(specula_base PRIVATE SPECULA_FONT_PATH="${SPECULA_FONT_PATH}")
 specula_layer(image DEPENDS base LIBRARIES OpenImageIO::OpenImageIO)
 specula_layer(scene DEPENDS base
   LIBRARIES TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer PkgConfig::STB)

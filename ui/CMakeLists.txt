@@ -5,14 +5,10 @@ if(SPECULA_UI_SOURCES)
 else()
   add_library(specula_ui INTERFACE)
 endif()
-# The overlay's default font (Debian's fonts-dejavu-core); Ui::create can also be given a path.
-set(SPECULA_UI_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
-  "TrueType font the debug overlay loads by default")
 if(SPECULA_UI_SOURCES)
   # The overlay needs core/base; only its GL backend (ui/gl) needs core/gl.
   target_link_libraries(specula_ui PUBLIC specula_base specula_gl
     PRIVATE specula_warnings PkgConfig::EPOXY PkgConfig::STB)
-  target_compile_definitions(specula_ui PRIVATE SPECULA_UI_FONT_PATH="${SPECULA_UI_FONT_PATH}")
 else()
   target_link_libraries(specula_ui INTERFACE specula_base specula_gl)
 endif()

@@ -13,12 +13,6 @@
 
 namespace specula::ui {
 
-#ifndef SPECULA_UI_FONT_PATH
-#define SPECULA_UI_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
-#endif
-
-const char* defaultFontPath() { return SPECULA_UI_FONT_PATH; }
-
 namespace {
 
 constexpr char32_t kFirstAscii = 32;
@@ -215,43 +209,6 @@ glm::vec2 Font::measure(std::string_view text) const {
   widest = std::max(widest, line);
   // Advances are fractional framebuffer pixels; the drawn width rounds up to a whole one.
   return {std::ceil(widest) / mScale, static_cast<float>(lines) * mLineHeight};
-}
-
-char32_t decodeUtf8(std::string_view text, std::size_t* pos) {
-  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-  const std::size_t i = *pos;
-  const unsigned char b0 = byte(i);
-  int length = 1;
-  char32_t c = 0xFFFD;
-  if (b0 < 0x80) {
-    c = b0;
-  } else if ((b0 & 0xE0) == 0xC0) {
-    length = 2;
-    c = b0 & 0x1Fu;
-  } else if ((b0 & 0xF0) == 0xE0) {
-    length = 3;
-    c = b0 & 0x0Fu;
-  } else if ((b0 & 0xF8) == 0xF0) {
-    length = 4;
-    c = b0 & 0x07u;
-  } else {
-    *pos = i + 1;
-    return 0xFFFD;
-  }
-  if (i + static_cast<std::size_t>(length) > text.size()) {
-    *pos = i + 1;
-    return 0xFFFD;
-  }
-  for (int k = 1; k < length; ++k) {
-    const unsigned char b = byte(i + static_cast<std::size_t>(k));
-    if ((b & 0xC0) != 0x80) {
-      *pos = i + 1;
-      return 0xFFFD;
-    }
-    c = (c << 6) | (b & 0x3Fu);
-  }
-  *pos = i + static_cast<std::size_t>(length);
-  return c;
 }
 
 }  // namespace specula::ui

@@ -11,14 +11,12 @@
 #include <string_view>
 #include <vector>
 
+#include "core/base/font_path.h"  // defaultFontPath(): where Ui::create looks unless told
 #include "core/base/result.h"
+#include "core/base/utf8.h"  // decodeUtf8, for text layout
 #include "ui/types.h"
 
 namespace specula::ui {
-
-// Where Ui::create looks for its font unless told otherwise (Debian's fonts-dejavu-core).
-// The build may override it with -DSPECULA_UI_FONT_PATH=... (ui/CMakeLists.txt).
-const char* defaultFontPath();
 
 // The baked glyph image of every character the overlay can draw.
 struct FontAtlas {
@@ -101,9 +99,5 @@ class Font {
   std::vector<Glyph> mGlyphs;  // printable ASCII first (index c - 32), then the extras found
   FontAtlas mAtlas;
 };
-
-// Decodes one UTF-8 sequence of `text` starting at `*pos` and advances `*pos` past it;
-// malformed bytes decode to U+FFFD one byte at a time.
-char32_t decodeUtf8(std::string_view text, std::size_t* pos);
 
 }  // namespace specula::ui
