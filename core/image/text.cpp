@@ -1,0 +1,90 @@
+// Text through OpenImageIO's render_text (see text.h). OpenImageIO opens the font file on each
+// call; a chart's hundred labels cost tens of milliseconds, so measurements are cached.
+// OpenImageIO 2.4 (Debian 12's) decodes UTF-8 wrongly: it keeps the low 6 bits of a sequence's
+// last byte, so "é" draws as ")". Text is therefore drawn as ASCII, other characters as '?'.
+#include "core/image/text.h"
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "core/base/check.h"
+#include "core/base/utf8.h"
+
+namespace specula {
+namespace {
+
+// `text` as render_text draws it right: printable ASCII, every other code point '?'.
+std::string drawable(std::string_view text) {
+  std::string out;
+  for (std::size_t pos = 0; pos < text.size();) {
+    const char32_t c = decodeUtf8(text, &pos);
+    out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
+  }
+  return out;
+}
+
+ImageRect toRect(const OIIO::ROI& roi) {
+  if (!roi.defined() || roi.xend <= roi.xbegin || roi.yend <= roi.ybegin) return {};
+  return {roi.xbegin, roi.ybegin, roi.xend, roi.yend};
+}
+
+}  // namespace
+
+Result<TextFace> TextFace::open(const std::string& path, int pixelSize) {
+  SPECULA_CHECK(pixelSize >= 4 && pixelSize <= 256);
+  // OpenImageIO reports a missing font only as an empty measurement, so look first.
+  if (!std::ifstream(path, std::ios::binary)) {
+    return makeError("font '" + path +
+                     "': cannot open file (install fonts-dejavu-core, or configure with "
+                     "-DSPECULA_FONT_PATH=another.ttf)");
+  }
+  TextFace face;
+  face.mPath = path;
+  face.mPixelSize = pixelSize;
+  const ImageRect line = face.measure("HAgjpy|([");
+  if (line.empty()) return makeError("font '" + path + "': FreeType draws nothing with it");
+  face.mAscent = -line.y0;
+  face.mDescent = line.y1;
+  return face;
+}
+
+ImageRect TextFace::measure(std::string_view text) const {
+  const std::string key(text);
+  if (auto found = mMeasured.find(key); found != mMeasured.end()) return found->second;
+  const ImageRect box = toRect(OIIO::ImageBufAlgo::text_size(drawable(text), mPixelSize, mPath));
+  mMeasured.emplace(key, box);
+  return box;
+}
+
+void TextFace::draw(Image& image, int x, int baseline, std::string_view text,
+                    glm::vec4 color) const {
+  const ImageRect box = measure(text);
+  if (box.empty()) return;
+  // The glyphs' coverage alone, into a buffer the size of the ink; blended below.
+  OIIO::ImageBuf coverage(OIIO::ImageSpec(box.width(), box.height(), 1, OIIO::TypeDesc::FLOAT));
+  OIIO::ImageBufAlgo::zero(coverage);
+  const float one = 1.0f;
+  OIIO::ImageBufAlgo::render_text(coverage, -box.x0, -box.y0, drawable(text), mPixelSize, mPath,
+                                  OIIO::cspan<float>(&one, 1));
+  const glm::vec3 ink(linearToSrgb(color.r), linearToSrgb(color.g), linearToSrgb(color.b));
+  const float* a = static_cast<const float*>(coverage.localpixels());
+  SPECULA_CHECK(a != nullptr);
+  for (int row = 0; row < box.height(); ++row) {
+    const int y = baseline + box.y0 + row;
+    if (y < 0 || y >= image.height()) continue;
+    for (int col = 0; col < box.width(); ++col) {
+      const int px = x + box.x0 + col;
+      const float alpha = std::clamp(a[row * box.width() + col], 0.0f, 1.0f) * color.a;
+      if (px < 0 || px >= image.width() || alpha <= 0.0f) continue;
+      glm::vec4& dst = image.at(px, y);
+      const glm::vec3 under(linearToSrgb(dst.r), linearToSrgb(dst.g), linearToSrgb(dst.b));
+      const glm::vec3 mixed = glm::mix(under, ink, alpha);
+      dst = glm::vec4(srgbToLinear(mixed.r), srgbToLinear(mixed.g), srgbToLinear(mixed.b),
+                      std::max(dst.a, alpha));
+    }
+  }
+}
+
+}  // namespace specula
