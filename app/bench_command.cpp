@@ -6,8 +6,8 @@
 // divided by (x plain). Configurations whose effective settings are equal for a scene
 // (core/bench/effective_settings.h) are measured once, the others' rows name the one they equal
 // (BenchRow::sameAs). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
-// scene with the plain pass as a vertical line (core/bench/chart.h). The loop over frames is
-// core/bench/measure.h, shared with `specula stability`.
+// scene with the plain pass as a vertical line (core/bench/chart.h), as PNG and with --chart-svg
+// also as SVG. The loop over frames is core/bench/measure.h, shared with `specula stability`.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +19,7 @@
 #include "app/commands.h"
 #include "app/progress_bar.h"
 #include "core/base/file_check.h"
+#include "core/base/font_path.h"
 #include "core/base/message_text.h"
 #include "core/base/text_file.h"
 #include "core/bench/chart.h"
@@ -30,6 +31,7 @@
 #include "core/bench/sweep.h"
 #include "core/gl/context.h"
 #include "core/image/image_io.h"
+#include "core/image/text.h"
 #include "core/metrics/metrics.h"
 #include "core/render/curved/traced_reflections.h"
 #include "core/render/passes/gpu_scene.h"
@@ -56,6 +58,7 @@ struct BenchOptions {
   bool baselines = true;
   bool force = false;
   std::string chartSize = "960x720";
+  bool chartSvg = false;
 };
 
 int fail(int code, const std::string& message) {
@@ -98,7 +101,10 @@ struct BenchJob {
   std::vector<Combination> combinations;  // the sweep's, then the baselines
   Size size;                               // unless swept
   Size chartSize;
-  std::vector<fs::path> outputs;  // bench.csv, bench.json, bench.md, then chart-NAME.png per scene
+  // bench.csv, bench.json, bench.md, then chart-NAME.png per scene, then (--chart-svg)
+  // chart-NAME.svg per scene.
+  std::vector<fs::path> outputs;
+  bool chartSvg = false;
 };
 
 // What the measurements gave.
@@ -172,11 +178,18 @@ int prepareBench(const BenchOptions& options, BenchJob& job) {
   job.combinations = benchCombinations(options, *axes);
   for (const char* file : {"bench.csv", "bench.json", "bench.md"})
     job.outputs.push_back(outDirFile(options.outDir, file));
-  for (const std::string& name : job.names)
-    job.outputs.push_back(outDirFile(options.outDir, "chart-" + name + ".png"));
+  for (const char* extension : {".png", ".svg"}) {
+    if (extension == std::string(".svg") && !options.chartSvg) continue;
+    for (const std::string& name : job.names)
+      job.outputs.push_back(outDirFile(options.outDir, "chart-" + name + extension));
+  }
+  job.chartSvg = options.chartSvg;
   for (const fs::path& path : job.outputs)
     if (Status target = checkOutputFile(path.string(), options.force); !target)
       return fail(kExitBadInput, target.error().message);
+  // The charts' font, before minutes of rendering that could not be charted.
+  if (auto font = TextFace::open(defaultFontPath(), 12); !font)
+    return fail(kExitFailure, font.error().message);
 
   for (const std::string& path : paths) {
     ViewOptions viewOptions;
@@ -490,7 +503,7 @@ int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run
 // everything: 200 dB would squash the axis, so it is drawn at the best renderer's PSNR + 10 dB and
 // labelled exact; its triangle and legend entry set it apart from the configurations' front
 // (markPareto leaves it out).
-Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
+Result<ChartScene> benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
   std::vector<ChartPoint> points;
   std::vector<ChartLine> lines;
   std::size_t k = 0;
@@ -512,11 +525,12 @@ Image benchChart(const BenchJob& job, const BenchRun& run, std::size_t si) {
       p.psnr = best + 10.0;
       p.label += " (exact, at +10 dB; not on the front)";
     }
-  return drawChart(points, job.names[si] + ": reflective-pixel PSNR against frame time",
-                   job.chartSize.width, job.chartSize.height, lines);
+  return layoutChart(points, job.names[si] + ": reflective-pixel PSNR against frame time",
+                     job.chartSize.width, job.chartSize.height, lines);
 }
 
-// bench.csv, bench.json, bench.md and a chart per scene, as one set: every file written to its
+// bench.csv, bench.json, bench.md and a chart per scene (two with --chart-svg, one layout drawn
+// twice), as one set: every file written to its
 // temporary beside its target first, then all published (core/base/output_file.h). A failure or
 // a signal before the end leaves the folder as it was, never new tables beside old charts.
 // Returns kExitOk, or the exit code after an error (2: another run took a name meanwhile).
@@ -535,10 +549,19 @@ int writeBenchOutputs(const BenchOptions& options, const BenchJob& job, const Be
     if (!written) return fail(kExitFailure, written.error().message);
     outputs.add(std::move(written).value());
   }
-  for (std::size_t si = 0; si < job.scenes.size(); ++si) {
-    auto written = writeImageTemporary(job.outputs[3 + si].string(), benchChart(job, run, si));
+  const std::size_t scenes = job.scenes.size();
+  for (std::size_t si = 0; si < scenes; ++si) {
+    auto chart = benchChart(job, run, si);
+    if (!chart) return fail(kExitFailure, chart.error().message);
+    auto image = renderChart(*chart);
+    if (!image) return fail(kExitFailure, image.error().message);
+    auto written = writeImageTemporary(job.outputs[3 + si].string(), *image);
     if (!written) return fail(kExitFailure, written.error().message);
     outputs.add(std::move(written).value());
+    if (!job.chartSvg) continue;
+    auto svg = writeTemporaryFile(job.outputs[3 + scenes + si].string(), chartSvg(*chart));
+    if (!svg) return fail(kExitFailure, svg.error().message);
+    outputs.add(std::move(svg).value());
   }
   return publishOutputs(outputs, options.force);
 }
@@ -586,12 +609,14 @@ Command addBenchCommand(CLI::App& app) {
       ->default_str("320x240")
       ->check(sizeValidator());
   cmd->add_option("--out-dir", options->outDir,
-                  "Folder for bench.csv, bench.json, bench.md, chart-SCENE.png and the cached "
-                  "references")
+                  "Folder for bench.csv, bench.json, bench.md, chart-SCENE.png (and .svg) and the "
+                  "cached references")
       ->default_str("bench");
   cmd->add_option("--gloss-samples", options->glossSamples, "Reference lobe samples per glossy hit")
       ->default_str("16");
   cmd->add_option("--chart-size", options->chartSize, "Chart image size WxH")->default_str("960x720");
+  cmd->add_flag("--chart-svg", options->chartSvg,
+                "Also write each chart as chart-SCENE.svg beside chart-SCENE.png");
   cmd->add_flag("!--no-baselines", options->baselines,
                 "Without a method sweep, do not add the traditional and stencil baselines");
   cmd->add_flag("--force", options->force, "Overwrite existing output files");

@@ -96,7 +96,7 @@ bool LiveBench::step(const Scene& scene) {
   return true;
 }
 
-Image LiveBench::chart(int width, int height) const {
+Result<Image> LiveBench::chart(int width, int height) const {
   std::vector<bench::ChartPoint> points;
   for (const bench::BenchRow& row : mRows) {
     bench::ChartPoint p;

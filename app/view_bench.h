@@ -44,8 +44,8 @@ class LiveBench {
   // Rows measured so far, the current settings first; Pareto marks up to date.
   const std::vector<bench::BenchRow>& rows() const { return mRows; }
   const std::vector<std::string>& errors() const { return mErrors; }
-  // The chart of the rows so far.
-  Image chart(int width, int height) const;
+  // The chart of the rows so far; an error only when the font cannot be opened.
+  Result<Image> chart(int width, int height) const;
 
  private:
   std::unique_ptr<SceneRenderer> mRenderer;

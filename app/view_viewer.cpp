@@ -858,8 +858,12 @@ void Viewer::stepBench() {
     return;
   }
   if (!mBench.running() || !mBench.step(*mScene)) return;
-  if (Status set = mBenchChart.set(mBench.chart(480, 360), "bench chart"); set)
+  if (Result<Image> chart = mBench.chart(480, 360); !chart) {
+    // Said once per bench: the chart is redrawn after every configuration.
+    if (mBench.done() == 1) message("Bench chart: " + chart.error().message, true);
+  } else if (Status set = mBenchChart.set(*chart, "bench chart"); set) {
     bindTexture(mBenchChartTex, mBenchChart.texture().id());
+  }
   if (mBench.running()) return;
 
   for (const std::string& e : mBench.errors()) message("Bench: " + e, true);

@@ -1,7 +1,7 @@
 // End-to-end checks of `specula bench`: a tiny sweep on a paper scene writes CSV/JSON rows with
 // finite PSNR, a plain row per scene and size whose median every row's x plain divides by, and
-// a chart of the asked size with the plain pass's line; a rerun reads the cached reference,
-// existing outputs are kept without --force, a sweep over every curved method counts the traced
+// a chart of the asked size with the plain pass's line (and with --chart-svg its SVG); a rerun
+// reads the cached reference, existing outputs are kept without --force, a sweep over every curved method counts the traced
 // method's buffers in the memory column, configurations with the same frame are measured once,
 // the stencil baseline is scored against curved R = 0, and bad sweeps exit 2 with the settings
 // table's message.
@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <OpenImageIO/detail/pugixml/pugixml.hpp>  // header-only pugixml, shipped with OpenImageIO
 
 #include "core/bench/chart.h"
 #include "core/image/image_io.h"
@@ -109,19 +110,48 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
   }
   EXPECT_GT(longestColumn, chart->height() / 3);
   EXPECT_TRUE(fs::exists(out + "/bench.md"));
+  EXPECT_FALSE(fs::exists(out + "/chart-paper_c.svg"));  // only with --chart-svg
 
   // Outputs exist: kept without --force, exit 2 before any work.
   const auto again = runSpecula(tinyBench(out));
   EXPECT_EQ(again.exitCode, 2);
   EXPECT_NE(again.err.find("file exists"), std::string::npos) << again.err;
 
-  // With --force: the reference comes from the cache.
+  // With --force: the reference comes from the cache. With --chart-svg: the same chart as SVG
+  // beside the PNG.
   auto forced = tinyBench(out);
   forced.push_back("--force");
+  forced.push_back("--chart-svg");
   const auto second = runSpecula(forced);
   ASSERT_EQ(second.exitCode, 0) << second.err;
   EXPECT_NE(second.out.find("reference cached"), std::string::npos) << second.out;
   EXPECT_EQ(second.out.find("traced"), std::string::npos) << second.out;
+  EXPECT_NE(second.out.find("chart-paper_c.svg"), std::string::npos) << second.out;
+  pugi::xml_document svg;
+  const pugi::xml_parse_result parsed = svg.load_file((out + "/chart-paper_c.svg").c_str());
+  ASSERT_TRUE(parsed) << parsed.description();
+  EXPECT_EQ(svg.child("svg").attribute("width").as_int(), 400);
+  // Two configurations and the reference, each a marker; the plain pass a line and its label.
+  EXPECT_EQ(svg.select_nodes("//g[@class='marker']").size(), 3u);
+  EXPECT_EQ(svg.select_nodes("//g[@class='lines']/line").size(), 1u);
+  const pugi::xpath_node label = svg.select_node("//text[@class='line-label']");
+  ASSERT_TRUE(label);
+  EXPECT_EQ(std::string(label.node().child_value()).rfind("plain pass ", 0), 0u);
+}
+
+TEST(CliBench, ChartSvgIsNotWrittenOverAnExistingFile) {
+  const std::string out = test::freshTestDir() + "/bench";
+  fs::create_directories(out);
+  std::ofstream(out + "/chart-paper_c.svg") << "someone's svg";
+  auto args = tinyBench(out);
+  args.push_back("--chart-svg");
+  const auto run = runSpecula(args);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find("chart-paper_c.svg"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("file exists"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out + "/bench.csv"));  // refused before any work
+  std::ifstream kept(out + "/chart-paper_c.svg");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "someone's svg");
 }
 
 TEST(CliBench, SweptSizesEachGetTheirPlainRow) {
