@@ -519,16 +519,29 @@ void Viewer::benchPanel() {
         mUi->textColored(mUi->style().textDisabled,
                          "PSNR: reflective pixels against the ray tracer at depth " +
                              std::to_string(mReferenceResult->depth));
-      if (mBenchChartTex.valid()) mUi->image({mBenchChartTex, 0}, {480.0f, 360.0f});
+      const glm::vec2 chart(mBenchChartSize);
+      if (mBenchChartTex.valid()) mUi->image({mBenchChartTex, 0}, chart);
+      // The rows under the chart, numbered as its legend; at most kRows lines tall, the rest
+      // scrolled to with the wheel over them.
+      constexpr int kRows = 8;
+      const float line = mUi->font().lineHeight() + mUi->style().itemSpacing.y;
+      const int shown = std::clamp(static_cast<int>(mBench.rows().size()), 1, kRows);
+      mUi->beginScrollRegion("rows", {std::max(chart.x, 320.0f), line * static_cast<float>(shown)});
+      int number = 0;
       for (const bench::BenchRow& row : mBench.rows()) {
+        ++number;
         if (std::isfinite(row.psnr)) {
-          mUi->textf("%s %-28s %8.2f ms %6.1f dB", row.pareto ? "*" : " ", row.config.c_str(),
-                     row.cpuMs.median, row.psnr);
+          mUi->textf("%2d %s %-28s %8.2f ms %6.1f dB", number, row.pareto ? "*" : " ",
+                     row.config.c_str(), row.cpuMs.median, row.psnr);
         } else {
-          mUi->textColored(ui::rgba(255, 120, 110), row.config + ": failed");
+          mUi->textColored(ui::rgba(255, 120, 110),
+                           std::to_string(number) + " " + row.config + ": failed");
         }
       }
-      mUi->textColored(mUi->style().textDisabled, "* Pareto front; B: bench again");
+      mUi->endScrollRegion();
+      mUi->textColored(mUi->style().textDisabled,
+                       mBench.rows().size() > kRows ? "* Pareto front; wheel: more rows; B: bench again"
+                                                    : "* Pareto front; B: bench again");
     }
   }
   mUi->endPanel();

@@ -844,6 +844,26 @@ void Viewer::startBench() {
   message("Bench: " + std::to_string(mBench.total()) + " configurations, one per frame");
 }
 
+glm::ivec2 Viewer::benchChartSize() const {
+  const glm::ivec2 window = mWindow ? mWindow->windowSize() : glm::ivec2(1280, 720);
+  // About half the window's width (480 in a 1000-wide window), 4:3, and room under it for the
+  // panel's lines and rows.
+  int width = std::clamp(window.x * 12 / 25, 320, 720);
+  width = std::min(width, std::max(320, (window.y - 200) * 4 / 3));
+  return {width, width * 3 / 4};
+}
+
+void Viewer::redrawBenchChart() {
+  const glm::ivec2 size = benchChartSize();
+  mBenchChartSize = size;
+  if (Result<Image> chart = mBench.chart(size.x, size.y); !chart) {
+    // Said once per bench: the chart is redrawn after every configuration.
+    if (mBench.done() == 1) message("Bench chart: " + chart.error().message, true);
+  } else if (Status set = mBenchChart.set(*chart, "bench chart"); set) {
+    bindTexture(mBenchChartTex, mBenchChart.texture().id());
+  }
+}
+
 void Viewer::stepBench() {
   if (mBenchPending && !mReference.running()) {
     // The reference came back or failed: its outcome is stored before running() turns false.
@@ -857,13 +877,10 @@ void Viewer::stepBench() {
     }
     return;
   }
+  // A resized window resizes the panel's chart, also after the bench.
+  if (!mBench.rows().empty() && benchChartSize() != mBenchChartSize) redrawBenchChart();
   if (!mBench.running() || !mBench.step(*mScene)) return;
-  if (Result<Image> chart = mBench.chart(480, 360); !chart) {
-    // Said once per bench: the chart is redrawn after every configuration.
-    if (mBench.done() == 1) message("Bench chart: " + chart.error().message, true);
-  } else if (Status set = mBenchChart.set(*chart, "bench chart"); set) {
-    bindTexture(mBenchChartTex, mBenchChart.texture().id());
-  }
+  redrawBenchChart();
   if (mBench.running()) return;
 
   for (const std::string& e : mBench.errors()) message("Bench: " + e, true);

@@ -104,6 +104,9 @@ class Viewer {
   void benchFailed(const std::string& what);   // a script failure or a message
   void startBench();
   void stepBench();
+  // The bench chart's size in logical pixels, from the window's: the Bench panel is as wide.
+  glm::ivec2 benchChartSize() const;
+  void redrawBenchChart();
 
   // ---- Panels (view_panels.cpp) --------------------------------------------------------------
   void drawPanels();
@@ -213,6 +216,7 @@ class Viewer {
   int mBenchScriptLine = 0;    // > 0: asked by the script, whose failure ends the viewer
   ImageTexture mBenchChart;
   ui::TextureId mBenchChartTex;
+  glm::ivec2 mBenchChartSize{0};  // what mBenchChart was drawn at
 
   // Script.
   std::optional<Script> mScript;

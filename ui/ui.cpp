@@ -313,6 +313,7 @@ bool Ui::beginPanel(std::string_view title, const PanelDesc& desc) {
 }
 
 void Ui::endPanel() {
+  SPECULA_CHECK_MSG(!mRegion, "endPanel inside a scroll region (endScrollRegion first)");
   Panel& p = current();
   const float titleHeight = frameHeight();
   const float contentWidth = std::max(0.0f, p.contentMaxX - p.origin.x);
@@ -427,6 +428,66 @@ void Ui::separator() {
   if (p.collapsed) return;
   const Rect rect = placeItem(glm::vec2(availableWidth(), 1.0f), 0.0f);
   p.draw.addRectFilled(rect, mStyle.separator);
+}
+
+void Ui::beginScrollRegion(std::string_view label, glm::vec2 size) {
+  Panel& p = current();
+  SPECULA_CHECK_MSG(!mRegion, "scroll regions do not nest");
+  const Id id = makeId(label);
+  const Rect rect = placeItem(glm::vec2(size.x > 0.0f ? size.x : availableWidth(), size.y));
+  glm::vec2& scroll = mRegionScroll[id];  // (offset, content height last frame)
+  const bool hovered = mHoveredPanel == &p && !mMouseOverPopup &&
+                       rect.contains(mInput.mousePos) && p.clip.contains(mInput.mousePos);
+  if (hovered && mInput.wheel != 0.0f) scroll.x -= mInput.wheel * 3.0f * mFont->lineHeight();
+  scroll.x = std::clamp(scroll.x, 0.0f, std::max(0.0f, scroll.y - rect.height()));
+
+  ScrollRegion r;
+  r.id = id;
+  r.rect = rect;
+  r.top = rect.min.y - scroll.x;
+  r.cursorY = p.cursorY;
+  r.lineBottom = p.lineBottom;
+  r.contentMax = p.contentMax;
+  r.contentMaxX = p.contentMaxX;
+  r.clip = p.clip;
+  mRegion = r;
+  // Its items start at its top, scrolled, and draw and hover only inside it.
+  p.cursorY = r.top;
+  p.lineBottom = r.top;
+  p.sameLine = false;
+  p.clip = rect.intersect(p.clip);
+  p.draw.setClipRect(p.clip);
+}
+
+void Ui::endScrollRegion() {
+  Panel& p = current();
+  SPECULA_CHECK_MSG(mRegion.has_value(), "endScrollRegion without beginScrollRegion");
+  const ScrollRegion r = *mRegion;
+  mRegion.reset();
+  glm::vec2& scroll = mRegionScroll[r.id];
+  scroll.y = std::max(0.0f, p.contentMax.y - r.top);
+  // The panel sees the region as the one item placed at its begin: its content does not size it.
+  p.cursorY = r.cursorY;
+  p.lineBottom = r.lineBottom;
+  p.contentMax = r.contentMax;
+  p.contentMaxX = r.contentMaxX;
+  p.sameLine = false;
+  p.lastItem = r.rect;
+  p.clip = r.clip;
+  p.draw.setClipRect(p.clip);
+  const float visible = r.rect.height();
+  if (scroll.y > visible && visible > 0.0f) {
+    const float thumb = std::max(8.0f, visible * visible / scroll.y);
+    const float at = (visible - thumb) * std::min(1.0f, scroll.x / (scroll.y - visible));
+    const glm::vec2 corner(r.rect.max.x - 4.0f, r.rect.min.y + at);
+    p.draw.addRectFilled(Rect{corner, corner + glm::vec2(3.0f, thumb)}, mStyle.scrollbar);
+  }
+  mLastItemRect = r.rect;
+}
+
+float Ui::scrollRegionOffset(std::string_view panelTitle, std::string_view label) const {
+  const auto found = mRegionScroll.find(hashLabel(label, hashLabel(panelTitle, 0)));
+  return found == mRegionScroll.end() ? 0.0f : found->second.x;
 }
 
 // ---- Behaviour -----------------------------------------------------------------------------

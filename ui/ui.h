@@ -105,6 +105,14 @@ class Ui {
   void indent(float width = 0.0f);       // shifts the following items right (0: Style::indent)
   void unindent(float width = 0.0f);
   void separator();                                      // a horizontal line across the panel
+  // A region of `size` (zero width: the available width) placed as one item, whose items, those
+  // submitted until endScrollRegion(), are clipped to it and scroll with the wheel while the
+  // mouse is over it (its own offset, kept per id, apart from a fixed-height panel's). A thumb
+  // on its right shows the position when they do not fit. Regions do not nest.
+  void beginScrollRegion(std::string_view label, glm::vec2 size);
+  void endScrollRegion();
+  // Pixels a panel's region (begun directly in the panel, no pushId) is scrolled up.
+  float scrollRegionOffset(std::string_view panelTitle, std::string_view label) const;
   Rect lastItemRect() const { return mLastItemRect; }    // previous item's frame (no label)
   bool itemHovered() const { return mLastItemHovered; }  // the mouse is over the previous item
 
@@ -218,6 +226,19 @@ class Ui {
   Rect mPopupRect;      // this frame's
   Rect mPopupRectPrev;  // last frame's: decides what the mouse is over
   std::unordered_map<Id, bool> mOpenHeaders;
+
+  // The scroll region being filled: the panel's layout state it replaced, restored at its end.
+  struct ScrollRegion {
+    Id id = 0;
+    Rect rect;
+    float top = 0.0f;  // where its content starts (rect.min.y scrolled)
+    float cursorY = 0.0f, lineBottom = 0.0f, contentMaxX = 0.0f;
+    glm::vec2 contentMax{0.0f};
+    Rect clip;
+  };
+  std::optional<ScrollRegion> mRegion;
+  // Per region id: pixels scrolled up, and last frame's content height.
+  std::unordered_map<Id, glm::vec2> mRegionScroll;
 
   // Hover timing for tooltips: the item hovered last frame and for how long.
   Id mHoverItem = 0;

@@ -833,6 +833,81 @@ TEST_F(UiTest, WheelScrollsAFixedHeightPanel) {
   EXPECT_FLOAT_EQ(first.min.y, top);
 }
 
+TEST_F(UiTest, ScrollRegionScrollsItsRowsAloneAndClipsThem) {
+  // An auto-sized panel: a heading, a region 60 pixels tall holding 20 rows, a line below it.
+  Rect heading, firstRow, lastRow, below, region;
+  bool lastHovered = false;
+  ui->style().button = kMarkA;
+  const auto frame = [&] {
+    return run([&] {
+      ui->beginPanel("Rows", at(10, 10));
+      ui->button("heading", {150.0f, 20.0f});
+      heading = ui->lastItemRect();
+      ui->beginScrollRegion("rows", {150.0f, 60.0f});
+      for (int i = 0; i < 20; ++i) {
+        ui->pushId(i);
+        ui->button("row", {150.0f, 20.0f});
+        if (i == 0) firstRow = ui->lastItemRect();
+        if (i == 19) {
+          lastRow = ui->lastItemRect();
+          lastHovered = ui->itemHovered();
+        }
+        ui->popId();
+      }
+      ui->endScrollRegion();
+      region = ui->lastItemRect();
+      ui->text("below");
+      below = ui->lastItemRect();
+      ui->endPanel();
+    });
+  };
+  frame();
+  const Rect panel = *ui->panelRect("Rows");
+  EXPECT_FLOAT_EQ(region.height(), 60.0f);
+  EXPECT_EQ(firstRow.min, region.min);
+  // The panel is as tall as the region, not its 20 rows.
+  EXPECT_LT(panel.height(), 200.0f);
+  EXPECT_GT(below.min.y, region.max.y);
+  EXPECT_GT(lastRow.min.y, region.max.y);  // out of sight below
+  moveTo(lastRow.center());
+  frame();
+  EXPECT_FALSE(lastHovered);  // clipped away: not under the mouse
+
+  // The wheel over the region scrolls its rows, the heading and the line below stay.
+  moveTo(region.center());
+  frame();
+  const Rect headingBefore = heading, belowBefore = below;
+  input.wheel = -100.0f;  // far past the end: clamped to the last row
+  frame();
+  const DrawList list = frame();
+  EXPECT_GT(ui->scrollRegionOffset("Rows", "rows"), 0.0f);
+  EXPECT_EQ(heading.min, headingBefore.min);
+  EXPECT_EQ(below.min, belowBefore.min);
+  EXPECT_FLOAT_EQ(lastRow.max.y, region.max.y);
+  EXPECT_LT(firstRow.max.y, region.min.y);
+  // Every row's commands are clipped to the region.
+  int rows = 0;
+  for (const DrawCommand& c : list.commands())
+    for (std::uint32_t i = c.indexOffset; i < c.indexOffset + c.indexCount; ++i)
+      if (list.vertices()[list.indices()[i]].color == kMarkA &&
+          list.vertices()[list.indices()[i]].pos.y > heading.max.y + 1.0f) {
+        ++rows;
+        EXPECT_TRUE(region.contains(c.clipRect));
+      }
+  EXPECT_GT(rows, 0);
+  // The wheel elsewhere leaves it.
+  const float offset = ui->scrollRegionOffset("Rows", "rows");
+  moveTo(heading.center());
+  input.wheel = 5.0f;
+  frame();
+  EXPECT_FLOAT_EQ(ui->scrollRegionOffset("Rows", "rows"), offset);
+  moveTo(region.center());
+  input.wheel = 100.0f;  // back to the top
+  frame();
+  frame();
+  EXPECT_EQ(firstRow.min, region.min);
+}
+
 // ---- Tooltip -------------------------------------------------------------------------------
 
 TEST_F(UiTest, TooltipAppearsAfterTheHoverDelayInFrames) {
