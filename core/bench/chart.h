@@ -102,10 +102,11 @@ inline constexpr int kChartMarkerReach = 8;
 // Lays the chart out. Points with a non-finite or non-positive time, or non-finite PSNR, are
 // listed in the legend but not plotted. Each plotted point is numbered on the first free place
 // nearest its marker: beside it, else further out with a leader line to it. Points whose
-// markers cover each other (centres at most 4 pixels apart) share one number ("3,7"); a number
-// that finds no free place is left to the legend. Tick labels that would touch another are left
-// out; legend entries are cut with an ellipsis to their column, and those below the image's
-// lower half are summarised as "+N more". Fails only when the font cannot be opened.
+// markers cover each other (centres at most 4 pixels apart) share one number ("3,7", runs of
+// three or more as "10-15"); a number that finds no free place is left to the legend. Tick
+// labels that would touch another are left out; legend entries are cut with "..." to their
+// column, and those that do not fit (the legend leaves the plot at least 45% of the height) are
+// counted as "+N more". Fails only when the font cannot be opened.
 Result<ChartScene> layoutChart(const std::vector<ChartPoint>& points, const std::string& title,
                                int width = 960, int height = 720,
                                const std::vector<ChartLine>& lines = {},
