@@ -84,6 +84,7 @@ void Viewer::drawPanels() {
   const glm::ivec2 fb = mWindow->framebufferSize();
   mOverlay.framebufferScale = display.x > 0.0f ? static_cast<float>(fb.x) / display.x : 1.0f;
   mHoveredNode = -1;
+  layoutPanels();
   if (mShowPanels) {
     settingsPanel();
     mapsPanel();
@@ -96,9 +97,59 @@ void Viewer::drawPanels() {
   messagesPanel();
 }
 
-void Viewer::settingsPanel() {
+void Viewer::layoutPanels() {
+  // Last frame's messages may expire this frame: the panel is laid out as it will be drawn.
+  const bool shown[kPanelTitles.size()] = {
+      mShowPanels, mShowPanels, mReference.running() || mReferenceResult.has_value(),
+      mBenchPending || mBench.started(), mShowHelp, !mMessages.empty(), mShowPanels, mShowPanels};
+  constexpr LayoutColumn kColumns[kPanelTitles.size()] = {
+      LayoutColumn::Left,   LayoutColumn::Left,   LayoutColumn::Middle, LayoutColumn::Middle,
+      LayoutColumn::Middle, LayoutColumn::Middle, LayoutColumn::Right,  LayoutColumn::Right};
+  std::vector<LayoutPanel> panels;
+  for (std::size_t i = 0; i < kPanelTitles.size(); ++i) {
+    LayoutPanel p;
+    p.column = kColumns[i];
+    p.shown = shown[i];
+    if (auto need = mUi->panelNeed(kPanelTitles[i])) {
+      p.natural = need->natural;
+      p.collapsed = need->collapsed;
+    }
+    panels.push_back(p);
+  }
+  LayoutSpace space;
+  space.display = glm::vec2(mWindow->windowSize());
+  space.gap = kPanelGap;
+  space.titleHeight = mUi->font().lineHeight() + 2.0f * mUi->style().framePadding.y;
+  const std::vector<LayoutPlace> places = app::layoutPanels(space, panels);
+  mPlaces.clear();
+  for (std::size_t i = 0; i < kPanelTitles.size(); ++i) mPlaces[kPanelTitles[i]] = places[i];
+  // The room between the side columns, which the bench sizes its chart to.
+  float left = 0.0f, right = space.display.x;
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    if (!panels[i].shown || places[i].rect.width() <= 0.0f) continue;
+    if (panels[i].column == LayoutColumn::Left) left = std::max(left, places[i].rect.max.x);
+    if (panels[i].column == LayoutColumn::Right) right = std::min(right, places[i].rect.min.x);
+  }
+  mMiddleRoom = std::max(0.0f, right - left - 2.0f * kPanelGap);
+}
+
+ui::PanelDesc Viewer::placedDesc(const std::string& title) const {
   ui::PanelDesc desc;
-  desc.position = {kPanelGap, kPanelGap};
+  desc.placed = true;
+  if (auto it = mPanelsCollapsed.find(title); it != mPanelsCollapsed.end())
+    desc.startCollapsed = it->second;
+  const auto place = mPlaces.find(title);
+  if (place == mPlaces.end()) return desc;
+  const ui::Rect& r = place->second.rect;
+  desc.position = r.min;
+  // Sized to its content until it has been measured; a fixed width in the side columns (so
+  // that a column is one width), a fixed height where it scrolls.
+  desc.size = {r.width() > 0.0f ? r.width() : 0.0f, place->second.scrolls ? r.height() : 0.0f};
+  return desc;
+}
+
+void Viewer::settingsPanel() {
+  const ui::PanelDesc desc = placedDesc("Settings");
   if (mUi->beginPanel("Settings", desc)) {
     frameSummary();
     mUi->separator();
@@ -225,10 +276,7 @@ void Viewer::cameraAndTimeWidgets() {
 }
 
 void Viewer::helpPanel() {
-  ui::PanelDesc desc;
-  const glm::vec2 display(mWindow->windowSize());
-  desc.position = {std::max(kPanelGap, 0.5f * display.x - 200.0f), 60.0f};
-  if (mUi->beginPanel("Keys (F1)", desc)) {
+  if (mUi->beginPanel("Keys (F1)", placedDesc("Keys (F1)"))) {
     for (const auto& [keys, what] : viewerKeyHelp()) {
       mUi->textColored(ui::rgba(250, 200, 90), keys);
       mUi->sameLine(std::max(8.0f, 130.0f - mUi->font().measure(keys).x));
@@ -241,22 +289,7 @@ void Viewer::helpPanel() {
 }
 
 void Viewer::mapsPanel() {
-  ui::PanelDesc desc;
-  const glm::vec2 display(mWindow->windowSize());
-  desc.position = {display.x - 250.0f - kPanelGap, kPanelGap};
-  // Deep trees and many curved reflectors make this panel long: past the room above the tree
-  // panel it keeps a fixed height and scrolls with the wheel.
-  const float room = std::max(200.0f, display.y - 340.0f - kPanelGap);
-  // What changes its height: the maps, the env maps, the curved method's section, the method.
-  const std::size_t curved = static_cast<std::size_t>(mStats.curved);
-  const std::size_t contents =
-      ((mTaps.maps().size() * 100 + mTaps.cubes().size()) * 4 + curved) * 3 +
-      static_cast<std::size_t>(mSettings.method);
-  if (contents != mMapsPanelContents) {  // measure the natural height again
-    mMapsPanelContents = contents;
-    mMapsPanelHeight = 0.0f;
-  }
-  if (mMapsPanelHeight > room) desc.size = {0.0f, room};
+  const ui::PanelDesc desc = placedDesc("Reflection maps");
   if (mUi->beginPanel("Reflection maps", desc)) {
     if (!mFrameOk) {
       mUi->text("no frame");
@@ -269,9 +302,6 @@ void Viewer::mapsPanel() {
     if (mFrameOk && mStats.curved == CurvedMethod::Traced) tracedSummary();
   }
   mUi->endPanel();
-  if (desc.size.y == 0.0f) {
-    if (auto rect = mUi->panelRect("Reflection maps")) mMapsPanelHeight = rect->height();
-  }
 }
 
 void Viewer::planarMapImages() {
@@ -367,16 +397,16 @@ void Viewer::envMapImage(const TappedCube& cube, int k, ui::TextureId& id, bool 
 }
 
 void Viewer::treePanel() {
-  ui::PanelDesc desc;
   const glm::vec2 display(mWindow->windowSize());
-  desc.position = {display.x - std::clamp(display.x * 0.35f, 200.0f, 440.0f) - 30.0f - kPanelGap,
-                   std::max(kPanelGap, display.y - 330.0f)};
-  if (mUi->beginPanel("Reflection tree", desc)) {
+  if (mUi->beginPanel("Reflection tree", placedDesc("Reflection tree"))) {
     mUi->checkbox("Show culled nodes", &mShowCulled);
     if (!mFrameOk || mStats.nodes.empty()) {
       mUi->text("no frame");
     } else {
-      const float width = std::clamp(display.x * 0.35f, 200.0f, 440.0f);
+      // Within the right column (LayoutSpace::rightShare of the window).
+      const float width = std::clamp(display.x * LayoutSpace{}.rightShare - kPanelGap -
+                                         2.0f * mUi->style().panelPadding.x,
+                                     160.0f, 440.0f);
       const TreeLayout layout = layoutTree(mStats, mShowCulled, width, 44.0f, 40.0f);
       const glm::vec2 size(width, std::max(layout.size.y, 20.0f));
       // The diagram is drawn into a texture shown as an image item, so that it takes part in
@@ -474,10 +504,9 @@ void Viewer::drawTreeDiagram(const TreeLayout& layout, glm::vec2 size, int hover
 }
 
 void Viewer::graphsPanel() {
-  ui::PanelDesc desc;
-  const glm::vec2 display(mWindow->windowSize());
-  desc.position = {kPanelGap, std::max(kPanelGap, display.y - 300.0f)};
-  desc.startCollapsed = display.y < 600.0f;
+  ui::PanelDesc desc = placedDesc("Graphs");
+  // Unless the settings file says otherwise: open where the left column has room for both.
+  if (!mPanelsCollapsed.count("Graphs")) desc.startCollapsed = mWindow->windowSize().y < 900;
   if (mUi->beginPanel("Graphs", desc)) {
     char overlay[64];
     const std::vector<float> frame = toVector(mFrameMs), gpu = toVector(mGpuMs);
@@ -514,9 +543,7 @@ void Viewer::graphsPanel() {
 
 void Viewer::referencePanel() {
   if (!mReference.running() && !mReferenceResult) return;
-  ui::PanelDesc desc;
-  desc.position = {330.0f, kPanelGap};
-  if (mUi->beginPanel("Reference", desc)) {
+  if (mUi->beginPanel("Reference", placedDesc("Reference"))) {
     if (mReference.running()) {
       const float f = std::clamp(mReference.progress(), 0.0f, 1.0f);
       mUi->textf("ray tracing... %d%%", static_cast<int>(f * 100.0f + 0.5f));
@@ -546,9 +573,7 @@ void Viewer::referencePanel() {
 
 void Viewer::benchPanel() {
   if (!mBenchPending && !mBench.started()) return;
-  ui::PanelDesc desc;
-  desc.position = {330.0f, 150.0f};
-  if (mUi->beginPanel("Bench", desc)) {
+  if (mUi->beginPanel("Bench", placedDesc("Bench"))) {
     if (mBenchPending) {
       mUi->textf("tracing its reference of this view: %.0f%%",
                  100.0f * std::clamp(mBenchReference.progress(), 0.0f, 1.0f));
@@ -594,12 +619,7 @@ void Viewer::messagesPanel() {
     return mScript ? mFrameIndex > m.frame + 150 : m.until < now;
   });
   if (mMessages.empty()) return;
-  ui::PanelDesc desc;
-  const glm::vec2 display(mWindow->windowSize());
-  const float lines = static_cast<float>(mMessages.size());
-  desc.position = {mShowPanels ? 380.0f : kPanelGap,
-                   std::max(kPanelGap, display.y - 48.0f - mUi->font().lineHeight() * 1.3f * lines)};
-  if (mUi->beginPanel("Messages", desc)) {
+  if (mUi->beginPanel("Messages", placedDesc("Messages"))) {
     for (const Message& m : mMessages) {
       if (m.error) {
         mUi->textColored(ui::rgba(255, 120, 110), m.text);

@@ -170,6 +170,7 @@ Status Viewer::loadInitial(const ViewerOptions& options, glm::ivec2& windowSize)
     if (!read) return read.error();
     file = std::move(read).value();
     mSettings = file->settings;
+    mPanelsCollapsed = file->panelsCollapsed;
   }
   if (Status set = options.settings.apply(mSettings); !set) return set;
   std::string path = options.scene;
@@ -692,6 +693,10 @@ SettingsFile Viewer::currentSettingsFile() const {
   file.scene = ec ? mScene->sourcePath : scene.lexically_normal().string();
   file.time = mTime;
   file.view = mView;
+  // The panels as they are, those not drawn yet as the settings file said.
+  file.panelsCollapsed = mPanelsCollapsed;
+  for (const char* title : kPanelTitles)
+    if (auto need = mUi->panelNeed(title)) file.panelsCollapsed[title] = need->collapsed;
   return file;
 }
 
@@ -920,10 +925,12 @@ void Viewer::startBench() {
 
 glm::ivec2 Viewer::benchChartSize() const {
   const glm::ivec2 window = mWindow ? mWindow->windowSize() : glm::ivec2(1280, 720);
-  // About half the window's width (480 in a 1000-wide window), 4:3, and room under it for the
-  // panel's lines and rows.
-  int width = std::clamp(window.x * 12 / 25, 320, 720);
-  width = std::min(width, std::max(320, (window.y - 200) * 4 / 3));
+  // The middle column's width (the room between the side columns' panels), 4:3, and room
+  // under it for the panel's lines and rows.
+  const float padding = 2.0f * ui::Style{}.panelPadding.x + 4.0f;
+  const int room = mMiddleRoom > 0.0f ? static_cast<int>(mMiddleRoom - padding) : window.x * 12 / 25;
+  int width = std::clamp(room, 160, 720);
+  width = std::min(width, std::max(160, (window.y - 200) * 4 / 3));
   return {width, width * 3 / 4};
 }
 

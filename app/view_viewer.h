@@ -8,6 +8,7 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "app/view_bench.h"
 #include "app/view_camera.h"
 #include "app/view_gl.h"
+#include "app/view_layout.h"
 #include "app/view_reference.h"
 #include "app/view_script.h"
 #include "app/view_tree.h"
@@ -51,6 +53,11 @@ struct ViewerOptions {
 int runViewer(const ViewerOptions& options);
 
 enum class ReferenceView { Render, SideBySide, Difference };
+
+// The viewer's panels, by title (their ids), in the order of the columns they stack in.
+inline constexpr std::array<const char*, 8> kPanelTitles = {
+    "Settings", "Graphs", "Reference", "Bench", "Keys (F1)", "Messages", "Reflection maps",
+    "Reflection tree"};
 
 class Viewer {
  public:
@@ -130,6 +137,10 @@ class Viewer {
   void referencePanel();
   void benchPanel();
   void messagesPanel();
+  // The column layout of this frame's panels (app/view_layout.h) from last frame's sizes, and
+  // the description each panel is begun with: its place, and its collapsed state restored.
+  void layoutPanels();
+  ui::PanelDesc placedDesc(const std::string& title) const;
   // Draws the tree into mTreeTexture (size: logical pixels of the image item).
   void drawTreeDiagram(const TreeLayout& layout, glm::vec2 size, int hovered);
   void solidBox(glm::vec2 size, ui::Color color);  // a solid rectangle item (bars, spacers)
@@ -179,8 +190,9 @@ class Viewer {
   bool mShowPanels = true;
   bool mShowHelp = false;
   bool mShowCulled = true;
-  float mMapsPanelHeight = 0.0f;  // the maps panel's natural height, logical pixels
-  std::size_t mMapsPanelContents = 0;  // what it showed when that was measured
+  std::map<std::string, LayoutPlace> mPlaces;     // this frame's panel places by title
+  float mMiddleRoom = 0.0f;                       // the middle column's width this frame
+  std::map<std::string, bool> mPanelsCollapsed;  // from the settings file, until first drawn
   ReferenceView mReferenceView = ReferenceView::Render;
   std::optional<ReferenceOutcome> mReferenceResult;
   std::string mOutDir;

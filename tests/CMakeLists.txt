@@ -44,6 +44,8 @@ set_tests_properties(install.render_default_scene PROPERTIES LABELS "gl;install"
 # The render-setting options (app/cli_common.cpp, generated from the settings table) are
 # checked in-process by the unit tests, every field and value, beside the executable's runs.
 target_link_libraries(specula_unit_tests PRIVATE specula_cli)
+# The viewer's panel layout is pure geometry, tested in-process.
+target_sources(specula_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/view_layout.cpp)
 
 # The layers' include check (cmake/CheckLayerIncludes.cmake, run by every build) refuses an
 # include of a layer that is not linked, in a scratch tree (tests/layers/layer_check_test.cmake).

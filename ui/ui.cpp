@@ -197,6 +197,19 @@ std::optional<Rect> Ui::panelRect(std::string_view title) const {
   return panel->rect();
 }
 
+std::optional<Ui::PanelNeed> Ui::panelNeed(std::string_view title) const {
+  const Panel* panel = findPanel(hashLabel(title, 0));
+  if (panel == nullptr) return std::nullopt;
+  const float titleHeight = frameHeight();
+  PanelNeed need;
+  need.collapsed = panel->collapsed;
+  need.natural.x = std::max(panel->contentWidth + 2.0f * mStyle.panelPadding.x, panel->titleWidth);
+  need.natural.y = panel->collapsed
+                       ? titleHeight
+                       : titleHeight + panel->contentHeight + 2.0f * mStyle.panelPadding.y;
+  return need;
+}
+
 bool Ui::beginPanel(std::string_view title, const PanelDesc& desc) {
   SPECULA_CHECK_MSG(mInFrame, "beginPanel outside beginFrame/endFrame");
   SPECULA_CHECK_MSG(mCurrent == nullptr, "panels do not nest: call endPanel first");
@@ -216,7 +229,8 @@ bool Ui::beginPanel(std::string_view title, const PanelDesc& desc) {
   p.lastFrame = mFrame;
   p.title = std::string(displayText(title));
   p.fixedSize = desc.size;
-  p.movable = desc.movable;
+  if (desc.placed) p.pos = desc.position;
+  p.movable = desc.movable && !desc.placed;
   p.collapsible = desc.collapsible;
   mIdStack.push_back(id);
 

@@ -50,6 +50,9 @@ struct PanelDesc {
   glm::vec2 size{0.0f, 0.0f};
   bool startCollapsed = false;  // state on first appearance
   bool movable = true;          // drag the title bar to move it
+  // The caller places the panel: `position` applies every frame (not only the first) and the
+  // panel cannot be dragged; a layout (the viewer's columns) owns where it goes.
+  bool placed = false;
   bool collapsible = true;      // the title bar's triangle collapses it to the title bar
 };
 
@@ -103,6 +106,14 @@ class Ui {
   void endPanel();
   // Last frame's outer rectangle of a panel (its title bar only when collapsed), if it exists.
   std::optional<Rect> panelRect(std::string_view title) const;
+  // What a panel would take sized to its content (outer size, title bar included; the title
+  // bar alone when collapsed), from last frame's items, and whether it is collapsed: what a
+  // layout needs to place it. Empty for a panel never begun.
+  struct PanelNeed {
+    glm::vec2 natural{0.0f};
+    bool collapsed = false;
+  };
+  std::optional<PanelNeed> panelNeed(std::string_view title) const;
 
   // ---- Ids ---------------------------------------------------------------------------------
   void pushId(std::string_view label);  // scopes the ids of the widgets that follow

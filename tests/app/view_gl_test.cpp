@@ -404,6 +404,30 @@ TEST_F(ViewGl, ABenchTracesItsOwnReferenceAndLeavesTheUsersAlone) {
   EXPECT_EQ(count("Bench done"), 2u) << r.err;
 }
 
+TEST_F(ViewGl, PanelsRememberWhetherTheyAreCollapsedInTheSettingsFile) {
+  // Settings collapsed and Graphs open, as a settings file says; the screenshot's file says the
+  // same, and opening that file restores it again.
+  const std::string settings = writeFile(
+      dir + "/start.json",
+      R"({"format": "specula-settings", "version": 1,
+          "panels": {"Settings": {"collapsed": true}, "Graphs": {"collapsed": false}}})");
+  const std::string script = writeFile(dir + "/script.txt", "wait 2\nscreenshot one.png\nquit\n");
+  auto r = viewUnderXvfb({scene, "--settings", settings, "--size", "320x240", "--script", script,
+                          "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto one = readSettingsFile(dir + "/one.json");
+  ASSERT_TRUE(one) << one.error().message;
+  EXPECT_TRUE(one->panelsCollapsed.at("Settings"));
+  EXPECT_FALSE(one->panelsCollapsed.at("Graphs"));
+  EXPECT_FALSE(one->panelsCollapsed.at("Reflection maps"));
+  const std::string again = writeFile(dir + "/again.txt", "screenshot two.png\nquit\n");
+  r = viewUnderXvfb({"--settings", dir + "/one.json", "--script", again, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto two = readSettingsFile(dir + "/two.json");
+  ASSERT_TRUE(two) << two.error().message;
+  EXPECT_EQ(two->panelsCollapsed, one->panelsCollapsed);
+}
+
 TEST_F(ViewGl, SettingsFileRestoresTheView) {
   const std::string first = writeFile(dir + "/first.txt", "set depth 1\norbit 40 -20\nscreenshot one.png\nquit\n");
   auto r = viewUnderXvfb({scene, "--size", "120x90", "--script", first, "--out-dir", dir});

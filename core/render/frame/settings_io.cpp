@@ -3,6 +3,7 @@
 // Sections: the field table · text values · JSON writing · JSON reading · files.
 #include "core/render/frame/settings_io.h"
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <charconv>
@@ -300,6 +301,30 @@ class Reader {
   Error unknownKey(const std::string& where, const std::string& key) const {
     return makeError(mSource + ": " + (where.empty() ? "" : where + ": ") + "unknown key '" + key +
                      "'");
+  }
+
+  // "panels": an object of panel titles, each {"collapsed": true|false}. A title is at most
+  // kMaxPanelTitle bytes of printable text (the viewer's are short).
+  Result<std::map<std::string, bool>> panels(const json& value) const {
+    constexpr std::size_t kMaxPanelTitle = 64, kMaxPanels = 64;
+    if (!value.is_object()) return fail("panels", "expected an object of panel titles");
+    if (value.size() > kMaxPanels) return fail("panels", "more than 64 panels");
+    std::map<std::string, bool> out;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& title = it.key();
+      const bool printable = std::all_of(title.begin(), title.end(), [](char c) {
+        return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+      });
+      if (title.empty() || title.size() > kMaxPanelTitle || !printable)
+        return fail("panels", "expected a panel title of 1 to 64 printable bytes");
+      const std::string where = "panels." + title;
+      if (!it->is_object()) return fail(where, "expected {\"collapsed\": true or false}");
+      if (Status keys = checkKeys(*it, where, {"collapsed"}); !keys) return keys.error();
+      if (!it->contains("collapsed") || !(*it)["collapsed"].is_boolean())
+        return fail(where + ".collapsed", "expected true or false");
+      out[title] = (*it)["collapsed"].get<bool>();
+    }
+    return out;
   }
 
   Result<double> number(const json& value, const std::string& where) const {
@@ -624,6 +649,11 @@ std::string formatSettingsJson(const SettingsFile& file) {
   if (file.time) root["time"] = *file.time;
   root["settings"] = settingsJson(file.settings);
   if (file.view) root["camera"] = cameraJson(*file.view);
+  if (!file.panelsCollapsed.empty()) {
+    json panels = json::object();
+    for (const auto& [title, collapsed] : file.panelsCollapsed) panels[title] = {{"collapsed", collapsed}};
+    root["panels"] = panels;
+  }
   return root.dump(2) + "\n";
 }
 
@@ -640,7 +670,7 @@ Result<SettingsFile> parseSettingsJson(std::string_view text, const std::string&
     return makeError(source + ": invalid JSON: " + what);
   }
   if (!root.is_object()) return makeError(source + ": expected a JSON object at the top level");
-  Status keys = reader.checkKeys(root, "", {"format", "version", "scene", "time", "settings", "camera"});
+  Status keys = reader.checkKeys(root, "", {"format", "version", "scene", "time", "settings", "camera", "panels"});
   if (!keys) return keys.error();
   if (root.contains("format") &&
       (!root["format"].is_string() || root["format"].get<std::string>() != "specula-settings"))
@@ -669,6 +699,11 @@ Result<SettingsFile> parseSettingsJson(std::string_view text, const std::string&
     auto view = reader.camera(root["camera"]);
     if (!view) return view.error();
     file.view = std::move(view).value();
+  }
+  if (root.contains("panels")) {
+    auto panels = reader.panels(root["panels"]);
+    if (!panels) return panels.error();
+    file.panelsCollapsed = std::move(panels).value();
   }
   return file;
 }

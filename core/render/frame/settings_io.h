@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -136,6 +137,9 @@ struct SettingsFile {
   std::optional<std::string> scene; // path as stored (written absolute by the viewer)
   std::optional<float> time;        // animation time in seconds
   std::optional<View> view;         // the camera: placement and lens
+  // The viewer's panels by title and whether each is collapsed ("panels": {"Graphs":
+  // {"collapsed": true}}): the viewer writes and restores them; other commands ignore them.
+  std::map<std::string, bool> panelsCollapsed;
 };
 
 // The JSON text of `file` (pretty-printed, a trailing newline). Floats are written so that they

@@ -71,6 +71,29 @@ TEST(SettingsIo, EveryViewerSliderDragsOverAFewDozenValuesAtMost) {
   }
 }
 
+TEST(SettingsIo, ViewerPanelsRoundTripAndBadOnesAreOneLineErrors) {
+  SettingsFile file;
+  file.panelsCollapsed = {{"Settings", false}, {"Graphs", true}};
+  auto back = parseSettingsJson(formatSettingsJson(file), "shot.json");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->panelsCollapsed, file.panelsCollapsed);
+  EXPECT_EQ(formatSettingsJson(SettingsFile{}).find("panels"), std::string::npos);
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"panels": []})", "shot.json: panels: expected an object of panel titles"},
+      {R"({"panels": {"Graphs": true}})", "shot.json: panels.Graphs: expected {\"collapsed\""},
+      {R"({"panels": {"Graphs": {"collapsed": 1}}})",
+       "shot.json: panels.Graphs.collapsed: expected true or false"},
+      {R"({"panels": {"Graphs": {"open": true}}})", "shot.json: panels.Graphs: unknown key 'open'"},
+      {R"({"panels": {"": {"collapsed": true}}})", "shot.json: panels: expected a panel title"},
+  };
+  for (const auto& [text, message] : bad) {
+    auto parsed = parseSettingsJson(text, "shot.json");
+    ASSERT_FALSE(parsed) << text;
+    EXPECT_EQ(parsed.error().message.rfind(message, 0), 0u) << parsed.error().message;
+    EXPECT_EQ(parsed.error().message.find('\n'), std::string::npos);
+  }
+}
+
 TEST(SettingsIo, EnumAliasesReadAsTheirValue) {
   // Files written before view-dependent maps existed say "cube" for view-independent.
   RenderSettings s;
