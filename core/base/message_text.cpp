@@ -29,4 +29,10 @@ std::string printableForMessage(std::string_view text, std::size_t maxChars) {
   return out;
 }
 
+std::string numberText(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
 }  // namespace specula

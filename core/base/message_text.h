@@ -1,5 +1,6 @@
 // User-supplied text (a path, an option's value, a glTF name) made safe to echo in a one-line
-// message: control characters escaped, long text cut. Depends on nothing but the standard library.
+// message: control characters escaped, long text cut; and numbers as messages show them. Depends
+// on nothing but the standard library.
 #pragma once
 
 #include <cstddef>
@@ -17,5 +18,8 @@ inline constexpr std::size_t kMaxEchoedChars = 200;
 // escaped text, with "..." after the cut (a larger `maxChars`: a whole message holding a few
 // echoed values). Bytes of 0x80 and above (UTF-8) pass unchanged.
 std::string printableForMessage(std::string_view text, std::size_t maxChars = kMaxEchoedChars);
+
+// A number as messages, tables and charts show it: printf's "%g" ("0.5", "64", "1e+06").
+std::string numberText(double value);
 
 }  // namespace specula

@@ -13,6 +13,7 @@
 #include <map>
 #include <utility>
 
+#include "core/base/message_text.h"
 #include "core/base/utf8.h"
 
 namespace specula::bench {
@@ -691,11 +692,7 @@ std::string svgColor(const glm::vec4& c) {
   return text;
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
+std::string number(double v) { return numberText(v); }
 
 // A raster segment's brush covers pixels lo..hi around each step: its centre line is there.
 std::string svgLine(const ChartSegment& s) {

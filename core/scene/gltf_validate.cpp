@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/base/limits.h"
+#include "core/base/message_text.h"
 
 namespace specula::gltf {
 namespace {
@@ -15,11 +16,7 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string num(double v) { return numberText(v); }
 
 // `index` must be -1 (absent, when allowed) or a valid index into a list of `size`.
 Status checkRef(int index, std::size_t size, const std::string& element, const char* what,

@@ -27,5 +27,12 @@ TEST(MessageText, CutsLongTextWithAnEllipsis) {
   EXPECT_EQ(printableForMessage("abcdef", 3), "abc...");
 }
 
+TEST(MessageText, NumbersAreShownShortest) {
+  EXPECT_EQ(numberText(0.5), "0.5");
+  EXPECT_EQ(numberText(64.0), "64");
+  EXPECT_EQ(numberText(1e6), "1e+06");
+  EXPECT_EQ(numberText(-0.001), "-0.001");
+}
+
 }  // namespace
 }  // namespace specula

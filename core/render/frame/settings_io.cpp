@@ -171,11 +171,7 @@ const std::vector<SettingField>& fieldTable() {
 // ---------------------------------------------------------------------------------------------
 // Text values
 
-std::string formatNumber(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
+std::string formatNumber(double value) { return numberText(value); }
 
 std::string rangeText(const SettingField& field) {
   return formatNumber(field.min) + " to " + formatNumber(field.max);
