@@ -35,12 +35,19 @@ struct ReflectionMap {
   int height = 0;
   int level = -1;  // PlanarLevel: the recursion level of the views whose reflections it holds
   int node = -1;   // PlanarLevel (last drawn), Traditional: a ReflectionTree node; -1 = none
+  // PlanarLevel with SceneRenderer::setMapsInspected: `texture` holds the level's last
+  // reflection that shows on the screen (`node`, -1: none did), and the map only this
+  // frame's reflections; lastNode is the one drawn into the map last (the same with culling).
+  int lastNode = -1;
   bool sphereMap = false;  // PlanarLevel: `node` is a curved reflector's view-dependent sphere map
   int object = -1;  // EnvCube, EnvParaboloid: the reflector's Scene::objects index
   int buffer = -1;  // EnvCube, EnvParaboloid: 0 or 1
   // EnvCube, EnvParaboloid: the buffer the frame's views looked up (its last complete map);
   // the other one is being built or holds the generation before.
   bool looked = false;
+  // Whether the last draw() rendered into it: always for planar maps (redrawn every frame);
+  // EnvCube, EnvParaboloid: some of its faces, else it is reused from an earlier frame.
+  bool drawnThisFrame = true;
 };
 
 // The maps of the last SceneRenderer::draw(). Pointers are valid until the next draw() (or the
@@ -50,6 +57,13 @@ struct ReflectionMaps {
   const gl::Texture* frameColor = nullptr;  // the frame's RGBA32F colour, width x height
   std::vector<ReflectionMap> planar;  // PlanarLevel by level, or Traditional in generation order
   std::vector<ReflectionMap> environment;  // by object index, then buffer 0 and 1
+  // The node SceneRenderer::selectNode() asked for, resolved in this frame's tree (-1: none or
+  // not rendered), and the map its reflector sampled: reflection tracing: a copy of its
+  // level's map taken right after it was drawn (kind PlanarLevel, `node` = selectedNode);
+  // traditional: its own texture. texture = null where there is none (stencil, a curved
+  // reflector's environment map, not rendered).
+  int selectedNode = -1;
+  ReflectionMap selected;
 };
 
 }  // namespace specula

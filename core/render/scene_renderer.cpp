@@ -241,11 +241,23 @@ Status SceneRenderer::draw(const Scene& scene, const View& view, const RenderSet
   // The reflection tree, then the method that renders it.
   TreeSettings treeSettings = treeSettingsFor(settings, depth);
   treeSettings.scaleHistory = &mScaleHistory;
+  treeSettings.measureVisibility = mInspected;
   const auto treeStart = std::chrono::steady_clock::now();
   const ReflectionTree tree = buildReflectionTree(scene, view, treeSettings);
   mScaleHistory = treeSettings.areaScaling ? scaleHistoryOf(tree) : ScaleHistory{};
   const double treeMs = millisecondsSince(treeStart);
   if (status = prepareMethod(tree, settings); !status) return status;
+  mSelectedNode = -1;
+  for (std::size_t i = 1; i < tree.nodes.size() && !mSelectedPath.empty(); ++i) {
+    if (tree.nodes[i].status == NodeStatus::Rendered &&
+        tree.pathOf(static_cast<int>(i)) == mSelectedPath) {
+      mSelectedNode = static_cast<int>(i);
+      break;
+    }
+  }
+  // Only reflection tracing reuses a level's map; the traditional method keeps every texture.
+  mTracer.keepNode(settings.method == ReflectionMethod::ReflectionTracing ? mSelectedNode : -1);
+  mTracer.setInspected(mInspected);
   const bool glossy = tracesGlossy(scene, tree, settings);
   if (status = prepareGloss(glossy, treeSettings.mapWidth, treeSettings.mapHeight); !status)
     return status;
@@ -407,11 +419,12 @@ ReflectionMaps SceneRenderer::reflectionMaps() const {
   for (int level = 0; level < mTracer.levels(); ++level) {
     ReflectionMap m;
     m.kind = ReflectionMapKind::PlanarLevel;
-    m.texture = &mTracer.map(level).color();
+    m.texture = mInspected ? &mTracer.shownMap(level) : &mTracer.map(level).color();
     m.width = mTracer.map(level).width();
     m.height = mTracer.map(level).height();
     m.level = level;
-    m.node = mTracer.lastNode(level);
+    m.lastNode = mTracer.lastNode(level);
+    m.node = mInspected ? mTracer.shownNode(level) : m.lastNode;
     m.sphereMap = m.node >= 0 && m.node < static_cast<int>(mStats.nodes.size()) &&
                   mStats.nodes[static_cast<std::size_t>(m.node)].curved;
     out.planar.push_back(m);
@@ -424,6 +437,22 @@ ReflectionMaps SceneRenderer::reflectionMaps() const {
     m.height = m.texture->height();
     m.node = mTraditional.nodeOf(i);
     out.planar.push_back(m);
+  }
+  out.selectedNode = mSelectedNode;
+  for (const ReflectionMap& m : out.planar) {
+    if (m.kind == ReflectionMapKind::Traditional && m.node == mSelectedNode && m.node >= 0)
+      out.selected = m;
+  }
+  if (mTracer.keptNode() >= 0 && mTracer.keptNode() == mSelectedNode) {
+    ReflectionMap& m = out.selected;
+    m.kind = ReflectionMapKind::PlanarLevel;
+    m.texture = &mTracer.keptMap();
+    m.width = m.texture->width();
+    m.height = m.texture->height();
+    m.node = mSelectedNode;
+    const NodeStats& n = mStats.nodes[static_cast<std::size_t>(m.node)];
+    m.level = n.level - 1;  // the level of the view it is seen in, as PlanarLevel's
+    m.sphereMap = n.curved;
   }
   mCubes.appendMaps(out.environment);
   std::stable_sort(out.environment.begin(), out.environment.end(),

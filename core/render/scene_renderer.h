@@ -85,6 +85,17 @@ class SceneRenderer {
   // method's maps and the curved reflectors' environment maps, each with what it holds
   // (core/render/reflection_maps.h). Empty before a draw. Valid until the next draw().
   ReflectionMaps reflectionMaps() const;
+  // The reflection whose map reflectionMaps().selected holds from the next draw() on: the
+  // tree node reached from the main view through these reflectors (Scene::objects indices,
+  // ReflectionTree::pathOf; empty: none). A path, not a node index, so that the selection
+  // survives a camera move that renumbers the tree. With reflection tracing it costs one
+  // map-sized copy per frame.
+  void selectNode(NodePath path) { mSelectedPath = std::move(path); }
+  // For a viewer showing reflectionMaps(): from the next draw() on, the level maps hold only
+  // that frame's reflections and each lists its last reflection that shows on the screen
+  // (PlanarTracer::setInspected). Costs a clear per level map per frame, and without culling
+  // the clipping culling does and a map copy per level.
+  void setMapsInspected(bool on) { mInspected = on; }
 
  private:
   SceneRenderer() = default;
@@ -121,6 +132,9 @@ class SceneRenderer {
   // Area-scaled maps: the last frame's scale steps, for the hysteresis
   // (core/render/planar/reflection_tree.h).
   ScaleHistory mScaleHistory;
+  NodePath mSelectedPath;
+  int mSelectedNode = -1;  // mSelectedPath in the last frame's tree
+  bool mInspected = false;
 };
 
 }  // namespace specula

@@ -192,6 +192,7 @@ void CubeReflections::appendMaps(std::vector<ReflectionMap>& out) const {
       m.object = e.object;
       m.buffer = k;
       m.looked = e.complete == k;
+      m.drawnThisFrame = e.drawn[static_cast<std::size_t>(k)];
       const auto slot = static_cast<std::size_t>(k);
       if (e.maps[slot].valid()) {
         m.kind = ReflectionMapKind::EnvCube;
@@ -453,6 +454,7 @@ Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, cons
     restartGeneration();
   }
 
+  for (Entry& e : mEntries) e.drawn = {};  // appendMaps tells this frame's from reused ones
   // This frame's faces: a whole generation (what is left of one) or a slice of it.
   const int perMap = facesPerMap();
   const int perGeneration = perMap * static_cast<int>(mEntries.size());
@@ -478,6 +480,7 @@ Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, cons
                            [&](const Entry& e) { return e.nextFace < perMap; });
     SPECULA_CHECK(it != mEntries.end());
     const int facePass = timeline.beginPass(PassKind::EnvFace, -1, it->object, it->nextFace);
+    it->drawn[it->source == 0 ? 1 : 0] = true;  // renderFace's building map
     Status status = renderFace(scene, gpu, forward, timeline, settings, *it, it->nextFace, previous);
     if (!status) return status;
     timeline.endPass(facePass);

@@ -111,6 +111,7 @@ class CubeReflections {
     int complete = -1;  // index of the last complete map (the frame's views see it); -1 = none
     int source = -1;    // the complete map when the current generation began (faces see it)
     int nextFace = 0;   // faces of the current generation done
+    std::array<bool, 2> drawn{};  // per buffer: faces rendered into it this update()
     EnvLookup env;      // centre, radius and correction of its lookups
     bool enclosing = false;  // the reflector encloses the map's centre: drawn in its own map
   };

@@ -34,8 +34,13 @@ void clearInside(RenderTarget& target, const PixelRect& rect, const glm::vec4& c
 Status PlanarTracer::prepare(int levels, int width, int height) {
   SPECULA_CHECK(levels >= 0);
   mLastNode.assign(static_cast<std::size_t>(levels), -1);
-  if (levels == 0) {
+  if (levels == 0) {  // no reflections this frame: nothing kept or shown either
     mMaps.clear();
+    mKept = gl::Texture();
+    mKeptNode = -1;
+    mShown.clear();
+    mShownNode.clear();
+    mShownCopied.clear();
     return Ok{};
   }
   while (static_cast<int>(mMaps.size()) > levels) mMaps.pop_back();
@@ -51,15 +56,65 @@ Status PlanarTracer::prepare(int levels, int width, int height) {
 }
 
 std::size_t PlanarTracer::bytes() const {
-  std::size_t total = 0;
+  std::size_t total = mKept.bytes();
+  for (const gl::Texture& t : mShown) total += t.bytes();
   for (const RenderTarget& map : mMaps) total += map.bytes();
   return total;
 }
 
 void PlanarTracer::render(FrameContext& ctx, RenderTarget& screen) {
-  screen.bindAndClear(ctx.background);
   mLastNode.assign(mMaps.size(), -1);
+  mKeptNode = -1;
+  mShownNode.assign(mMaps.size(), -1);
+  mShownCopied.assign(mMaps.size(), false);
+  if (mInspected) {
+    for (RenderTarget& map : mMaps) map.bindAndClear(ctx.background);
+    findShown(ctx.tree);
+  } else {
+    mShown.clear();
+  }
+  mShown.resize(mInspected ? mMaps.size() : 0);
+  screen.bindAndClear(ctx.background);
   drawView(ctx, 0, screen);
+  if (mKeptNode < 0) mKept = gl::Texture();  // nothing selected: hold no copy
+}
+
+void PlanarTracer::findShown(const ReflectionTree& tree) {
+  std::vector<int> last(mMaps.size(), -1);
+  // drawView's order: each view's rendered children in turn, each with its subtree.
+  auto visit = [&](auto& self, int index) -> void {
+    for (int child : tree.nodes[static_cast<std::size_t>(index)].children) {
+      const ReflectionNode& c = tree.nodes[static_cast<std::size_t>(child)];
+      if (c.status != NodeStatus::Rendered) continue;
+      const auto level = static_cast<std::size_t>(c.level - 1);
+      last[level] = child;
+      if (c.onScreen) mShownNode[level] = child;
+      self(self, child);
+    }
+  };
+  visit(visit, 0);
+  for (std::size_t level = 0; level < last.size(); ++level)
+    mShownCopied[level] = mShownNode[level] >= 0 && mShownNode[level] != last[level];
+}
+
+const gl::Texture& PlanarTracer::shownMap(int level) const {
+  const auto l = static_cast<std::size_t>(level);
+  return l < mShownCopied.size() && mShownCopied[l] ? mShown[l] : mMaps[l].color();
+}
+
+int PlanarTracer::shownNode(int level) const {
+  const auto l = static_cast<std::size_t>(level);
+  return l < mShownNode.size() ? mShownNode[l] : -1;
+}
+
+bool PlanarTracer::copyMap(const gl::Texture& map, gl::Texture& copy, const char* label) {
+  if (!copy.valid() || copy.width() != map.width() || copy.height() != map.height()) {
+    auto created = gl::Texture::create2D({map.width(), map.height(), 1, map.format(), label});
+    if (!created) return false;
+    copy = std::move(created).value();
+  }
+  copy.copyFrom(map, 0, 0);
+  return true;
 }
 
 void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& target) {
@@ -84,6 +139,12 @@ void PlanarTracer::drawView(FrameContext& ctx, int nodeIndex, RenderTarget& targ
     drawView(ctx, childIndex, map);
     mLastNode[static_cast<std::size_t>(node.level)] = childIndex;
     filterGlossy(ctx, childIndex, map.color(), map.depth());
+    if (childIndex == mKeepNode && copyMap(map.color(), mKept, "reflection map (kept node)"))
+      mKeptNode = childIndex;
+    const auto level = static_cast<std::size_t>(node.level);
+    if (mInspected && mShownCopied[level] && childIndex == mShownNode[level] &&
+        !copyMap(map.color(), mShown[level], "reflection map (shown)"))
+      mShownCopied[level] = false;  // no copy: the map as it is
     // Then the reflector itself, reading its reflection texel for pixel (or scaled when the
     // maps or the child's part of its map are smaller than this view's grid), or by direction
     // from a curved reflector's sphere map.

@@ -596,7 +596,8 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
     } else {
       continue;
     }
-    if (settings.culling) triangles[i] = worldTriangles(scene, scene.objects[i]);
+    if (settings.culling || settings.measureVisibility)
+      triangles[i] = worldTriangles(scene, scene.objects[i]);
   }
   // Planar reflectors first, then curved ones: the order children are visited and drawn.
   std::vector<int> reflectors = tree.planarReflectors;
@@ -662,9 +663,17 @@ ReflectionTree buildReflectionTree(const Scene& scene, const View& view,
                                spheres[static_cast<std::size_t>(j)], parentView, gridWidth,
                                gridHeight);
         } else {
+          if (settings.measureVisibility) {
+            child.onScreen = !clippedShape(triangles[static_cast<std::size_t>(j)],
+                                           spheres[static_cast<std::size_t>(j)], parentView,
+                                           gridWidth, gridHeight)
+                                  .bounds.empty();
+          }
           shape.bounds = PixelRect{0, 0, gridWidth, gridHeight};
           shape.area = static_cast<double>(shape.bounds.area());
         }
+        child.onScreen = child.onScreen && !shape.bounds.empty() &&
+                         tree.nodes[static_cast<std::size_t>(index)].onScreen;
         child.bounds = shape.bounds;
         measureContribution(tree.nodes[static_cast<std::size_t>(index)], parentView, shape,
                             reflectanceOf(scene, o), gridWidth, gridHeight, settings, child);

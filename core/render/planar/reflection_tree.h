@@ -67,6 +67,9 @@ struct TreeSettings {
   int mapHeight = 1;
   int maxDepth = 2;  // 0 = no reflections
   bool culling = true;
+  // Without culling, still clip each child's reflector to its parent's view, only to set
+  // ReflectionNode::onScreen (a viewer inspecting the maps); costs the clipping culling costs.
+  bool measureVisibility = false;
   int maxReflections = 4096;
   // View-dependent curved reflections (RenderSettings::curved == ViewDependent): curved
   // reflectors are traced with sphere-map views, ball maps (ballMapView) or perspectives of
@@ -139,6 +142,10 @@ struct ReflectionNode {
   // The reflector's screen bounds in the parent's grid (the whole grid with culling off);
   // empty when culled before they were known.
   PixelRect bounds;
+  // The reflection shows on the screen: its reflector covers texels of its parent's view and
+  // the parent shows (the root does). With culling every rendered node does; without, only
+  // measured with TreeSettings::measureVisibility (else true).
+  bool onScreen = true;
   int view = -1;              // index into ReflectionTree::views; rendered nodes only
   // Node indices in drawing order: every rendered child and the first TreeSettings::listedCulled
   // culled ones.
