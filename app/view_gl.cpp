@@ -8,18 +8,42 @@ TappedTexture tapOf(const gl::Texture& texture) {
   return {texture.id(), texture.width(), texture.height()};
 }
 
+TappedTexture tapOf(const ReflectionMap& m, long long frame) {
+  TappedTexture t = tapOf(*m.texture);
+  t.level = m.level;
+  t.node = m.node;
+  t.lastNode = m.lastNode;
+  t.sphereMap = m.sphereMap;
+  t.frame = frame;
+  return t;
+}
+
 }  // namespace
 
-void RendererTaps::update(const SceneRenderer& renderer) {
+void RendererTaps::update(const SceneRenderer& renderer, long long frame) {
   const ReflectionMaps maps = renderer.reflectionMaps();
   mScene = maps.frameColor != nullptr ? tapOf(*maps.frameColor) : TappedTexture{};
   mMaps.clear();
-  for (const ReflectionMap& m : maps.planar) mMaps.push_back(tapOf(*m.texture));
+  for (const ReflectionMap& m : maps.planar) mMaps.push_back(tapOf(m, frame));
+  mSelectedNode = maps.selectedNode;
+  mSelected = maps.selected.texture != nullptr ? tapOf(maps.selected, frame) : TappedTexture{};
+  // An environment map keeps the frame it was last drawn in while the same texture stays.
+  const std::vector<TappedCube> before = std::move(mCubes);
   mCubes.clear();
   for (const ReflectionMap& m : maps.environment) {
     if (mCubes.empty() || mCubes.back().object != m.object)
       mCubes.push_back({m.object, {0, 0}, m.kind == ReflectionMapKind::EnvParaboloid});
-    mCubes.back().buffers[m.buffer] = m.cube != nullptr ? m.cube->id() : m.texture->id();
+    TappedCube& cube = mCubes.back();
+    const auto k = static_cast<std::size_t>(m.buffer);
+    cube.buffers[k] = m.cube != nullptr ? m.cube->id() : m.texture->id();
+    cube.looked[k] = m.looked;
+    cube.frames[k] = frame;
+    if (m.drawnThisFrame) continue;
+    for (const TappedCube& old : before) {
+      if (old.object == cube.object && old.paraboloid == cube.paraboloid &&
+          old.buffers[k] == cube.buffers[k])
+        cube.frames[k] = old.frames[k];
+    }
   }
 }
 

@@ -251,7 +251,8 @@ void Viewer::mapsPanel() {
   const std::size_t curved = static_cast<std::size_t>(mStats.curved);
   const std::size_t contents =
       ((mTaps.maps().size() * 100 + mTaps.cubes().size()) * 4 + curved) * 3 +
-      static_cast<std::size_t>(mSettings.method);
+      static_cast<std::size_t>(mSettings.method) + (mSelectedPath.empty() ? 0 : 1000000) +
+      (mTaps.selected().name != 0 ? 2000000 : 0);
   if (contents != mMapsPanelContents) {  // measure the natural height again
     mMapsPanelContents = contents;
     mMapsPanelHeight = 0.0f;
@@ -262,7 +263,9 @@ void Viewer::mapsPanel() {
       mUi->text("no frame");
     } else if (mSettings.method == ReflectionMethod::Stencil) {
       mUi->text("stencil method: no textures,\nreflections draw into the screen");
+      selectedMapImage();
     } else {
+      selectedMapImage();  // first: the panel may scroll
       planarMapImages();
     }
     if (mFrameOk && mStats.curved == CurvedMethod::ViewIndependent) envMapImages();
@@ -274,6 +277,14 @@ void Viewer::mapsPanel() {
   }
 }
 
+std::string Viewer::nodeLabel(int node) const {
+  if (node < 0 || node >= static_cast<int>(mStats.nodes.size())) return "no node";
+  const NodeStats& n = mStats.nodes[static_cast<std::size_t>(node)];
+  return "node " + std::to_string(node) + " " + n.name;
+}
+
+// Each map with what it holds and when it was drawn. A level's map is reused by every
+// reflection of the level, so it holds the last one; the selected node's is kept apart.
 void Viewer::planarMapImages() {
   const auto& maps = mTaps.maps();
   if (maps.empty()) {
@@ -288,14 +299,49 @@ void Viewer::planarMapImages() {
     const float height = m.width > 0 ? width * static_cast<float>(m.height) / static_cast<float>(m.width) : width;
     if (traditional) {
       mUi->textf("texture %zu (%dx%d)", i, m.width, m.height);
+      mUi->textColored(mUi->style().textDisabled, "holds " + nodeLabel(m.node));
     } else {
-      mUi->textf("map %zu (%dx%d): %d at level %zu", i, m.width, m.height,
-                 i < mStats.reflectionsPerLevel.size() ? mStats.reflectionsPerLevel[i] : 0, i + 1);
+      mUi->textf("level %d map (%dx%d): %d refl.", m.level + 1, m.width, m.height,
+                 i < mStats.reflectionsPerLevel.size() ? mStats.reflectionsPerLevel[i] : 0);
+      // What the image holds: the level's last reflection that shows on the screen.
+      std::string holds = m.node < 0 ? "none of them shows on the screen" : "holds " + nodeLabel(m.node);
+      if (m.sphereMap) holds += ", sphere map";
+      mUi->textColored(mUi->style().textDisabled, holds);
+      if (m.lastNode != m.node)
+        mUi->textColored(mUi->style().textDisabled, "drawn over by off-screen node " + std::to_string(m.lastNode));
     }
+    mUi->textColored(mUi->style().textDisabled, "frame " + std::to_string(m.frame) + " (this frame)");
+    // Only reflections no pixel shows (culling off, mirrors behind the eye): background.
+    if (!traditional && m.node < 0) continue;
     mUi->image({bindTexture(mMapTex[i], m.name), 0}, {width, height}, {0, 1}, {1, 0});
   }
   if (shown < maps.size()) mUi->textf("... and %zu more", maps.size() - shown);
   mUi->textf("texture memory %s", bytesText(static_cast<double>(mStats.textureBytes)).c_str());
+}
+
+void Viewer::selectedMapImage() {
+  if (mSelectedPath.empty()) return;
+  const TappedTexture& m = mTaps.selected();
+  if (mSelectedNode < 0) {
+    mUi->text("selected reflection: not rendered");
+    mUi->separator();
+    return;
+  }
+  mUi->text("selected: " + nodeLabel(mSelectedNode));
+  if (m.name == 0) {
+    const bool curved = mStats.nodes[static_cast<std::size_t>(mSelectedNode)].curved;
+    mUi->text(curved ? "its environment map: below" : "no map: this method draws none");
+    mUi->separator();
+    return;
+  }
+  const bool traditional = mSettings.method == ReflectionMethod::Traditional;
+  mUi->textColored(mUi->style().textDisabled,
+                   traditional ? "its texture" : "level " + std::to_string(m.level + 1) + " map as it sampled it");
+  mUi->textColored(mUi->style().textDisabled, "frame " + std::to_string(m.frame) + " (this frame)");
+  const float width = 160.0f;
+  const float height = m.width > 0 ? width * static_cast<float>(m.height) / static_cast<float>(m.width) : width;
+  mUi->image({bindTexture(mSelectedTex, m.name), 0}, {width, height}, {0, 1}, {1, 0});
+  mUi->separator();
 }
 
 // The environment maps of the curved reflectors: both buffers, cube faces +X -X +Y -Y +Z -Z or
@@ -322,9 +368,16 @@ void Viewer::envMapImages() {
                                      mScene->objects[static_cast<std::size_t>(object)].node >= 0
                                  ? mScene->nodes[static_cast<std::size_t>(mScene->objects[static_cast<std::size_t>(object)].node)].name
                                  : "objects[" + std::to_string(object) + "]";
-    mUi->text(name.empty() ? "objects[" + std::to_string(object) + "]" : name);
+    mUi->text(std::string(cube.paraboloid ? "paraboloid map of " : "cube map of ") +
+              (name.empty() ? "objects[" + std::to_string(object) + "]" : name) + " (object " +
+              std::to_string(object) + ")");
     for (int k = 0; k < 2; ++k) {
       if (cube.buffers[k] == 0) continue;
+      const long long drawn = cube.frames[k];
+      mUi->textColored(mUi->style().textDisabled,
+                       "buffer " + std::to_string(k) + (cube.looked[k] ? " (looked up)" : " (building)") +
+                           ": " + (drawn == mFrameIndex ? "drawn this frame"
+                                                        : "reused from frame " + std::to_string(drawn)));
       EnvSlot& slot = mEnvTex[i][static_cast<std::size_t>(k)];
       if (slot.paraboloid != cube.paraboloid) {  // another kind of texture: register anew
         if (slot.colour.valid()) mUiRenderer->unregisterTexture(slot.colour);
@@ -387,10 +440,14 @@ void Viewer::treePanel() {
       int hovered = -1;
       if (mUi->itemHovered() && !mUi->popupOpen()) hovered = nodeAt(layout, mMouse - area.min);
       mHoveredNode = hovered;
-      drawTreeDiagram(layout, size, hovered);
+      // A click on a node selects it (the maps panel shows its map); elsewhere on the tree,
+      // deselects.
+      if (mClicked && mUi->itemHovered() && !mUi->popupOpen()) selectNode(hovered);
+      drawTreeDiagram(layout, size, hovered >= 0 ? hovered : mSelectedNode);
 
       // The hovered node's statistics (always three lines, so the panel keeps its size).
       std::string lines[3] = {"hover a node: its reflector is outlined in the image", "", ""};
+      if (mSelectedNode > 0) lines[1] = "click: " + nodeLabel(mSelectedNode) + " selected (Esc: none)";
       if (hovered >= 0) {
         const NodeStats& n = mStats.nodes[static_cast<std::size_t>(hovered)];
         const std::string& letter = layout.labels[static_cast<std::size_t>(hovered)];
@@ -401,8 +458,8 @@ void Viewer::treePanel() {
                         mStats.texelsRendered);
           std::snprintf(buffer[2], sizeof buffer[2], "frame %.2f ms gpu", n.gpuMs);
         } else if (n.status == NodeStatus::Rendered) {
-          std::snprintf(buffer[0], sizeof buffer[0], "%s = %s, level %d, rendered", letter.c_str(), n.name.c_str(),
-                        n.level);
+          std::snprintf(buffer[0], sizeof buffer[0], "%s = %s, node %d, level %d, rendered", letter.c_str(),
+                        n.name.c_str(), hovered, n.level);
           std::snprintf(buffer[1], sizeof buffer[1], "%lld texels, %d objects drawn, %s near plane", n.texels,
                         n.objectsDrawn, n.oblique ? "oblique" : "clip-plane");
           std::snprintf(buffer[2], sizeof buffer[2], "%.3f ms gpu with its subtree", n.gpuMs);

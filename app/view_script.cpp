@@ -61,7 +61,7 @@ bool isNumberIn(const std::string& text, double lo, double hi) {
 
 std::string verbList() {
   return "set, wait, wait-reference, camera, orbit, pan, key, hold, mouse, click, wheel, "
-         "resize, open, reference, bench, wait-bench, screenshot, screenshot-window, quit";
+         "resize, select-node, open, reference, bench, wait-bench, screenshot, screenshot-window, quit";
 }
 
 std::string unknownKey(const std::string& name) {
@@ -121,6 +121,12 @@ std::string check(const ScriptCommand& c) {
     if (n != 2 || !isNumberIn(c.args[0], -kMaxPixels, kMaxPixels) ||
         !isNumberIn(c.args[1], -kMaxPixels, kMaxPixels))
       return "usage: " + c.verb + (drag ? " DX DY" : " X Y") + " (logical pixels, -1e6 to 1e6)";
+    return "";
+  }
+  if (c.verb == "select-node") {
+    if (n != 1 || !isNumber(c.args[0], true) || std::stoll(c.args[0]) < 0 ||
+        std::stoll(c.args[0]) > 1000000)
+      return "usage: select-node N (a reflection tree node, 1 or more; 0 deselects)";
     return "";
   }
   if (c.verb == "wheel") {

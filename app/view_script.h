@@ -22,6 +22,10 @@
 //   click X Y                    moves the mouse to (X, Y) and clicks the left button there: a
 //                                press, and the release on the next frame (a widget acts on
 //                                it); the next command runs on the frame after
+//   select-node N                selects node N of the last frame's reflection tree (the tree
+//                                panel's numbering, 0 = none) as a click on it does: the maps
+//                                panel shows the map its reflection was drawn from; fails when
+//                                the last frame has no such node
 //   wheel NOTCHES                the mouse wheel at the mouse (over the scene: dolly; over a
 //                                panel: scroll), positive away from the user
 //   resize WIDTH HEIGHT          resizes the window (logical pixels); the next command runs once

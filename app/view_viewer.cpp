@@ -253,6 +253,8 @@ Status Viewer::adoptScene(std::unique_ptr<Scene> scene) {
   mBench.forgetScene();
   mReferenceView = ReferenceView::Render;
   mHoveredNode = -1;
+  mSelectedPath.clear();  // node paths are the old scene's object indices
+  mSelectedNode = -1;
   mRenderer = std::move(renderer).value();  // the old renderer's GL objects go first
   mMessages.clear();                         // they were about the old scene
   mScene = std::move(scene);
@@ -346,6 +348,7 @@ void Viewer::frame() {
   }
   if (mQuit) return;
   mMouse = input.mouse;
+  mClicked = input.pressed[0];
   if (!input.drops.empty()) {
     if (input.drops.size() > 1) message("Several files dropped: opening the first");
     openScene(input.drops.front());
@@ -390,6 +393,8 @@ void Viewer::renderScene() {
   mSettings.height = size.y;
   const RenderSettings settings = mCurvedBudget.apply(mSettings);
   mDrawnCurved = settings.curved;
+  mRenderer->selectNode(mSelectedPath);
+  mRenderer->setMapsInspected(mShowPanels);  // the maps panel shows this frame's maps only
   if (Status drawn = mRenderer->draw(*mScene, mView, settings); !drawn) {
     if (drawn.error().message != mRenderError) message("Render failed: " + drawn.error().message, true);
     mRenderError = drawn.error().message;
@@ -399,7 +404,8 @@ void Viewer::renderScene() {
   mFrameOk = true;
   mStats = mRenderer->lastStats();
   mCurvedBudget.observe(mSettings, mStats);
-  mTaps.update(*mRenderer);
+  mTaps.update(*mRenderer, mFrameIndex);
+  mSelectedNode = mTaps.selectedNode();
   if (mTaps.sceneColor().name == 0) {
     if (Status set = mFallbackScene.set(mRenderer->readColor(), "viewer frame"); set) {
       bindTexture(mFallbackTex, mFallbackScene.texture().id());
@@ -544,6 +550,14 @@ Status Viewer::runCommand(const ScriptCommand& c, WindowInput& input) {
     }
     return Ok{};
   }
+  if (c.verb == "select-node") {
+    const int node = std::stoi(a[0]);
+    if (node >= static_cast<int>(mStats.nodes.size()) || (node > 0 && !mFrameOk))
+      return makeError("select-node " + a[0] + ": the last frame's tree has " +
+                       std::to_string(mStats.nodes.size()) + " nodes");
+    selectNode(node);
+    return Ok{};
+  }
   if (c.verb == "wheel") {
     input.wheel += std::stof(a[0]);
     return Ok{};
@@ -611,7 +625,7 @@ const std::vector<std::pair<std::string, std::string>>& viewerKeyHelp() {
       {"V", "show: render / side by side / difference"},
       {"P", "screenshot (PNG + JSON)"},
       {"X", "screenshots also in EXR"},
-      {"Esc", "quit"},
+      {"Esc", "deselect the tree node, else quit"},
   };
   return kHelp;
 }
@@ -635,7 +649,13 @@ void Viewer::handleKey(const KeyEvent& k) {
   switch (k.key) {
     case GLFW_KEY_F1: mShowHelp = !mShowHelp; break;
     case GLFW_KEY_F2: mShowPanels = !mShowPanels; break;
-    case GLFW_KEY_ESCAPE: mQuit = true; break;
+    case GLFW_KEY_ESCAPE:  // first leaves the selection, then the viewer
+      if (!mSelectedPath.empty()) {
+        selectNode(-1);
+      } else {
+        mQuit = true;
+      }
+      break;
     case GLFW_KEY_C: selectCamera(mCameraIndex + 1); break;
     case GLFW_KEY_SPACE:
       if (mDuration <= 0.0f) {
@@ -753,6 +773,15 @@ void Viewer::startReference(int depth) {
   mReferenceResult.reset();
   message("Tracing the reference of this view (" + std::to_string(mStats.width) + "x" +
           std::to_string(mStats.height) + ", depth " + std::to_string(depth) + ")");
+}
+
+void Viewer::selectNode(int node) {
+  mSelectedPath.clear();
+  mSelectedNode = -1;
+  if (node <= 0 || node >= static_cast<int>(mStats.nodes.size())) return;
+  for (int n = node; n > 0; n = mStats.nodes[static_cast<std::size_t>(n)].parent)
+    mSelectedPath.insert(mSelectedPath.begin(), mStats.nodes[static_cast<std::size_t>(n)].reflector);
+  mSelectedNode = node;
 }
 
 void Viewer::pollReference() {

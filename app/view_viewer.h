@@ -123,6 +123,12 @@ class Viewer {
   void planarMapImages();  // the reflection maps (textures for traditional) of the last frame
   void envMapImages();     // the curved reflectors' environment maps
   void tracedSummary();    // the traced method's rays, BVH and buffers (it has no maps)
+  void selectedMapImage();  // the map the selected tree node's reflection was drawn from
+  // "node 3 (B = mirror_left)": a FrameStats node as the inspector's labels name it.
+  std::string nodeLabel(int node) const;
+  // Selects FrameStats node `node` of the last frame (<= 0: deselects): its path from the eye
+  // is what the renderer resolves in the following frames' trees.
+  void selectNode(int node);
   // Shows buffer k of `cube` (its colour, or with `alpha` the stored distances) through `id`.
   void envMapImage(const TappedCube& cube, int k, ui::TextureId& id, bool alpha);
   void treePanel();
@@ -155,6 +161,7 @@ class Viewer {
   // Textures known to the overlay.
   ui::TextureId mSceneTex, mFallbackTex, mRefRenderTex, mRefImageTex, mRefDiffTex;
   std::vector<ui::TextureId> mMapTex;
+  ui::TextureId mSelectedTex;  // the selected node's map
   // Per tapped environment map, both buffers: the colour and (corrected lookups) the distances
   // in alpha, registered as cube maps or 2D paraboloid textures.
   struct EnvSlot {
@@ -191,6 +198,11 @@ class Viewer {
   View mView;
   std::string mRenderError;
   int mHoveredNode = -1;
+  // The selected reflection (a click in the tree panel, `select-node`): its reflectors from
+  // the eye (empty: none), and the node that is in this frame's tree (-1: not rendered now).
+  NodePath mSelectedPath;
+  int mSelectedNode = -1;
+  bool mClicked = false;  // the left button went down this frame (the tree panel's selection)
   glm::vec2 mMouse{-1e30f};  // this frame's, logical pixels (the script's when it set one)
   std::vector<ShotRequest> mScreenshotRequests;
   ShotRequest mWindowShot;  // path "" = none this frame

@@ -60,6 +60,9 @@ TEST(ViewCli, ScriptMistakesAreRefusedWithTheirLineBeforeAnyWindow) {
       {"wheel\n", "bad.txt:1: usage: wheel NOTCHES (-1000 to 1000"},
       {"wheel up\n", "bad.txt:1: usage: wheel NOTCHES"},
       {"wheel 1e9\n", "bad.txt:1: usage: wheel NOTCHES"},
+      {"select-node\n", "bad.txt:1: usage: select-node N"},
+      {"select-node A\n", "bad.txt:1: usage: select-node N"},
+      {"select-node -1\n", "bad.txt:1: usage: select-node N"},
       {"pan 10\n", "bad.txt:1: usage: pan DX DY (logical pixels, -1e6 to 1e6)"},
       {"pan 10 nan\n", "bad.txt:1: usage: pan DX DY"},
       {"orbit 1e300 0\n", "bad.txt:1: usage: orbit DX DY"},  // once reached std::stof

@@ -593,5 +593,44 @@ TEST_F(ViewGl, ClickOnACheckboxTogglesItsSetting) {
   EXPECT_EQ(sceneClick.view->viewMatrix, on.view->viewMatrix) << "a click is not a drag";
 }
 
+// Red texels (the wall the mirror reflects) in the maps panel of a 1280x720 window (its
+// column at the top right, above the tree panel).
+int redInMapsPanel(const Image& window) {
+  int red = 0;
+  for (int y = 0; y < 380; ++y) {
+    for (int x = 1020; x < window.width(); ++x) {
+      const glm::vec4 c = window.at(x, y);
+      if (c.r > 0.5f && c.g < 0.2f && c.b < 0.2f) ++red;
+    }
+  }
+  return red;
+}
+
+TEST_F(ViewGl, SelectNodeShowsItsMapAndEscapeDeselects) {
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set depth 1\n"
+                                       "wait 1\n"
+                                       "screenshot-window none.png\n"
+                                       "select-node 1\n"
+                                       "wait 1\n"
+                                       "screenshot-window selected.png\n"
+                                       "key Escape\n"  // deselects; does not quit
+                                       "wait 1\n"
+                                       "screenshot-window deselected.png\n"
+                                       "select-node 9\n");  // eye, mirror, a culled child
+  const auto r = viewUnderXvfb({scene, "--size", "1280x720", "--script", script, "--out-dir", dir});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("script.txt:10: select-node 9: the last frame's tree has 3 nodes"),
+            std::string::npos)
+      << r.err;
+  const int none = redInMapsPanel(read(dir + "/none.png"));
+  const int selected = redInMapsPanel(read(dir + "/selected.png"));
+  const int deselected = redInMapsPanel(read(dir + "/deselected.png"));
+  EXPECT_GT(none, 100) << "the level map's thumbnail shows no reflected wall";
+  // The selected node's map comes on top of the level map's: twice the red.
+  EXPECT_GT(selected, none + none / 2);
+  EXPECT_EQ(deselected, none);
+}
+
 }  // namespace
 }  // namespace specula
