@@ -632,5 +632,28 @@ TEST_F(ViewGl, SelectNodeShowsItsMapAndEscapeDeselects) {
   EXPECT_EQ(deselected, none);
 }
 
+TEST_F(ViewGl, ClickOnATreeNodeSelectsItAndAClickBesideDeselects) {
+  // In a 1280x720 window the tree panel's diagram is centred at x = 1027 with the eye on the
+  // row at y = 455 and the mirror's node on the next, 44 pixels down.
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set depth 1\n"
+                                       "wait 1\n"
+                                       "screenshot-window none.png\n"
+                                       "click 1027 499\n"
+                                       "wait 1\n"
+                                       "screenshot-window selected.png\n"
+                                       "click 1150 470\n"  // the diagram, away from its nodes
+                                       "wait 1\n"
+                                       "screenshot-window deselected.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "1280x720", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const int none = redInMapsPanel(read(dir + "/none.png"));
+  EXPECT_GT(none, 100);
+  EXPECT_GT(redInMapsPanel(read(dir + "/selected.png")), none + none / 2)
+      << "no selected map: the tree panel's layout moved?";
+  EXPECT_EQ(redInMapsPanel(read(dir + "/deselected.png")), none);
+}
+
 }  // namespace
 }  // namespace specula
