@@ -375,7 +375,7 @@ void Viewer::envMapImages() {
       if (cube.buffers[k] == 0) continue;
       const long long drawn = cube.frames[k];
       mUi->textColored(mUi->style().textDisabled,
-                       "buffer " + std::to_string(k) + (cube.looked[k] ? " (looked up)" : " (building)") +
+                       "buffer " + std::to_string(k) + (cube.looked[k] ? " (in use)" : " (spare)") +
                            ": " + (drawn == mFrameIndex ? "drawn this frame"
                                                         : "reused from frame " + std::to_string(drawn)));
       EnvSlot& slot = mEnvTex[i][static_cast<std::size_t>(k)];
