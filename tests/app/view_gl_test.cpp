@@ -617,5 +617,68 @@ TEST_F(ViewGl, ClickOnACheckboxTogglesItsSetting) {
   EXPECT_EQ(sceneClick.view->viewMatrix, on.view->viewMatrix) << "a click is not a drag";
 }
 
+// Red texels (the wall the mirror reflects) in the right column of a 1280x720 window (the maps
+// panel, above the tree panel, which has none), right of where the scene's wall shows.
+int redInMapsPanel(const Image& window) {
+  int red = 0;
+  for (int y = 0; y < window.height(); ++y) {
+    for (int x = 930; x < window.width(); ++x) {
+      const glm::vec4 c = window.at(x, y);
+      if (c.r > 0.5f && c.g < 0.2f && c.b < 0.2f) ++red;
+    }
+  }
+  return red;
+}
+
+TEST_F(ViewGl, SelectNodeShowsItsMapAndEscapeDeselects) {
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set depth 1\n"
+                                       "wait 1\n"
+                                       "screenshot-window none.png\n"
+                                       "select-node 1\n"
+                                       "wait 1\n"
+                                       "screenshot-window selected.png\n"
+                                       "key Escape\n"  // deselects; does not quit
+                                       "wait 1\n"
+                                       "screenshot-window deselected.png\n"
+                                       "select-node 9\n");  // eye, mirror, a culled child
+  const auto r = viewUnderXvfb({scene, "--size", "1280x720", "--script", script, "--out-dir", dir});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("script.txt:10: select-node 9: the last frame's tree has 3 nodes"),
+            std::string::npos)
+      << r.err;
+  const int none = redInMapsPanel(read(dir + "/none.png"));
+  const int selected = redInMapsPanel(read(dir + "/selected.png"));
+  const int deselected = redInMapsPanel(read(dir + "/deselected.png"));
+  EXPECT_GT(none, 100) << "the level map's thumbnail shows no reflected wall";
+  // The selected node's map comes on top of the level map's: twice the red.
+  EXPECT_GT(selected, none + none / 2);
+  EXPECT_EQ(deselected, none);
+}
+
+TEST_F(ViewGl, ClickOnATreeNodeSelectsItAndAClickBesideDeselects) {
+  // In a 1280x720 window the tree panel's diagram (right column, under the maps) is centred at
+  // x = 1083 with the eye on the row at y = 358 and the mirror's node on the next, 44 pixels
+  // down.
+  const std::string script = writeFile(dir + "/script.txt",
+                                       "set depth 1\n"
+                                       "wait 1\n"
+                                       "screenshot-window none.png\n"
+                                       "click 1083 402\n"
+                                       "wait 1\n"
+                                       "screenshot-window selected.png\n"
+                                       "click 1200 560\n"  // the diagram, away from its nodes: lower now, under the taller maps
+                                       "wait 1\n"
+                                       "screenshot-window deselected.png\n"
+                                       "quit\n");
+  const auto r = viewUnderXvfb({scene, "--size", "1280x720", "--script", script, "--out-dir", dir});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const int none = redInMapsPanel(read(dir + "/none.png"));
+  EXPECT_GT(none, 100);
+  EXPECT_GT(redInMapsPanel(read(dir + "/selected.png")), none + none / 2)
+      << "no selected map: the tree panel's layout moved?";
+  EXPECT_EQ(redInMapsPanel(read(dir + "/deselected.png")), none);
+}
+
 }  // namespace
 }  // namespace specula
