@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 
 #include "app/window.h"
@@ -70,52 +71,39 @@ std::string unknownKey(const std::string& name) {
 }
 
 // Checks one command; returns "" or what is wrong.
-std::string check(const ScriptCommand& c) {
+// `set NAME VALUE`: a render setting of the table (any but the size) or one of the viewer's.
+std::string checkSet(const std::string& name, const std::string& value) {
+  if (const SettingField* field = findSettingField(name)) {
+    if (isSizeField(*field))
+      return name + ": the viewer renders at its window's size; use --size WxH";
+    RenderSettings scratch;
+    Status status = setSettingFromText(*field, scratch, value);
+    return status ? "" : status.error().message;
+  }
+  for (const ViewerSetting& s : viewerSettings()) {
+    if (name != s.name) continue;
+    if (s.values.empty()) {
+      if (!isNumber(value, false))
+        return name + ": expected a number, got '" + printableForMessage(value) + "'";
+      const Status in = checkRange(s.range, std::stod(value), name);
+      return in ? "" : in.error().message;
+    }
+    std::string allowed;
+    for (const char* v : s.values) {
+      if (value == v) return "";
+      allowed += allowed.empty() ? v : std::string(" or ") + v;
+    }
+    return name + ": expected " + allowed + ", got '" + printableForMessage(value) + "'";
+  }
+  std::string names;
+  for (const SettingField& f : settingFields()) names += std::string(names.empty() ? "" : ", ") + f.name;
+  for (const ViewerSetting& s : viewerSettings()) names += std::string(", ") + s.name;
+  return "unknown setting '" + name + "' (known: " + names + ")";
+}
+
+// The mouse, key and window verbs: "" when fine, what is wrong, or nullopt for another verb.
+std::optional<std::string> checkInput(const ScriptCommand& c) {
   const std::size_t n = c.args.size();
-  auto count = [&](std::size_t lo, std::size_t hi, const char* usage) -> std::string {
-    if (n < lo || n > hi) return std::string("usage: ") + usage;
-    return "";
-  };
-  if (c.verb == "set") {
-    if (n != 2) return "usage: set NAME VALUE";
-    const std::string& name = c.args[0];
-    const std::string& value = c.args[1];
-    if (const SettingField* field = findSettingField(name)) {
-      if (isSizeField(*field))
-        return name + ": the viewer renders at its window's size; use --size WxH";
-      RenderSettings scratch;
-      Status status = setSettingFromText(*field, scratch, value);
-      return status ? "" : status.error().message;
-    }
-    for (const ViewerSetting& s : viewerSettings()) {
-      if (name != s.name) continue;
-      if (s.values.empty()) {
-        if (!isNumber(value, false))
-          return name + ": expected a number, got '" + printableForMessage(value) + "'";
-        const Status in = checkRange(s.range, std::stod(value), name);
-        return in ? "" : in.error().message;
-      }
-      std::string allowed;
-      for (const char* v : s.values) {
-        if (value == v) return "";
-        allowed += allowed.empty() ? v : std::string(" or ") + v;
-      }
-      return name + ": expected " + allowed + ", got '" + printableForMessage(value) + "'";
-    }
-    std::string names;
-    for (const SettingField& f : settingFields()) names += std::string(names.empty() ? "" : ", ") + f.name;
-    for (const ViewerSetting& s : viewerSettings()) names += std::string(", ") + s.name;
-    return "unknown setting '" + name + "' (known: " + names + ")";
-  }
-  if (c.verb == "wait") {
-    if (n != 1 || !isNumber(c.args[0], true) || std::stoll(c.args[0]) < 0 || std::stoll(c.args[0]) > 1000000)
-      return "usage: wait FRAMES (0 to 1000000)";
-    return "";
-  }
-  if (c.verb == "camera") {
-    if (n != 1 || !isNumber(c.args[0], true) || std::stoll(c.args[0]) < 0) return "usage: camera N (0-based)";
-    return "";
-  }
   if (c.verb == "orbit" || c.verb == "pan" || c.verb == "mouse" || c.verb == "click") {
     const bool drag = c.verb == "orbit" || c.verb == "pan";
     if (n != 2 || !isNumberIn(c.args[0], -kMaxPixels, kMaxPixels) ||
@@ -153,6 +141,26 @@ std::string check(const ScriptCommand& c) {
     }
     return "";
   }
+  return std::nullopt;
+}
+
+std::string check(const ScriptCommand& c) {
+  const std::size_t n = c.args.size();
+  auto count = [&](std::size_t lo, std::size_t hi, const char* usage) -> std::string {
+    if (n < lo || n > hi) return std::string("usage: ") + usage;
+    return "";
+  };
+  if (c.verb == "set") return n == 2 ? checkSet(c.args[0], c.args[1]) : "usage: set NAME VALUE";
+  if (c.verb == "wait") {
+    if (n != 1 || !isNumber(c.args[0], true) || std::stoll(c.args[0]) < 0 || std::stoll(c.args[0]) > 1000000)
+      return "usage: wait FRAMES (0 to 1000000)";
+    return "";
+  }
+  if (c.verb == "camera") {
+    if (n != 1 || !isNumber(c.args[0], true) || std::stoll(c.args[0]) < 0) return "usage: camera N (0-based)";
+    return "";
+  }
+  if (auto input = checkInput(c)) return *input;
   if (c.verb == "open") return count(1, 1, "open FILE");
   if (c.verb == "screenshot") return count(0, 1, "screenshot [FILE]");
   if (c.verb == "screenshot-window") return count(1, 1, "screenshot-window FILE");

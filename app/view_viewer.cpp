@@ -487,43 +487,31 @@ void Viewer::runScriptStep(WindowInput& input) {
   if (Status status = runCommand(command, input); !status) scriptFailed(command.line, status.error().message);
 }
 
-Status Viewer::runCommand(const ScriptCommand& c, WindowInput& input) {
-  // parseScript checked verbs, argument counts and values.
+// `set NAME VALUE`: a render setting from the table, or one of the viewer's own.
+Status Viewer::runSetCommand(const std::string& name, const std::string& value) {
+  if (const SettingField* field = findSettingField(name)) return setSettingFromText(*field, mSettings, value);
+  const bool on = value == "on";
+  if (name == "exr") mExr = on;
+  if (name == "play") mPlaying = on && mDuration > 0.0f;
+  if (name == "panels") mShowPanels = on;
+  if (name == "help") mShowHelp = on;
+  if (name == "camera-mode") mRig.setMode(value == "fly" ? CameraMode::Fly : CameraMode::Orbit);
+  if (name == "time") {
+    const float t = std::stof(value);
+    mTime = mDuration > 0.0f ? std::fmod(std::max(t, 0.0f), mDuration) : std::max(t, 0.0f);
+  }
+  if (name == "reference-view") {
+    mReferenceView = value == "difference"     ? ReferenceView::Difference
+                     : value == "side-by-side" ? ReferenceView::SideBySide
+                                               : ReferenceView::Render;
+  }
+  return Ok{};
+}
+
+// What a user does with the mouse, the keys and the window: true in `handled` when `c` was one.
+Status Viewer::runInputCommand(const ScriptCommand& c, WindowInput& input, bool& handled) {
   const auto& a = c.args;
-  if (c.verb == "set") {
-    if (const SettingField* field = findSettingField(a[0])) return setSettingFromText(*field, mSettings, a[1]);
-    const bool on = a[1] == "on";
-    if (a[0] == "exr") mExr = on;
-    if (a[0] == "play") mPlaying = on && mDuration > 0.0f;
-    if (a[0] == "panels") mShowPanels = on;
-    if (a[0] == "help") mShowHelp = on;
-    if (a[0] == "camera-mode") mRig.setMode(a[1] == "fly" ? CameraMode::Fly : CameraMode::Orbit);
-    if (a[0] == "time") {
-      const float t = std::stof(a[1]);
-      mTime = mDuration > 0.0f ? std::fmod(std::max(t, 0.0f), mDuration) : std::max(t, 0.0f);
-    }
-    if (a[0] == "reference-view") {
-      mReferenceView = a[1] == "difference"     ? ReferenceView::Difference
-                       : a[1] == "side-by-side" ? ReferenceView::SideBySide
-                                                : ReferenceView::Render;
-    }
-    return Ok{};
-  }
-  if (c.verb == "wait") {
-    mScriptWait = std::stoll(a[0]);
-    return Ok{};
-  }
-  if (c.verb == "wait-reference") {
-    mScriptWaitReference = true;
-    return Ok{};
-  }
-  if (c.verb == "camera") {
-    const long long index = std::stoll(a[0]);
-    if (index >= static_cast<long long>(mScene->cameras.size()))
-      return makeError("camera " + a[0] + ": the scene has " + std::to_string(mScene->cameras.size()) + " camera(s)");
-    selectCamera(static_cast<int>(index));
-    return Ok{};
-  }
+  handled = true;
   if (c.verb == "orbit" || c.verb == "pan") {
     const glm::vec2 delta(std::stof(a[0]), std::stof(a[1]));
     if (c.verb == "orbit") {
@@ -568,6 +556,31 @@ Status Viewer::runCommand(const ScriptCommand& c, WindowInput& input) {
     mScriptResizeLine = c.line;
     mScriptResizeFrames = 0;
     mWindow->requestSize(*mScriptResize);
+    return Ok{};
+  }
+  handled = false;
+  return Ok{};
+}
+
+Status Viewer::runCommand(const ScriptCommand& c, WindowInput& input) {
+  // parseScript checked verbs, argument counts and values.
+  const auto& a = c.args;
+  if (c.verb == "set") return runSetCommand(a[0], a[1]);
+  bool handled = false;
+  if (Status done = runInputCommand(c, input, handled); handled) return done;
+  if (c.verb == "wait") {
+    mScriptWait = std::stoll(a[0]);
+    return Ok{};
+  }
+  if (c.verb == "wait-reference") {
+    mScriptWaitReference = true;
+    return Ok{};
+  }
+  if (c.verb == "camera") {
+    const long long index = std::stoll(a[0]);
+    if (index >= static_cast<long long>(mScene->cameras.size()))
+      return makeError("camera " + a[0] + ": the scene has " + std::to_string(mScene->cameras.size()) + " camera(s)");
+    selectCamera(static_cast<int>(index));
     return Ok{};
   }
   if (c.verb == "open") {

@@ -94,6 +94,9 @@ class Viewer {
   // The frames `hold` and `resize` take; false once the script may go on.
   bool scriptBusy(WindowInput& input);
   Status runCommand(const ScriptCommand& command, WindowInput& input);
+  Status runSetCommand(const std::string& name, const std::string& value);  // `set`
+  // The mouse, key and window verbs; `handled` is false for any other.
+  Status runInputCommand(const ScriptCommand& c, WindowInput& input, bool& handled);
   void handleKey(const KeyEvent& key);
   void handleMouse(const WindowInput& input, float seconds);
   void renderScene();
