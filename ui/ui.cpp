@@ -354,11 +354,8 @@ void Ui::endPanel() {
     // A scroll position indicator when the content does not fit.
     const float visible = p.fixedSize.y - titleHeight - 2.0f * mStyle.panelPadding.y;
     if (p.contentHeight > visible && visible > 0.0f) {
-      const float track = p.fixedSize.y - titleHeight - 4.0f;
-      const float thumb = std::max(8.0f, track * visible / p.contentHeight);
-      const float top = (track - thumb) * p.scrollY / (p.contentHeight - visible);
-      const glm::vec2 at = p.pos + glm::vec2(width - 5.0f, titleHeight + 2.0f + top);
-      p.draw.addRectFilled(Rect{at, at + glm::vec2(3.0f, thumb)}, mStyle.scrollbar);
+      drawScrollThumb(p.draw, p.pos + glm::vec2(width - 5.0f, titleHeight + 2.0f),
+                      p.fixedSize.y - titleHeight - 4.0f, visible, p.contentHeight, p.scrollY);
     }
   }
   p.draw.addRect(p.rect(), mStyle.border, mStyle.borderThickness);
@@ -490,13 +487,17 @@ void Ui::endScrollRegion() {
   p.clip = r.clip;
   p.draw.setClipRect(p.clip);
   const float visible = r.rect.height();
-  if (scroll.y > visible && visible > 0.0f) {
-    const float thumb = std::max(8.0f, visible * visible / scroll.y);
-    const float at = (visible - thumb) * std::min(1.0f, scroll.x / (scroll.y - visible));
-    const glm::vec2 corner(r.rect.max.x - 4.0f, r.rect.min.y + at);
-    p.draw.addRectFilled(Rect{corner, corner + glm::vec2(3.0f, thumb)}, mStyle.scrollbar);
-  }
+  if (scroll.y > visible && visible > 0.0f)
+    drawScrollThumb(p.draw, {r.rect.max.x - 4.0f, r.rect.min.y}, visible, visible, scroll.y, scroll.x);
   mLastItemRect = r.rect;
+}
+
+void Ui::drawScrollThumb(DrawList& draw, glm::vec2 trackTop, float track, float visible,
+                         float content, float scroll) const {
+  const float thumb = std::max(8.0f, track * visible / content);
+  const float top = (track - thumb) * std::min(1.0f, scroll / (content - visible));
+  const glm::vec2 at = trackTop + glm::vec2(0.0f, top);
+  draw.addRectFilled(Rect{at, at + glm::vec2(3.0f, thumb)}, mStyle.scrollbar);
 }
 
 float Ui::scrollRegionOffset(std::string_view panelTitle, std::string_view label) const {

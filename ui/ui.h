@@ -222,6 +222,10 @@ class Ui {
                  std::string_view (*itemAt)(const void*, int), const void* items);
   void drawTooltip(std::string_view text);
   void drawArrow(glm::vec2 center, float size, bool down, Color color);
+  // The 3-pixel thumb of a scrolled list (a fixed-height panel, a scroll region): `track`
+  // pixels tall from `trackTop`, `visible` of `content` pixels shown, `scroll` of them above.
+  void drawScrollThumb(DrawList& draw, glm::vec2 trackTop, float track, float visible,
+                       float content, float scroll) const;
 
   Style mStyle;
   std::unique_ptr<Font> mFont;
