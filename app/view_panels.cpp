@@ -199,14 +199,33 @@ void Viewer::frameSummary() {
 // each, what is in effect where it differs (curved "auto" drawn as traced; the stencil method
 // draws no curved reflections), or that it has no effect on this scene with these settings.
 void Viewer::settingWidgets() {
-  // What this frame is drawn with: the viewer's frame budget swaps in maps for auto.
+  // What this frame is drawn with: the viewer's frame budget swaps in maps for auto. The notes
+  // depend on nothing else (and the scene), so they are worked out when that changes.
   const RenderSettings drawn = mCurvedBudget.apply(mSettings);
-  const bool canTrace = tracingSupported();
-  const RenderSettings effective = bench::effectiveSettings(*mScene, drawn, canTrace);
+  if (!mSettingNotes.valid || mSettingNotes.set != mSettings || mSettingNotes.drawn != drawn) {
+    mSettingNotes.notes = settingNotes(drawn);
+    mSettingNotes.set = mSettings;
+    mSettingNotes.drawn = drawn;
+    mSettingNotes.valid = true;
+  }
+  const std::vector<std::string> notes = mSettingNotes.notes;  // the widgets may change them
+  std::size_t i = 0;
   for (const SettingField& field : settingFields()) {
+    const std::string& note = notes[i++];
     if (isSizeField(field)) continue;
     settingWidget(field);
     mUi->tooltip(field.help);
+    if (note.empty()) continue;
+    mUi->sameLine();
+    mUi->textColored(mUi->style().textDisabled, note);
+  }
+}
+
+std::vector<std::string> Viewer::settingNotes(const RenderSettings& drawn) const {
+  const bool canTrace = tracingSupported();
+  const RenderSettings effective = bench::effectiveSettings(*mScene, drawn, canTrace);
+  std::vector<std::string> notes;
+  for (const SettingField& field : settingFields()) {
     // The budget is the viewer's own: it matters while auto would trace.
     const bool budget = field.floatMember == &RenderSettings::frameBudget;
     const bool inEffect =
@@ -222,10 +241,9 @@ void Viewer::settingWidgets() {
       note = "= " + used;
     else if (!inEffect)
       note = "(no effect)";
-    if (note.empty()) continue;
-    mUi->sameLine();
-    mUi->textColored(mUi->style().textDisabled, note);
+    notes.push_back(std::move(note));
   }
+  return notes;
 }
 
 void Viewer::settingWidget(const SettingField& field) {

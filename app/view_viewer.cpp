@@ -252,6 +252,7 @@ Status Viewer::adoptScene(std::unique_ptr<Scene> scene) {
   mBenchReferenceResult.reset();
   mBenchPending = false;
   mBench.forgetScene();
+  mSettingNotes.valid = false;  // they were about the old scene
   mReferenceView = ReferenceView::Render;
   mHoveredNode = -1;
   mSelectedPath.clear();  // node paths are the old scene's object indices

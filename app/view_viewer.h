@@ -127,6 +127,9 @@ class Viewer {
   void frameSummary();           // the scene, the frame's numbers, the render plan
   void settingWidgets();         // one widget per field of the settings table
   void settingWidget(const SettingField& field);  // its slider, checkbox or combo
+  // Per field of the table, the note beside its widget: "= VALUE" in effect where it differs
+  // from the one set, "(no effect)", or "".
+  std::vector<std::string> settingNotes(const RenderSettings& drawn) const;
   void cameraAndTimeWidgets();   // camera mode, glTF camera, animation time
   void helpPanel();
   void mapsPanel();
@@ -203,6 +206,13 @@ class Viewer {
   std::map<std::string, LayoutPlace> mPlaces;     // this frame's panel places by title
   float mMiddleRoom = 0.0f;                       // the middle column's width this frame
   std::map<std::string, bool> mPanelsCollapsed;  // from the settings file, until first drawn
+  // settingNotes() for the settings set and drawn (valid until they or the scene change).
+  struct SettingNotes {
+    RenderSettings set, drawn;
+    std::vector<std::string> notes;
+    bool valid = false;
+  };
+  SettingNotes mSettingNotes;
   ReferenceView mReferenceView = ReferenceView::Render;
   std::optional<ReferenceOutcome> mReferenceResult;
   std::string mOutDir;
