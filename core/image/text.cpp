@@ -7,9 +7,9 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
-#include <fstream>
 
 #include "core/base/check.h"
+#include "core/base/file_check.h"
 #include "core/base/utf8.h"
 
 namespace specula {
@@ -34,10 +34,11 @@ ImageRect toRect(const OIIO::ROI& roi) {
 
 Result<TextFace> TextFace::open(const std::string& path, int pixelSize) {
   SPECULA_CHECK(pixelSize >= 4 && pixelSize <= 256);
-  // OpenImageIO reports a missing font only as an empty measurement, so look first.
-  if (!std::ifstream(path, std::ios::binary)) {
-    return makeError("font '" + path +
-                     "': cannot open file (install fonts-dejavu-core, or configure with "
+  // OpenImageIO reports a missing font only as an empty measurement, so look first (a FIFO
+  // or a folder is refused too, before FreeType would block on it or fail silently).
+  if (Status file = checkInputFile(path); !file) {
+    return makeError("font " + file.error().message +
+                     " (install fonts-dejavu-core, or configure with "
                      "-DSPECULA_FONT_PATH=another.ttf)");
   }
   TextFace face;
