@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/base/check.h"
+#include "core/base/hash.h"
 #include "core/gl/pipeline.h"
 #include "core/render/curved/env_correction.h"
 #include "core/render/curved/paraboloid.h"
@@ -100,18 +101,6 @@ void cullOutsideHalf(const Scene& scene, ReflectionTree& tree, int size, float c
   }
 }
 
-struct Hasher {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  void bytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  }
-  template <typename T>
-  void value(const T& v) {
-    bytes(&v, sizeof(v));
-  }
-};
-
 // The lookup of curved reflector `object`: the given choice, else chosen now.
 CorrectionChoice correctionOf(const Scene& scene, int object, const CubeSettings& settings) {
   if (settings.lookups) {
@@ -150,7 +139,7 @@ View cubeFaceView(const glm::vec3& centre, int face, float znear) {
 }
 
 std::uint64_t sceneStateHash(const Scene& scene) {
-  Hasher h;
+  Fnv1a h;
   h.value(scene.objects.size());
   for (const Object& o : scene.objects) {
     h.value(o.world);
@@ -433,7 +422,7 @@ Status CubeReflections::update(const Scene& scene, std::uint64_t sceneHash, cons
   mDistances = mBoxReflectors + mDistanceReflectors > 0;
 
   // Anything visible changed: regenerate for maxDepth generations from what is there.
-  Hasher h;
+  Fnv1a h;
   h.value(sceneHash);
   h.value(settings.envSize);  // field by field: the struct's padding is not initialised
   h.value(settings.maxDepth);

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
+#include "core/base/hash.h"
 #include "core/base/message_text.h"
 #include "core/base/text_file.h"
 
@@ -542,12 +543,8 @@ bool isSizeField(const SettingField& field) {
 }
 
 std::uint64_t envMapSettingsHash(const RenderSettings& settings) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over each marked field's value
-  auto mix = [&h](std::int64_t value) {
-    const auto bits = static_cast<std::uint64_t>(value);
-    for (int shift = 0; shift < 64; shift += 8)
-      h = (h ^ ((bits >> shift) & 0xffu)) * 1099511628211ull;
-  };
+  Fnv1a hash;  // over each marked field's value, as 64 bits
+  auto mix = [&hash](std::int64_t value) { hash.value(value); };
   for (const SettingField& field : fieldTable()) {
     if (!field.envMaps) continue;
     switch (field.kind) {
@@ -557,7 +554,7 @@ std::uint64_t envMapSettingsHash(const RenderSettings& settings) {
       case SettingKind::Enum: mix(field.getIndex(settings)); break;
     }
   }
-  return h;
+  return hash.h;
 }
 
 std::vector<std::string_view> settingWords(const SettingField& field) {
