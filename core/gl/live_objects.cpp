@@ -40,6 +40,7 @@ const char* toString(ObjectKind kind) {
     case ObjectKind::Sampler: return "sampler";
     case ObjectKind::VertexArray: return "vertex array";
     case ObjectKind::Query: return "query";
+    case ObjectKind::BufferTexture: return "buffer texture";
   }
   return "?";
 }

@@ -24,8 +24,9 @@ enum class ObjectKind {
   Sampler,       // gl::Sampler
   VertexArray,   // gl::VertexArray
   Query,         // gl::TimestampQuery
+  BufferTexture, // gl::BufferTexture (a view of a buffer: no storage of its own)
 };
-inline constexpr std::size_t kObjectKinds = 10;
+inline constexpr std::size_t kObjectKinds = 11;
 
 // "texture", "cube texture", "renderbuffer", ... (for tables).
 const char* toString(ObjectKind kind);

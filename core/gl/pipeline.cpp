@@ -122,6 +122,12 @@ int maxFragmentStorageBlocks() {
   return blocks;
 }
 
+int maxFragmentTextureUnits() {
+  GLint units = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+  return units;
+}
+
 void finish() { glFinish(); }
 
 }  // namespace specula::gl

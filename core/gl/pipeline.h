@@ -85,6 +85,8 @@ int maxTextureSize();
 // GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS: storage buffers one fragment shader may read (at
 // least 8 in OpenGL 4.5).
 int maxFragmentStorageBlocks();
+// GL_MAX_TEXTURE_IMAGE_UNITS: the texture units a fragment shader may sample (GL 4.5: 16).
+int maxFragmentTextureUnits();
 // Waits until every command issued so far has finished (for timing and tests).
 void finish();
 

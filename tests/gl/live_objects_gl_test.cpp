@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/gl/buffer.h"
+#include "core/gl/buffer_texture.h"
 #include "core/gl/cube_texture.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/live_objects.h"
@@ -44,11 +45,15 @@ TEST_F(LiveObjectsGlTest, EveryWrapperCountsItsObjectAndBytes) {
     gl::Sampler sampler = gl::Sampler::create({}, "counted");
     gl::VertexArray vertexArray = gl::VertexArray::create("counted");
     gl::TimestampQuery query = gl::TimestampQuery::create();
+    auto view = gl::BufferTexture::create(buffer, gl::BufferTexelFormat::RGBA32UI, "counted view");
+    ASSERT_TRUE(view) << view.error().message;
+    EXPECT_EQ(view->texels(), 1000u / 16u);
 
     const gl::LiveObjects d = gl::liveObjects() - start;
     for (ObjectKind kind : {ObjectKind::Texture, ObjectKind::CubeTexture, ObjectKind::Renderbuffer,
                             ObjectKind::Framebuffer, ObjectKind::Program, ObjectKind::Shader,
-                            ObjectKind::Sampler, ObjectKind::VertexArray, ObjectKind::Query}) {
+                            ObjectKind::Sampler, ObjectKind::VertexArray, ObjectKind::Query,
+                            ObjectKind::BufferTexture}) {
       EXPECT_EQ(d.countOf(kind), 1) << gl::toString(kind);
     }
     EXPECT_EQ(d.countOf(ObjectKind::Buffer), 2);
@@ -60,6 +65,7 @@ TEST_F(LiveObjectsGlTest, EveryWrapperCountsItsObjectAndBytes) {
     EXPECT_EQ(d.bytesOf(ObjectKind::Renderbuffer), 10 * 20 * 4);
     EXPECT_EQ(d.bytesOf(ObjectKind::Buffer), 1000 + 16);
     EXPECT_EQ(d.bytesOf(ObjectKind::Framebuffer), 0);
+    EXPECT_EQ(d.bytesOf(ObjectKind::BufferTexture), 0);  // a view: the buffer counts the store
     EXPECT_EQ(d.textureBytes(), d.bytesOf(ObjectKind::Texture) + 6 * 8 * 8 * 4);
 
     // Moving a wrapper neither creates nor destroys.

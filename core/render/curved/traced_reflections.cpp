@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include "core/gl/pipeline.h"
 #include "core/image/image.h"
@@ -168,7 +169,7 @@ void TracedReflections::buildTextures(const Scene& scene) {
 // The instances of the scene's current state, the top level over them, and the node and order
 // arrays: the top level first (at most 2n - 1 nodes and n slots for n objects, so the meshes'
 // trees stay where they are when it is rebuilt), then every mesh's tree.
-void TracedReflections::updateObjects(const Scene& scene) {
+Status TracedReflections::updateObjects(const Scene& scene) {
   std::vector<TraceInstanceRecord> instances;
   std::vector<Aabb> boxes;
   std::vector<int> objects;
@@ -217,6 +218,10 @@ void TracedReflections::updateObjects(const Scene& scene) {
   }
   mInstanceObjects = std::move(objects);
   mInstances = storageBuffer(instances, "trace instances");
+  if (Status made = makeView(mInstancesView, mInstances, gl::BufferTexelFormat::RGBA32UI,
+                             "trace instances");
+      !made)
+    return made;
   mCounts.instances = static_cast<int>(instances.size());
   mCounts.topNodes = static_cast<int>(mTop.nodes.size());
 
@@ -232,6 +237,12 @@ void TracedReflections::updateObjects(const Scene& scene) {
   } else {
     mNodes = storageBuffer(nodes, "trace nodes", gl::BufferUsage::Dynamic);
     mOrder = storageBuffer(order, "trace order");
+    if (Status made = makeView(mNodesView, mNodes, gl::BufferTexelFormat::RGBA32UI, "trace nodes");
+        !made)
+      return made;
+    if (Status made = makeView(mOrderView, mOrder, gl::BufferTexelFormat::R32UI, "trace order");
+        !made)
+      return made;
   }
 
   mInputs.assign(scene.objects.size(), ReflectionInput{});
@@ -240,9 +251,82 @@ void TracedReflections::updateObjects(const Scene& scene) {
     mInputs[i].lookup = ReflectionLookup::Traced;
     mInputs[i].traced = this;
   }
+  return Ok{};
 }
 
-bool tracingSupported() { return gl::maxFragmentStorageBlocks() >= kTraceStorageBlocks; }
+// Three texels per leaf slot of the meshes' trees, in the slots' order behind the top level's
+// room: the triangle's local corners, the first with the triangle's absolute index.
+void TracedReflections::buildLeaves(const Scene& scene) {
+  std::vector<glm::uvec4> leaves(3 * topSlotCapacity(scene), glm::uvec4(0u));
+  auto corner = [](const glm::vec3& p, std::uint32_t w) {
+    return glm::uvec4(glm::floatBitsToUint(p), w);
+  };
+  for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
+    const Mesh& mesh = scene.meshes[m];
+    for (std::uint32_t prim : mMeshTrees[m].order) {
+      const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(prim)];
+      leaves.push_back(corner(mesh.positions[idx[0]], mMeshFirstTriangle[m] + prim));
+      leaves.push_back(corner(mesh.positions[idx[1]], 0u));
+      leaves.push_back(corner(mesh.positions[idx[2]], 0u));
+    }
+  }
+  mLeaves = storageBuffer(leaves, "trace leaves");
+}
+
+Status TracedReflections::makeView(gl::BufferTexture& view, const gl::Buffer& buffer,
+                                   gl::BufferTexelFormat format, std::string_view label) {
+  auto made = gl::BufferTexture::create(buffer, format, label);
+  if (!made) return makeError("--curved traced: " + made.error().message);
+  view = std::move(made).value();
+  return Ok{};
+}
+
+// The meshes' trees with absolute indices, behind the top level's fixed room.
+void TracedReflections::placeMeshTrees(const Scene& scene) {
+  mMeshNodes.clear();
+  mMeshOrder.clear();
+  mCounts.meshNodes = 0;
+  for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
+    const Bvh& tree = mMeshTrees[m];
+    const auto nodeBase = static_cast<std::uint32_t>(topNodeCapacity(scene) + mMeshNodes.size());
+    const auto slotBase = static_cast<std::uint32_t>(topSlotCapacity(scene) + mMeshOrder.size());
+    mMeshRoot.push_back(nodeBase);
+    if (tree.nodes.empty()) {  // no triangles: an empty box (lo > hi) that no ray enters
+      BvhNode empty;
+      empty.lo = glm::vec3(1e30f);
+      empty.hi = glm::vec3(-1e30f);
+      mMeshNodes.push_back(empty);
+      continue;
+    }
+    for (BvhNode node : tree.nodes) {
+      node.first += node.count > 0 ? slotBase : nodeBase;
+      mMeshNodes.push_back(node);
+    }
+    for (std::uint32_t prim : tree.order) mMeshOrder.push_back(mMeshFirstTriangle[m] + prim);
+    mCounts.meshNodes += static_cast<int>(tree.nodes.size());
+  }
+}
+
+// The views of the buffers made once per scene.
+Status TracedReflections::makeStaticViews() {
+  using gl::BufferTexelFormat;
+  for (auto [view, buffer, format, label] :
+       {std::tuple{&mVerticesView, &mVertices, BufferTexelFormat::RGBA32UI, "trace vertices"},
+        std::tuple{&mTrianglesView, &mTriangles, BufferTexelFormat::RGBA32UI, "trace triangles"},
+        std::tuple{&mLeavesView, &mLeaves, BufferTexelFormat::RGBA32UI, "trace leaves"},
+        std::tuple{&mTexelsView, &mTexels, BufferTexelFormat::R32UI, "trace texels"},
+        std::tuple{&mSrgbView, &mSrgb, BufferTexelFormat::R32UI, "trace srgb table"},
+        std::tuple{&mMaterialsView, &mMaterials, BufferTexelFormat::RGBA32UI, "trace materials"},
+        std::tuple{&mLevelsView, &mLevels, BufferTexelFormat::RGBA32UI, "trace texture levels"}}) {
+    if (Status made = makeView(*view, *buffer, format, label); !made) return made;
+  }
+  return Ok{};
+}
+
+bool tracingSupported() {
+  return gl::maxFragmentStorageBlocks() >= kTraceStorageBlocks &&
+         gl::maxFragmentTextureUnits() >= kTraceTextureUnits;
+}
 
 Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, int glossSamples) {
   mGlossSamples = std::max(0, glossSamples);
@@ -251,57 +335,41 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
     if (const int blocks = gl::maxFragmentStorageBlocks(); blocks < kTraceStorageBlocks)
       return makeError("--curved traced needs " + std::to_string(kTraceStorageBlocks) +
                        " fragment-shader storage buffers; this GL has " + std::to_string(blocks));
+    if (const int units = gl::maxFragmentTextureUnits(); units < kTraceTextureUnits)
+      return makeError("--curved traced needs " + std::to_string(kTraceTextureUnits) +
+                       " fragment-shader texture units; this GL has " + std::to_string(units));
     buildMeshes(scene);
     buildTextures(scene);
-    // The meshes' trees with absolute indices, behind the top level's fixed room.
-    mMeshNodes.clear();
-    mMeshOrder.clear();
-    mCounts.meshNodes = 0;
-    for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
-      const Bvh& tree = mMeshTrees[m];
-      const auto nodeBase = static_cast<std::uint32_t>(topNodeCapacity(scene) + mMeshNodes.size());
-      const auto slotBase = static_cast<std::uint32_t>(topSlotCapacity(scene) + mMeshOrder.size());
-      mMeshRoot.push_back(nodeBase);
-      if (tree.nodes.empty()) {  // no triangles: an empty box (lo > hi) that no ray enters
-        BvhNode empty;
-        empty.lo = glm::vec3(1e30f);
-        empty.hi = glm::vec3(-1e30f);
-        mMeshNodes.push_back(empty);
-        continue;
-      }
-      for (BvhNode node : tree.nodes) {
-        node.first += node.count > 0 ? slotBase : nodeBase;
-        mMeshNodes.push_back(node);
-      }
-      for (std::uint32_t prim : tree.order) mMeshOrder.push_back(mMeshFirstTriangle[m] + prim);
-      mCounts.meshNodes += static_cast<int>(tree.nodes.size());
-    }
+    placeMeshTrees(scene);
+    buildLeaves(scene);
+    if (Status made = makeStaticViews(); !made) return made;
     mCounters = gl::Buffer::create(kTraceCountedLevels * sizeof(std::uint32_t), nullptr,
                                    gl::BufferUsage::Dynamic, "trace ray counters");
     glm::vec3 lo, hi;
     scene.worldBounds(lo, hi);
     mSceneRadius = std::max(0.5f * glm::length(hi - lo), 1e-30f);
   }
-  updateObjects(scene);
+  if (Status updated = updateObjects(scene); !updated) return updated;
   mCounts.bytes = mVertices.size() + mTriangles.size() + mNodes.size() + mOrder.size() +
-                  mInstances.size() + mMaterials.size() + mLevels.size() + mTexels.size() +
-                  mCounters.size() + mSrgb.size();
+                  mLeaves.size() + mInstances.size() + mMaterials.size() + mLevels.size() +
+                  mTexels.size() + mCounters.size() + mSrgb.size();
   mSceneHash = sceneHash;
   mReady = true;
   return Ok{};
 }
 
 void TracedReflections::bind() const {
-  gl::bindStorageBuffer(kTraceNodesBinding, mNodes);
-  gl::bindStorageBuffer(kTraceInstancesBinding, mInstances);
-  gl::bindStorageBuffer(kTraceVerticesBinding, mVertices);
-  gl::bindStorageBuffer(kTraceTrianglesBinding, mTriangles);
-  gl::bindStorageBuffer(kTraceOrderBinding, mOrder);
-  gl::bindStorageBuffer(kTraceMaterialsBinding, mMaterials);
-  gl::bindStorageBuffer(kTraceLevelsBinding, mLevels);
-  gl::bindStorageBuffer(kTraceTexelsBinding, mTexels);
   gl::bindStorageBuffer(kTraceCountersBinding, mCounters);
-  gl::bindStorageBuffer(kTraceSrgbBinding, mSrgb);
+  mNodesView.bind(kTraceNodesUnit);
+  mInstancesView.bind(kTraceInstancesUnit);
+  mVerticesView.bind(kTraceVerticesUnit);
+  mTrianglesView.bind(kTraceTrianglesUnit);
+  mOrderView.bind(kTraceOrderUnit);
+  mLeavesView.bind(kTraceLeavesUnit);
+  mTexelsView.bind(kTraceTexelsUnit);
+  mSrgbView.bind(kTraceSrgbUnit);
+  mMaterialsView.bind(kTraceMaterialsUnit);
+  mLevelsView.bind(kTraceLevelsUnit);
 }
 
 void TracedReflections::clearCounters() {

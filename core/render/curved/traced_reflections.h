@@ -5,7 +5,8 @@
 // remaining depth. This class owns what that shader reads: a two-level BVH (core/trace/bvh.h,
 // one tree per mesh in its local space, built once, and a top level over the objects' world
 // boxes, refit when only the objects move), the vertices, triangles, materials, decoded-texture
-// texels and the per-level ray counters, as storage buffers (TraceBuffers below).
+// texels and the per-level ray counters, as buffers (TraceBuffers below) that the shader reads
+// through buffer textures (gl::BufferTexture) where it reads them at per-pixel indices.
 // Depends on core/trace, core/render, core/gl, core/scene and core/image; includes no GL
 // header.
 #pragma once
@@ -13,12 +14,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/base/result.h"
 #include "core/gl/buffer.h"
+#include "core/gl/buffer_texture.h"
 #include "core/render/passes/forward_pass.h"
 #include "core/scene/scene.h"
 #include "core/trace/bvh.h"
@@ -27,22 +30,26 @@ namespace specula {
 
 // Storage-buffer bindings of shaders/trace.glsl (the light buffer keeps binding 0).
 enum TraceBinding : int {
-  kTraceNodesBinding = 1,
-  kTraceInstancesBinding = 2,
-  kTraceVerticesBinding = 3,
-  kTraceTrianglesBinding = 4,
-  kTraceOrderBinding = 5,
-  kTraceMaterialsBinding = 6,
-  kTraceLevelsBinding = 7,
-  kTraceTexelsBinding = 8,
   kTraceCountersBinding = 9,
-  kTraceSrgbBinding = 10,
 };
-// Storage buffers the LOOKUP 7 fragment shader reads: the lights and bindings 1 to 10. OpenGL
-// 4.5 promises 8 per fragment shader; Mesa and NVIDIA give 16 or more. update() refuses a
-// context with fewer.
-inline constexpr int kTraceStorageBlocks = 11;
-// Whether the current GL offers the traced method's storage buffers (kTraceStorageBlocks).
+// Texture units of its buffer textures (units 0 to 4 are the forward shader's own).
+enum TraceUnit : int {
+  kTraceNodesUnit = 5,
+  kTraceInstancesUnit = 6,
+  kTraceVerticesUnit = 7,
+  kTraceTrianglesUnit = 8,
+  kTraceOrderUnit = 9,
+  kTraceLeavesUnit = 10,
+  kTraceTexelsUnit = 11,
+  kTraceSrgbUnit = 12,
+  kTraceMaterialsUnit = 13,
+  kTraceLevelsUnit = 14,
+};
+// What the LOOKUP 7 fragment shader needs: 2 storage buffers (the lights and the counters) and
+// 15 texture units. OpenGL 4.5 promises 8 and 16; update() refuses a context with fewer.
+inline constexpr int kTraceStorageBlocks = 2;
+inline constexpr int kTraceTextureUnits = 15;
+// Whether the current GL offers the traced method's storage buffers and texture units.
 bool tracingSupported();
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;
@@ -169,7 +176,13 @@ class TracedReflections {
  private:
   void buildMeshes(const Scene& scene);
   void buildTextures(const Scene& scene);
-  void updateObjects(const Scene& scene);
+  Status updateObjects(const Scene& scene);
+  void placeMeshTrees(const Scene& scene);
+  void buildLeaves(const Scene& scene);
+  Status makeStaticViews();
+  // (Re)makes the buffer-texture view of `buffer` in `view`.
+  static Status makeView(gl::BufferTexture& view, const gl::Buffer& buffer,
+                         gl::BufferTexelFormat format, std::string_view label);
 
   bool mReady = false;
   std::uint64_t mSceneHash = 0;
@@ -193,7 +206,10 @@ class TracedReflections {
 
   gl::Buffer mNodes, mInstances, mVertices, mTriangles, mOrder, mMaterials, mLevels, mTexels;
   gl::Buffer mCounters;
-  gl::Buffer mSrgb;  // the sRGB decoding table, 256 floats
+  gl::Buffer mSrgb;    // the sRGB decoding table, 256 floats
+  gl::Buffer mLeaves;  // per leaf slot of the meshes' trees: its triangle's corners (trace.glsl)
+  gl::BufferTexture mNodesView, mInstancesView, mVerticesView, mTrianglesView, mOrderView,
+      mLeavesView, mTexelsView, mSrgbView, mMaterialsView, mLevelsView;
 };
 
 }  // namespace specula

@@ -21,7 +21,14 @@
 //
 // Sections: buffers · textures · traversal · shading a hit · the traced path.
 
-// ---- Buffers (TraceBuffers in traced_reflections.h; std430, the C++ structs mirror these) ----
+// ---- Buffers (TraceBuffers in traced_reflections.h; the C++ structs mirror these) ----------
+// What the traversal and the shading of hits read at per-pixel indices comes through buffer
+// textures (usamplerBuffer views of the storage buffers, floats as their bits): on llvmpipe a
+// texel fetch is a vector gather, a storage-buffer load a loop over the lanes (4x slower). The
+// records read once per hit at most (materials, texture levels) and the counters stay
+// std430 storage buffers.
+vec4 traceBits(uvec4 texel) { return uintBitsToFloat(texel); }
+
 struct TraceNode {
   vec3 lo;
   uint first;  // inner: left child (right = first + 1); leaf: first slot of traceOrder
@@ -30,7 +37,13 @@ struct TraceNode {
 };
 // The top level over instances at [0, uTraceTopNodes), then every mesh's tree; `first` of
 // every node is absolute.
-layout(std430, binding = 1) readonly buffer TraceNodes { TraceNode traceNodes[]; };
+// Two texels a node: (lo, first), (hi, count).
+layout(binding = 5) uniform usamplerBuffer uTraceNodes;
+TraceNode traceNodeAt(uint i) {
+  uvec4 a = texelFetch(uTraceNodes, int(2u * i));
+  uvec4 b = texelFetch(uTraceNodes, int(2u * i + 1u));
+  return TraceNode(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w);
+}
 
 struct TraceInstance {
   mat4 world;         // local -> world
@@ -42,7 +55,7 @@ struct TraceInstance {
   vec4 boxHi;         // each is tested before its ray is transformed)
   uint root;          // the mesh's tree in traceNodes
   uint firstTriangle; // the mesh's triangle 0 in traceTriangles (gl_PrimitiveID's base)
-  uint material;      // index into traceMaterials
+  uint material;      // index into uTraceMaterials
   uint flags;         // TRACE_PLANAR | TRACE_CURVED | TRACE_DOUBLE_SIDED | TRACE_UNLIT
   float roughness;    // Object::roughness
   float winding;      // sign(det(mat3(world)))
@@ -57,7 +70,26 @@ const uint TRACE_UNLIT = 8u;
 // its surface (offset to the side it leaves, traceOffset) can never hit its front faces again,
 // so its own tree is skipped (core/render/curved/traced_reflections.cpp convexity).
 const uint TRACE_CONVEX = 16u;
-layout(std430, binding = 2) readonly buffer TraceInstances { TraceInstance traceInstances[]; };
+// 18 texels an instance, the std430 record's vec4s in order (unused fields are not fetched:
+// the compiler drops texel fetches whose results are never read).
+layout(binding = 6) uniform usamplerBuffer uTraceInstances;
+const int TRACE_INSTANCE_TEXELS = 18;
+vec4 traceInstanceTexel(uint i, int k) {
+  return traceBits(texelFetch(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + k));
+}
+mat4 traceInstanceMatrix(uint i, int k) {
+  return mat4(traceInstanceTexel(i, k), traceInstanceTexel(i, k + 1), traceInstanceTexel(i, k + 2),
+              traceInstanceTexel(i, k + 3));
+}
+TraceInstance traceInstanceAt(uint i) {
+  uvec4 refs = texelFetch(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 16);
+  uvec4 last = texelFetch(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 17);
+  return TraceInstance(traceInstanceMatrix(i, 0), traceInstanceMatrix(i, 4),
+                       traceInstanceMatrix(i, 8), traceInstanceTexel(i, 12),
+                       traceInstanceTexel(i, 13), traceInstanceTexel(i, 14),
+                       traceInstanceTexel(i, 15), refs.x, refs.y, refs.z, refs.w,
+                       uintBitsToFloat(last.x), uintBitsToFloat(last.y), last.z, last.w);
+}
 
 struct TraceVertex {
   vec4 position;  // xyz local
@@ -65,16 +97,29 @@ struct TraceVertex {
   vec4 uv;        // xy uv0, zw uv1 (0 where the mesh has none)
   vec4 color;     // COLOR_0 (1 where the mesh has none)
 };
-layout(std430, binding = 3) readonly buffer TraceVertices { TraceVertex traceVertices[]; };
+// Four texels a vertex.
+layout(binding = 7) uniform usamplerBuffer uTraceVertices;
+TraceVertex traceVertexAt(uint i) {
+  int k = 4 * int(i);
+  return TraceVertex(traceBits(texelFetch(uTraceVertices, k)),
+                     traceBits(texelFetch(uTraceVertices, k + 1)),
+                     traceBits(texelFetch(uTraceVertices, k + 2)),
+                     traceBits(texelFetch(uTraceVertices, k + 3)));
+}
 // xyz: absolute vertex indices of one triangle, in the mesh's order.
-layout(std430, binding = 4) readonly buffer TraceTriangles { uvec4 traceTriangles[]; };
+layout(binding = 8) uniform usamplerBuffer uTraceTriangles;
+uvec4 traceTriangleAt(uint i) { return texelFetch(uTraceTriangles, int(i)); }
 // Leaf slots: instance indices (top level) or absolute triangle indices (meshes' trees).
-layout(std430, binding = 5) readonly buffer TraceOrder { uint traceOrder[]; };
+layout(binding = 9) uniform usamplerBuffer uTraceOrder;
+uint traceOrderAt(uint i) { return texelFetch(uTraceOrder, int(i)).x; }
+// The meshes' leaf slots again, each with its triangle's local corners: (a, triangle), (b, 0),
+// (c, 0), three texels a slot, so that a leaf's test reads no index before its positions.
+layout(binding = 10) uniform usamplerBuffer uTraceLeaves;
 
 struct TraceTexture {
   vec4 row0;      // KHR_texture_transform: uv' = (dot(row0.xyz, (uv, 1)), dot(row1.xyz, (uv, 1)))
   vec4 row1;
-  int level;      // the image's level 0 in traceLevels; -1: no texture (white)
+  int level;      // the image's level 0 in uTraceLevels; -1: no texture (white)
   int levels;     // its levels (1 without a mip chain)
   int texCoord;   // 0 uv0, 1 uv1
   int wrapS;      // 0 repeat, 1 clamp to edge, 2 mirrored repeat
@@ -89,18 +134,38 @@ struct TraceMaterial {
   TraceTexture baseColorTexture;
   TraceTexture emissiveTexture;
 };
-layout(std430, binding = 6) readonly buffer TraceMaterials { TraceMaterial traceMaterials[]; };
+// Ten texels a material: the colours, then each texture's row0, row1, (level, levels,
+// texCoord, wrapS), (wrapT, magFilter, minFilter, mipmap).
+layout(binding = 13) uniform usamplerBuffer uTraceMaterials;
+TraceTexture traceTextureAt(int k) {
+  ivec4 a = ivec4(texelFetch(uTraceMaterials, k + 2)), b = ivec4(texelFetch(uTraceMaterials, k + 3));
+  return TraceTexture(traceBits(texelFetch(uTraceMaterials, k)),
+                      traceBits(texelFetch(uTraceMaterials, k + 1)), a.x, a.y, a.z, a.w, b.x, b.y,
+                      b.z, b.w);
+}
+TraceMaterial traceMaterialAt(uint i) {
+  int k = 10 * int(i);
+  return TraceMaterial(traceBits(texelFetch(uTraceMaterials, k)),
+                       traceBits(texelFetch(uTraceMaterials, k + 1)), traceTextureAt(k + 2),
+                       traceTextureAt(k + 6));
+}
 struct TraceLevel {
-  uint offset;  // first texel in traceTexels
+  uint offset;  // first texel in uTraceTexels
   int width;
   int height;
   int pad;
 };
-layout(std430, binding = 7) readonly buffer TraceLevels { TraceLevel traceLevels[]; };
+layout(binding = 14) uniform usamplerBuffer uTraceLevels;
+TraceLevel traceLevelAt(int i) {
+  uvec4 t = texelFetch(uTraceLevels, i);
+  return TraceLevel(t.x, int(t.y), int(t.z), int(t.w));
+}
 // RGBA8 texels (rgb sRGB-encoded, alpha linear), rows from t = 0, every level of every image.
-layout(std430, binding = 8) readonly buffer TraceTexels { uint traceTexels[]; };
+layout(binding = 11) uniform usamplerBuffer uTraceTexels;
+uint traceTexelAt(uint i) { return texelFetch(uTraceTexels, int(i)).x; }
 // srgbToLinear(i / 255) for every byte i (core/image/image.h), the reference's decoding table.
-layout(std430, binding = 10) readonly buffer TraceSrgb { float traceSrgb[]; };
+layout(binding = 12) uniform usamplerBuffer uTraceSrgb;
+float traceSrgbAt(uint i) { return uintBitsToFloat(texelFetch(uTraceSrgb, int(i)).x); }
 // Rays traced per bounce level (index 0: rays leaving a level-0 view's reflector, i.e. the
 // reflection's level 1), cleared every frame.
 layout(std430, binding = 9) buffer TraceCounters { uint traceRays[]; };
@@ -137,13 +202,13 @@ int traceWrap(int i, int n, int mode) {
 
 // One texel decoded: rgb through the table (a pow per channel cost 40 % of a trace on llvmpipe).
 vec4 traceTexel(TraceLevel level, int x, int y) {
-  uint c = traceTexels[level.offset + uint(y * level.width + x)];
-  return vec4(traceSrgb[c & 255u], traceSrgb[(c >> 8u) & 255u], traceSrgb[(c >> 16u) & 255u],
+  uint c = traceTexelAt(level.offset + uint(y * level.width + x));
+  return vec4(traceSrgbAt(c & 255u), traceSrgbAt((c >> 8u) & 255u), traceSrgbAt((c >> 16u) & 255u),
               float(c >> 24u) / 255.0);
 }
 
 vec4 traceSampleLevel(TraceTexture tex, int index, vec2 uv, int filterMode) {
-  TraceLevel level = traceLevels[index];
+  TraceLevel level = traceLevelAt(index);
   if (filterMode == 0) {
     return traceTexel(level, traceWrap(int(floor(uv.x * float(level.width))), level.width, tex.wrapS),
                       traceWrap(int(floor(uv.y * float(level.height))), level.height, tex.wrapT));
@@ -203,11 +268,14 @@ float traceBox(vec3 o, vec3 inv, vec3 lo, vec3 hi, float tmax) {
 // multiply-add brings a residue back). cull: only front faces (det > 0: counter-clockwise seen
 // from the ray's origin in the mesh's local space, the front face of core/SHADING.md for any
 // world matrix, whose determinant scales both sides alike).
-bool traceTriangle(vec3 o, vec3 d, uint triangle, bool cull, float tmax, out vec3 tuv) {
-  uvec4 idx = traceTriangles[triangle];
-  vec3 a = traceVertices[idx.x].position.xyz;
-  vec3 e1 = traceVertices[idx.y].position.xyz - a;
-  vec3 e2 = traceVertices[idx.z].position.xyz - a;
+// `slot`: the leaf slot (uTraceLeaves) of the triangle, whose index comes back in `triangle`.
+bool traceTriangle(vec3 o, vec3 d, uint slot, bool cull, float tmax, out vec3 tuv,
+                   out uint triangle) {
+  uvec4 first = texelFetch(uTraceLeaves, int(3u * slot));
+  triangle = first.w;
+  vec3 a = uintBitsToFloat(first.xyz);
+  vec3 e1 = uintBitsToFloat(texelFetch(uTraceLeaves, int(3u * slot + 1u)).xyz) - a;
+  vec3 e2 = uintBitsToFloat(texelFetch(uTraceLeaves, int(3u * slot + 2u)).xyz) - a;
   precise vec3 n = cross(e1, e2);
   precise float det = -dot(d, n);
   if (cull ? !(det > 0.0) : !(abs(det) > 0.0)) return false;
@@ -222,44 +290,54 @@ bool traceTriangle(vec3 o, vec3 d, uint triangle, bool cull, float tmax, out vec
   return true;
 }
 
-// The children of inner node n that the ray enters before tmax: the nearer one in `near`, the
-// other in `far`, `both` when it is entered too; false when neither is. Both walks share it;
-// the stack stays in each walk (passed to a function, it would be copied: 3x slower here).
-bool traceChildren(vec3 o, vec3 inv, float tmax, TraceNode n, out uint near, out uint far,
+// The walks hold a node as a reference, first << 3 | count of its record (kBvhMaxLeaf < 8), taken
+// from its parent's fetch: a leaf's slots are known without fetching the leaf, and an inner
+// node's visit fetches only its two children (adjacent records), whose boxes it tests.
+const uint TRACE_COUNT_BITS = 3u;
+uint traceRef(TraceNode n) { return (n.first << TRACE_COUNT_BITS) | n.count; }
+
+// The children of the inner node whose children start at `first` that the ray enters before
+// tmax: the nearer one in `near`, the other in `far`, `both` when it is entered too; false when
+// neither is. Both walks share it; the stack stays in each walk (passed to a function, it would
+// be copied: 3x slower here).
+bool traceChildren(vec3 o, vec3 inv, float tmax, uint first, out uint near, out uint far,
                    out bool both) {
-  float t0 = traceBox(o, inv, traceNodes[n.first].lo, traceNodes[n.first].hi, tmax);
-  float t1 = traceBox(o, inv, traceNodes[n.first + 1u].lo, traceNodes[n.first + 1u].hi, tmax);
+  TraceNode c0 = traceNodeAt(first), c1 = traceNodeAt(first + 1u);
+  float t0 = traceBox(o, inv, c0.lo, c0.hi, tmax);
+  float t1 = traceBox(o, inv, c1.lo, c1.hi, tmax);
   bool firstNear = t0 <= t1;
-  near = firstNear ? n.first : n.first + 1u;
-  far = firstNear ? n.first + 1u : n.first;
+  near = firstNear ? traceRef(c0) : traceRef(c1);
+  far = firstNear ? traceRef(c1) : traceRef(c0);
   both = max(t0, t1) < TRACE_INF;
   return min(t0, t1) < TRACE_INF;
 }
 
 // The nearest hit in one instance's mesh, nearer than hit.t.
 void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHit hit) {
-  mat4 toLocal = traceInstances[instance].inverseWorld;
+  TraceInstance record = traceInstanceAt(instance);
+  mat4 toLocal = record.inverseWorld;
   vec3 o = (toLocal * vec4(worldOrigin, 1.0)).xyz;
   vec3 d = mat3(toLocal) * worldDir;
   vec3 inv = traceInverse(d);
-  bool cull = (traceInstances[instance].flags & TRACE_DOUBLE_SIDED) == 0u;
+  bool cull = (record.flags & TRACE_DOUBLE_SIDED) == 0u;
   uint stack[TRACE_STACK];
   int top = 0;
-  uint node = traceInstances[instance].root;
-  if (traceBox(o, inv, traceNodes[node].lo, traceNodes[node].hi, hit.t) == TRACE_INF) return;
+  TraceNode root = traceNodeAt(record.root);
+  if (traceBox(o, inv, root.lo, root.hi, hit.t) == TRACE_INF) return;
+  uint node = traceRef(root);
   for (;;) {
-    TraceNode n = traceNodes[node];
-    if (n.count > 0u) {
-      for (uint k = 0u; k < n.count; ++k) {
-        uint triangle = traceOrder[n.first + k];
+    uint first = node >> TRACE_COUNT_BITS, count = node & ((1u << TRACE_COUNT_BITS) - 1u);
+    if (count > 0u) {
+      for (uint k = 0u; k < count; ++k) {
+        uint triangle;
         vec3 tuv;
-        if (traceTriangle(o, d, triangle, cull, hit.t, tuv))
+        if (traceTriangle(o, d, first + k, cull, hit.t, tuv, triangle))
           hit = TraceHit(tuv.x, tuv.y, tuv.z, triangle, instance);
       }
     } else {
       uint near, far;
       bool both;
-      if (traceChildren(o, inv, hit.t, n, near, far, both)) {
+      if (traceChildren(o, inv, hit.t, first, near, far, both)) {
         if (both && top < TRACE_STACK) stack[top++] = far;
         node = near;
         continue;
@@ -273,27 +351,28 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
 // The nearest front-facing (or double-sided) hit of the world ray o + t d, t in (0, inf).
 // `from`: the instance the ray leaves, skipped when it is convex (TRACE_CONVEX); else ~0u.
 bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
-  uint skip = from != ~0u && (traceInstances[from].flags & TRACE_CONVEX) != 0u ? from : ~0u;
+  uint skip = from != ~0u && (traceInstanceAt(from).flags & TRACE_CONVEX) != 0u ? from : ~0u;
   hit = TraceHit(TRACE_INF, 0.0, 0.0, 0u, 0u);
   if (uTraceTopNodes == 0) return false;
   vec3 inv = traceInverse(d);
   uint stack[TRACE_STACK];
   int top = 0;
-  uint node = 0u;
-  if (traceBox(o, inv, traceNodes[0].lo, traceNodes[0].hi, TRACE_INF) == TRACE_INF) return false;
+  TraceNode root = traceNodeAt(0u);
+  if (traceBox(o, inv, root.lo, root.hi, TRACE_INF) == TRACE_INF) return false;
+  uint node = traceRef(root);
   for (;;) {
-    TraceNode n = traceNodes[node];
-    if (n.count > 0u) {
-      for (uint k = 0u; k < n.count; ++k) {
-        uint instance = traceOrder[n.first + k];
-        if (instance != skip && traceBox(o, inv, traceInstances[instance].boxLo.xyz,
-                                         traceInstances[instance].boxHi.xyz, hit.t) < TRACE_INF)
+    uint first = node >> TRACE_COUNT_BITS, count = node & ((1u << TRACE_COUNT_BITS) - 1u);
+    if (count > 0u) {
+      for (uint k = 0u; k < count; ++k) {
+        uint instance = traceOrderAt(first + k);
+        if (instance != skip && traceBox(o, inv, traceInstanceTexel(instance, 14).xyz,
+                                         traceInstanceTexel(instance, 15).xyz, hit.t) < TRACE_INF)
           traceInstance(instance, o, d, hit);
       }
     } else {
       uint near, far;
       bool both;
-      if (traceChildren(o, inv, hit.t, n, near, far, both)) {
+      if (traceChildren(o, inv, hit.t, first, near, far, both)) {
         if (both && top < TRACE_STACK) stack[top++] = far;
         node = near;
         continue;
@@ -318,18 +397,18 @@ struct TraceSurface {
 };
 
 vec3 traceWorldPosition(uint instance, uint vertex) {
-  return (traceInstances[instance].world * vec4(traceVertices[vertex].position.xyz, 1.0)).xyz;
+  return (traceInstanceAt(instance).world * vec4(traceVertexAt(vertex).position.xyz, 1.0)).xyz;
 }
 
 // The mean over the edges of (n_j - n_i) . (p_j - p_i) / |p_j - p_i|^2: 1 / r on a sphere
 // (reference_tracer.cpp curvature()), from world positions and transformed normals.
 float traceCurvature(uint instance, uint triangle) {
-  uvec4 idx = traceTriangles[triangle];
-  mat3 nm = mat3(traceInstances[instance].normalMatrix);
+  uvec4 idx = traceTriangleAt(triangle);
+  mat3 nm = mat3(traceInstanceAt(instance).normalMatrix);
   vec3 p[3] = vec3[](traceWorldPosition(instance, idx.x), traceWorldPosition(instance, idx.y),
                      traceWorldPosition(instance, idx.z));
-  vec3 n[3] = vec3[](nm * traceVertices[idx.x].normal.xyz, nm * traceVertices[idx.y].normal.xyz,
-                     nm * traceVertices[idx.z].normal.xyz);
+  vec3 n[3] = vec3[](nm * traceVertexAt(idx.x).normal.xyz, nm * traceVertexAt(idx.y).normal.xyz,
+                     nm * traceVertexAt(idx.z).normal.xyz);
   float sum = 0.0;
   int edges = 0;
   for (int i = 0; i < 3; ++i) {
@@ -350,7 +429,7 @@ vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec
   if (tex.level < 0) return vec4(1.0);
   vec2 uvs[3];
   for (int k = 0; k < 3; ++k) {
-    vec4 uv = traceVertices[idx[k]].uv;
+    vec4 uv = traceVertexAt(idx[k]).uv;
     vec2 raw = tex.texCoord == 1 ? uv.zw : uv.xy;
     uvs[k] = vec2(dot(tex.row0.xyz, vec3(raw, 1.0)), dot(tex.row1.xyz, vec3(raw, 1.0)));
   }
@@ -358,7 +437,7 @@ vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec
   float lambda = -1.0;
 #if TRACE_CONES
   if ((tex.magFilter != tex.minFilter || tex.mipmap != 0) && coneWidth > 0.0) {
-    TraceLevel base = traceLevels[tex.level];
+    TraceLevel base = traceLevelAt(tex.level);
     vec2 e1 = uvs[1] - uvs[0], e2 = uvs[2] - uvs[0];
     float texelArea = float(base.width) * float(base.height) * abs(e1.x * e2.y - e1.y * e2.x);
     float worldArea = length(cross(w[1] - w[0], w[2] - w[0]));
@@ -375,11 +454,11 @@ vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec
 TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left) {
   TraceSurface s;
   uint inst = hit.instance;
-  uvec4 idx = traceTriangles[hit.triangle];
+  uvec4 idx = traceTriangleAt(hit.triangle);
   vec3 bary = vec3(1.0 - hit.u - hit.v, hit.u, hit.v);
   vec3 w[3] = vec3[](traceWorldPosition(inst, idx.x), traceWorldPosition(inst, idx.y),
                      traceWorldPosition(inst, idx.z));
-  vec3 face = traceInstances[inst].winding * cross(w[1] - w[0], w[2] - w[0]);
+  vec3 face = traceInstanceAt(inst).winding * cross(w[1] - w[0], w[2] - w[0]);
   float faceLength = length(face);
   vec3 faceUnit = faceLength > 0.0 ? face / faceLength : vec3(0.0, 1.0, 0.0);
   s.position = o + hit.t * d;
@@ -387,12 +466,12 @@ TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left)
   s.roughness = 0.0;
   s.curvature = 0.0;
 
-  TraceMaterial m = traceMaterials[traceInstances[inst].material];
-  vec4 color = bary.x * traceVertices[idx.x].color + bary.y * traceVertices[idx.y].color +
-               bary.z * traceVertices[idx.z].color;
+  TraceMaterial m = traceMaterialAt(traceInstanceAt(inst).material);
+  vec4 color = bary.x * traceVertexAt(idx.x).color + bary.y * traceVertexAt(idx.y).color +
+               bary.z * traceVertexAt(idx.z).color;
   vec3 a = (m.baseColor * traceMaterialTexture(m.baseColorTexture, idx, bary, w, faceUnit, d,
                                                coneWidth) * color).rgb;
-  uint flags = traceInstances[inst].flags;
+  uint flags = traceInstanceAt(inst).flags;
   if ((flags & TRACE_UNLIT) != 0u) {
     s.radiance = a;
     return s;
@@ -402,17 +481,17 @@ TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left)
     e *= traceMaterialTexture(m.emissiveTexture, idx, bary, w, faceUnit, d, coneWidth).rgb;
 
   bool backFacing = dot(face, d) > 0.0;
-  mat3 nm = mat3(traceInstances[inst].normalMatrix);
-  vec3 n = nm * (bary.x * traceVertices[idx.x].normal.xyz + bary.y * traceVertices[idx.y].normal.xyz +
-                 bary.z * traceVertices[idx.z].normal.xyz);
+  mat3 nm = mat3(traceInstanceAt(inst).normalMatrix);
+  vec3 n = nm * (bary.x * traceVertexAt(idx.x).normal.xyz + bary.y * traceVertexAt(idx.y).normal.xyz +
+                 bary.z * traceVertexAt(idx.z).normal.xyz);
   float len = length(n);
   n = len > 0.0 ? n / len : faceUnit;
   if (backFacing) n = -n;
-  float r = traceInstances[inst].tint.w;
+  float r = traceInstanceAt(inst).tint.w;
   s.radiance = e + (1.0 - r) * a * diffuseLighting(s.position, n);
   if (!(r > 0.0) || left <= 0) return s;
   if ((flags & TRACE_PLANAR) != 0u) {
-    vec3 plane = traceInstances[inst].plane.xyz;
+    vec3 plane = traceInstanceAt(inst).plane.xyz;
     if (dot(d, plane) >= 0.0) return s;  // seen from behind: R = 0
     s.mirror = plane;
   } else {
@@ -421,9 +500,9 @@ TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left)
     s.curvature = traceCurvature(inst, hit.triangle);
 #endif
   }
-  s.factor = r * traceInstances[inst].tint.rgb * a;
+  s.factor = r * traceInstanceAt(inst).tint.rgb * a;
   s.offsetNormal = faceUnit;
-  s.roughness = traceInstances[inst].roughness;
+  s.roughness = traceInstanceAt(inst).roughness;
   return s;
 }
 
@@ -513,7 +592,7 @@ vec3 traceFragmentFace(vec3 x, vec3 n) {
   vec3 face;
   if (uTraceFirstTriangle >= 0) {
     uint self = uint(uTraceInstance);
-    uvec4 idx = traceTriangles[uint(uTraceFirstTriangle + gl_PrimitiveID)];
+    uvec4 idx = traceTriangleAt(uint(uTraceFirstTriangle + gl_PrimitiveID));
     vec3 a = traceWorldPosition(self, idx.x);
     face = cross(traceWorldPosition(self, idx.y) - a, traceWorldPosition(self, idx.z) - a);
   } else {

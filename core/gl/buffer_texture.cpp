@@ -1,0 +1,54 @@
+// Buffer textures (see buffer_texture.h).
+#include "core/gl/buffer_texture.h"
+
+#include <string>
+
+#include <epoxy/gl.h>
+
+#include "core/base/check.h"
+
+namespace specula::gl {
+namespace {
+
+std::size_t bytesPerTexel(BufferTexelFormat format) {
+  return format == BufferTexelFormat::R32UI ? 4 : 16;
+}
+
+GLenum toGL(BufferTexelFormat format) {
+  return format == BufferTexelFormat::R32UI ? GL_R32UI : GL_RGBA32UI;
+}
+
+}  // namespace
+
+std::size_t maxBufferTexels() {
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  return texels > 0 ? static_cast<std::size_t>(texels) : 0;
+}
+
+Result<BufferTexture> BufferTexture::create(const Buffer& buffer, BufferTexelFormat format,
+                                            std::string_view label) {
+  SPECULA_CHECK(buffer.valid());
+  const std::size_t texels = buffer.size() / bytesPerTexel(format);
+  if (const std::size_t limit = maxBufferTexels(); texels > limit) {
+    return makeError("buffer texture '" + std::string(label) + "': " + std::to_string(texels) +
+                     " texels, more than this GL's " + std::to_string(limit));
+  }
+  GLuint id = 0;
+  glCreateTextures(GL_TEXTURE_BUFFER, 1, &id);
+  glTextureBuffer(id, toGL(format), buffer.id());
+  if (!label.empty()) {
+    glObjectLabel(GL_TEXTURE, id, static_cast<GLsizei>(label.size()), label.data());
+  }
+  BufferTexture view;
+  view.mName = detail::UniqueName<ObjectKind::BufferTexture, detail::deleteTexture>(id);
+  view.mTexels = texels;
+  return view;
+}
+
+void BufferTexture::bind(int unit) const {
+  SPECULA_CHECK(valid() && unit >= 0);
+  glBindTextureUnit(static_cast<GLuint>(unit), mName.get());
+}
+
+}  // namespace specula::gl

@@ -1,0 +1,48 @@
+// BufferTexture: a buffer texture (GL_TEXTURE_BUFFER) that views a Buffer's store as texels, for
+// shaders that read large read-only arrays with texelFetch. On Mesa llvmpipe a texel fetch at a
+// per-pixel index is a straight vector gather, where a storage-buffer load at such an index runs
+// a loop over the SIMD lanes with a branch per lane and component: about 4x slower (measured in
+// docs/performance.md, "Traced curved reflections"). Free of GL headers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "core/base/result.h"
+#include "core/gl/buffer.h"
+#include "core/gl/types.h"
+
+namespace specula::gl {
+
+// The texel formats a view reads: one or four 32-bit unsigned integers per texel (floats are
+// stored as their bits and read back with uintBitsToFloat, which no driver converts).
+enum class BufferTexelFormat { R32UI, RGBA32UI };
+
+class BufferTexture {
+ public:
+  BufferTexture() = default;
+
+  // A view of all of `buffer`'s store. Fails (naming `label`) when the store holds more texels
+  // than GL_MAX_TEXTURE_BUFFER_SIZE allows. The view holds no storage of its own (0 bytes in
+  // liveObjects()) and must not outlive the buffer.
+  static Result<BufferTexture> create(const Buffer& buffer, BufferTexelFormat format,
+                                      std::string_view label);
+
+  // Binds the view to texture unit `unit` (a usamplerBuffer at that binding).
+  void bind(int unit) const;
+
+  bool valid() const { return mName.get() != 0; }
+  std::uint32_t id() const { return mName.get(); }
+  std::size_t texels() const { return mTexels; }
+
+ private:
+  detail::UniqueName<ObjectKind::BufferTexture, detail::deleteTexture> mName;
+  std::size_t mTexels = 0;
+};
+
+// GL_MAX_TEXTURE_BUFFER_SIZE: the most texels one buffer texture may view (GL 4.5: at least
+// 65536; Mesa llvmpipe and NVIDIA: 2^27 or more).
+std::size_t maxBufferTexels();
+
+}  // namespace specula::gl
