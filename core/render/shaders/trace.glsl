@@ -294,6 +294,7 @@ bool traceTriangle(vec3 o, vec3 d, uint slot, bool cull, float tmax, out vec3 tu
 // from its parent's fetch: a leaf's slots are known without fetching the leaf, and an inner
 // node's visit fetches only its two children (adjacent records), whose boxes it tests.
 const uint TRACE_COUNT_BITS = 3u;
+const uint TRACE_COUNT_MASK = (1u << TRACE_COUNT_BITS) - 1u;
 uint traceRef(TraceNode n) { return (n.first << TRACE_COUNT_BITS) | n.count; }
 
 // The children of the inner node whose children start at `first` that the ray enters before
@@ -312,6 +313,27 @@ bool traceChildren(vec3 o, vec3 inv, float tmax, uint first, out uint near, out 
   return min(t0, t1) < TRACE_INF;
 }
 
+// Both walks are "while-while" loops (Aila and Laine 2009): the inner nodes on the way to the
+// next leaf are walked in a loop of their own, so that a SIMD group of fragments tests leaves
+// together rather than each iteration paying for a box test and a leaf test where its lanes
+// differ. TRACE_DESCEND moves `node` (with `stack`, `top`, o, inv and hit in scope) down to the
+// next leaf entered before hit.t, nearer child first, and runs `exhausted` when the walk is over.
+#define TRACE_DESCEND(exhausted)                                      \
+  while ((node & TRACE_COUNT_MASK) == 0u) {                           \
+    uint near, far;                                                   \
+    bool both;                                                        \
+    if (traceChildren(o, inv, hit.t, node >> TRACE_COUNT_BITS, near, far, both)) { \
+      if (both && top < TRACE_STACK) stack[top++] = far;              \
+      node = near;                                                    \
+    } else if (top > 0) {                                             \
+      node = stack[--top];                                            \
+    } else {                                                          \
+      top = -1;                                                       \
+      break;                                                          \
+    }                                                                 \
+  }                                                                   \
+  if (top < 0) exhausted
+
 // The nearest hit in one instance's mesh, nearer than hit.t.
 void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHit hit) {
   TraceInstance record = traceInstanceAt(instance);
@@ -326,22 +348,13 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
   if (traceBox(o, inv, root.lo, root.hi, hit.t) == TRACE_INF) return;
   uint node = traceRef(root);
   for (;;) {
-    uint first = node >> TRACE_COUNT_BITS, count = node & ((1u << TRACE_COUNT_BITS) - 1u);
-    if (count > 0u) {
-      for (uint k = 0u; k < count; ++k) {
-        uint triangle;
-        vec3 tuv;
-        if (traceTriangle(o, d, first + k, cull, hit.t, tuv, triangle))
-          hit = TraceHit(tuv.x, tuv.y, tuv.z, triangle, instance);
-      }
-    } else {
-      uint near, far;
-      bool both;
-      if (traceChildren(o, inv, hit.t, first, near, far, both)) {
-        if (both && top < TRACE_STACK) stack[top++] = far;
-        node = near;
-        continue;
-      }
+    TRACE_DESCEND(return);
+    uint first = node >> TRACE_COUNT_BITS, count = node & TRACE_COUNT_MASK;
+    for (uint k = 0u; k < count; ++k) {
+      uint triangle;
+      vec3 tuv;
+      if (traceTriangle(o, d, first + k, cull, hit.t, tuv, triangle))
+        hit = TraceHit(tuv.x, tuv.y, tuv.z, triangle, instance);
     }
     if (top == 0) return;
     node = stack[--top];
@@ -361,22 +374,13 @@ bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
   if (traceBox(o, inv, root.lo, root.hi, TRACE_INF) == TRACE_INF) return false;
   uint node = traceRef(root);
   for (;;) {
-    uint first = node >> TRACE_COUNT_BITS, count = node & ((1u << TRACE_COUNT_BITS) - 1u);
-    if (count > 0u) {
-      for (uint k = 0u; k < count; ++k) {
-        uint instance = traceOrderAt(first + k);
-        if (instance != skip && traceBox(o, inv, traceInstanceTexel(instance, 14).xyz,
-                                         traceInstanceTexel(instance, 15).xyz, hit.t) < TRACE_INF)
-          traceInstance(instance, o, d, hit);
-      }
-    } else {
-      uint near, far;
-      bool both;
-      if (traceChildren(o, inv, hit.t, first, near, far, both)) {
-        if (both && top < TRACE_STACK) stack[top++] = far;
-        node = near;
-        continue;
-      }
+    TRACE_DESCEND(break);
+    uint first = node >> TRACE_COUNT_BITS, count = node & TRACE_COUNT_MASK;
+    for (uint k = 0u; k < count; ++k) {
+      uint instance = traceOrderAt(first + k);
+      if (instance != skip && traceBox(o, inv, traceInstanceTexel(instance, 14).xyz,
+                                       traceInstanceTexel(instance, 15).xyz, hit.t) < TRACE_INF)
+        traceInstance(instance, o, d, hit);
     }
     if (top == 0) break;
     node = stack[--top];
