@@ -290,18 +290,22 @@ void TracedReflections::placeMeshTrees(const Scene& scene) {
     const Bvh& tree = mMeshTrees[m];
     const auto nodeBase = static_cast<std::uint32_t>(topNodeCapacity(scene) + mMeshNodes.size());
     const auto slotBase = static_cast<std::uint32_t>(topSlotCapacity(scene) + mMeshOrder.size());
-    mMeshRoot.push_back(nodeBase);
-    if (tree.nodes.empty()) {  // no triangles: an empty box (lo > hi) that no ray enters
+    if (tree.nodes.empty()) {
+      // No triangles: an empty box (lo > hi) that no ray enters, and as the root a leaf of the
+      // one degenerate triangle in slot 0 (the top level's room: zeros), which never hits.
       BvhNode empty;
       empty.lo = glm::vec3(1e30f);
       empty.hi = glm::vec3(-1e30f);
       mMeshNodes.push_back(empty);
+      mMeshRoot.push_back(traceNodeRef(0u, 1u));
       continue;
     }
     for (BvhNode node : tree.nodes) {
       node.first += node.count > 0 ? slotBase : nodeBase;
       mMeshNodes.push_back(node);
     }
+    const BvhNode& root = mMeshNodes[nodeBase - topNodeCapacity(scene)];
+    mMeshRoot.push_back(traceNodeRef(root.first, root.count));
     for (std::uint32_t prim : tree.order) mMeshOrder.push_back(mMeshFirstTriangle[m] + prim);
     mCounts.meshNodes += static_cast<int>(tree.nodes.size());
   }
@@ -323,6 +327,10 @@ Status TracedReflections::makeStaticViews() {
   return Ok{};
 }
 
+std::uint32_t traceNodeRef(std::uint32_t first, std::uint32_t count) {
+  return (first << kTraceCountBits) | count;
+}
+
 bool tracingSupported() {
   return gl::maxFragmentStorageBlocks() >= kTraceStorageBlocks &&
          gl::maxFragmentTextureUnits() >= kTraceTextureUnits;
@@ -341,6 +349,12 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
     buildMeshes(scene);
     buildTextures(scene);
     placeMeshTrees(scene);
+    const std::size_t indices = std::max(topNodeCapacity(scene) + mMeshNodes.size(),
+                                         topSlotCapacity(scene) + mMeshOrder.size());
+    if (indices > kTraceMaxNodes)
+      return makeError("--curved traced: the scene's BVH needs " + std::to_string(indices) +
+                       " nodes or leaf slots, more than the " + std::to_string(kTraceMaxNodes) +
+                       " a node reference holds");
     buildLeaves(scene);
     if (Status made = makeStaticViews(); !made) return made;
     mCounters = gl::Buffer::create(kTraceCountedLevels * sizeof(std::uint32_t), nullptr,

@@ -54,6 +54,13 @@ bool tracingSupported();
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;
 
+// A node of the BVH as trace.glsl's walks hold it: first << kTraceCountBits | count of its
+// record (BvhNode), so that a leaf's slots are known without fetching it.
+inline constexpr std::uint32_t kTraceCountBits = 3;
+static_assert(kBvhMaxLeaf < (1 << kTraceCountBits));
+inline constexpr std::size_t kTraceMaxNodes = std::size_t{1} << (32 - kTraceCountBits);
+std::uint32_t traceNodeRef(std::uint32_t first, std::uint32_t count);
+
 // The std430 records of trace.glsl, field for field.
 
 
@@ -65,7 +72,7 @@ struct TraceInstanceRecord {
   glm::vec4 plane{0.0f};
   glm::vec4 boxLo{0.0f};
   glm::vec4 boxHi{0.0f};
-  std::uint32_t root = 0;
+  std::uint32_t root = 0;  // the mesh's root as a node reference (traceNodeRef)
   std::uint32_t firstTriangle = 0;
   std::uint32_t material = 0;
   std::uint32_t flags = 0;

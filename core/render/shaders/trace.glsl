@@ -53,7 +53,7 @@ struct TraceInstance {
   vec4 plane;         // planar reflectors: xyz Object::planeNormal, w planeDistance
   vec4 boxLo;         // xyz: the world box of the instance (a top-level leaf holds up to four:
   vec4 boxHi;         // each is tested before its ray is transformed)
-  uint root;          // the mesh's tree in traceNodes
+  uint root;          // the mesh's root as a node reference (traceRef)
   uint firstTriangle; // the mesh's triangle 0 in traceTriangles (gl_PrimitiveID's base)
   uint material;      // index into uTraceMaterials
   uint flags;         // TRACE_PLANAR | TRACE_CURVED | TRACE_DOUBLE_SIDED | TRACE_UNLIT
@@ -293,7 +293,7 @@ bool traceTriangle(vec3 o, vec3 d, uint slot, bool cull, float tmax, out vec3 tu
 // The walks hold a node as a reference, first << 3 | count of its record (kBvhMaxLeaf < 8), taken
 // from its parent's fetch: a leaf's slots are known without fetching the leaf, and an inner
 // node's visit fetches only its two children (adjacent records), whose boxes it tests.
-const uint TRACE_COUNT_BITS = 3u;
+const uint TRACE_COUNT_BITS = 3u;  // kTraceCountBits
 const uint TRACE_COUNT_MASK = (1u << TRACE_COUNT_BITS) - 1u;
 uint traceRef(TraceNode n) { return (n.first << TRACE_COUNT_BITS) | n.count; }
 
@@ -344,9 +344,9 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
   bool cull = (record.flags & TRACE_DOUBLE_SIDED) == 0u;
   uint stack[TRACE_STACK];
   int top = 0;
-  TraceNode root = traceNodeAt(record.root);
-  if (traceBox(o, inv, root.lo, root.hi, hit.t) == TRACE_INF) return;
-  uint node = traceRef(root);
+  // The instance's world box was entered (traceNearest): the walk starts at the root's
+  // children.
+  uint node = record.root;
   for (;;) {
     TRACE_DESCEND(return);
     uint first = node >> TRACE_COUNT_BITS, count = node & TRACE_COUNT_MASK;
