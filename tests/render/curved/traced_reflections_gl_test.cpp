@@ -116,6 +116,23 @@ TEST_F(TracedGlTest, FacesAreCulledAsTheRasterizerCullsThem) {
   }
 }
 
+// A mesh with no triangles between the ball and the backdrop is never hit: its tree is empty
+// and its root a leaf of one degenerate triangle (traced_reflections.cpp placeMeshTrees).
+TEST_F(TracedGlTest, AMeshWithoutTrianglesIsNeverHit) {
+  const glm::vec3 red(0.9f, 0.1f, 0.1f), tint(0.5f, 0.75f, 1.0f);
+  Scene s = lonelyBall(tint);
+  addBackdrop(s, red, /*facingBall=*/true);
+  const int blue = test::addMaterial(s, glm::vec3(0.1f, 0.1f, 0.9f));
+  s.materials[static_cast<std::size_t>(blue)].unlit = true;
+  test::addQuad(s, 5.0f, 5.0f, blue, test::facing({0, 0, 4.5f}, glm::vec3(0, 0, -1)));
+  s.meshes.back().indices.clear();
+  test::finish(s);
+  FrameStats stats;
+  const Image image = renderOnce(s, s.cameraView(0), tracedSettings(64, 64, 2), &stats);
+  expectNear(centrePixel(image), tint * red, 2e-3f, "through the empty mesh");
+  EXPECT_GT(stats.tracedRays, 0u);
+}
+
 // A mirror quad behind the eye, facing the ball, black itself: at depth 1 the ball's traced hit
 // on it may not reflect (R = 0 there: black, as every method draws a reflector at the limit);
 // at depth 2 it shows what it reflects along the reflected ray: straight back through the eye
