@@ -547,13 +547,20 @@ vec3 traceLobe(vec3 axis, float roughness) {
 // TRACE_LOBE_CONES spreads (paper (b) at 512x512: 1 keeps 49.6 dB on the balls, 2 gives 47.6 dB
 // at half the time). `sampled`: set when a lobe was sampled.
 const float TRACE_LOBE_CONES = 2.0;
-vec3 traceBounce(vec3 d, vec3 mirror, float roughness, float spread, inout bool sampled) {
-  vec3 m = reflect(d, mirror);
+bool traceSamplesLobe(float roughness, float spread) {
 #if TRACE_GLOSSY
   float alpha = max(roughness * roughness, 1e-4);
   float exponent = 2.0 / (alpha * alpha) - 2.0;
   float sigma = exponent > 0.0 ? inversesqrt(exponent) : 1.0;
-  if (roughness > 0.0 && sigma > TRACE_LOBE_CONES * spread) {
+  return roughness > 0.0 && sigma > TRACE_LOBE_CONES * spread;
+#else
+  return false;
+#endif
+}
+vec3 traceBounce(vec3 d, vec3 mirror, float roughness, float spread, inout bool sampled) {
+  vec3 m = reflect(d, mirror);
+#if TRACE_GLOSSY
+  if (traceSamplesLobe(roughness, spread)) {
     sampled = true;
     vec3 r = traceLobe(m, roughness);
     return dot(r, mirror) > 0.0 ? r : m;
@@ -562,31 +569,67 @@ vec3 traceBounce(vec3 d, vec3 mirror, float roughness, float spread, inout bool 
   return m;
 }
 
-// The radiance arriving at o along d, followed through up to uTraceDepth further reflections:
-// the reference's recursion as a loop, the path's weight the product of the factors. `sampled`:
-// set when the path sampled a glossy lobe (else every path from here is this one).
-vec3 tracePath(vec3 o, vec3 d, float coneWidth, float coneSpread, inout bool sampled) {
-  vec3 radiance = vec3(0.0);
-  vec3 weight = vec3(1.0);
-  int left = uTraceDepth;
-  uint from = uint(uTraceInstance);
-  for (int level = uTraceLevel;; ++level) {
+// A path being followed: the next ray, what it has gathered, its weight (the product of the
+// factors), its cone, its level and the reflections it may still make; and where it stopped
+// (traceFollow with stopAtLobe), the vertex whose lobe the next bounce samples.
+struct TracePath {
+  vec3 o, d;
+  uint from;  // the instance the ray leaves
+  vec3 radiance, weight;
+  float coneWidth, coneSpread;
+  int level, left;
+  TraceSurface vertex;  // where it stopped
+};
+
+TracePath traceStart(vec3 o, vec3 d, float coneWidth, float coneSpread) {
+  TracePath p;
+  p.o = o;
+  p.d = d;
+  p.from = uint(uTraceInstance);
+  p.radiance = vec3(0.0);
+  p.weight = vec3(1.0);
+  p.coneWidth = coneWidth;
+  p.coneSpread = coneSpread;
+  p.level = uTraceLevel;
+  p.left = uTraceDepth;
+  return p;
+}
+
+// The bounce at a hit, and the ray that leaves it.
+void traceLeave(inout TracePath p, TraceSurface s, inout bool sampled) {
+  vec3 r = traceBounce(p.d, s.mirror, s.roughness, p.coneSpread, sampled);
+  p.o = traceOffset(s.position, s.offsetNormal, r);
+  p.d = r;
+  --p.left;
+  ++p.level;
+}
+
+// Follows p through up to p.left further reflections, the reference's recursion as a loop;
+// true once it ends. With stopAtLobe it stops instead (false) at the first hit whose bounce
+// samples a glossy lobe, with that hit in p.vertex and its weight and cone taken: everything up
+// to there is the same for every path of the fragment. `sampled`: set when a lobe was sampled.
+bool traceFollow(inout TracePath p, bool stopAtLobe, inout bool sampled) {
+  for (;;) {
     TraceHit hit;
-    bool found = traceNearest(o, d, from, hit);
-    atomicAdd(traceRays[min(level, TRACE_COUNTED_LEVELS - 1)], 1u);
-    if (!found) return radiance + weight * uTraceBackground;
-    float width = coneWidth + coneSpread * hit.t;
-    TraceSurface s = traceShade(hit, o, d, abs(width), left);
-    radiance += weight * s.radiance;
-    if (s.factor == vec3(0.0)) return radiance;
-    weight *= s.factor;
-    coneWidth = width;
-    coneSpread += 2.0 * s.curvature * abs(width);
-    vec3 r = traceBounce(d, s.mirror, s.roughness, coneSpread, sampled);
-    o = traceOffset(s.position, s.offsetNormal, r);
-    from = hit.instance;
-    d = r;
-    --left;
+    bool found = traceNearest(p.o, p.d, p.from, hit);
+    atomicAdd(traceRays[min(p.level, TRACE_COUNTED_LEVELS - 1)], 1u);
+    if (!found) {
+      p.radiance += p.weight * uTraceBackground;
+      return true;
+    }
+    float width = p.coneWidth + p.coneSpread * hit.t;
+    TraceSurface s = traceShade(hit, p.o, p.d, abs(width), p.left);
+    p.radiance += p.weight * s.radiance;
+    if (s.factor == vec3(0.0)) return true;
+    p.weight *= s.factor;
+    p.coneWidth = width;
+    p.coneSpread += 2.0 * s.curvature * abs(width);
+    p.from = hit.instance;
+    if (stopAtLobe && traceSamplesLobe(s.roughness, p.coneSpread)) {
+      p.vertex = s;
+      return false;
+    }
+    traceLeave(p, s, sampled);
   }
 }
 
@@ -628,18 +671,50 @@ vec3 tracedReflection(vec3 x, vec3 n) {
 #endif
   bool sampled = false;
 #if TRACE_GLOSSY
-  // Paths differ only where they sample a lobe: a first path that met none is every path.
+  // Paths differ only from where they sample a lobe: up to there they are traced once, and a
+  // path that meets none is every path. The random numbers are drawn in the same order as if
+  // each path were traced whole.
   traceRng = uint(gl_FragCoord.x) * 1973u + uint(gl_FragCoord.y) * 9277u + 26699u;
-  vec3 r = traceBounce(v, n, uTraceRoughness, coneSpread, sampled);
-  vec3 sum = tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
-  if (!sampled) return sum;
-  for (int i = 1; i < uTraceSamples; ++i) {
-    r = traceBounce(v, n, uTraceRoughness, coneSpread, sampled);
-    sum += tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
+  int samples = max(uTraceSamples, 1);
+  vec3 r = reflect(v, n);
+  TracePath p = traceStart(traceOffset(x, face, r), r, coneWidth, coneSpread);
+  TracePath prefix = p;
+  // Where the reflector's own lobe is sampled, every path starts at the fragment: the prefix is
+  // the fragment itself, one level and reflection before the path's first ray.
+  int taken = -1;  // samples finished; -1 while the prefix is followed
+  if (traceSamplesLobe(uTraceRoughness, coneSpread)) {
+    prefix.d = v;
+    prefix.vertex.mirror = n;
+    prefix.vertex.roughness = uTraceRoughness;
+    prefix.vertex.position = x;
+    prefix.vertex.offsetNormal = face;
+    ++prefix.left;
+    --prefix.level;
+    taken = 0;
+    p = prefix;
+    traceLeave(p, p.vertex, sampled);
   }
-  return sum / float(max(uTraceSamples, 1));
+  // One call of traceFollow (its traversal is most of the shader's code): first the prefix,
+  // then each sample from the prefix's end.
+  vec3 sum = vec3(0.0);
+  for (;;) {
+    bool ended = traceFollow(p, taken < 0, sampled);
+    if (taken < 0) {
+      if (ended) return p.radiance;
+      prefix = p;
+      taken = 0;
+    } else {
+      sum += p.radiance;
+      if (++taken == samples) break;
+    }
+    p = prefix;
+    traceLeave(p, p.vertex, sampled);
+  }
+  return sum / float(samples);
 #else
   vec3 r = reflect(v, n);
-  return tracePath(traceOffset(x, face, r), r, coneWidth, coneSpread, sampled);
+  TracePath p = traceStart(traceOffset(x, face, r), r, coneWidth, coneSpread);
+  traceFollow(p, false, sampled);
+  return p.radiance;
 #endif
 }
