@@ -1,6 +1,7 @@
 // Buffer textures (see buffer_texture.h).
 #include "core/gl/buffer_texture.h"
 
+#include <algorithm>
 #include <string>
 
 #include <epoxy/gl.h>
@@ -43,7 +44,21 @@ Result<BufferTexture> BufferTexture::create(const Buffer& buffer, BufferTexelFor
   BufferTexture view;
   view.mName = detail::UniqueName<ObjectKind::BufferTexture, detail::deleteTexture>(id);
   view.mTexels = texels;
+  view.mFormat = format;
   return view;
+}
+
+int maxFragmentImageUnits() {
+  GLint units = 0, uniforms = 0;
+  glGetIntegerv(GL_MAX_IMAGE_UNITS, &units);
+  glGetIntegerv(GL_MAX_FRAGMENT_IMAGE_UNIFORMS, &uniforms);
+  return std::min(units, uniforms);
+}
+
+void BufferTexture::bindImage(int unit) const {
+  SPECULA_CHECK(valid() && unit >= 0);
+  glBindImageTexture(static_cast<GLuint>(unit), mName.get(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                     toGL(mFormat));
 }
 
 void BufferTexture::bind(int unit) const {

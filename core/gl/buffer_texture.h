@@ -1,8 +1,9 @@
 // BufferTexture: a buffer texture (GL_TEXTURE_BUFFER) that views a Buffer's store as texels, for
-// shaders that read large read-only arrays with texelFetch. On Mesa llvmpipe a texel fetch at a
-// per-pixel index is a straight vector gather, where a storage-buffer load at such an index runs
-// a loop over the SIMD lanes with a branch per lane and component: about 4x slower (measured in
-// docs/performance.md, "Traced curved reflections"). Free of GL headers.
+// shaders that read large read-only arrays with texelFetch (a usamplerBuffer) or imageLoad (a
+// read-only uimageBuffer). On Mesa llvmpipe both are vector gathers at a per-pixel index, where
+// a storage-buffer load at such an index runs a loop over the SIMD lanes with a branch per lane
+// and component: several times slower (docs/performance.md, "Traced curved reflections").
+// Free of GL headers.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +32,9 @@ class BufferTexture {
 
   // Binds the view to texture unit `unit` (a usamplerBuffer at that binding).
   void bind(int unit) const;
+  // Binds the view, read-only and in its own format, to image unit `unit` (a uimageBuffer with
+  // the format qualifier r32ui or rgba32ui at that binding).
+  void bindImage(int unit) const;
 
   bool valid() const { return mName.get() != 0; }
   std::uint32_t id() const { return mName.get(); }
@@ -39,10 +43,14 @@ class BufferTexture {
  private:
   detail::UniqueName<ObjectKind::BufferTexture, detail::deleteTexture> mName;
   std::size_t mTexels = 0;
+  BufferTexelFormat mFormat = BufferTexelFormat::R32UI;
 };
 
 // GL_MAX_TEXTURE_BUFFER_SIZE: the most texels one buffer texture may view (GL 4.5: at least
 // 65536; Mesa llvmpipe and NVIDIA: 2^27 or more).
 std::size_t maxBufferTexels();
+// The image units a fragment shader may use: the least of GL_MAX_IMAGE_UNITS and
+// GL_MAX_FRAGMENT_IMAGE_UNIFORMS (GL 4.5: at least 8).
+int maxFragmentImageUnits();
 
 }  // namespace specula::gl

@@ -333,7 +333,8 @@ std::uint32_t traceNodeRef(std::uint32_t first, std::uint32_t count) {
 
 bool tracingSupported() {
   return gl::maxFragmentStorageBlocks() >= kTraceStorageBlocks &&
-         gl::maxFragmentTextureUnits() >= kTraceTextureUnits;
+         gl::maxFragmentTextureUnits() >= kTraceTextureUnits &&
+         gl::maxFragmentImageUnits() >= kTraceImageUnits;
 }
 
 Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, int glossSamples) {
@@ -346,6 +347,9 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
     if (const int units = gl::maxFragmentTextureUnits(); units < kTraceTextureUnits)
       return makeError("--curved traced needs " + std::to_string(kTraceTextureUnits) +
                        " fragment-shader texture units; this GL has " + std::to_string(units));
+    if (const int units = gl::maxFragmentImageUnits(); units < kTraceImageUnits)
+      return makeError("--curved traced needs " + std::to_string(kTraceImageUnits) +
+                       " fragment-shader image units; this GL has " + std::to_string(units));
     buildMeshes(scene);
     buildTextures(scene);
     placeMeshTrees(scene);
@@ -374,14 +378,14 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
 
 void TracedReflections::bind() const {
   gl::bindStorageBuffer(kTraceCountersBinding, mCounters);
-  mNodesView.bind(kTraceNodesUnit);
-  mInstancesView.bind(kTraceInstancesUnit);
-  mVerticesView.bind(kTraceVerticesUnit);
-  mTrianglesView.bind(kTraceTrianglesUnit);
-  mOrderView.bind(kTraceOrderUnit);
-  mLeavesView.bind(kTraceLeavesUnit);
-  mTexelsView.bind(kTraceTexelsUnit);
-  mSrgbView.bind(kTraceSrgbUnit);
+  mNodesView.bindImage(kTraceNodesImage);
+  mLeavesView.bindImage(kTraceLeavesImage);
+  mInstancesView.bindImage(kTraceInstancesImage);
+  mOrderView.bindImage(kTraceOrderImage);
+  mVerticesView.bindImage(kTraceVerticesImage);
+  mTrianglesView.bindImage(kTraceTrianglesImage);
+  mTexelsView.bindImage(kTraceTexelsImage);
+  mSrgbView.bindImage(kTraceSrgbImage);
   mMaterialsView.bind(kTraceMaterialsUnit);
   mLevelsView.bind(kTraceLevelsUnit);
 }

@@ -32,24 +32,29 @@ namespace specula {
 enum TraceBinding : int {
   kTraceCountersBinding = 9,
 };
-// Texture units of its buffer textures (units 0 to 4 are the forward shader's own).
-enum TraceUnit : int {
-  kTraceNodesUnit = 5,
-  kTraceInstancesUnit = 6,
-  kTraceVerticesUnit = 7,
-  kTraceTrianglesUnit = 8,
-  kTraceOrderUnit = 9,
-  kTraceLeavesUnit = 10,
-  kTraceTexelsUnit = 11,
-  kTraceSrgbUnit = 12,
-  kTraceMaterialsUnit = 13,
-  kTraceLevelsUnit = 14,
+// Image units of its buffer images: what the traversal and the shading of every hit read.
+enum TraceImageUnit : int {
+  kTraceNodesImage = 0,
+  kTraceLeavesImage = 1,
+  kTraceInstancesImage = 2,
+  kTraceOrderImage = 3,
+  kTraceVerticesImage = 4,
+  kTraceTrianglesImage = 5,
+  kTraceTexelsImage = 6,
+  kTraceSrgbImage = 7,
 };
-// What the LOOKUP 7 fragment shader needs: 2 storage buffers (the lights and the counters) and
-// 15 texture units. OpenGL 4.5 promises 8 and 16; update() refuses a context with fewer.
+// Texture units of its buffer textures (units 0 to 4 are the forward shader's own).
+enum TraceTextureUnit : int {
+  kTraceMaterialsUnit = 5,
+  kTraceLevelsUnit = 6,
+};
+// What the LOOKUP 7 fragment shader needs: 2 storage buffers (the lights and the counters), 7
+// texture units and 8 image units. OpenGL 4.5 promises 8, 16 and 8; update() refuses a context
+// with fewer.
 inline constexpr int kTraceStorageBlocks = 2;
-inline constexpr int kTraceTextureUnits = 15;
-// Whether the current GL offers the traced method's storage buffers and texture units.
+inline constexpr int kTraceTextureUnits = 7;
+inline constexpr int kTraceImageUnits = 8;
+// Whether the current GL offers the traced method's storage buffers, texture and image units.
 bool tracingSupported();
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;

@@ -52,7 +52,7 @@ CurvedChoice chooseCurved(const Scene& scene, const RenderSettings& settings, bo
     return {CurvedMethod::ViewIndependent, "depth 0: nothing is reflected"};
   if (!canTrace)
     return {CurvedMethod::ViewIndependent,
-            "this GL has too few fragment storage buffers to trace; maps instead"};
+            "this GL has too few fragment storage buffers, texture or image units to trace; maps instead"};
   return {CurvedMethod::Traced, "the reference's image on curved reflectors, and this GL can trace"};
 }
 

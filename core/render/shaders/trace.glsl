@@ -23,10 +23,11 @@
 
 // ---- Buffers (TraceBuffers in traced_reflections.h; the C++ structs mirror these) ----------
 // What the traversal and the shading of hits read at per-pixel indices comes through buffer
-// textures (usamplerBuffer views of the storage buffers, floats as their bits): on llvmpipe a
-// texel fetch is a vector gather, a storage-buffer load a loop over the lanes (4x slower). The
-// records read once per hit at most (materials, texture levels) and the counters stay
-// std430 storage buffers.
+// images and buffer textures (read-only views of the buffers, floats as their bits): on
+// llvmpipe an image load is a vector gather, a texel fetch a little more (both about 4x cheaper
+// than a storage-buffer load at such an index, which loops over the lanes). The eight images
+// (what GL 4.5 promises a fragment shader) hold what the traversal and every hit read; the
+// materials and texture levels are texel fetches; the counters are a storage buffer.
 vec4 traceBits(uvec4 texel) { return uintBitsToFloat(texel); }
 
 struct TraceNode {
@@ -38,10 +39,10 @@ struct TraceNode {
 // The top level over instances at [0, uTraceTopNodes), then every mesh's tree; `first` of
 // every node is absolute.
 // Two texels a node: (lo, first), (hi, count).
-layout(binding = 5) uniform usamplerBuffer uTraceNodes;
+layout(binding = 0, rgba32ui) readonly uniform uimageBuffer uTraceNodes;
 TraceNode traceNodeAt(uint i) {
-  uvec4 a = texelFetch(uTraceNodes, int(2u * i));
-  uvec4 b = texelFetch(uTraceNodes, int(2u * i + 1u));
+  uvec4 a = imageLoad(uTraceNodes, int(2u * i));
+  uvec4 b = imageLoad(uTraceNodes, int(2u * i + 1u));
   return TraceNode(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w);
 }
 
@@ -72,18 +73,18 @@ const uint TRACE_UNLIT = 8u;
 const uint TRACE_CONVEX = 16u;
 // 18 texels an instance, the std430 record's vec4s in order (unused fields are not fetched:
 // the compiler drops texel fetches whose results are never read).
-layout(binding = 6) uniform usamplerBuffer uTraceInstances;
+layout(binding = 2, rgba32ui) readonly uniform uimageBuffer uTraceInstances;
 const int TRACE_INSTANCE_TEXELS = 18;
 vec4 traceInstanceTexel(uint i, int k) {
-  return traceBits(texelFetch(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + k));
+  return traceBits(imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + k));
 }
 mat4 traceInstanceMatrix(uint i, int k) {
   return mat4(traceInstanceTexel(i, k), traceInstanceTexel(i, k + 1), traceInstanceTexel(i, k + 2),
               traceInstanceTexel(i, k + 3));
 }
 TraceInstance traceInstanceAt(uint i) {
-  uvec4 refs = texelFetch(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 16);
-  uvec4 last = texelFetch(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 17);
+  uvec4 refs = imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 16);
+  uvec4 last = imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 17);
   return TraceInstance(traceInstanceMatrix(i, 0), traceInstanceMatrix(i, 4),
                        traceInstanceMatrix(i, 8), traceInstanceTexel(i, 12),
                        traceInstanceTexel(i, 13), traceInstanceTexel(i, 14),
@@ -98,23 +99,23 @@ struct TraceVertex {
   vec4 color;     // COLOR_0 (1 where the mesh has none)
 };
 // Four texels a vertex.
-layout(binding = 7) uniform usamplerBuffer uTraceVertices;
+layout(binding = 4, rgba32ui) readonly uniform uimageBuffer uTraceVertices;
 TraceVertex traceVertexAt(uint i) {
   int k = 4 * int(i);
-  return TraceVertex(traceBits(texelFetch(uTraceVertices, k)),
-                     traceBits(texelFetch(uTraceVertices, k + 1)),
-                     traceBits(texelFetch(uTraceVertices, k + 2)),
-                     traceBits(texelFetch(uTraceVertices, k + 3)));
+  return TraceVertex(traceBits(imageLoad(uTraceVertices, k)),
+                     traceBits(imageLoad(uTraceVertices, k + 1)),
+                     traceBits(imageLoad(uTraceVertices, k + 2)),
+                     traceBits(imageLoad(uTraceVertices, k + 3)));
 }
 // xyz: absolute vertex indices of one triangle, in the mesh's order.
-layout(binding = 8) uniform usamplerBuffer uTraceTriangles;
-uvec4 traceTriangleAt(uint i) { return texelFetch(uTraceTriangles, int(i)); }
+layout(binding = 5, rgba32ui) readonly uniform uimageBuffer uTraceTriangles;
+uvec4 traceTriangleAt(uint i) { return imageLoad(uTraceTriangles, int(i)); }
 // Leaf slots: instance indices (top level) or absolute triangle indices (meshes' trees).
-layout(binding = 9) uniform usamplerBuffer uTraceOrder;
-uint traceOrderAt(uint i) { return texelFetch(uTraceOrder, int(i)).x; }
+layout(binding = 3, r32ui) readonly uniform uimageBuffer uTraceOrder;
+uint traceOrderAt(uint i) { return imageLoad(uTraceOrder, int(i)).x; }
 // The meshes' leaf slots again, each with its triangle's local corners: (a, triangle), (b, 0),
 // (c, 0), three texels a slot, so that a leaf's test reads no index before its positions.
-layout(binding = 10) uniform usamplerBuffer uTraceLeaves;
+layout(binding = 1, rgba32ui) readonly uniform uimageBuffer uTraceLeaves;
 
 struct TraceTexture {
   vec4 row0;      // KHR_texture_transform: uv' = (dot(row0.xyz, (uv, 1)), dot(row1.xyz, (uv, 1)))
@@ -136,7 +137,7 @@ struct TraceMaterial {
 };
 // Ten texels a material: the colours, then each texture's row0, row1, (level, levels,
 // texCoord, wrapS), (wrapT, magFilter, minFilter, mipmap).
-layout(binding = 13) uniform usamplerBuffer uTraceMaterials;
+layout(binding = 5) uniform usamplerBuffer uTraceMaterials;
 TraceTexture traceTextureAt(int k) {
   ivec4 a = ivec4(texelFetch(uTraceMaterials, k + 2)), b = ivec4(texelFetch(uTraceMaterials, k + 3));
   return TraceTexture(traceBits(texelFetch(uTraceMaterials, k)),
@@ -155,17 +156,17 @@ struct TraceLevel {
   int height;
   int pad;
 };
-layout(binding = 14) uniform usamplerBuffer uTraceLevels;
+layout(binding = 6) uniform usamplerBuffer uTraceLevels;
 TraceLevel traceLevelAt(int i) {
   uvec4 t = texelFetch(uTraceLevels, i);
   return TraceLevel(t.x, int(t.y), int(t.z), int(t.w));
 }
 // RGBA8 texels (rgb sRGB-encoded, alpha linear), rows from t = 0, every level of every image.
-layout(binding = 11) uniform usamplerBuffer uTraceTexels;
-uint traceTexelAt(uint i) { return texelFetch(uTraceTexels, int(i)).x; }
+layout(binding = 6, r32ui) readonly uniform uimageBuffer uTraceTexels;
+uint traceTexelAt(uint i) { return imageLoad(uTraceTexels, int(i)).x; }
 // srgbToLinear(i / 255) for every byte i (core/image/image.h), the reference's decoding table.
-layout(binding = 12) uniform usamplerBuffer uTraceSrgb;
-float traceSrgbAt(uint i) { return uintBitsToFloat(texelFetch(uTraceSrgb, int(i)).x); }
+layout(binding = 7, r32ui) readonly uniform uimageBuffer uTraceSrgb;
+float traceSrgbAt(uint i) { return uintBitsToFloat(imageLoad(uTraceSrgb, int(i)).x); }
 // Rays traced per bounce level (index 0: rays leaving a level-0 view's reflector, i.e. the
 // reflection's level 1), cleared every frame.
 layout(std430, binding = 9) buffer TraceCounters { uint traceRays[]; };
@@ -225,19 +226,33 @@ vec4 traceSampleLevel(TraceTexture tex, int index, vec2 uv, int filterMode) {
 }
 
 // GL 4.5 section 8.14 with GL's lambda (NaN or <= 0 magnifies).
+// The levels and the filter are chosen first and traceSampleLevel has one call site (each
+// inlined copy of the bilinear fetch is a few hundred instructions on llvmpipe).
 vec4 traceSample(TraceTexture tex, vec2 uv, float lambda) {
-  if (!(lambda > 0.0)) return traceSampleLevel(tex, tex.level, uv, tex.magFilter);
+  int filterMode = tex.minFilter;
+  int first = tex.level, second = -1;  // the level, and the next one where levels blend
+  float blend = 0.0;
   int q = tex.levels - 1;
-  if (tex.mipmap == 0 || q == 0) return traceSampleLevel(tex, tex.level, uv, tex.minFilter);
-  if (tex.mipmap == 1) {
-    int d = lambda <= 0.5 ? 0 : min(q, int(ceil(lambda + 0.5)) - 1);
-    return traceSampleLevel(tex, tex.level + d, uv, tex.minFilter);
+  if (!(lambda > 0.0)) {
+    filterMode = tex.magFilter;
+  } else if (tex.mipmap == 0 || q == 0) {
+  } else if (tex.mipmap == 1) {
+    first += lambda <= 0.5 ? 0 : min(q, int(ceil(lambda + 0.5)) - 1);
+  } else if (lambda >= float(q)) {
+    first += q;
+  } else {
+    float d1 = floor(lambda);
+    first += int(d1);
+    second = first + 1;
+    blend = lambda - d1;
   }
-  if (lambda >= float(q)) return traceSampleLevel(tex, tex.level + q, uv, tex.minFilter);
-  float d1 = floor(lambda);
-  int l = tex.level + int(d1);
-  return mix(traceSampleLevel(tex, l, uv, tex.minFilter),
-             traceSampleLevel(tex, l + 1, uv, tex.minFilter), lambda - d1);
+  vec4 colour = vec4(0.0);
+  for (int k = 0; k < 2; ++k) {
+    vec4 c = traceSampleLevel(tex, k == 0 ? first : second, uv, filterMode);
+    colour = k == 0 ? c : mix(colour, c, blend);
+    if (second < 0) break;
+  }
+  return colour;
 }
 
 // ---- Traversal ----------------------------------------------------------------------------
@@ -271,11 +286,11 @@ float traceBox(vec3 o, vec3 inv, vec3 lo, vec3 hi, float tmax) {
 // `slot`: the leaf slot (uTraceLeaves) of the triangle, whose index comes back in `triangle`.
 bool traceTriangle(vec3 o, vec3 d, uint slot, bool cull, float tmax, out vec3 tuv,
                    out uint triangle) {
-  uvec4 first = texelFetch(uTraceLeaves, int(3u * slot));
+  uvec4 first = imageLoad(uTraceLeaves, int(3u * slot));
   triangle = first.w;
   vec3 a = uintBitsToFloat(first.xyz);
-  vec3 e1 = uintBitsToFloat(texelFetch(uTraceLeaves, int(3u * slot + 1u)).xyz) - a;
-  vec3 e2 = uintBitsToFloat(texelFetch(uTraceLeaves, int(3u * slot + 2u)).xyz) - a;
+  vec3 e1 = uintBitsToFloat(imageLoad(uTraceLeaves, int(3u * slot + 1u)).xyz) - a;
+  vec3 e2 = uintBitsToFloat(imageLoad(uTraceLeaves, int(3u * slot + 2u)).xyz) - a;
   precise vec3 n = cross(e1, e2);
   precise float det = -dot(d, n);
   if (cull ? !(det > 0.0) : !(abs(det) > 0.0)) return false;
