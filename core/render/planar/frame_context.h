@@ -14,6 +14,7 @@
 #include "core/render/passes/gpu_timeline.h"
 #include "core/render/planar/reflection_tree.h"
 #include "core/scene/scene.h"
+#include "core/scene/world_box.h"
 
 namespace specula {
 
@@ -64,6 +65,21 @@ inline void filterGlossy(FrameContext& ctx, int child, const gl::Texture& color,
   ctx.timeline.endPass(pass);
 }
 
+// Orders `objects` by the distance from `eye` to the nearest point of each one's world box.
+inline void sortNearestFirst(const Scene& scene, const glm::vec3& eye, std::vector<int>& objects) {
+  if (objects.size() < 2) return;
+  std::vector<std::pair<float, int>> keyed;
+  for (int object : objects) {
+    const Object& o = scene.objects[static_cast<std::size_t>(object)];
+    const Aabb box = worldBox(scene.meshes[static_cast<std::size_t>(o.mesh)], o.world);
+    const glm::vec3 nearest = glm::clamp(eye, box.min, box.max);
+    keyed.emplace_back(glm::dot(nearest - eye, nearest - eye), object);
+  }
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < objects.size(); ++i) objects[i] = keyed[i].second;
+}
+
 // Draws the objects of node `node`'s view other than its traced children (TreeView::plain)
 // with the pass already begun for that view. Curved reflectors show their environment maps
 // (ctx.curved) in views that may still reflect (core/render/README.md, "Curved reflectors");
@@ -82,9 +98,11 @@ inline void drawPlainObjects(FrameContext& ctx, int node) {
     ctx.forward.drawObject(ctx.gpu, ctx.scene, index, curvedHere ? (*ctx.curved)[index] : none);
   }
   // Traced reflectors last: what hides them is in the depth buffer already, so the early depth
-  // test (forward.frag.glsl LOOKUP 7) keeps their hidden fragments from tracing. Each ray may
-  // reflect as often as this view's depth has left, and each draw is its own pass (the trace's
-  // time).
+  // test (forward.frag.glsl LOOKUP 7) keeps their hidden fragments from tracing; and nearest
+  // first (by their world boxes' nearest points to the eye), so that one traced reflector seldom
+  // traces pixels another in front of it covers later. Each ray may reflect as often as this
+  // view's depth has left, and each draw is its own pass (the trace's time).
+  sortNearestFirst(ctx.scene, ctx.tree.viewOf(node).pass.eye, tracedObjects);
   for (int object : tracedObjects) {
     const std::size_t index = static_cast<std::size_t>(object);
     ReflectionInput traced = (*ctx.curved)[index];
