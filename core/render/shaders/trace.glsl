@@ -328,20 +328,47 @@ bool traceChildren(vec3 o, vec3 inv, float tmax, uint first, out uint near, out 
   return min(t0, t1) < TRACE_INF;
 }
 
+// The walks' stacks: the newest TRACE_HELD entries in variables (s0 the top), older ones in
+// memory. On llvmpipe an array indexed per lane is a scalar store or load per lane; shifting
+// the held entries is a few vector selects, and memory is touched only by walks with more than
+// TRACE_HELD pending subtrees. At most TRACE_STACK entries are kept (kBvhMaxDepth: no walk
+// needs more).
+const int TRACE_HELD = 4;
+#define TRACE_STACK_DECLARE                                  \
+  uint stack[TRACE_STACK - TRACE_HELD];                      \
+  uint s0 = 0u, s1 = 0u, s2 = 0u, s3 = 0u;                   \
+  int top = 0
+#define TRACE_PUSH(entry)                                    \
+  if (top < TRACE_STACK) {                                   \
+    if (top >= TRACE_HELD) stack[top - TRACE_HELD] = s3;     \
+    s3 = s2;                                                 \
+    s2 = s1;                                                 \
+    s1 = s0;                                                 \
+    s0 = (entry);                                            \
+    ++top;                                                   \
+  }
+#define TRACE_POP(out)                                       \
+  out = s0;                                                  \
+  s0 = s1;                                                   \
+  s1 = s2;                                                   \
+  s2 = s3;                                                   \
+  --top;                                                     \
+  if (top >= TRACE_HELD) s3 = stack[top - TRACE_HELD]
+
 // Both walks are "while-while" loops (Aila and Laine 2009): the inner nodes on the way to the
 // next leaf are walked in a loop of their own, so that a SIMD group of fragments tests leaves
 // together rather than each iteration paying for a box test and a leaf test where its lanes
-// differ. TRACE_DESCEND moves `node` (with `stack`, `top`, o, inv and hit in scope) down to the
+// differ. TRACE_DESCEND moves `node` (with TRACE_STACK_DECLARE, o, inv and hit in scope) down to the
 // next leaf entered before hit.t, nearer child first, and runs `exhausted` when the walk is over.
 #define TRACE_DESCEND(exhausted)                                      \
   while ((node & TRACE_COUNT_MASK) == 0u) {                           \
     uint near, far;                                                   \
     bool both;                                                        \
     if (traceChildren(o, inv, hit.t, node >> TRACE_COUNT_BITS, near, far, both)) { \
-      if (both && top < TRACE_STACK) stack[top++] = far;              \
+      if (both) TRACE_PUSH(far);                                      \
       node = near;                                                    \
     } else if (top > 0) {                                             \
-      node = stack[--top];                                            \
+      TRACE_POP(node);                                                \
     } else {                                                          \
       top = -1;                                                       \
       break;                                                          \
@@ -357,8 +384,7 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
   vec3 d = mat3(toLocal) * worldDir;
   vec3 inv = traceInverse(d);
   bool cull = (record.flags & TRACE_DOUBLE_SIDED) == 0u;
-  uint stack[TRACE_STACK];
-  int top = 0;
+  TRACE_STACK_DECLARE;
   // The instance's world box was entered (traceNearest): the walk starts at the root's
   // children.
   uint node = record.root;
@@ -372,7 +398,7 @@ void traceInstance(uint instance, vec3 worldOrigin, vec3 worldDir, inout TraceHi
         hit = TraceHit(tuv.x, tuv.y, tuv.z, triangle, instance);
     }
     if (top == 0) return;
-    node = stack[--top];
+    TRACE_POP(node);
   }
 }
 
@@ -383,8 +409,7 @@ bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
   hit = TraceHit(TRACE_INF, 0.0, 0.0, 0u, 0u);
   if (uTraceTopNodes == 0) return false;
   vec3 inv = traceInverse(d);
-  uint stack[TRACE_STACK];
-  int top = 0;
+  TRACE_STACK_DECLARE;
   TraceNode root = traceNodeAt(0u);
   if (traceBox(o, inv, root.lo, root.hi, TRACE_INF) == TRACE_INF) return false;
   uint node = traceRef(root);
@@ -398,7 +423,7 @@ bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
         traceInstance(instance, o, d, hit);
     }
     if (top == 0) break;
-    node = stack[--top];
+    TRACE_POP(node);
   }
   return hit.t < TRACE_INF;
 }

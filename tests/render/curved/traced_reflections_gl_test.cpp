@@ -7,6 +7,7 @@
 // Sections: helpers · hand-made cases · statistics and plan · accuracy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -131,6 +132,64 @@ TEST_F(TracedGlTest, AMeshWithoutTrianglesIsNeverHit) {
   const Image image = renderOnce(s, s.cameraView(0), tracedSettings(64, 64, 2), &stats);
   expectNear(centrePixel(image), tint * red, 2e-3f, "through the empty mesh");
   EXPECT_GT(stats.tracedRays, 0u);
+}
+
+// In front of the backdrop, in its own mesh, 200 slivers (triangles a thousandth of a metre
+// thin) from one side of the square to the other at random angles: their boxes cover every
+// ray's way, so a ray walks down through many of them, leaving far subtrees pending (more than
+// the entries held in variables, trace.glsl TRACE_HELD) and hitting nothing there; the backdrop's
+// subtree, pushed first, must still be walked. The image is the plain backdrop's but for the
+// few pixels whose rays meet a sliver (the same unlit red).
+TEST_F(TracedGlTest, RaysThatPassManyEmptyBoxesStillFindTheBackdrop) {
+  const glm::vec3 red(0.9f, 0.1f, 0.1f), tint(0.5f, 0.75f, 1.0f);
+  Image images[2];
+  for (int slivers = 0; slivers < 2; ++slivers) {
+    Scene s = lonelyBall(tint);
+    addBackdrop(s, red, /*facingBall=*/true);
+    if (slivers == 1) {
+      Mesh& m = s.meshes.back();  // the quad at z = 6 (local z = 0), 10 m half-size
+      std::uint32_t seed = 12345u;
+      auto random = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return static_cast<float>(seed >> 8) / 16777216.0f;
+      };
+      for (int k = 0; k < 200; ++k) {
+        const float angle = 3.14159265f * random(), z = 0.5f + 0.5f * random();
+        const glm::vec3 dir(std::cos(angle), std::sin(angle), 0.0f), side(-dir.y, dir.x, 0.0f);
+        const glm::vec3 centre(4.0f * random() - 2.0f, 4.0f * random() - 2.0f, z);
+        const auto base = static_cast<std::uint32_t>(m.positions.size());
+        for (const glm::vec3& p : {centre - 10.0f * dir, centre + 10.0f * dir,
+                                   centre + 10.0f * dir + 1e-3f * side}) {
+          m.positions.push_back(p);
+          m.normals.push_back({0, 0, 1});
+          m.uv0.push_back({0, 0});
+        }
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+      }
+      for (const glm::vec3& p : m.positions) {
+        m.boundsMin = glm::min(m.boundsMin, p);
+        m.boundsMax = glm::max(m.boundsMax, p);
+      }
+      s.materials.back().doubleSided = true;
+    }
+    test::finish(s);
+    images[slivers] = renderOnce(s, s.cameraView(0), tracedSettings(96, 96, 2));
+  }
+  ASSERT_EQ(images[0].width(), images[1].width());
+  int differing = 0, pixels = 0;
+  for (int y = 0; y < images[0].height(); ++y) {
+    for (int x = 0; x < images[0].width(); ++x) {
+      ++pixels;
+      for (int c = 0; c < 3; ++c) {
+        if (std::abs(images[0].at(x, y)[c] - images[1].at(x, y)[c]) > 2e-3f) {
+          ++differing;
+          break;
+        }
+      }
+    }
+  }
+  EXPECT_LT(differing, pixels / 100) << test::writeTestImage(images[1], "slivers_actual") << " "
+                                     << test::writeTestImage(images[0], "slivers_expected");
 }
 
 // A mirror quad behind the eye, facing the ball, black itself: at depth 1 the ball's traced hit
