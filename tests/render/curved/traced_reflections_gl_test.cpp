@@ -192,6 +192,42 @@ TEST_F(TracedGlTest, RaysThatPassManyEmptyBoxesStillFindTheBackdrop) {
                                      << test::writeTestImage(images[0], "slivers_expected");
 }
 
+// A mirror ball sees, behind the eye, a glossy mirror (roughness 0.5: its lobe is far wider
+// than the rays' cones, so every hit on it samples the lobe), which sees a red backdrop beyond
+// the ball. Each fragment traces its ray to the glossy mirror once (level 1: the same count
+// whatever the samples) and `trace-samples` rays from there (level 2); the average of 16 is
+// nearer the reference than one sample.
+TEST_F(TracedGlTest, GlossyPathsShareTheirPrefixAndAverageTheirSamples) {
+  Scene s = lonelyBall(glm::vec3(1.0f));
+  const int glossy = test::addMaterial(s, glm::vec3(1.0f), 1.0f, 0.5f);
+  test::addQuad(s, 10.0f, 10.0f, glossy, test::facing({0, 0, 6}, glm::vec3(0, 0, -1)));
+  const int red = test::addMaterial(s, glm::vec3(0.9f, 0.1f, 0.1f));
+  s.materials[static_cast<std::size_t>(red)].unlit = true;
+  test::addQuad(s, 3.0f, 3.0f, red, test::facing({0, 0, -6}, glm::vec3(0, 0, 1)));
+  test::finish(s);
+  const View view = s.cameraView(0);
+  constexpr int kSize = 64, kDepth = 2;
+  FrameStats one, sixteen;
+  RenderSettings settings = tracedSettings(kSize, kSize, kDepth);
+  settings.traceSamples = 1;
+  const Image single = renderOnce(s, view, settings, &one);
+  settings.traceSamples = 16;
+  const Image averaged = renderOnce(s, view, settings, &sixteen);
+  ASSERT_GE(one.tracedRaysPerLevel.size(), 2u);
+  ASSERT_GE(sixteen.tracedRaysPerLevel.size(), 2u);
+  EXPECT_GT(one.tracedRaysPerLevel[1], 100u);
+  EXPECT_EQ(sixteen.tracedRaysPerLevel[0], one.tracedRaysPerLevel[0]);
+  EXPECT_EQ(sixteen.tracedRaysPerLevel[1], 16 * one.tracedRaysPerLevel[1]);
+
+  const test::Reference ref = test::renderReference(s, view, kSize, kSize, kDepth);
+  const double psnrOne = test::reflectivePsnr(single, ref, "glossy_prefix_1", 0.0);
+  const double psnrSixteen = test::reflectivePsnr(averaged, ref, "glossy_prefix_16", 0.0);
+  std::printf("[ psnr     ] glossy prefix: 1 sample %.2f dB, 16 samples %.2f dB\n", psnrOne,
+              psnrSixteen);
+  EXPECT_GT(psnrSixteen, psnrOne + 3.0);
+  EXPECT_GE(psnrSixteen, 35.0);  // measured 39.6 dB
+}
+
 // A mirror quad behind the eye, facing the ball, black itself: at depth 1 the ball's traced hit
 // on it may not reflect (R = 0 there: black, as every method draws a reflector at the limit);
 // at depth 2 it shows what it reflects along the reflected ray: straight back through the eye
