@@ -142,7 +142,7 @@ struct TraceCounts {
   int triangles = 0;
   int topNodes = 0;
   int meshNodes = 0;
-  std::size_t bytes = 0;  // every storage buffer
+  std::size_t bytes = 0;  // every buffer
   int builds = 0;         // top-level builds since created (a changed set of objects)
   int refits = 0;         // top-level refits (the objects moved)
 };
@@ -162,7 +162,7 @@ class TracedReflections {
 
   // Per Scene::objects index: the Traced lookup for curved reflectors, None otherwise.
   const std::vector<ReflectionInput>& inputs() const { return mInputs; }
-  // Binds the storage buffers for a draw with the LOOKUP 7 variant.
+  // Binds the buffers (as images, textures and a storage buffer) for a LOOKUP 7 draw.
   void bind() const;
   // Zeroes the ray counters (once per frame, before the first traced draw).
   void clearCounters();

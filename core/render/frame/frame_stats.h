@@ -109,7 +109,7 @@ struct FrameStats {
   // The traced method (CurvedMethod::Traced; core/render/curved/traced_reflections.h): rays traced
   // this frame per level (index 0 = level 1: rays leaving a curved reflector of the main view; the
   // last counts every deeper one too), the BVH (top level over instances and the meshes'
-  // trees), every storage buffer, and the time of the traced reflectors' draws (passTiming).
+  // trees), every buffer, and the time of the traced reflectors' draws (passTiming).
   std::vector<std::uint64_t> tracedRaysPerLevel;
   std::uint64_t tracedRays = 0;
   int traceInstances = 0;
@@ -186,7 +186,7 @@ std::string sphereProjectionText(const FrameStats& stats);
 std::string formatStatsJson(const FrameStats& stats);
 
 // Bytes the frame's reflections hold on the GPU: planar maps (textureBytes), environment maps
-// (cubeBytes), the gloss intermediate (glossBytes) and the traced method's storage buffers
+// (cubeBytes), the gloss intermediate (glossBytes) and the traced method's buffers
 // (traceBytes). The memory figure of `specula bench` rows and of the viewer's live bench.
 std::size_t reflectionBytes(const FrameStats& stats);
 // The traced method's rays this frame by level, "L1 346, L2 12"; "none" when none was traced.

@@ -33,7 +33,7 @@ struct CurvedChoice {
 
 // CurvedMethod::Auto, the default: the traced method, the one that matches the reference
 // (docs/curved-reflections.md), wherever a curved reflector can reflect and the GL can trace
-// (`canTrace`: enough fragment storage buffers, TracedReflections::supported); otherwise
+// (`canTrace`: enough fragment image, texture and storage units, tracingSupported()); otherwise
 // view-independent maps, whose lookups choose their own correction (CorrectionChoice). Any
 // other value is returned as it is.
 CurvedChoice chooseCurved(const Scene& scene, const RenderSettings& settings, bool canTrace);

@@ -40,7 +40,7 @@ enum class CurvedMethod {
   // looked up with the reflected direction; double-buffered, regenerated as envUpdate says.
   ViewIndependent,
   // Beyond the paper: the mirror ray of every curved-reflector pixel is traced through the scene
-  // on the GPU (a BVH in storage buffers, core/render/curved/traced_reflections.h) and its hits
+  // on the GPU (a BVH in GL buffers, core/render/curved/traced_reflections.h) and its hits
   // shaded like rasterized fragments, through further reflectors up to the remaining depth: the
   // reference's image on those pixels, without maps.
   Traced,

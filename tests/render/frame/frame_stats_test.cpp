@@ -33,7 +33,7 @@ TEST(FrameStatsMemory, ReflectionBytesCountEveryMethodsHoldings) {
   stats.cubeBytes = 200;
   stats.glossBytes = 30;
   EXPECT_EQ(reflectionBytes(stats), 1230u);
-  stats.traceBytes = 4;  // the traced method's storage buffers
+  stats.traceBytes = 4;  // the traced method's buffers
   EXPECT_EQ(reflectionBytes(stats), 1234u);
 }
 
