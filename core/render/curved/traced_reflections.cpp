@@ -331,25 +331,31 @@ std::uint32_t traceNodeRef(std::uint32_t first, std::uint32_t count) {
   return (first << kTraceCountBits) | count;
 }
 
-bool tracingSupported() {
-  return gl::maxFragmentStorageBlocks() >= kTraceStorageBlocks &&
-         gl::maxFragmentTextureUnits() >= kTraceTextureUnits &&
-         gl::maxFragmentImageUnits() >= kTraceImageUnits;
+// What the current GL offers a fragment shader against what trace.glsl needs: the first
+// shortfall as one line.
+Status checkTraceLimits() {
+  const struct {
+    int need, have;
+    const char* what;
+  } limits[] = {{kTraceStorageBlocks, gl::maxFragmentStorageBlocks(), "storage buffers"},
+                {kTraceTextureUnits, gl::maxFragmentTextureUnits(), "texture units"},
+                {kTraceImageUnits, gl::maxFragmentImageUnits(), "image units"}};
+  for (const auto& limit : limits) {
+    if (limit.have < limit.need)
+      return makeError("--curved traced needs " + std::to_string(limit.need) +
+                       " fragment-shader " + limit.what + "; this GL has " +
+                       std::to_string(limit.have));
+  }
+  return Ok{};
 }
+
+bool tracingSupported() { return checkTraceLimits().ok(); }
 
 Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, int glossSamples) {
   mGlossSamples = std::max(0, glossSamples);
   if (mReady && sceneHash == mSceneHash) return Ok{};
   if (!mReady) {
-    if (const int blocks = gl::maxFragmentStorageBlocks(); blocks < kTraceStorageBlocks)
-      return makeError("--curved traced needs " + std::to_string(kTraceStorageBlocks) +
-                       " fragment-shader storage buffers; this GL has " + std::to_string(blocks));
-    if (const int units = gl::maxFragmentTextureUnits(); units < kTraceTextureUnits)
-      return makeError("--curved traced needs " + std::to_string(kTraceTextureUnits) +
-                       " fragment-shader texture units; this GL has " + std::to_string(units));
-    if (const int units = gl::maxFragmentImageUnits(); units < kTraceImageUnits)
-      return makeError("--curved traced needs " + std::to_string(kTraceImageUnits) +
-                       " fragment-shader image units; this GL has " + std::to_string(units));
+    if (Status limits = checkTraceLimits(); !limits) return limits;
     buildMeshes(scene);
     buildTextures(scene);
     placeMeshTrees(scene);

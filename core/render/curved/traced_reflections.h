@@ -54,8 +54,10 @@ enum TraceTextureUnit : int {
 inline constexpr int kTraceStorageBlocks = 2;
 inline constexpr int kTraceTextureUnits = 7;
 inline constexpr int kTraceImageUnits = 8;
-// Whether the current GL offers the traced method's storage buffers, texture and image units.
+// Whether the current GL offers the traced method's storage buffers, texture and image units;
+// checkTraceLimits says which one falls short.
 bool tracingSupported();
+Status checkTraceLimits();
 // Ray counters per level (trace.glsl TRACE_COUNTED_LEVELS; deeper rays count in the last).
 inline constexpr int kTraceCountedLevels = 16;
 
