@@ -1,6 +1,6 @@
 // Traced reflections of curved reflectors (LOOKUP 7 of forward.frag.glsl, which includes this
 // file after its lighting section): the mirror ray of each fragment is traced through the scene
-// in a two-level BVH (core/trace/bvh.h) held in storage buffers (TraceBuffers,
+// in a two-level BVH (core/trace/bvh.h) held in buffers (TracedReflections,
 // core/render/curved/traced_reflections.h), and every hit is shaded by core/SHADING.md as the
 // reference tracer shades it (core/reference/reference_tracer.cpp): the same lighting, texture
 // filtering (texels decoded here, ray cones for the level of detail), normals, offsets and
@@ -32,7 +32,8 @@ vec4 traceBits(uvec4 texel) { return uintBitsToFloat(texel); }
 
 struct TraceNode {
   vec3 lo;
-  uint first;  // inner: left child (right = first + 1); leaf: first slot of traceOrder
+  uint first;  // inner: left child (right = first + 1); leaf: first slot (uTraceOrder at the
+               // top level, uTraceLeaves in the meshes' trees)
   vec3 hi;
   uint count;  // 0 inner; else the leaf's slots
 };
@@ -72,7 +73,7 @@ const uint TRACE_UNLIT = 8u;
 // so its own tree is skipped (core/render/curved/traced_reflections.cpp convexity).
 const uint TRACE_CONVEX = 16u;
 // 18 texels an instance, the std430 record's vec4s in order (unused fields are not fetched:
-// the compiler drops texel fetches whose results are never read).
+// the compiler drops image loads whose results are never read).
 layout(binding = 2, rgba32ui) readonly uniform uimageBuffer uTraceInstances;
 const int TRACE_INSTANCE_TEXELS = 18;
 vec4 traceInstanceTexel(uint i, int k) {
@@ -110,11 +111,12 @@ TraceVertex traceVertexAt(uint i) {
 // xyz: absolute vertex indices of one triangle, in the mesh's order.
 layout(binding = 5, rgba32ui) readonly uniform uimageBuffer uTraceTriangles;
 uvec4 traceTriangleAt(uint i) { return imageLoad(uTraceTriangles, int(i)); }
-// Leaf slots: instance indices (top level) or absolute triangle indices (meshes' trees).
+// The top level's leaf slots: instance indices.
 layout(binding = 3, r32ui) readonly uniform uimageBuffer uTraceOrder;
 uint traceOrderAt(uint i) { return imageLoad(uTraceOrder, int(i)).x; }
-// The meshes' leaf slots again, each with its triangle's local corners: (a, triangle), (b, 0),
-// (c, 0), three texels a slot, so that a leaf's test reads no index before its positions.
+// The meshes' leaf slots (behind the top level's room, zeros), each with its triangle's local
+// corners: (a, triangle), (b, 0), (c, 0), three texels a slot, so that a leaf's test reads no
+// index before its positions.
 layout(binding = 1, rgba32ui) readonly uniform uimageBuffer uTraceLeaves;
 
 struct TraceTexture {
@@ -418,8 +420,9 @@ bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
     uint first = node >> TRACE_COUNT_BITS, count = node & TRACE_COUNT_MASK;
     for (uint k = 0u; k < count; ++k) {
       uint instance = traceOrderAt(first + k);
-      if (instance != skip && traceBox(o, inv, traceInstanceTexel(instance, 14).xyz,
-                                       traceInstanceTexel(instance, 15).xyz, hit.t) < TRACE_INF)
+      if (instance == skip) continue;
+      TraceInstance record = traceInstanceAt(instance);
+      if (traceBox(o, inv, record.boxLo.xyz, record.boxHi.xyz, hit.t) < TRACE_INF)
         traceInstance(instance, o, d, hit);
     }
     if (top == 0) break;
@@ -585,7 +588,7 @@ vec3 traceLobe(vec3 axis, float roughness) {
 // pixel's own footprint there: its mean is the mirror direction's radiance, so it is not
 // sampled (a ball's image of a glossy floor, minified by the ball's curvature). "Within": up to
 // TRACE_LOBE_CONES spreads (paper (b) at 512x512: 1 keeps 49.6 dB on the balls, 2 gives 47.6 dB
-// at half the time). `sampled`: set when a lobe was sampled.
+// at half the time).
 const float TRACE_LOBE_CONES = 2.0;
 bool traceSamplesLobe(float roughness, float spread) {
 #if TRACE_GLOSSY
@@ -597,11 +600,10 @@ bool traceSamplesLobe(float roughness, float spread) {
   return false;
 #endif
 }
-vec3 traceBounce(vec3 d, vec3 mirror, float roughness, float spread, inout bool sampled) {
+vec3 traceBounce(vec3 d, vec3 mirror, float roughness, float spread) {
   vec3 m = reflect(d, mirror);
 #if TRACE_GLOSSY
   if (traceSamplesLobe(roughness, spread)) {
-    sampled = true;
     vec3 r = traceLobe(m, roughness);
     return dot(r, mirror) > 0.0 ? r : m;
   }
@@ -636,8 +638,8 @@ TracePath traceStart(vec3 o, vec3 d, float coneWidth, float coneSpread) {
 }
 
 // The bounce at a hit, and the ray that leaves it.
-void traceLeave(inout TracePath p, TraceSurface s, inout bool sampled) {
-  vec3 r = traceBounce(p.d, s.mirror, s.roughness, p.coneSpread, sampled);
+void traceLeave(inout TracePath p, TraceSurface s) {
+  vec3 r = traceBounce(p.d, s.mirror, s.roughness, p.coneSpread);
   p.o = traceOffset(s.position, s.offsetNormal, r);
   p.d = r;
   --p.left;
@@ -647,8 +649,8 @@ void traceLeave(inout TracePath p, TraceSurface s, inout bool sampled) {
 // Follows p through up to p.left further reflections, the reference's recursion as a loop;
 // true once it ends. With stopAtLobe it stops instead (false) at the first hit whose bounce
 // samples a glossy lobe, with that hit in p.vertex and its weight and cone taken: everything up
-// to there is the same for every path of the fragment. `sampled`: set when a lobe was sampled.
-bool traceFollow(inout TracePath p, bool stopAtLobe, inout bool sampled) {
+// to there is the same for every path of the fragment.
+bool traceFollow(inout TracePath p, bool stopAtLobe) {
   for (;;) {
     TraceHit hit;
     bool found = traceNearest(p.o, p.d, p.from, hit);
@@ -669,7 +671,7 @@ bool traceFollow(inout TracePath p, bool stopAtLobe, inout bool sampled) {
       p.vertex = s;
       return false;
     }
-    traceLeave(p, s, sampled);
+    traceLeave(p, s);
   }
 }
 
@@ -709,7 +711,6 @@ vec3 tracedReflection(vec3 x, vec3 n) {
                                        uint(uTraceFirstTriangle + gl_PrimitiveID)) * coneWidth;
   }
 #endif
-  bool sampled = false;
 #if TRACE_GLOSSY
   // Paths differ only from where they sample a lobe: up to there they are traced once, and a
   // path that meets none is every path. The random numbers are drawn in the same order as if
@@ -732,13 +733,13 @@ vec3 tracedReflection(vec3 x, vec3 n) {
     --prefix.level;
     taken = 0;
     p = prefix;
-    traceLeave(p, p.vertex, sampled);
+    traceLeave(p, p.vertex);
   }
   // One call of traceFollow (its traversal is most of the shader's code): first the prefix,
   // then each sample from the prefix's end.
   vec3 sum = vec3(0.0);
   for (;;) {
-    bool ended = traceFollow(p, taken < 0, sampled);
+    bool ended = traceFollow(p, taken < 0);
     if (taken < 0) {
       if (ended) return p.radiance;
       prefix = p;
@@ -748,13 +749,13 @@ vec3 tracedReflection(vec3 x, vec3 n) {
       if (++taken == samples) break;
     }
     p = prefix;
-    traceLeave(p, p.vertex, sampled);
+    traceLeave(p, p.vertex);
   }
   return sum / float(samples);
 #else
   vec3 r = reflect(v, n);
   TracePath p = traceStart(traceOffset(x, face, r), r, coneWidth, coneSpread);
-  traceFollow(p, false, sampled);
+  traceFollow(p, false);
   return p.radiance;
 #endif
 }
