@@ -1,7 +1,6 @@
 // Buffer textures (see buffer_texture.h).
 #include "core/gl/buffer_texture.h"
 
-#include <algorithm>
 #include <string>
 
 #include <epoxy/gl.h>
@@ -46,13 +45,6 @@ Result<BufferTexture> BufferTexture::create(const Buffer& buffer, BufferTexelFor
   view.mTexels = texels;
   view.mFormat = format;
   return view;
-}
-
-int maxFragmentImageUnits() {
-  GLint units = 0, uniforms = 0;
-  glGetIntegerv(GL_MAX_IMAGE_UNITS, &units);
-  glGetIntegerv(GL_MAX_FRAGMENT_IMAGE_UNIFORMS, &uniforms);
-  return std::min(units, uniforms);
 }
 
 void BufferTexture::bindImage(int unit) const {

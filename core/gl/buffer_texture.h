@@ -49,8 +49,5 @@ class BufferTexture {
 // GL_MAX_TEXTURE_BUFFER_SIZE: the most texels one buffer texture may view (GL 4.5: at least
 // 65536; Mesa llvmpipe and NVIDIA: 2^27 or more).
 std::size_t maxBufferTexels();
-// The image units a fragment shader may use: the least of GL_MAX_IMAGE_UNITS and
-// GL_MAX_FRAGMENT_IMAGE_UNIFORMS (GL 4.5: at least 8).
-int maxFragmentImageUnits();
 
 }  // namespace specula::gl

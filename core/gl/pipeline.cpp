@@ -1,6 +1,8 @@
 // Fixed-function state and draw commands (see pipeline.h).
 #include "core/gl/pipeline.h"
 
+#include <algorithm>
+
 #include <epoxy/gl.h>
 
 #include "core/base/check.h"
@@ -126,6 +128,13 @@ int maxFragmentTextureUnits() {
   GLint units = 0;
   glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
   return units;
+}
+
+int maxFragmentImageUnits() {
+  GLint units = 0, uniforms = 0;
+  glGetIntegerv(GL_MAX_IMAGE_UNITS, &units);
+  glGetIntegerv(GL_MAX_FRAGMENT_IMAGE_UNIFORMS, &uniforms);
+  return std::min(units, uniforms);
 }
 
 void finish() { glFinish(); }

@@ -87,6 +87,9 @@ int maxTextureSize();
 int maxFragmentStorageBlocks();
 // GL_MAX_TEXTURE_IMAGE_UNITS: the texture units a fragment shader may sample (GL 4.5: 16).
 int maxFragmentTextureUnits();
+// The image units a fragment shader may use: the least of GL_MAX_IMAGE_UNITS and
+// GL_MAX_FRAGMENT_IMAGE_UNIFORMS (GL 4.5: at least 8).
+int maxFragmentImageUnits();
 // Waits until every command issued so far has finished (for timing and tests).
 void finish();
 
