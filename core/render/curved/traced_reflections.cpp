@@ -59,8 +59,9 @@ bool needsLod(const TextureRef& ref) {
   return ref.valid() && (ref.magFilter != ref.minFilter || ref.mipmap != MipmapFilter::None);
 }
 
-// Room for the top level at the front of the node and order arrays, so that the meshes' trees
-// stay where they are when it is rebuilt: n objects make at most 2n - 1 nodes and n slots.
+// Room for the top level at the front of the node array and of the leaf slots (the order array
+// holds only its slots), so that the meshes' trees stay where they are when it is rebuilt: n
+// objects make at most 2n - 1 nodes and n slots.
 std::size_t topNodeCapacity(const Scene& scene) { return std::max<std::size_t>(1, 2 * scene.objects.size()); }
 std::size_t topSlotCapacity(const Scene& scene) { return std::max<std::size_t>(1, scene.objects.size()); }
 
@@ -167,8 +168,9 @@ void TracedReflections::buildTextures(const Scene& scene) {
 }
 
 // The instances of the scene's current state, the top level over them, and the node and order
-// arrays: the top level first (at most 2n - 1 nodes and n slots for n objects, so the meshes'
-// trees stay where they are when it is rebuilt), then every mesh's tree.
+// arrays: the top level first in the nodes (at most 2n - 1 nodes for n objects, so the meshes'
+// trees behind it stay where they are when it is rebuilt), and its n slots in the order array
+// (the meshes' leaves are the leaf buffer's, placeMeshTrees).
 Status TracedReflections::updateObjects(const Scene& scene) {
   std::vector<TraceInstanceRecord> instances;
   std::vector<Aabb> boxes;
@@ -231,7 +233,6 @@ Status TracedReflections::updateObjects(const Scene& scene) {
   nodes.insert(nodes.end(), mMeshNodes.begin(), mMeshNodes.end());
   std::vector<std::uint32_t> order(topSlotCapacity(scene), 0u);
   std::copy(mTop.order.begin(), mTop.order.end(), order.begin());
-  order.insert(order.end(), mMeshOrder.begin(), mMeshOrder.end());
   if (sameObjects && mNodes.valid()) {
     mNodes.update(0, mTop.nodes.size() * sizeof(BvhNode), mTop.nodes.data());
   } else {
@@ -254,25 +255,6 @@ Status TracedReflections::updateObjects(const Scene& scene) {
   return Ok{};
 }
 
-// Three texels per leaf slot of the meshes' trees, in the slots' order behind the top level's
-// room: the triangle's local corners, the first with the triangle's absolute index.
-void TracedReflections::buildLeaves(const Scene& scene) {
-  std::vector<glm::uvec4> leaves(3 * topSlotCapacity(scene), glm::uvec4(0u));
-  auto corner = [](const glm::vec3& p, std::uint32_t w) {
-    return glm::uvec4(glm::floatBitsToUint(p), w);
-  };
-  for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
-    const Mesh& mesh = scene.meshes[m];
-    for (std::uint32_t prim : mMeshTrees[m].order) {
-      const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(prim)];
-      leaves.push_back(corner(mesh.positions[idx[0]], mMeshFirstTriangle[m] + prim));
-      leaves.push_back(corner(mesh.positions[idx[1]], 0u));
-      leaves.push_back(corner(mesh.positions[idx[2]], 0u));
-    }
-  }
-  mLeaves = storageBuffer(leaves, "trace leaves");
-}
-
 Status TracedReflections::makeView(gl::BufferTexture& view, const gl::Buffer& buffer,
                                    gl::BufferTexelFormat format, std::string_view label) {
   auto made = gl::BufferTexture::create(buffer, format, label);
@@ -281,15 +263,20 @@ Status TracedReflections::makeView(gl::BufferTexture& view, const gl::Buffer& bu
   return Ok{};
 }
 
-// The meshes' trees with absolute indices, behind the top level's fixed room.
-void TracedReflections::placeMeshTrees(const Scene& scene) {
+// The meshes' trees with absolute indices, behind the top level's fixed room, and their leaf
+// slots in the order of the trees' `order`, behind the top level's slots (zeros): three texels
+// a slot, the triangle's local corners, the first with the triangle's absolute index.
+std::vector<glm::uvec4> TracedReflections::placeMeshTrees(const Scene& scene) {
   mMeshNodes.clear();
-  mMeshOrder.clear();
   mCounts.meshNodes = 0;
+  std::vector<glm::uvec4> leaves(3 * topSlotCapacity(scene), glm::uvec4(0u));
+  auto corner = [](const glm::vec3& p, std::uint32_t w) {
+    return glm::uvec4(glm::floatBitsToUint(p), w);
+  };
   for (std::size_t m = 0; m < mMeshTrees.size(); ++m) {
     const Bvh& tree = mMeshTrees[m];
     const auto nodeBase = static_cast<std::uint32_t>(topNodeCapacity(scene) + mMeshNodes.size());
-    const auto slotBase = static_cast<std::uint32_t>(topSlotCapacity(scene) + mMeshOrder.size());
+    const auto slotBase = static_cast<std::uint32_t>(leaves.size() / 3);
     if (tree.nodes.empty()) {
       // No triangles: an empty box (lo > hi) that no ray enters, and as the root a leaf of the
       // one degenerate triangle in slot 0 (the top level's room: zeros), which never hits.
@@ -306,9 +293,16 @@ void TracedReflections::placeMeshTrees(const Scene& scene) {
     }
     const BvhNode& root = mMeshNodes[nodeBase - topNodeCapacity(scene)];
     mMeshRoot.push_back(traceNodeRef(root.first, root.count));
-    for (std::uint32_t prim : tree.order) mMeshOrder.push_back(mMeshFirstTriangle[m] + prim);
+    const Mesh& mesh = scene.meshes[m];
+    for (std::uint32_t prim : tree.order) {
+      const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(prim)];
+      leaves.push_back(corner(mesh.positions[idx[0]], mMeshFirstTriangle[m] + prim));
+      leaves.push_back(corner(mesh.positions[idx[1]], 0u));
+      leaves.push_back(corner(mesh.positions[idx[2]], 0u));
+    }
     mCounts.meshNodes += static_cast<int>(tree.nodes.size());
   }
+  return leaves;
 }
 
 // The views of the buffers made once per scene.
@@ -358,14 +352,14 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
     if (Status limits = checkTraceLimits(); !limits) return limits;
     buildMeshes(scene);
     buildTextures(scene);
-    placeMeshTrees(scene);
-    const std::size_t indices = std::max(topNodeCapacity(scene) + mMeshNodes.size(),
-                                         topSlotCapacity(scene) + mMeshOrder.size());
+    const std::vector<glm::uvec4> leaves = placeMeshTrees(scene);
+    const std::size_t indices =
+        std::max(topNodeCapacity(scene) + mMeshNodes.size(), leaves.size() / 3);
     if (indices > kTraceMaxNodes)
       return makeError("--curved traced: the scene's BVH needs " + std::to_string(indices) +
                        " nodes or leaf slots, more than the " + std::to_string(kTraceMaxNodes) +
                        " a node reference holds");
-    buildLeaves(scene);
+    mLeaves = storageBuffer(leaves, "trace leaves");
     if (Status made = makeStaticViews(); !made) return made;
     mCounters = gl::Buffer::create(kTraceCountedLevels * sizeof(std::uint32_t), nullptr,
                                    gl::BufferUsage::Dynamic, "trace ray counters");

@@ -191,8 +191,7 @@ class TracedReflections {
   void buildMeshes(const Scene& scene);
   void buildTextures(const Scene& scene);
   Status updateObjects(const Scene& scene);
-  void placeMeshTrees(const Scene& scene);
-  void buildLeaves(const Scene& scene);
+  std::vector<glm::uvec4> placeMeshTrees(const Scene& scene);
   Status makeStaticViews();
   // (Re)makes the buffer-texture view of `buffer` in `view`.
   static Status makeView(gl::BufferTexture& view, const gl::Buffer& buffer,
@@ -200,13 +199,12 @@ class TracedReflections {
 
   bool mReady = false;
   std::uint64_t mSceneHash = 0;
-  // CPU copies: mesh trees (local space) and their place in the node and order arrays.
+  // CPU copies: mesh trees (local space) and their place in the node array.
   std::vector<Bvh> mMeshTrees;
-  std::vector<std::uint32_t> mMeshRoot;           // per mesh, into the node array
+  std::vector<std::uint32_t> mMeshRoot;           // per mesh, its root as a node reference
   std::vector<std::uint32_t> mMeshFirstTriangle;  // per mesh, into the triangle array
   std::vector<bool> mMeshConvex;                  // meshConvex, per mesh
   std::vector<BvhNode> mMeshNodes;                // every mesh tree, absolute indices
-  std::vector<std::uint32_t> mMeshOrder;          // their leaf slots, absolute triangles
   Bvh mTop;
   std::vector<int> mInstanceObjects;  // instance -> Scene::objects index
   std::vector<int> mObjectInstance;   // Scene::objects index -> instance or -1
