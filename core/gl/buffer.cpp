@@ -2,6 +2,9 @@
 #include "core/gl/buffer.h"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstring>
 #include <string>
 
 #include <epoxy/gl.h>
@@ -19,8 +22,14 @@ Buffer Buffer::create(std::size_t bytes, const void* data, BufferUsage usage,
   glCreateBuffers(1, &name);
   // GL rejects zero-sized storage; a tiny store keeps empty lists bindable.
   const std::size_t storage = std::max<std::size_t>(bytes, 16);
-  glNamedBufferStorage(name, static_cast<GLsizeiptr>(storage), bytes > 0 ? data : nullptr,
-                       toGL(usage));
+  // GL reads `storage` bytes from the source: a shorter one is copied into a zeroed store.
+  std::array<std::byte, 16> padded{};
+  const void* source = bytes > 0 ? data : nullptr;
+  if (source != nullptr && bytes < storage) {
+    std::memcpy(padded.data(), data, bytes);
+    source = padded.data();
+  }
+  glNamedBufferStorage(name, static_cast<GLsizeiptr>(storage), source, toGL(usage));
   if (!label.empty()) {
     glObjectLabel(GL_BUFFER, name, static_cast<GLsizei>(label.size()), label.data());
   }
