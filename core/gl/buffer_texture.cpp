@@ -11,11 +11,21 @@ namespace specula::gl {
 namespace {
 
 std::size_t bytesPerTexel(BufferTexelFormat format) {
-  return format == BufferTexelFormat::R32UI ? 4 : 16;
+  switch (format) {
+    case BufferTexelFormat::R32UI: return 4;
+    case BufferTexelFormat::RGBA16: return 8;
+    case BufferTexelFormat::RGBA32UI: return 16;
+  }
+  return 16;
 }
 
 GLenum toGL(BufferTexelFormat format) {
-  return format == BufferTexelFormat::R32UI ? GL_R32UI : GL_RGBA32UI;
+  switch (format) {
+    case BufferTexelFormat::R32UI: return GL_R32UI;
+    case BufferTexelFormat::RGBA16: return GL_RGBA16;
+    case BufferTexelFormat::RGBA32UI: return GL_RGBA32UI;
+  }
+  return GL_RGBA32UI;
 }
 
 }  // namespace

@@ -17,8 +17,9 @@
 namespace specula::gl {
 
 // The texel formats a view reads: one or four 32-bit unsigned integers per texel (floats are
-// stored as their bits and read back with uintBitsToFloat, which no driver converts).
-enum class BufferTexelFormat { R32UI, RGBA32UI };
+// stored as their bits and read back with uintBitsToFloat, which no driver converts), or four
+// 16-bit unsigned normalised values (an imageBuffer with the rgba16 qualifier reads value / 65535).
+enum class BufferTexelFormat { R32UI, RGBA32UI, RGBA16 };
 
 class BufferTexture {
  public:
@@ -33,7 +34,7 @@ class BufferTexture {
   // Binds the view to texture unit `unit` (a usamplerBuffer at that binding).
   void bind(int unit) const;
   // Binds the view, read-only and in its own format, to image unit `unit` (a uimageBuffer with
-  // the format qualifier r32ui or rgba32ui at that binding).
+  // the format qualifier r32ui or rgba32ui at that binding, an imageBuffer with rgba16).
   void bindImage(int unit) const;
 
   bool valid() const { return mName.get() != 0; }

@@ -26,12 +26,18 @@ gl::Buffer storageBuffer(const std::vector<T>& data, std::string_view label,
                             label);
 }
 
-// One level's texels as the GL texture stores them: RGBA8, rgb sRGB-encoded.
-void appendLevel(const LinearImage& level, std::vector<std::uint32_t>& texels) {
+// The 16-bit unsigned normalised value nearest `linear` (in [0, 1]): within 2^-17 of it.
+std::uint16_t quantiseUnorm16(float linear) {
+  return static_cast<std::uint16_t>(std::lround(std::clamp(linear, 0.0f, 1.0f) * 65535.0f));
+}
+
+// One level's texels decoded, as the reference samples them: RGBA16 unorm in linear light, so
+// that a hit fetches each texel once instead of decoding its sRGB bytes through a table (three
+// more loads a texel, about 8 % of a frame of paper (b) on llvmpipe). Alpha is exact (a / 255 is
+// 257 a / 65535); the colours are within 2^-17 of the reference's decoded values.
+void appendLevel(const LinearImage& level, std::vector<std::uint16_t>& texels) {
   for (const glm::vec4& t : level.texels) {
-    const std::uint32_t r = quantiseUnorm8(linearToSrgb(t.r)), g = quantiseUnorm8(linearToSrgb(t.g)),
-                        b = quantiseUnorm8(linearToSrgb(t.b)), a = quantiseUnorm8(t.a);
-    texels.push_back(r | (g << 8) | (b << 16) | (a << 24));
+    for (int c = 0; c < 4; ++c) texels.push_back(quantiseUnorm16(t[c]));
   }
 }
 
@@ -131,19 +137,19 @@ void TracedReflections::buildMeshes(const Scene& scene) {
   mTriangles = storageBuffer(triangles, "trace triangles");
 }
 
-// Every image decoded as the reference decodes it (mip chains where sampled so), re-encoded as
-// the 8-bit sRGB texels GL holds.
+// Every image decoded as the reference decodes it (mip chains where sampled so), in linear
+// light (appendLevel).
 void TracedReflections::buildTextures(const Scene& scene) {
   const std::vector<bool> mipmapped = mipmappedImages(scene);
   std::vector<TraceLevelRecord> levels;
-  std::vector<std::uint32_t> texels;
+  std::vector<std::uint16_t> texels;
   std::vector<int> firstLevel(scene.images.size(), 0), levelCount(scene.images.size(), 0);
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const TracedTexture decoded = makeTracedTexture(scene.images[i], mipmapped[i]);
     firstLevel[i] = static_cast<int>(levels.size());
     levelCount[i] = static_cast<int>(decoded.levels.size());
     for (const LinearImage& level : decoded.levels) {
-      levels.push_back({static_cast<std::uint32_t>(texels.size()), level.width, level.height, 0});
+      levels.push_back({static_cast<std::uint32_t>(texels.size() / 4), level.width, level.height, 0});
       appendLevel(level, texels);
     }
   }
@@ -160,8 +166,6 @@ void TracedReflections::buildTextures(const Scene& scene) {
   };
   for (const Material& m : scene.materials) materials.push_back(record(m));
   materials.push_back(record(Material{}));  // Mesh::material -1: Scene::materialOf's default
-  const std::array<float, 256>& table = srgbDecodeTable();
-  mSrgb = gl::Buffer::create(sizeof table, table.data(), gl::BufferUsage::Static, "trace srgb table");
   mLevels = storageBuffer(levels, "trace texture levels");
   mTexels = storageBuffer(texels, "trace texels");
   mMaterials = storageBuffer(materials, "trace materials");
@@ -312,8 +316,7 @@ Status TracedReflections::makeStaticViews() {
        {std::tuple{&mVerticesView, &mVertices, BufferTexelFormat::RGBA32UI, "trace vertices"},
         std::tuple{&mTrianglesView, &mTriangles, BufferTexelFormat::RGBA32UI, "trace triangles"},
         std::tuple{&mLeavesView, &mLeaves, BufferTexelFormat::RGBA32UI, "trace leaves"},
-        std::tuple{&mTexelsView, &mTexels, BufferTexelFormat::R32UI, "trace texels"},
-        std::tuple{&mSrgbView, &mSrgb, BufferTexelFormat::R32UI, "trace srgb table"},
+        std::tuple{&mTexelsView, &mTexels, BufferTexelFormat::RGBA16, "trace texels"},
         std::tuple{&mMaterialsView, &mMaterials, BufferTexelFormat::RGBA32UI, "trace materials"},
         std::tuple{&mLevelsView, &mLevels, BufferTexelFormat::RGBA32UI, "trace texture levels"}}) {
     if (Status made = makeView(*view, *buffer, format, label); !made) return made;
@@ -370,7 +373,7 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
   if (Status updated = updateObjects(scene); !updated) return updated;
   mCounts.bytes = mVertices.size() + mTriangles.size() + mNodes.size() + mOrder.size() +
                   mLeaves.size() + mInstances.size() + mMaterials.size() + mLevels.size() +
-                  mTexels.size() + mCounters.size() + mSrgb.size();
+                  mTexels.size() + mCounters.size();
   mSceneHash = sceneHash;
   mReady = true;
   return Ok{};
@@ -385,7 +388,6 @@ void TracedReflections::bind() const {
   mVerticesView.bindImage(kTraceVerticesImage);
   mTrianglesView.bindImage(kTraceTrianglesImage);
   mTexelsView.bindImage(kTraceTexelsImage);
-  mSrgbView.bindImage(kTraceSrgbImage);
   mMaterialsView.bind(kTraceMaterialsUnit);
   mLevelsView.bind(kTraceLevelsUnit);
 }

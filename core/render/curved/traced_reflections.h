@@ -41,7 +41,6 @@ enum TraceImageUnit : int {
   kTraceVerticesImage = 4,
   kTraceTrianglesImage = 5,
   kTraceTexelsImage = 6,
-  kTraceSrgbImage = 7,
 };
 // Texture units of its buffer textures (units 0 to 4 are the forward shader's own).
 enum TraceTextureUnit : int {
@@ -49,11 +48,11 @@ enum TraceTextureUnit : int {
   kTraceLevelsUnit = 6,
 };
 // What the LOOKUP 7 fragment shader needs: 2 storage buffers (the lights and the counters), 7
-// texture units and 8 image units. OpenGL 4.5 promises 8, 16 and 8; update() refuses a context
+// texture units and 7 image units. OpenGL 4.5 promises 8, 16 and 8; update() refuses a context
 // with fewer.
 inline constexpr int kTraceStorageBlocks = 2;
 inline constexpr int kTraceTextureUnits = 7;
-inline constexpr int kTraceImageUnits = 8;
+inline constexpr int kTraceImageUnits = 7;
 // Whether the current GL offers the traced method's storage buffers, texture and image units;
 // checkTraceLimits says which one falls short.
 bool tracingSupported();
@@ -218,10 +217,9 @@ class TracedReflections {
 
   gl::Buffer mNodes, mInstances, mVertices, mTriangles, mOrder, mMaterials, mLevels, mTexels;
   gl::Buffer mCounters;
-  gl::Buffer mSrgb;    // the sRGB decoding table, 256 floats
   gl::Buffer mLeaves;  // per leaf slot of the meshes' trees: its triangle's corners (trace.glsl)
   gl::BufferTexture mNodesView, mInstancesView, mVerticesView, mTrianglesView, mOrderView,
-      mLeavesView, mTexelsView, mSrgbView, mMaterialsView, mLevelsView;
+      mLeavesView, mTexelsView, mMaterialsView, mLevelsView;
 };
 
 }  // namespace specula

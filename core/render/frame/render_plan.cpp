@@ -24,8 +24,8 @@ bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, flo
 }
 
 // The traced method's buffers: every mesh once (its vertices, triangles, leaf records and a
-// tree of at most 2n nodes), the objects' instances and top level, every image's texels with a
-// third more for a mip chain (core/render/curved/traced_reflections.cpp).
+// tree of at most 2n nodes), the objects' instances and top level, every image's texels (8
+// bytes each, decoded) with a third more for a mip chain (core/render/curved/traced_reflections.cpp).
 void planTrace(const Scene& scene, RenderPlan& plan) {
   plan.traced = true;
   std::size_t bytes = scene.objects.size() * (288 + 2 * 32 + 4) + (scene.materials.size() + 1) * 160;
@@ -35,7 +35,7 @@ void planTrace(const Scene& scene, RenderPlan& plan) {
     bytes += mesh.positions.size() * 64 + triangles * (16 + 48) + 2 * triangles * 32;
   }
   for (const ImageData& image : scene.images)
-    bytes += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;
+    bytes += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 8 * 4 / 3;
   plan.traceBytes = bytes;
 }
 

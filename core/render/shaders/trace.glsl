@@ -25,8 +25,8 @@
 // What the traversal and the shading of hits read at per-pixel indices comes through buffer
 // images and buffer textures (read-only views of the buffers, floats as their bits): on
 // llvmpipe an image load is a vector gather, a texel fetch a little more (both about 4x cheaper
-// than a storage-buffer load at such an index, which loops over the lanes). The eight images
-// (what GL 4.5 promises a fragment shader) hold what the traversal and every hit read; the
+// than a storage-buffer load at such an index, which loops over the lanes). Seven images
+// (GL 4.5 promises a fragment shader eight) hold what the traversal and every hit read; the
 // materials and texture levels are texel fetches; the counters are a storage buffer.
 vec4 traceBits(uvec4 texel) { return uintBitsToFloat(texel); }
 
@@ -163,12 +163,9 @@ TraceLevel traceLevelAt(int i) {
   uvec4 t = texelFetch(uTraceLevels, i);
   return TraceLevel(t.x, int(t.y), int(t.z), int(t.w));
 }
-// RGBA8 texels (rgb sRGB-encoded, alpha linear), rows from t = 0, every level of every image.
-layout(binding = 6, r32ui) readonly uniform uimageBuffer uTraceTexels;
-uint traceTexelAt(uint i) { return imageLoad(uTraceTexels, int(i)).x; }
-// srgbToLinear(i / 255) for every byte i (core/image/image.h), the reference's decoding table.
-layout(binding = 7, r32ui) readonly uniform uimageBuffer uTraceSrgb;
-float traceSrgbAt(uint i) { return uintBitsToFloat(imageLoad(uTraceSrgb, int(i)).x); }
+// Texels decoded to linear light as the reference holds them (RGBA16 unorm: within 2^-17),
+// rows from t = 0, every level of every image.
+layout(binding = 6, rgba16) readonly uniform imageBuffer uTraceTexels;
 // Rays traced per bounce level (index 0: rays leaving a level-0 view's reflector, i.e. the
 // reflection's level 1), cleared every frame.
 layout(std430, binding = 9) buffer TraceCounters { uint traceRays[]; };
@@ -203,11 +200,10 @@ int traceWrap(int i, int n, int mode) {
   return mode == 2 && m >= n ? 2 * n - 1 - m : m;
 }
 
-// One texel decoded: rgb through the table (a pow per channel cost 40 % of a trace on llvmpipe).
+// One texel, decoded on upload (decoding sRGB here cost 40 % of a trace on llvmpipe with a pow
+// per channel, and 8 % of paper (b)'s frame with a table).
 vec4 traceTexel(TraceLevel level, int x, int y) {
-  uint c = traceTexelAt(level.offset + uint(y * level.width + x));
-  return vec4(traceSrgbAt(c & 255u), traceSrgbAt((c >> 8u) & 255u), traceSrgbAt((c >> 16u) & 255u),
-              float(c >> 24u) / 255.0);
+  return imageLoad(uTraceTexels, int(level.offset) + y * level.width + x);
 }
 
 vec4 traceSampleLevel(TraceTexture tex, int index, vec2 uv, int filterMode) {
