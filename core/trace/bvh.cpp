@@ -58,6 +58,7 @@ constexpr float kTraversalCost = 1.0f;
 struct Builder {
   std::span<const Aabb> boxes;
   std::vector<glm::vec3> centroids;
+  std::uint32_t maxLeaf = kBvhMaxLeaf;
   Bvh bvh;
 };
 
@@ -75,10 +76,10 @@ int binOf(float centroid, float lo, float scale) {
 }
 
 // Levels of median splits a node of `count` primitives needs, each halving it (rounding up),
-// before every part fits in a leaf.
-int medianLevels(std::uint64_t count) {
+// before every part fits in a leaf of `maxLeaf`.
+int medianLevels(std::uint64_t count, std::uint64_t maxLeaf) {
   int levels = 0;
-  for (std::uint64_t fits = kBvhMaxLeaf; fits < count; fits *= 2) ++levels;
+  for (std::uint64_t fits = maxLeaf; fits < count; fits *= 2) ++levels;
   return levels;
 }
 
@@ -140,7 +141,8 @@ std::uint32_t splitNode(Builder& b, std::uint32_t begin, std::uint32_t end, cons
       // SAH may peel a few primitives off a big node at every level (a long thin distribution);
       // refusing a split whose children median splits could not finish in time bounds the depth.
       const int budget = kBvhMaxDepth - depth - 1;
-      if (medianLevels(mid - begin) <= budget && medianLevels(end - mid) <= budget) return mid;
+      if (medianLevels(mid - begin, b.maxLeaf) <= budget && medianLevels(end - mid, b.maxLeaf) <= budget)
+        return mid;
     }
   }
   const int axis = longestAxis(centroidBounds);
@@ -160,7 +162,7 @@ void buildNode(Builder& b, std::uint32_t node, std::uint32_t begin, std::uint32_
   }
   b.bvh.nodes[node].lo = bounds.min;
   b.bvh.nodes[node].hi = bounds.max;
-  if (end - begin <= static_cast<std::uint32_t>(kBvhMaxLeaf)) {
+  if (end - begin <= b.maxLeaf) {
     b.bvh.nodes[node].first = begin;
     b.bvh.nodes[node].count = end - begin;
     b.bvh.depth = std::max(b.bvh.depth, depth);
@@ -179,10 +181,11 @@ void buildNode(Builder& b, std::uint32_t node, std::uint32_t begin, std::uint32_
 
 }  // namespace
 
-Bvh buildBvh(std::span<const Aabb> boxes) {
+Bvh buildBvh(std::span<const Aabb> boxes, int maxLeaf) {
+  SPECULA_CHECK(maxLeaf >= 1 && maxLeaf <= kBvhMaxLeaf);
   if (boxes.empty()) return {};
   SPECULA_CHECK(boxes.size() < std::numeric_limits<std::uint32_t>::max());
-  Builder b{boxes, {}, {}};
+  Builder b{boxes, {}, static_cast<std::uint32_t>(maxLeaf), {}};
   b.centroids.reserve(boxes.size());
   for (const Aabb& box : boxes) b.centroids.push_back(0.5f * (box.min + box.max));
   b.bvh.order.resize(boxes.size());

@@ -43,14 +43,15 @@ struct Bvh {
   int depth = 0;                     // deepest leaf
 };
 
-// Binned SAH (16 bins per axis, on the centroid bounds) over arbitrary primitive boxes; a node
-// whose centroids all coincide, or whose best SAH split is no cheaper than a leaf while it holds
-// more than kBvhMaxLeaf primitives, splits by count at the median along the longest axis of its
-// centroid bounds; past depth kBvhMaxDepth - 8 every split is a median split, and an SAH split is
-// also refused where a child could not be finished by median splits within kBvhMaxDepth, so depth
-// stays bounded. Children of a node are adjacent and come after it in `nodes`. Precondition:
-// finite boxes with min <= max.
-Bvh buildBvh(std::span<const Aabb> boxes);
+// Binned SAH (16 bins per axis, on the centroid bounds) over arbitrary primitive boxes, with
+// leaves of at most `maxLeaf` (1 to kBvhMaxLeaf) primitives; a node whose centroids all
+// coincide, or whose best SAH split is no cheaper than a leaf while it holds more than `maxLeaf`
+// primitives, splits by count at the median along the longest axis of its centroid bounds; past
+// depth kBvhMaxDepth - 8 every split is a median split, and an SAH split is also refused where a
+// child could not be finished by median splits within kBvhMaxDepth, so depth stays bounded.
+// Children of a node are adjacent and come after it in `nodes`. Precondition: finite boxes with
+// min <= max.
+Bvh buildBvh(std::span<const Aabb> boxes, int maxLeaf = kBvhMaxLeaf);
 // Bottom level: one primitive per triangle (indices[3i..3i+2] into positions). Degenerate
 // triangles (zero area, collinear, repeated vertices) are kept (their boxes are thin); they never
 // report a hit (see intersectTriangle for what counts as degenerate in float).

@@ -185,7 +185,7 @@ bool contains(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& innerLo
 // in `order` and every slot of `order` lies in exactly one leaf, leaves hold 1..kBvhMaxLeaf
 // primitives, children follow their parent, every box contains its children's or primitives'
 // boxes, and `depth` is the deepest leaf, at most kBvhMaxDepth.
-void expectValidTree(const Bvh& bvh, std::span<const Aabb> boxes) {
+void expectValidTree(const Bvh& bvh, std::span<const Aabb> boxes, int maxLeaf = kBvhMaxLeaf) {
   ASSERT_EQ(bvh.order.size(), boxes.size());
   std::vector<int> seen(boxes.size(), 0);
   for (std::uint32_t prim : bvh.order) {
@@ -209,7 +209,7 @@ void expectValidTree(const Bvh& bvh, std::span<const Aabb> boxes) {
     ASSERT_EQ(++reached[index], 1) << "node " << index << " reached twice";
     const BvhNode& node = bvh.nodes[index];
     if (node.count > 0) {
-      EXPECT_LE(node.count, static_cast<std::uint32_t>(kBvhMaxLeaf));
+      EXPECT_LE(node.count, static_cast<std::uint32_t>(maxLeaf));
       ASSERT_LE(std::size_t{node.first} + node.count, bvh.order.size());
       deepest = std::max(deepest, depth);
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
@@ -352,6 +352,33 @@ TEST(BvhBuild, ArbitraryBoxesGiveAValidTree) {
   }
   const Bvh bvh = buildBvh(boxes);
   expectValidTree(bvh, boxes);
+}
+
+// The GPU's top level: a leaf per instance, so that a walk tests an instance's own box where it
+// visits the leaf's parent.
+TEST(BvhBuild, LeavesOfOneHoldOnePrimitiveInItsOwnBox) {
+  std::mt19937 rng(17);
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 400; ++i) {
+    const glm::vec3 p = uniformPoint(rng, glm::vec3(-10), glm::vec3(10));
+    boxes.push_back({p, p + uniformPoint(rng, glm::vec3(0), glm::vec3(2))});
+  }
+  // Boxes with one centroid, which only a split by count separates.
+  for (int i = 0; i < 24; ++i) boxes.push_back({glm::vec3(-0.5f * i), glm::vec3(0.5f * i)});
+  const Bvh bvh = buildBvh(boxes, 1);
+  expectValidTree(bvh, boxes, 1);
+  EXPECT_EQ(bvh.nodes.size(), 2 * boxes.size() - 1);
+  for (const BvhNode& node : bvh.nodes) {
+    if (node.count == 0) continue;
+    const Aabb& box = boxes[bvh.order[node.first]];
+    EXPECT_EQ(node.lo, box.min);
+    EXPECT_EQ(node.hi, box.max);
+  }
+  // 1000 identical boxes: median splits to single leaves, ceil(log2(1000)) = 10 levels.
+  const std::vector<Aabb> same(1000, Aabb{glm::vec3(0), glm::vec3(1)});
+  const Bvh split = buildBvh(same, 1);
+  expectValidTree(split, same, 1);
+  EXPECT_EQ(split.depth, 10);
 }
 
 TEST(BvhBuild, IdenticalCentroidsSplitByCount) {

@@ -65,11 +65,19 @@ bool needsLod(const TextureRef& ref) {
   return ref.valid() && (ref.magFilter != ref.minFilter || ref.mipmap != MipmapFilter::None);
 }
 
-// Room for the top level at the front of the node array and of the leaf slots (the order array
-// holds only its slots), so that the meshes' trees stay where they are when it is rebuilt: n
-// objects make at most 2n - 1 nodes and n slots.
+// Room for the top level at the front of the node array, so that the meshes' trees stay where
+// they are when it is rebuilt: n objects make at most 2n - 1 nodes.
 std::size_t topNodeCapacity(const Scene& scene) { return std::max<std::size_t>(1, 2 * scene.objects.size()); }
-std::size_t topSlotCapacity(const Scene& scene) { return std::max<std::size_t>(1, scene.objects.size()); }
+
+// The top level's nodes as trace.glsl reads them: a leaf holds one instance (buildBvh with
+// leaves of 1), and its `first` is that instance's index rather than a slot of `order`.
+std::vector<BvhNode> topLevelNodes(const Bvh& top) {
+  std::vector<BvhNode> nodes = top.nodes;
+  for (BvhNode& node : nodes) {
+    if (node.count > 0) node.first = top.order[node.first];
+  }
+  return nodes;
+}
 
 }  // namespace
 
@@ -171,10 +179,10 @@ void TracedReflections::buildTextures(const Scene& scene) {
   mMaterials = storageBuffer(materials, "trace materials");
 }
 
-// The instances of the scene's current state, the top level over them, and the node and order
-// arrays: the top level first in the nodes (at most 2n - 1 nodes for n objects, so the meshes'
-// trees behind it stay where they are when it is rebuilt), and its n slots in the order array
-// (the meshes' leaves are the leaf buffer's, placeMeshTrees).
+// The instances of the scene's current state, the top level over them, and the node array: the
+// top level first (at most 2n - 1 nodes for n objects, so the meshes' trees behind it stay
+// where they are when it is rebuilt). Its leaves hold one instance each, whose box is its
+// leaf's: a walk tests an instance's box with its sibling's, and reads no slot array.
 Status TracedReflections::updateObjects(const Scene& scene) {
   std::vector<TraceInstanceRecord> instances;
   std::vector<Aabb> boxes;
@@ -219,7 +227,7 @@ Status TracedReflections::updateObjects(const Scene& scene) {
     refitBvh(mTop, boxes);
     ++mCounts.refits;
   } else {
-    mTop = buildBvh(boxes);
+    mTop = buildBvh(boxes, 1);
     ++mCounts.builds;
   }
   mInstanceObjects = std::move(objects);
@@ -232,20 +240,15 @@ Status TracedReflections::updateObjects(const Scene& scene) {
   mCounts.topNodes = static_cast<int>(mTop.nodes.size());
 
   mTopNodes = static_cast<std::uint32_t>(mTop.nodes.size());
-  std::vector<BvhNode> nodes(topNodeCapacity(scene));
-  std::copy(mTop.nodes.begin(), mTop.nodes.end(), nodes.begin());
-  nodes.insert(nodes.end(), mMeshNodes.begin(), mMeshNodes.end());
-  std::vector<std::uint32_t> order(topSlotCapacity(scene), 0u);
-  std::copy(mTop.order.begin(), mTop.order.end(), order.begin());
+  const std::vector<BvhNode> top = topLevelNodes(mTop);
   if (sameObjects && mNodes.valid()) {
-    mNodes.update(0, mTop.nodes.size() * sizeof(BvhNode), mTop.nodes.data());
+    mNodes.update(0, top.size() * sizeof(BvhNode), top.data());
   } else {
+    std::vector<BvhNode> nodes(topNodeCapacity(scene));
+    std::copy(top.begin(), top.end(), nodes.begin());
+    nodes.insert(nodes.end(), mMeshNodes.begin(), mMeshNodes.end());
     mNodes = storageBuffer(nodes, "trace nodes", gl::BufferUsage::Dynamic);
-    mOrder = storageBuffer(order, "trace order");
     if (Status made = makeView(mNodesView, mNodes, gl::BufferTexelFormat::RGBA32UI, "trace nodes");
-        !made)
-      return made;
-    if (Status made = makeView(mOrderView, mOrder, gl::BufferTexelFormat::R32UI, "trace order");
         !made)
       return made;
   }
@@ -268,12 +271,12 @@ Status TracedReflections::makeView(gl::BufferTexture& view, const gl::Buffer& bu
 }
 
 // The meshes' trees with absolute indices, behind the top level's fixed room, and their leaf
-// slots in the order of the trees' `order`, behind the top level's slots (zeros): three texels
-// a slot, the triangle's local corners, the first with the triangle's absolute index.
+// slots in the order of the trees' `order`, behind slot 0 (zeros: a degenerate triangle): three
+// texels a slot, the triangle's local corners, the first with the triangle's absolute index.
 std::vector<glm::uvec4> TracedReflections::placeMeshTrees(const Scene& scene) {
   mMeshNodes.clear();
   mCounts.meshNodes = 0;
-  std::vector<glm::uvec4> leaves(3 * topSlotCapacity(scene), glm::uvec4(0u));
+  std::vector<glm::uvec4> leaves(3, glm::uvec4(0u));
   auto corner = [](const glm::vec3& p, std::uint32_t w) {
     return glm::uvec4(glm::floatBitsToUint(p), w);
   };
@@ -283,7 +286,7 @@ std::vector<glm::uvec4> TracedReflections::placeMeshTrees(const Scene& scene) {
     const auto slotBase = static_cast<std::uint32_t>(leaves.size() / 3);
     if (tree.nodes.empty()) {
       // No triangles: an empty box (lo > hi) that no ray enters, and as the root a leaf of the
-      // one degenerate triangle in slot 0 (the top level's room: zeros), which never hits.
+      // degenerate triangle in slot 0, which never hits.
       BvhNode empty;
       empty.lo = glm::vec3(1e30f);
       empty.hi = glm::vec3(-1e30f);
@@ -371,7 +374,7 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
     mSceneRadius = std::max(0.5f * glm::length(hi - lo), 1e-30f);
   }
   if (Status updated = updateObjects(scene); !updated) return updated;
-  mCounts.bytes = mVertices.size() + mTriangles.size() + mNodes.size() + mOrder.size() +
+  mCounts.bytes = mVertices.size() + mTriangles.size() + mNodes.size() +
                   mLeaves.size() + mInstances.size() + mMaterials.size() + mLevels.size() +
                   mTexels.size() + mCounters.size();
   mSceneHash = sceneHash;
@@ -384,7 +387,6 @@ void TracedReflections::bind() const {
   mNodesView.bindImage(kTraceNodesImage);
   mLeavesView.bindImage(kTraceLeavesImage);
   mInstancesView.bindImage(kTraceInstancesImage);
-  mOrderView.bindImage(kTraceOrderImage);
   mVerticesView.bindImage(kTraceVerticesImage);
   mTrianglesView.bindImage(kTraceTrianglesImage);
   mTexelsView.bindImage(kTraceTexelsImage);

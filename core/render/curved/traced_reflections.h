@@ -37,10 +37,9 @@ enum TraceImageUnit : int {
   kTraceNodesImage = 0,
   kTraceLeavesImage = 1,
   kTraceInstancesImage = 2,
-  kTraceOrderImage = 3,
-  kTraceVerticesImage = 4,
-  kTraceTrianglesImage = 5,
-  kTraceTexelsImage = 6,
+  kTraceVerticesImage = 3,
+  kTraceTrianglesImage = 4,
+  kTraceTexelsImage = 5,
 };
 // Texture units of its buffer textures (units 0 to 4 are the forward shader's own).
 enum TraceTextureUnit : int {
@@ -48,11 +47,11 @@ enum TraceTextureUnit : int {
   kTraceLevelsUnit = 6,
 };
 // What the LOOKUP 7 fragment shader needs: 2 storage buffers (the lights and the counters), 7
-// texture units and 7 image units. OpenGL 4.5 promises 8, 16 and 8; update() refuses a context
+// texture units and 6 image units. OpenGL 4.5 promises 8, 16 and 8; update() refuses a context
 // with fewer.
 inline constexpr int kTraceStorageBlocks = 2;
 inline constexpr int kTraceTextureUnits = 7;
-inline constexpr int kTraceImageUnits = 7;
+inline constexpr int kTraceImageUnits = 6;
 // Whether the current GL offers the traced method's storage buffers, texture and image units;
 // checkTraceLimits says which one falls short.
 bool tracingSupported();
@@ -215,10 +214,10 @@ class TracedReflections {
   int mGlossSamples = 16;     // 0: gloss off
   TraceCounts mCounts;
 
-  gl::Buffer mNodes, mInstances, mVertices, mTriangles, mOrder, mMaterials, mLevels, mTexels;
+  gl::Buffer mNodes, mInstances, mVertices, mTriangles, mMaterials, mLevels, mTexels;
   gl::Buffer mCounters;
   gl::Buffer mLeaves;  // per leaf slot of the meshes' trees: its triangle's corners (trace.glsl)
-  gl::BufferTexture mNodesView, mInstancesView, mVerticesView, mTrianglesView, mOrderView,
+  gl::BufferTexture mNodesView, mInstancesView, mVerticesView, mTrianglesView,
       mLeavesView, mTexelsView, mMaterialsView, mLevelsView;
 };
 

@@ -25,15 +25,15 @@
 // What the traversal and the shading of hits read at per-pixel indices comes through buffer
 // images and buffer textures (read-only views of the buffers, floats as their bits): on
 // llvmpipe an image load is a vector gather, a texel fetch a little more (both about 4x cheaper
-// than a storage-buffer load at such an index, which loops over the lanes). Seven images
+// than a storage-buffer load at such an index, which loops over the lanes). Six images
 // (GL 4.5 promises a fragment shader eight) hold what the traversal and every hit read; the
 // materials and texture levels are texel fetches; the counters are a storage buffer.
 vec4 traceBits(uvec4 texel) { return uintBitsToFloat(texel); }
 
 struct TraceNode {
   vec3 lo;
-  uint first;  // inner: left child (right = first + 1); leaf: first slot (uTraceOrder at the
-               // top level, uTraceLeaves in the meshes' trees)
+  uint first;  // inner: left child (right = first + 1); leaf: at the top level its one
+               // instance, in the meshes' trees its first slot of uTraceLeaves
   vec3 hi;
   uint count;  // 0 inner; else the leaf's slots
 };
@@ -53,8 +53,8 @@ struct TraceInstance {
   mat4 normalMatrix;  // inverse-transpose of mat3(world) (upper 3x3)
   vec4 tint;          // rgb Object::tint; w r (0 for objects that do not reflect)
   vec4 plane;         // planar reflectors: xyz Object::planeNormal, w planeDistance
-  vec4 boxLo;         // xyz: the world box of the instance (a top-level leaf holds up to four:
-  vec4 boxHi;         // each is tested before its ray is transformed)
+  vec4 boxLo;         // xyz: the world box of the instance (its top-level leaf's box; not read
+  vec4 boxHi;         // here)
   uint root;          // the mesh's root as a node reference (traceRef)
   uint firstTriangle; // the mesh's triangle 0 in traceTriangles (gl_PrimitiveID's base)
   uint material;      // index into uTraceMaterials
@@ -100,7 +100,7 @@ struct TraceVertex {
   vec4 color;     // COLOR_0 (1 where the mesh has none)
 };
 // Four texels a vertex.
-layout(binding = 4, rgba32ui) readonly uniform uimageBuffer uTraceVertices;
+layout(binding = 3, rgba32ui) readonly uniform uimageBuffer uTraceVertices;
 TraceVertex traceVertexAt(uint i) {
   int k = 4 * int(i);
   return TraceVertex(traceBits(imageLoad(uTraceVertices, k)),
@@ -109,14 +109,11 @@ TraceVertex traceVertexAt(uint i) {
                      traceBits(imageLoad(uTraceVertices, k + 3)));
 }
 // xyz: absolute vertex indices of one triangle, in the mesh's order.
-layout(binding = 5, rgba32ui) readonly uniform uimageBuffer uTraceTriangles;
+layout(binding = 4, rgba32ui) readonly uniform uimageBuffer uTraceTriangles;
 uvec4 traceTriangleAt(uint i) { return imageLoad(uTraceTriangles, int(i)); }
-// The top level's leaf slots: instance indices.
-layout(binding = 3, r32ui) readonly uniform uimageBuffer uTraceOrder;
-uint traceOrderAt(uint i) { return imageLoad(uTraceOrder, int(i)).x; }
-// The meshes' leaf slots (behind the top level's room, zeros), each with its triangle's local
-// corners: (a, triangle), (b, 0), (c, 0), three texels a slot, so that a leaf's test reads no
-// index before its positions.
+// The meshes' leaf slots (behind slot 0, zeros: a degenerate triangle), each with its
+// triangle's local corners: (a, triangle), (b, 0), (c, 0), three texels a slot, so that a
+// leaf's test reads no index before its positions.
 layout(binding = 1, rgba32ui) readonly uniform uimageBuffer uTraceLeaves;
 
 struct TraceTexture {
@@ -165,7 +162,7 @@ TraceLevel traceLevelAt(int i) {
 }
 // Texels decoded to linear light as the reference holds them (RGBA16 unorm: within 2^-17),
 // rows from t = 0, every level of every image.
-layout(binding = 6, rgba16) readonly uniform imageBuffer uTraceTexels;
+layout(binding = 5, rgba16) readonly uniform imageBuffer uTraceTexels;
 // Rays traced per bounce level (index 0: rays leaving a level-0 view's reflector, i.e. the
 // reflection's level 1), cleared every frame.
 layout(std430, binding = 9) buffer TraceCounters { uint traceRays[]; };
@@ -412,15 +409,10 @@ bool traceNearest(vec3 o, vec3 d, uint from, out TraceHit hit) {
   if (traceBox(o, inv, root.lo, root.hi, TRACE_INF) == TRACE_INF) return false;
   uint node = traceRef(root);
   for (;;) {
+    // A leaf is one instance, whose box (the leaf's) was entered where its parent was visited.
     TRACE_DESCEND(break);
-    uint first = node >> TRACE_COUNT_BITS, count = node & TRACE_COUNT_MASK;
-    for (uint k = 0u; k < count; ++k) {
-      uint instance = traceOrderAt(first + k);
-      if (instance == skip) continue;
-      TraceInstance record = traceInstanceAt(instance);
-      if (traceBox(o, inv, record.boxLo.xyz, record.boxHi.xyz, hit.t) < TRACE_INF)
-        traceInstance(instance, o, d, hit);
-    }
+    uint instance = node >> TRACE_COUNT_BITS;
+    if (instance != skip) traceInstance(instance, o, d, hit);
     if (top == 0) break;
     TRACE_POP(node);
   }
@@ -439,24 +431,37 @@ struct TraceSurface {
   float curvature;   // TRACE_CONES: of the curved reflector's triangle (else 0)
 };
 
-vec3 traceWorldPosition(uint instance, uint vertex) {
-  return (traceInstanceAt(instance).world * vec4(traceVertexAt(vertex).position.xyz, 1.0)).xyz;
+// The corners of a triangle of an instance: world positions, and the vertices' local normals,
+// uvs and colours. Each vertex is fetched once for everything a hit needs of it.
+struct TraceCorners {
+  vec3 p[3];
+  vec3 normal[3];
+  vec4 uv[3];
+  vec4 color[3];
+};
+TraceCorners traceCornersOf(TraceInstance record, uint triangle) {
+  uvec4 idx = traceTriangleAt(triangle);
+  TraceCorners c;
+  for (int k = 0; k < 3; ++k) {
+    TraceVertex v = traceVertexAt(idx[k]);
+    c.p[k] = (record.world * vec4(v.position.xyz, 1.0)).xyz;
+    c.normal[k] = v.normal.xyz;
+    c.uv[k] = v.uv;
+    c.color[k] = v.color;
+  }
+  return c;
 }
 
 // The mean over the edges of (n_j - n_i) . (p_j - p_i) / |p_j - p_i|^2: 1 / r on a sphere
 // (reference_tracer.cpp curvature()), from world positions and transformed normals.
-float traceCurvature(uint instance, uint triangle) {
-  uvec4 idx = traceTriangleAt(triangle);
-  mat3 nm = mat3(traceInstanceAt(instance).normalMatrix);
-  vec3 p[3] = vec3[](traceWorldPosition(instance, idx.x), traceWorldPosition(instance, idx.y),
-                     traceWorldPosition(instance, idx.z));
-  vec3 n[3] = vec3[](nm * traceVertexAt(idx.x).normal.xyz, nm * traceVertexAt(idx.y).normal.xyz,
-                     nm * traceVertexAt(idx.z).normal.xyz);
+float traceCurvature(TraceInstance record, TraceCorners c) {
+  mat3 nm = mat3(record.normalMatrix);
+  vec3 n[3] = vec3[](nm * c.normal[0], nm * c.normal[1], nm * c.normal[2]);
   float sum = 0.0;
   int edges = 0;
   for (int i = 0; i < 3; ++i) {
     int j = (i + 1) % 3;
-    vec3 dp = p[j] - p[i];
+    vec3 dp = c.p[j] - c.p[i];
     float len2 = dot(dp, dp);
     float ni = length(n[i]), nj = length(n[j]);
     if (!(len2 > 0.0) || !(ni > 0.0) || !(nj > 0.0)) continue;
@@ -467,13 +472,12 @@ float traceCurvature(uint instance, uint triangle) {
 }
 
 // A texture of the hit's material at its interpolated uv, with the cone's level of detail.
-vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec3 faceUnit,
-                          vec3 d, float coneWidth) {
+vec4 traceMaterialTexture(TraceTexture tex, TraceCorners c, vec3 bary, vec3 faceUnit, vec3 d,
+                          float coneWidth) {
   if (tex.level < 0) return vec4(1.0);
   vec2 uvs[3];
   for (int k = 0; k < 3; ++k) {
-    vec4 uv = traceVertexAt(idx[k]).uv;
-    vec2 raw = tex.texCoord == 1 ? uv.zw : uv.xy;
+    vec2 raw = tex.texCoord == 1 ? c.uv[k].zw : c.uv[k].xy;
     uvs[k] = vec2(dot(tex.row0.xyz, vec3(raw, 1.0)), dot(tex.row1.xyz, vec3(raw, 1.0)));
   }
   vec2 uv = bary.x * uvs[0] + bary.y * uvs[1] + bary.z * uvs[2];
@@ -483,7 +487,7 @@ vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec
     TraceLevel base = traceLevelAt(tex.level);
     vec2 e1 = uvs[1] - uvs[0], e2 = uvs[2] - uvs[0];
     float texelArea = float(base.width) * float(base.height) * abs(e1.x * e2.y - e1.y * e2.x);
-    float worldArea = length(cross(w[1] - w[0], w[2] - w[0]));
+    float worldArea = length(cross(c.p[1] - c.p[0], c.p[2] - c.p[0]));
     if (texelArea > 0.0 && worldArea > 0.0) {
       float cosine = max(abs(dot(faceUnit, d)), 1e-6);
       lambda = 0.5 * log2(texelArea / worldArea) + log2(coneWidth / cosine);
@@ -496,12 +500,10 @@ vec4 traceMaterialTexture(TraceTexture tex, uvec4 idx, vec3 bary, vec3 w[3], vec
 // core/SHADING.md for the hit seen along d, with `left` reflections still allowed there.
 TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left) {
   TraceSurface s;
-  uint inst = hit.instance;
-  uvec4 idx = traceTriangleAt(hit.triangle);
+  TraceInstance record = traceInstanceAt(hit.instance);
+  TraceCorners c = traceCornersOf(record, hit.triangle);
   vec3 bary = vec3(1.0 - hit.u - hit.v, hit.u, hit.v);
-  vec3 w[3] = vec3[](traceWorldPosition(inst, idx.x), traceWorldPosition(inst, idx.y),
-                     traceWorldPosition(inst, idx.z));
-  vec3 face = traceInstanceAt(inst).winding * cross(w[1] - w[0], w[2] - w[0]);
+  vec3 face = record.winding * cross(c.p[1] - c.p[0], c.p[2] - c.p[0]);
   float faceLength = length(face);
   vec3 faceUnit = faceLength > 0.0 ? face / faceLength : vec3(0.0, 1.0, 0.0);
   s.position = o + hit.t * d;
@@ -509,43 +511,39 @@ TraceSurface traceShade(TraceHit hit, vec3 o, vec3 d, float coneWidth, int left)
   s.roughness = 0.0;
   s.curvature = 0.0;
 
-  TraceMaterial m = traceMaterialAt(traceInstanceAt(inst).material);
-  vec4 color = bary.x * traceVertexAt(idx.x).color + bary.y * traceVertexAt(idx.y).color +
-               bary.z * traceVertexAt(idx.z).color;
-  vec3 a = (m.baseColor * traceMaterialTexture(m.baseColorTexture, idx, bary, w, faceUnit, d,
+  TraceMaterial m = traceMaterialAt(record.material);
+  vec4 color = bary.x * c.color[0] + bary.y * c.color[1] + bary.z * c.color[2];
+  vec3 a = (m.baseColor * traceMaterialTexture(m.baseColorTexture, c, bary, faceUnit, d,
                                                coneWidth) * color).rgb;
-  uint flags = traceInstanceAt(inst).flags;
-  if ((flags & TRACE_UNLIT) != 0u) {
+  if ((record.flags & TRACE_UNLIT) != 0u) {
     s.radiance = a;
     return s;
   }
   vec3 e = m.emissive.rgb;
   if (m.emissiveTexture.level >= 0)
-    e *= traceMaterialTexture(m.emissiveTexture, idx, bary, w, faceUnit, d, coneWidth).rgb;
+    e *= traceMaterialTexture(m.emissiveTexture, c, bary, faceUnit, d, coneWidth).rgb;
 
   bool backFacing = dot(face, d) > 0.0;
-  mat3 nm = mat3(traceInstanceAt(inst).normalMatrix);
-  vec3 n = nm * (bary.x * traceVertexAt(idx.x).normal.xyz + bary.y * traceVertexAt(idx.y).normal.xyz +
-                 bary.z * traceVertexAt(idx.z).normal.xyz);
+  mat3 nm = mat3(record.normalMatrix);
+  vec3 n = nm * (bary.x * c.normal[0] + bary.y * c.normal[1] + bary.z * c.normal[2]);
   float len = length(n);
   n = len > 0.0 ? n / len : faceUnit;
   if (backFacing) n = -n;
-  float r = traceInstanceAt(inst).tint.w;
+  float r = record.tint.w;
   s.radiance = e + (1.0 - r) * a * diffuseLighting(s.position, n);
   if (!(r > 0.0) || left <= 0) return s;
-  if ((flags & TRACE_PLANAR) != 0u) {
-    vec3 plane = traceInstanceAt(inst).plane.xyz;
-    if (dot(d, plane) >= 0.0) return s;  // seen from behind: R = 0
-    s.mirror = plane;
+  if ((record.flags & TRACE_PLANAR) != 0u) {
+    if (dot(d, record.plane.xyz) >= 0.0) return s;  // seen from behind: R = 0
+    s.mirror = record.plane.xyz;
   } else {
     s.mirror = n;
 #if TRACE_CONES
-    s.curvature = traceCurvature(inst, hit.triangle);
+    s.curvature = traceCurvature(record, c);
 #endif
   }
-  s.factor = r * traceInstanceAt(inst).tint.rgb * a;
+  s.factor = r * record.tint.rgb * a;
   s.offsetNormal = faceUnit;
-  s.roughness = traceInstanceAt(inst).roughness;
+  s.roughness = record.roughness;
   return s;
 }
 
@@ -676,10 +674,9 @@ bool traceFollow(inout TracePath p, bool stopAtLobe) {
 vec3 traceFragmentFace(vec3 x, vec3 n) {
   vec3 face;
   if (uTraceFirstTriangle >= 0) {
-    uint self = uint(uTraceInstance);
-    uvec4 idx = traceTriangleAt(uint(uTraceFirstTriangle + gl_PrimitiveID));
-    vec3 a = traceWorldPosition(self, idx.x);
-    face = cross(traceWorldPosition(self, idx.y) - a, traceWorldPosition(self, idx.z) - a);
+    TraceCorners c = traceCornersOf(traceInstanceAt(uint(uTraceInstance)),
+                                    uint(uTraceFirstTriangle + gl_PrimitiveID));
+    face = cross(c.p[1] - c.p[0], c.p[2] - c.p[0]);
   } else {
     face = cross(dFdx(x), dFdy(x));
   }
@@ -703,8 +700,10 @@ vec3 tracedReflection(vec3 x, vec3 n) {
   }
   // The reflector's own triangle turns its neighbours' rays apart (reference_tracer.cpp).
   if (uTraceFirstTriangle >= 0) {
-    coneSpread += 2.0 * traceCurvature(uint(uTraceInstance),
-                                       uint(uTraceFirstTriangle + gl_PrimitiveID)) * coneWidth;
+    TraceInstance self = traceInstanceAt(uint(uTraceInstance));
+    coneSpread += 2.0 * traceCurvature(self, traceCornersOf(self, uint(uTraceFirstTriangle +
+                                                                     gl_PrimitiveID))) *
+                  coneWidth;
   }
 #endif
 #if TRACE_GLOSSY
