@@ -9,7 +9,6 @@
 #include <tuple>
 
 #include "core/gl/pipeline.h"
-#include "core/image/image.h"
 #include "core/render/planar/reflection_tree.h"
 #include "core/scene/mipmapped_images.h"
 #include "core/scene/world_box.h"
@@ -33,7 +32,7 @@ std::uint16_t quantiseUnorm16(float linear) {
 
 // One level's texels decoded, as the reference samples them: RGBA16 unorm in linear light, so
 // that a hit fetches each texel once instead of decoding its sRGB bytes through a table (three
-// more loads a texel, about 8 % of a frame of paper (b) on llvmpipe). Alpha is exact (a / 255 is
+// more loads a texel, about a tenth of paper (b)'s traced frame on llvmpipe). Alpha is exact (a / 255 is
 // 257 a / 65535); the colours are within 2^-17 of the reference's decoded values.
 void appendLevel(const LinearImage& level, std::vector<std::uint16_t>& texels) {
   for (const glm::vec4& t : level.texels) {

@@ -557,7 +557,7 @@ vec3 traceOffset(vec3 p, vec3 faceUnit, vec3 r) {
 
 #if TRACE_GLOSSY
 // A direction of the Phong lobe of core/SHADING.md "Glossy lobe" around `axis`.
-uint traceRng;
+uint traceRng = 0u;  // seeded per fragment in tracedReflection
 float traceRandom() {  // PCG hash of the running state
   traceRng = traceRng * 747796405u + 2891336453u;
   uint word = ((traceRng >> ((traceRng >> 28u) + 4u)) ^ traceRng) * 277803737u;

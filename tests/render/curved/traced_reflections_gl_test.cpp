@@ -13,12 +13,18 @@
 #include <string>
 #include <vector>
 
+#include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/bench/measure.h"
 #include "core/metrics/metrics.h"
+#include "core/gl/program.h"
 #include "core/reference/reference_tracer.h"
+#include "core/render/curved/paraboloid.h"
+#include "core/render/curved/traced_reflections.h"
 #include "core/render/frame/render_plan.h"
+#include "core/render/passes/forward_pass.h"
+#include "core/render/passes/render_shaders.h"
 #include "core/render/scene_renderer.h"
 #include "tests/support/curved_scenes.h"
 #include "tests/support/gl_test_context.h"
@@ -310,6 +316,76 @@ TEST_F(TracedGlTest, NothingIsBuiltWhereNoCurvedReflectorReflects) {
   EXPECT_FALSE(planRender(ball, tracedSettings(48, 32, 0)).traced);
   const std::string plan = formatPlanText(planRender(ball, tracedSettings(48, 32, 1)));
   EXPECT_NE(plan.find("traced curved reflections: BVH over"), std::string::npos) << plan;
+}
+
+// The shader's bindings are numbers in trace.glsl and enums in traced_reflections.h, where
+// TracedReflections::bind() puts the buffers: each buffer image and buffer texture of the
+// traced variant must be at its enum's unit, the counters at theirs, and the units the shader
+// uses within the counts that tracingSupported() checks.
+TEST_F(TracedGlTest, TheShadersBindingsAreWhereTheBuffersAreBound) {
+  ForwardVariant variant;
+  variant.lookup = ReflectionLookup::Traced;
+  variant.diffuse = variant.lights = variant.traceGlossy = variant.traceCones = true;
+  variant.baseColorTexture = variant.emissiveTexture = true;
+  const std::string defines =
+      variant.defines() + "#define PARABOLOID_BORDER " + std::to_string(kParaboloidBorder) + ".0\n";
+  auto program = gl::Program::build("traced bindings", renderShaderFiles(),
+                                    {{gl::ShaderStage::Vertex, "forward.vert.glsl", defines},
+                                     {gl::ShaderStage::Fragment, "forward.frag.glsl", defines}});
+  ASSERT_TRUE(program.ok()) << program.error().message;
+  const GLuint id = program->id();
+  const struct {
+    const char* uniform;
+    int unit;
+  } units[] = {{"uTraceNodes", kTraceNodesImage},         {"uTraceLeaves", kTraceLeavesImage},
+               {"uTraceInstances", kTraceInstancesImage}, {"uTraceVertices", kTraceVerticesImage},
+               {"uTraceTriangles", kTraceTrianglesImage}, {"uTraceTexels", kTraceTexelsImage},
+               {"uTraceMaterials", kTraceMaterialsUnit},  {"uTraceLevels", kTraceLevelsUnit}};
+  for (const auto& [uniform, unit] : units) {
+    const int location = program->uniformLocation(uniform);
+    ASSERT_GE(location, 0) << uniform << " is not an active uniform";
+    GLint bound = -1;
+    glGetUniformiv(id, location, &bound);
+    EXPECT_EQ(bound, unit) << uniform;
+  }
+  const GLuint block = glGetProgramResourceIndex(id, GL_SHADER_STORAGE_BLOCK, "TraceCounters");
+  ASSERT_NE(block, GL_INVALID_INDEX);
+  const GLenum bindingProperty = GL_BUFFER_BINDING;
+  GLint binding = -1;
+  glGetProgramResourceiv(id, GL_SHADER_STORAGE_BLOCK, block, 1, &bindingProperty, 1, nullptr, &binding);
+  EXPECT_EQ(binding, kTraceCountersBinding);
+  GLint blocks = 0;
+  glGetProgramInterfaceiv(id, GL_SHADER_STORAGE_BLOCK, GL_ACTIVE_RESOURCES, &blocks);
+  EXPECT_LE(blocks, kTraceStorageBlocks);
+
+  // Every image and sampler uniform, the forward shader's own included: the highest unit each
+  // kind uses is within what the method asks the GL for.
+  GLint uniforms = 0;
+  glGetProgramInterfaceiv(id, GL_UNIFORM, GL_ACTIVE_RESOURCES, &uniforms);
+  int images = 0, imageUnits = 0, textureUnits = 0;
+  for (GLint u = 0; u < uniforms; ++u) {
+    const GLenum properties[] = {GL_TYPE, GL_LOCATION};
+    GLint values[2] = {0, -1};
+    glGetProgramResourceiv(id, GL_UNIFORM, static_cast<GLuint>(u), 2, properties, 2, nullptr, values);
+    const auto type = static_cast<GLenum>(values[0]);
+    const bool image = type == GL_IMAGE_BUFFER || type == GL_UNSIGNED_INT_IMAGE_BUFFER ||
+                       type == GL_INT_IMAGE_BUFFER;
+    const bool sampler = type == GL_SAMPLER_2D || type == GL_SAMPLER_CUBE ||
+                         type == GL_UNSIGNED_INT_SAMPLER_BUFFER;
+    if (!image && !sampler) continue;
+    GLint unit = -1;
+    glGetUniformiv(id, values[1], &unit);
+    if (image) {
+      ++images;
+      imageUnits = std::max(imageUnits, unit + 1);
+    } else {
+      textureUnits = std::max(textureUnits, unit + 1);
+    }
+  }
+  EXPECT_EQ(images, 6);
+  EXPECT_LE(imageUnits, kTraceImageUnits);
+  EXPECT_LE(textureUnits, kTraceTextureUnits);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 // An animated scene: each new time refits the top level over the moved objects, and the image
