@@ -364,7 +364,10 @@ TEST(BvhBuild, LeavesOfOneHoldOnePrimitiveInItsOwnBox) {
     boxes.push_back({p, p + uniformPoint(rng, glm::vec3(0), glm::vec3(2))});
   }
   // Boxes with one centroid, which only a split by count separates.
-  for (int i = 0; i < 24; ++i) boxes.push_back({glm::vec3(-0.5f * i), glm::vec3(0.5f * i)});
+  for (int i = 0; i < 24; ++i) {
+    const float half = 0.5f * static_cast<float>(i);
+    boxes.push_back({glm::vec3(-half), glm::vec3(half)});
+  }
   const Bvh bvh = buildBvh(boxes, 1);
   expectValidTree(bvh, boxes, 1);
   EXPECT_EQ(bvh.nodes.size(), 2 * boxes.size() - 1);
