@@ -3,7 +3,7 @@
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
 // under the output folder (core/bench/reference_cache.h). Per scene and size a plain row first:
 // the same view at depth 0 by core/render/passes/plain_pass.h, the floor every row's time is
-// divided by (x plain). Configurations whose effective settings are equal for a scene
+// divided by (x plain), measured again after the scene's configurations (the lower median kept). Configurations whose effective settings are equal for a scene
 // (core/bench/effective_settings.h) are measured once, the others' rows name the one they equal
 // (BenchRow::sameAs). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
 // scene with the plain pass as a vertical line (core/bench/chart.h), as PNG and with --chart-svg
@@ -215,7 +215,8 @@ void describeGl(const gl::Context& context, BenchRun& run) {
                                                "measure the work; compare cpu ms)"
                                          : "") +
       "; x plain: median cpu ms over that of the plain row of the same scene and size (the same "
-      "view at depth 0 by a minimal Lambert shader, measured in this run: the floor); psnr: "
+      "view at depth 0 by a minimal Lambert shader, measured in this run before and after the "
+      "scene's configurations, the lower median kept: the floor); psnr: "
       "reflective pixels against the reference ray tracer (200 = identical; the stencil method, "
       "which has no curved path, against the reference with curved reflectors at R = 0); "
       "reference rows: the tracer's own time for the image; same as: measured once for an "
@@ -226,10 +227,10 @@ void describeGl(const gl::Context& context, BenchRun& run) {
 }
 
 // What a scene's configurations share: its renderer, the plain pass's own upload of the scene
-// (the renderer's is read-only outside it; the plain rows are measured before any of the
-// renderer's frames) and its cached references: of the scene, and of the scene with its curved
-// reflectors at R = 0 (withoutCurvedReflections(), core/bench/stability.h) for the stencil
-// method, which has no curved path: scored as `specula stability` scores it, on what it draws.
+// (the renderer's is read-only outside it) and its cached references: of the scene, and of the
+// scene with its curved reflectors at R = 0 (withoutCurvedReflections(), core/bench/stability.h)
+// for the stencil method, which has no curved path: scored as `specula stability` scores it, on
+// what it draws.
 struct BenchScene {
   std::size_t index = 0;
   const Scene* scene = nullptr;
@@ -266,7 +267,8 @@ int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenc
   return kExitOk;
 }
 
-// The plain row of this size, before its first configuration: the same view at depth 0.
+// The plain row of this size, before its first configuration: the same view at depth 0
+// (remeasurePlainRows times it again after the scene's configurations).
 int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plainPass,
                     const View& view, const RenderSettings& settings, BenchProgress& progress,
                     BenchRun& run) {
@@ -294,11 +296,43 @@ int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plai
   row.psnr = NAN;  // no reflections, not compared
   row.rmse = NAN;
   std::printf("%-11s plain %dx%d: %.2f ms [%.2f, %.2f], gpu %.2f ms (the floor: x plain = "
-              "1)\n",
+              "1; timed again after the configurations)\n",
               at.name->c_str(), row.width, row.height, row.cpuMs.median, row.cpuMs.min,
               row.cpuMs.max, row.gpuMs.median);
   std::fflush(stdout);
   run.rows.push_back(row);  // no PointStyle: on the chart it is a line, not a point
+  return kExitOk;
+}
+
+// The scene's plain rows again, after its configurations: each keeps the lower of its two
+// medians. What else the machine does only ever adds time, and the first scene's first
+// measurement comes out slow (docs/performance.md), so the lower median is the better floor.
+// The console lines printed before use the first; the files use the kept one.
+int remeasurePlainRows(const BenchOptions& options, const BenchScene& at, PlainPass& plainPass,
+                       BenchRun& run) {
+  for (BenchRow& row : run.rows) {
+    if (row.kind != RowKind::Plain || row.scene != *at.name) continue;
+    ViewOptions viewOptions;
+    viewOptions.scene = at.scene->sourcePath;
+    auto view = viewFor(*at.scene, viewOptions, Size{row.width, row.height});
+    if (!view) return fail(kExitBadInput, view.error().message);
+    MeasureOptions plainOptions;
+    plainOptions.warmup = options.warmup;
+    plainOptions.frames = options.frames;
+    auto again = measurePlain(plainPass, *at.plainGpu, *at.scene, *view, row.width, row.height,
+                              plainOptions);
+    if (!again) return fail(kExitFailure, *at.name + ": plain: " + again.error().message);
+    const Spread cpu = spreadOf(again->cpuMs);
+    const bool lower = cpu.median < row.cpuMs.median;
+    std::printf("%-11s plain %dx%d again: %.2f ms [%.2f, %.2f] (the floor: %s)\n",
+                at.name->c_str(), row.width, row.height, cpu.median, cpu.min, cpu.max,
+                lower ? "this one, the lower" : "the first, the lower");
+    std::fflush(stdout);
+    if (lower) {
+      row.cpuMs = cpu;
+      row.gpuMs = spreadOf(again->gpuMs);
+    }
+  }
   return kExitOk;
 }
 
@@ -495,6 +529,8 @@ int measureBench(const BenchOptions& options, const BenchJob& job, BenchRun& run
         return code;
       rowOf[ci] = run.rows.size() - 1;
     }
+    if (const int code = remeasurePlainRows(options, at, *plainPass, run); code != kExitOk)
+      return code;
   }
   return kExitOk;
 }

@@ -1,5 +1,6 @@
 // End-to-end checks of `specula bench`: a tiny sweep on a paper scene writes CSV/JSON rows with
-// finite PSNR, a plain row per scene and size whose median every row's x plain divides by, and
+// finite PSNR, a plain row per scene and size (timed before and after the configurations, the
+// lower median kept) whose median every row's x plain divides by, and
 // a chart of the asked size with the plain pass's line (and with --chart-svg its SVG); a rerun
 // reads the cached reference, existing outputs are kept without --force, a sweep over every curved method counts the traced
 // method's buffers in the memory column, configurations with the same frame are measured once,
@@ -7,6 +8,7 @@
 // table's message.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -58,6 +60,16 @@ TEST(CliBench, TinySweepWritesRowsChartAndCachesTheReference) {
     }
   }
   ASSERT_EQ(plains, 1);  // one scene, one size
+  // Timed before and after the configurations, the row keeps the lower median (2 decimals
+  // printed).
+  double firstMs = 0.0, againMs = 0.0;
+  const std::size_t firstAt = first.out.find("plain 48x36: "), againAt = first.out.find("plain 48x36 again: ");
+  ASSERT_NE(firstAt, std::string::npos) << first.out;
+  ASSERT_NE(againAt, std::string::npos) << first.out;
+  ASSERT_EQ(std::sscanf(first.out.c_str() + firstAt, "plain 48x36: %lf", &firstMs), 1);
+  ASSERT_EQ(std::sscanf(first.out.c_str() + againAt, "plain 48x36 again: %lf", &againMs), 1);
+  EXPECT_GT(againAt, first.out.find("method=traditional"));  // after the configurations
+  EXPECT_NEAR(plainMs, std::min(firstMs, againMs), 0.0051) << first.out;
   EXPECT_TRUE(json["gl"].is_string() && !json["gl"].get<std::string>().empty()) << json["gl"];
   EXPECT_NE(first.out.find("gl          "), std::string::npos) << first.out;
   EXPECT_EQ(json["rows"][0]["kind"], "plain");  // measured before the configurations
