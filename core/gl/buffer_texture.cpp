@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 
 #include "core/base/check.h"
+#include "core/gl/pipeline.h"
 
 namespace specula::gl {
 namespace {
@@ -30,12 +31,6 @@ GLenum toGL(BufferTexelFormat format) {
 
 }  // namespace
 
-std::size_t maxBufferTexels() {
-  GLint texels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
-  return texels > 0 ? static_cast<std::size_t>(texels) : 0;
-}
-
 Result<BufferTexture> BufferTexture::create(const Buffer& buffer, BufferTexelFormat format,
                                             std::string_view label) {
   SPECULA_CHECK(buffer.valid());
@@ -57,15 +52,6 @@ Result<BufferTexture> BufferTexture::create(const Buffer& buffer, BufferTexelFor
   return view;
 }
 
-void BufferTexture::bindImage(int unit) const {
-  SPECULA_CHECK(valid() && unit >= 0);
-  glBindImageTexture(static_cast<GLuint>(unit), mName.get(), 0, GL_FALSE, 0, GL_READ_ONLY,
-                     toGL(mFormat));
-}
-
-void BufferTexture::bind(int unit) const {
-  SPECULA_CHECK(valid() && unit >= 0);
-  glBindTextureUnit(static_cast<GLuint>(unit), mName.get());
-}
+std::uint32_t BufferTexture::glFormat() const { return toGL(mFormat); }
 
 }  // namespace specula::gl

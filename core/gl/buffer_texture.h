@@ -31,24 +31,19 @@ class BufferTexture {
   static Result<BufferTexture> create(const Buffer& buffer, BufferTexelFormat format,
                                       std::string_view label);
 
-  // Binds the view to texture unit `unit` (a usamplerBuffer at that binding).
-  void bind(int unit) const;
-  // Binds the view, read-only and in its own format, to image unit `unit` (a uimageBuffer with
-  // the format qualifier r32ui or rgba32ui at that binding, an imageBuffer with rgba16).
-  void bindImage(int unit) const;
-
+  // Bound with gl::bindBufferTexture (a usamplerBuffer) or gl::bindImageBuffer (an image;
+  // core/gl/pipeline.h).
   bool valid() const { return mName.get() != 0; }
   std::uint32_t id() const { return mName.get(); }
   std::size_t texels() const { return mTexels; }
+  BufferTexelFormat format() const { return mFormat; }
+  // The format as a GL internal format (GL_R32UI, GL_RGBA32UI or GL_RGBA16).
+  std::uint32_t glFormat() const;
 
  private:
   detail::UniqueName<ObjectKind::BufferTexture, detail::deleteTexture> mName;
   std::size_t mTexels = 0;
   BufferTexelFormat mFormat = BufferTexelFormat::R32UI;
 };
-
-// GL_MAX_TEXTURE_BUFFER_SIZE: the most texels one buffer texture may view (GL 4.5: at least
-// 65536; Mesa llvmpipe and NVIDIA: 2^27 or more).
-std::size_t maxBufferTexels();
 
 }  // namespace specula::gl

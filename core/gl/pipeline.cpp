@@ -7,6 +7,7 @@
 
 #include "core/base/check.h"
 #include "core/gl/buffer.h"
+#include "core/gl/buffer_texture.h"
 #include "core/gl/framebuffer.h"
 #include "core/gl/gl_enums.h"
 #include "core/gl/program.h"
@@ -82,6 +83,17 @@ void bindTexture(int unit, const Texture& texture) {
   glBindTextureUnit(static_cast<GLuint>(unit), texture.id());
 }
 
+void bindBufferTexture(int unit, const BufferTexture& view) {
+  SPECULA_CHECK(view.valid() && unit >= 0);
+  glBindTextureUnit(static_cast<GLuint>(unit), view.id());
+}
+
+void bindImageBuffer(int unit, const BufferTexture& view) {
+  SPECULA_CHECK(view.valid() && unit >= 0);
+  glBindImageTexture(static_cast<GLuint>(unit), view.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                     static_cast<GLenum>(view.glFormat()));
+}
+
 void bindSampler(int unit, const Sampler& sampler) {
   SPECULA_CHECK(sampler.valid() && unit >= 0);
   glBindSampler(static_cast<GLuint>(unit), sampler.id());
@@ -116,6 +128,12 @@ int maxTextureSize() {
   GLint size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
   return size;
+}
+
+std::size_t maxBufferTexels() {
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  return texels > 0 ? static_cast<std::size_t>(texels) : 0;
 }
 
 int maxFragmentStorageBlocks() {

@@ -12,6 +12,7 @@
 namespace specula::gl {
 
 class Buffer;
+class BufferTexture;
 class Framebuffer;
 class Program;
 class Sampler;
@@ -69,6 +70,11 @@ void bindVertexArray(const VertexArray& vertexArray);
 void bindTexture(int unit, const Texture& texture);
 void bindSampler(int unit, const Sampler& sampler);
 void bindStorageBuffer(int binding, const Buffer& buffer);
+// A buffer texture to texture unit `unit` (a samplerBuffer or usamplerBuffer there), or
+// read-only in its own format to image unit `unit` (a uimageBuffer with r32ui or rgba32ui, an
+// imageBuffer with rgba16).
+void bindBufferTexture(int unit, const BufferTexture& view);
+void bindImageBuffer(int unit, const BufferTexture& view);
 
 // Non-indexed triangles: `vertexCount` vertices from `firstVertex` of the bound vertex array
 // (which may have no attributes: shaders can build vertices from gl_VertexID).
@@ -82,6 +88,9 @@ void drawTrianglePatches(int indexCount, std::size_t firstIndex, int baseVertex)
 
 // Largest width/height of a 2D texture or renderbuffer (GL_MAX_TEXTURE_SIZE).
 int maxTextureSize();
+// GL_MAX_TEXTURE_BUFFER_SIZE: the most texels one buffer texture may view (GL 4.5: at least
+// 65536; Mesa llvmpipe and NVIDIA: 2^27 or more).
+std::size_t maxBufferTexels();
 // GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS: storage buffers one fragment shader may read (at
 // least 8 in OpenGL 4.5).
 int maxFragmentStorageBlocks();

@@ -383,14 +383,14 @@ Status TracedReflections::update(const Scene& scene, std::uint64_t sceneHash, in
 
 void TracedReflections::bind() const {
   gl::bindStorageBuffer(kTraceCountersBinding, mCounters);
-  mNodesView.bindImage(kTraceNodesImage);
-  mLeavesView.bindImage(kTraceLeavesImage);
-  mInstancesView.bindImage(kTraceInstancesImage);
-  mVerticesView.bindImage(kTraceVerticesImage);
-  mTrianglesView.bindImage(kTraceTrianglesImage);
-  mTexelsView.bindImage(kTraceTexelsImage);
-  mMaterialsView.bind(kTraceMaterialsUnit);
-  mLevelsView.bind(kTraceLevelsUnit);
+  gl::bindImageBuffer(kTraceNodesImage, mNodesView);
+  gl::bindImageBuffer(kTraceLeavesImage, mLeavesView);
+  gl::bindImageBuffer(kTraceInstancesImage, mInstancesView);
+  gl::bindImageBuffer(kTraceVerticesImage, mVerticesView);
+  gl::bindImageBuffer(kTraceTrianglesImage, mTrianglesView);
+  gl::bindImageBuffer(kTraceTexelsImage, mTexelsView);
+  gl::bindBufferTexture(kTraceMaterialsUnit, mMaterialsView);
+  gl::bindBufferTexture(kTraceLevelsUnit, mLevelsView);
 }
 
 void TracedReflections::clearCounters() {
