@@ -3,7 +3,8 @@
 // the reflective-pixel PSNR against the reference ray tracer, whose images are cached on disk
 // under the output folder (core/bench/reference_cache.h). Per scene and size a plain row first:
 // the same view at depth 0 by core/render/passes/plain_pass.h, the floor every row's time is
-// divided by (x plain), measured again after the scene's configurations (the lower median kept). Configurations whose effective settings are equal for a scene
+// divided by (x plain), measured again after the scene's configurations (the lower median
+// kept). Configurations whose effective settings are equal for a scene
 // (core/bench/effective_settings.h) are measured once, the others' rows name the one they equal
 // (BenchRow::sameAs). Writes bench.csv, bench.json, bench.md and one error-against-time chart per
 // scene with the plain pass as a vertical line (core/bench/chart.h), as PNG and with --chart-svg
@@ -267,6 +268,14 @@ int openBenchScene(const BenchJob& job, std::size_t si, const fs::path& referenc
   return kExitOk;
 }
 
+// The warm-up and timed frames of a plain row: the configurations' own.
+MeasureOptions plainMeasureOptions(const BenchOptions& options) {
+  MeasureOptions plain;
+  plain.warmup = options.warmup;
+  plain.frames = options.frames;
+  return plain;
+}
+
 // The plain row of this size, before its first configuration: the same view at depth 0
 // (remeasurePlainRows times it again after the scene's configurations).
 int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plainPass,
@@ -277,11 +286,8 @@ int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plai
   row.width = settings.width;
   row.height = settings.height;
   if (plainRowFor(run.rows, row)) return kExitOk;
-  MeasureOptions plainOptions;
-  plainOptions.warmup = options.warmup;
-  plainOptions.frames = options.frames;
   auto plain = measurePlain(plainPass, *at.plainGpu, *at.scene, view, settings.width,
-                            settings.height, plainOptions);
+                            settings.height, plainMeasureOptions(options));
   progress.bar.finish();
   if (!plain) return fail(kExitFailure, *at.name + ": plain: " + plain.error().message);
   row.kind = RowKind::Plain;
@@ -316,11 +322,8 @@ int remeasurePlainRows(const BenchOptions& options, const BenchScene& at, PlainP
     viewOptions.scene = at.scene->sourcePath;
     auto view = viewFor(*at.scene, viewOptions, Size{row.width, row.height});
     if (!view) return fail(kExitBadInput, view.error().message);
-    MeasureOptions plainOptions;
-    plainOptions.warmup = options.warmup;
-    plainOptions.frames = options.frames;
     auto again = measurePlain(plainPass, *at.plainGpu, *at.scene, *view, row.width, row.height,
-                              plainOptions);
+                              plainMeasureOptions(options));
     if (!again) return fail(kExitFailure, *at.name + ": plain: " + again.error().message);
     const Spread cpu = spreadOf(again->cpuMs);
     const bool lower = cpu.median < row.cpuMs.median;

@@ -198,7 +198,7 @@ int traceWrap(int i, int n, int mode) {
 }
 
 // One texel, decoded on upload (decoding sRGB here cost 40 % of a trace on llvmpipe with a pow
-// per channel, and 8 % of paper (b)'s frame with a table).
+// per channel, and about a tenth of paper (b)'s traced frame with a table).
 vec4 traceTexel(TraceLevel level, int x, int y) {
   return imageLoad(uTraceTexels, int(level.offset) + y * level.width + x);
 }
