@@ -36,6 +36,8 @@ constexpr int kEmissiveUnit = 1;
 constexpr int kReflectionUnit = 2;
 constexpr int kCubeUnit = 3;
 constexpr int kParaboloidUnit = 4;
+// The cube or paraboloid map again, with a nearest sampler: the distance search's linear steps.
+constexpr int kEnvNearestUnit = 7;
 
 int texCoordOf(const TextureRef& ref) {
   return ref.transform.texCoord >= 0 ? ref.transform.texCoord : ref.texCoord;
@@ -243,6 +245,10 @@ Result<ForwardPass> ForwardPass::create(Output output) {
   gl::SamplerDesc mipSampler = mapSampler;
   mipSampler.mipmap = gl::MipmapMode::Linear;
   pass.mMipSampler = gl::Sampler::create(mipSampler, "prefiltered map sampler");
+  gl::SamplerDesc nearestSampler = mapSampler;
+  nearestSampler.minFilter = gl::Filter::Nearest;
+  nearestSampler.magFilter = gl::Filter::Nearest;
+  pass.mNearestSampler = gl::Sampler::create(nearestSampler, "environment search sampler");
   Result<gl::CubeTexture> black = gl::CubeTexture::create(1, gl::TextureFormat::RGBA16F, "black cube");
   if (!black) return black.error();
   pass.mBlackCube = std::move(black).value();
@@ -331,6 +337,9 @@ void ForwardPass::begin(const GpuScene& gpu, const Scene& scene, const PassView&
   gl::bindCubeTexture(kCubeUnit, mBlackCube);  // filters with its own (clamped) parameters
   gl::bindTexture(kParaboloidUnit, gpu.whiteTexture());
   gl::bindSampler(kParaboloidUnit, mMapSampler);
+  gl::bindCubeTexture(kEnvNearestUnit, mBlackCube);
+  gl::bindTexture(kEnvNearestUnit, gpu.whiteTexture());
+  gl::bindSampler(kEnvNearestUnit, mNearestSampler);
 
   gl::PipelineState state;  // reversed-Z depth test (Greater), zero-to-one clip space
   state.clipDistance0 = view.clipPlane.has_value();
@@ -461,6 +470,7 @@ void ForwardPass::setReflectionUniforms(const VariantProgram& program,
       break;
     case ReflectionLookup::CubeMap:
       gl::bindCubeTexture(kCubeUnit, *reflection.cube);
+      gl::bindCubeTexture(kEnvNearestUnit, *reflection.cube);
       setEnvLookup(program, reflection.env);
       break;
     case ReflectionLookup::SphereMap:
@@ -472,6 +482,7 @@ void ForwardPass::setReflectionUniforms(const VariantProgram& program,
     case ReflectionLookup::Paraboloid:
       gl::bindTexture(kParaboloidUnit, *reflection.map);
       gl::bindSampler(kParaboloidUnit, reflection.map->levels() > 1 ? mMipSampler : mMapSampler);
+      gl::bindTexture(kEnvNearestUnit, *reflection.map);
       setEnvLookup(program, reflection.env);
       break;
     case ReflectionLookup::TexelFetch:

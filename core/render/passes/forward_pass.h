@@ -278,6 +278,7 @@ class ForwardPass {
   Status mError = Ok{};
   gl::Sampler mMapSampler;
   gl::Sampler mMipSampler;  // trilinear: prefiltered paraboloid maps of glossy reflectors
+  gl::Sampler mNearestSampler;  // the distance search's linear steps (kEnvNearestUnit)
   gl::CubeTexture mBlackCube;  // bound when no cube map is used, so the unit is never empty
   Output mOutput = Output::Radiance;
   std::optional<float> mDistanceRadius;  // setDistanceOutput

@@ -199,6 +199,12 @@ vec4 envFetchLod(vec3 dirFromCentre, float lod) {
 // The 2x2 texels that bilinear filtering reads for a direction: one channel each (comp must be
 // a constant), in textureGather's order.
 #define ENV_GATHER(dirFromCentre, comp) textureGather(uReflectionCube, dirFromCentre, comp)
+// The same map read by its nearest texel (ForwardPass binds it with a nearest sampler): one texel
+// a fetch instead of four, for the distance search's linear steps, which need only the gap's sign.
+layout(binding = 7) uniform samplerCube uReflectionCubeNearest;
+float envNearestAlpha(vec3 dirFromCentre) {
+  return textureLod(uReflectionCubeNearest, dirFromCentre, 0.0).a;
+}
 #else
 // Both halves of the dual-paraboloid map (core/render/curved/paraboloid.h) side by side, 2N x N.
 layout(binding = 4) uniform sampler2D uReflectionParaboloid;
@@ -219,6 +225,10 @@ vec4 envFetchLod(vec3 dirFromCentre, float lod) {
 }
 #define ENV_GATHER(dirFromCentre, comp) \
   textureGather(uReflectionParaboloid, paraboloidUv(dirFromCentre), comp)
+layout(binding = 7) uniform sampler2D uReflectionParaboloidNearest;  // as uReflectionCubeNearest
+float envNearestAlpha(vec3 dirFromCentre) {
+  return textureLod(uReflectionParaboloidNearest, paraboloidUv(dirFromCentre), 0.0).a;
+}
 #endif
 vec4 envFetch(vec3 dirFromCentre) { return envFetchLod(dirFromCentre, 0.0); }
 
@@ -236,12 +246,17 @@ const int ENV_SECANT_STEPS = 8;
 // relative depth error of about 1e-4 at 2 radii, far under a texel's parallax.
 const float ENV_CONVERGED = 5e-5;
 
-// invDistance: 1 / |p(s)|, the ray's own inverse distance there (0 at infinity).
-float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir, out float invDistance) {
+// invDistance: 1 / |p(s)|, the ray's own inverse distance there (0 at infinity). nearest: the
+// stored value of the nearest texel (the linear search), else the filtered one (the refinement).
+float envStored(vec3 dirFromCentre, bool nearest) {
+  return nearest ? envNearestAlpha(dirFromCentre) : envFetch(dirFromCentre).a;
+}
+float envGap(vec3 xr, vec3 r, float l, float s, bool nearest, out vec3 dir,
+             out float invDistance) {
   if (s >= 1.0) {
     dir = r;
     invDistance = 0.0;
-    return -envFetch(r).a;
+    return -envStored(r, nearest);
   }
   vec3 p = xr + r * (l * s / (1.0 - s));
   float len = length(p);
@@ -252,7 +267,7 @@ float envGap(vec3 xr, vec3 r, float l, float s, out vec3 dir, out float invDista
   }
   dir = p / len;
   invDistance = 1.0 / len;
-  return invDistance - envFetch(dir).a;
+  return invDistance - envStored(dir, nearest);
 }
 
 vec4 envCrossing(vec3 x, vec3 r) {
@@ -263,14 +278,15 @@ vec4 envCrossing(vec3 x, vec3 r) {
   vec3 dir0 = xr / l;
   float g0 = 1.0 / l - envFetch(dir0).a;
   if (!(g0 > 0.0)) return vec4(dir0, -1.0);  // x at or behind the stored surface: the hit is x
-  // Linear search for the first sample behind the stored surface...
+  // Linear search for the first sample behind the stored surface (by the nearest texels: the
+  // refinement below reads filtered values, so the crossing is found to the same precision)...
   float a = 0.0, ga = g0, b = 1.0, gb = 0.0;
   vec3 dir = r;
   float invDistance = 0.0;
   bool found = false;
   for (int i = 1; i <= ENV_LINEAR_STEPS && !found; ++i) {
     float s = float(i) / float(ENV_LINEAR_STEPS);
-    float g = envGap(xr, r, l, s, dir, invDistance);
+    float g = envGap(xr, r, l, s, true, dir, invDistance);
     if (g < 0.0) {
       b = s;
       gb = g;
@@ -286,7 +302,7 @@ vec4 envCrossing(vec3 x, vec3 r) {
   int side = 0;
   for (int k = 0; k < ENV_SECANT_STEPS; ++k) {
     float s = (ga * b - gb * a) / (ga - gb);  // ga > 0 > gb: a finite point inside [a, b]
-    float g = envGap(xr, r, l, s, dir, invDistance);
+    float g = envGap(xr, r, l, s, false, dir, invDistance);
     if (abs(g) < ENV_CONVERGED) return vec4(dir, invDistance);
     if (g < 0.0) {
       b = s;
@@ -300,7 +316,7 @@ vec4 envCrossing(vec3 x, vec3 r) {
       side = 1;
     }
   }
-  envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), dir, invDistance);
+  envGap(xr, r, l, (ga * b - gb * a) / (ga - gb), false, dir, invDistance);
   return vec4(dir, invDistance);
 }
 
