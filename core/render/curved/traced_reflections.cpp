@@ -217,9 +217,7 @@ Status TracedReflections::updateObjects(const Scene& scene) {
     mObjectInstance[i] = static_cast<int>(instances.size());
     objects.push_back(static_cast<int>(i));
     instances.push_back(r);
-    boxes.push_back(worldBox(mesh, o.world));
-    instances.back().boxLo = glm::vec4(boxes.back().min, 0.0f);
-    instances.back().boxHi = glm::vec4(boxes.back().max, 0.0f);
+    boxes.push_back(worldBox(mesh, o.world));  // the instance's top-level leaf
   }
   const bool sameObjects = objects == mInstanceObjects && !mTop.nodes.empty();
   if (sameObjects) {

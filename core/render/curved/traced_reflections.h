@@ -75,8 +75,6 @@ struct TraceInstanceRecord {
   glm::mat4 normalMatrix{1.0f};
   glm::vec4 tint{1.0f, 1.0f, 1.0f, 0.0f};  // w: r
   glm::vec4 plane{0.0f};
-  glm::vec4 boxLo{0.0f};
-  glm::vec4 boxHi{0.0f};
   std::uint32_t root = 0;  // the mesh's root as a node reference (traceNodeRef)
   std::uint32_t firstTriangle = 0;
   std::uint32_t material = 0;
@@ -86,7 +84,7 @@ struct TraceInstanceRecord {
   std::uint32_t object = 0;
   std::uint32_t pad = 0;
 };
-static_assert(sizeof(TraceInstanceRecord) == 288);
+static_assert(sizeof(TraceInstanceRecord) == 256);
 
 struct TraceVertexRecord {
   glm::vec4 position{0.0f};

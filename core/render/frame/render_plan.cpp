@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/render/curved/traced_reflections.h"
 #include "core/render/frame/frame_stats.h"
 #include "core/render/planar/reflection_tree.h"
 #include "core/render/scene_renderer.h"
@@ -28,7 +29,8 @@ bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, flo
 // bytes each, decoded) with a third more for a mip chain (core/render/curved/traced_reflections.cpp).
 void planTrace(const Scene& scene, RenderPlan& plan) {
   plan.traced = true;
-  std::size_t bytes = scene.objects.size() * (288 + 2 * 32 + 4) + (scene.materials.size() + 1) * 160;
+  std::size_t bytes = scene.objects.size() * (sizeof(TraceInstanceRecord) + 2 * 32 + 4) +
+                      (scene.materials.size() + 1) * sizeof(TraceMaterialRecord);
   for (const Mesh& mesh : scene.meshes) {
     const std::size_t triangles = mesh.triangleCount();
     plan.traceTriangles += static_cast<int>(triangles);

@@ -53,8 +53,6 @@ struct TraceInstance {
   mat4 normalMatrix;  // inverse-transpose of mat3(world) (upper 3x3)
   vec4 tint;          // rgb Object::tint; w r (0 for objects that do not reflect)
   vec4 plane;         // planar reflectors: xyz Object::planeNormal, w planeDistance
-  vec4 boxLo;         // xyz: the world box of the instance (its top-level leaf's box; not read
-  vec4 boxHi;         // here)
   uint root;          // the mesh's root as a node reference (traceRef)
   uint firstTriangle; // the mesh's triangle 0 in traceTriangles (gl_PrimitiveID's base)
   uint material;      // index into uTraceMaterials
@@ -72,10 +70,10 @@ const uint TRACE_UNLIT = 8u;
 // its surface (offset to the side it leaves, traceOffset) can never hit its front faces again,
 // so its own tree is skipped (core/render/curved/traced_reflections.cpp convexity).
 const uint TRACE_CONVEX = 16u;
-// 18 texels an instance, the std430 record's vec4s in order (unused fields are not fetched:
+// 16 texels an instance, the std430 record's vec4s in order (unused fields are not fetched:
 // the compiler drops image loads whose results are never read).
 layout(binding = 2, rgba32ui) readonly uniform uimageBuffer uTraceInstances;
-const int TRACE_INSTANCE_TEXELS = 18;
+const int TRACE_INSTANCE_TEXELS = 16;
 vec4 traceInstanceTexel(uint i, int k) {
   return traceBits(imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + k));
 }
@@ -84,12 +82,11 @@ mat4 traceInstanceMatrix(uint i, int k) {
               traceInstanceTexel(i, k + 3));
 }
 TraceInstance traceInstanceAt(uint i) {
-  uvec4 refs = imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 16);
-  uvec4 last = imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 17);
+  uvec4 refs = imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 14);
+  uvec4 last = imageLoad(uTraceInstances, int(i) * TRACE_INSTANCE_TEXELS + 15);
   return TraceInstance(traceInstanceMatrix(i, 0), traceInstanceMatrix(i, 4),
                        traceInstanceMatrix(i, 8), traceInstanceTexel(i, 12),
-                       traceInstanceTexel(i, 13), traceInstanceTexel(i, 14),
-                       traceInstanceTexel(i, 15), refs.x, refs.y, refs.z, refs.w,
+                       traceInstanceTexel(i, 13), refs.x, refs.y, refs.z, refs.w,
                        uintBitsToFloat(last.x), uintBitsToFloat(last.y), last.z, last.w);
 }
 
