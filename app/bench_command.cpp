@@ -310,10 +310,23 @@ int measurePlainRow(const BenchOptions& options, BenchScene& at, PlainPass& plai
   return kExitOk;
 }
 
+// Where the second plain timing became the floor: the scene's rows of that size against it,
+// as the files give them (their console lines, printed before, used the first).
+void printKeptRatios(const BenchRun& run, const BenchRow& plain) {
+  for (const BenchRow& row : run.rows) {
+    if (row.kind == RowKind::Plain || row.scene != plain.scene || row.width != plain.width ||
+        row.height != plain.height || !row.sameAs.empty())
+      continue;
+    std::printf("%-11s   %s: %.2fx plain\n", row.scene.c_str(), row.config.c_str(),
+                row.cpuMs.median / plain.cpuMs.median);
+  }
+}
+
 // The scene's plain rows again, after its configurations: each keeps the lower of its two
 // medians. What else the machine does only ever adds time, and the first scene's first
 // measurement comes out slow (docs/performance.md), so the lower median is the better floor.
-// The console lines printed before use the first; the files use the kept one.
+// The console lines printed before use the first; where the second is kept, the ratios
+// against it follow (printKeptRatios), as in the files.
 int remeasurePlainRows(const BenchOptions& options, const BenchScene& at, PlainPass& plainPass,
                        BenchRun& run) {
   for (BenchRow& row : run.rows) {
@@ -334,6 +347,7 @@ int remeasurePlainRows(const BenchOptions& options, const BenchScene& at, PlainP
     if (lower) {
       row.cpuMs = cpu;
       row.gpuMs = spreadOf(again->gpuMs);
+      printKeptRatios(run, row);
     }
   }
   return kExitOk;
