@@ -317,8 +317,8 @@ void printKeptRatios(const BenchRun& run, const BenchRow& plain) {
     if (row.kind == RowKind::Plain || row.scene != plain.scene || row.width != plain.width ||
         row.height != plain.height || !row.sameAs.empty())
       continue;
-    std::printf("%-11s   %s: %.2fx plain\n", row.scene.c_str(), row.config.c_str(),
-                row.cpuMs.median / plain.cpuMs.median);
+    std::printf("%-11s   %.2fx plain: %s\n", row.scene.c_str(), row.cpuMs.median / plain.cpuMs.median,
+                row.config.c_str());
   }
 }
 
