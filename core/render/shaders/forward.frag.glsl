@@ -246,11 +246,12 @@ const int ENV_SECANT_STEPS = 8;
 // relative depth error of about 1e-4 at 2 radii, far under a texel's parallax.
 const float ENV_CONVERGED = 5e-5;
 
-// invDistance: 1 / |p(s)|, the ray's own inverse distance there (0 at infinity). nearest: the
-// stored value of the nearest texel (the linear search), else the filtered one (the refinement).
+// The stored inverse distance for a direction: the nearest texel's (the linear search) or the
+// filtered one (the refinement).
 float envStored(vec3 dirFromCentre, bool nearest) {
   return nearest ? envNearestAlpha(dirFromCentre) : envFetch(dirFromCentre).a;
 }
+// invDistance: 1 / |p(s)|, the ray's own inverse distance there (0 at infinity).
 float envGap(vec3 xr, vec3 r, float l, float s, bool nearest, out vec3 dir,
              out float invDistance) {
   if (s >= 1.0) {
