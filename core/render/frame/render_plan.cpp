@@ -25,16 +25,20 @@ bool reachesInFront(const Scene& scene, const Object& o, const glm::vec3& n, flo
 }
 
 // The traced method's buffers: every mesh once (its vertices, triangles, leaf records and a
-// tree of at most 2n nodes), the objects' instances and top level, every image's texels (8
-// bytes each, decoded) with a third more for a mip chain (core/render/curved/traced_reflections.cpp).
+// tree of at most 2n nodes), the objects' instances and top level (one leaf each: at most 2n
+// nodes), every image's texels (8 bytes each, decoded) with a third more for a mip chain
+// (core/render/curved/traced_reflections.cpp).
 void planTrace(const Scene& scene, RenderPlan& plan) {
   plan.traced = true;
-  std::size_t bytes = scene.objects.size() * (sizeof(TraceInstanceRecord) + 2 * 32 + 4) +
+  constexpr std::size_t kTriangleBytes = sizeof(glm::uvec4);  // its vertex indices
+  constexpr std::size_t kLeafBytes = 3 * sizeof(glm::uvec4);  // its triangle's corners
+  std::size_t bytes = scene.objects.size() * (sizeof(TraceInstanceRecord) + 2 * sizeof(BvhNode)) +
                       (scene.materials.size() + 1) * sizeof(TraceMaterialRecord);
   for (const Mesh& mesh : scene.meshes) {
     const std::size_t triangles = mesh.triangleCount();
     plan.traceTriangles += static_cast<int>(triangles);
-    bytes += mesh.positions.size() * 64 + triangles * (16 + 48) + 2 * triangles * 32;
+    bytes += mesh.positions.size() * sizeof(TraceVertexRecord) +
+             triangles * (kTriangleBytes + kLeafBytes + 2 * sizeof(BvhNode));
   }
   for (const ImageData& image : scene.images)
     bytes += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 8 * 4 / 3;
