@@ -279,8 +279,9 @@ vec4 envCrossing(vec3 x, vec3 r) {
   vec3 dir0 = xr / l;
   float g0 = 1.0 / l - envFetch(dir0).a;
   if (!(g0 > 0.0)) return vec4(dir0, -1.0);  // x at or behind the stored surface: the hit is x
-  // Linear search for the first sample behind the stored surface (by the nearest texels: the
-  // refinement below reads filtered values, so the crossing is found to the same precision)...
+  // Linear search for the first sample behind the stored surface, by the nearest texels (the
+  // refinement below reads filtered values; where the two disagree on the gap's sign, single
+  // pixels bracket another crossing than filtered steps would)...
   float a = 0.0, ga = g0, b = 1.0, gb = 0.0;
   vec3 dir = r;
   float invDistance = 0.0;
