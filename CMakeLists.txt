@@ -29,6 +29,7 @@ include(SpeculaDependencies)
 include(SpeculaWarnings)
 include(SpeculaShaders)
 include(SpeculaLayers)
+include(SpeculaImageModule)
 
 if(SPECULA_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -9,6 +9,7 @@ add_executable(specula ${SPECULA_APP_SOURCES})
 target_link_libraries(specula PRIVATE specula_cli specula_core specula_ui specula_warnings
   CLI11::CLI11 glfw PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 specula_keep_modules_loaded(specula)
+specula_use_image_module(specula)
 # The top: app/ may include every layer of core/ and the overlay, never the tests.
 specula_check_includes(specula DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} ALLOWED app core ui)
 # Where an installed specula finds its default scene, relative to its own folder (as installed:

@@ -2,8 +2,9 @@
 # time: the executable, the committed scenes (self-contained .gltf files; the default scene is
 # found at <bindir>/../share/specula/scenes, app/cli_common.cpp), the font of the overlay and
 # the charts from Debian's fonts-dejavu-core (SPECULA_FONT_PATH, a dependency, not copied). The
-# shaders are embedded in the binary (cmake/SpeculaShaders.cmake). Tests, the scene generator
-# and the libraries are not installed.
+# shaders are embedded in the binary (cmake/SpeculaShaders.cmake); OpenImageIO's module goes to
+# <libdir>/specula (cmake/SpeculaImageModule.cmake). Tests, the scene generator and the static
+# libraries are not installed.
 # Debian's doc folder is named after the package: share/doc/specula, not GNUInstallDirs'
 # share/doc/Specula (an explicit -DCMAKE_INSTALL_DOCDIR= is kept).
 if(CMAKE_INSTALL_DOCDIR STREQUAL "${CMAKE_INSTALL_DATAROOTDIR}/doc/${PROJECT_NAME}")

@@ -25,14 +25,18 @@ function(specula_check_includes target)
   add_dependencies(${target} ${target}_includes_${name})
 endfunction()
 
-# specula_layer(<name> [DEPENDS <layer>...] [LIBRARIES <third-party target>...])
+# specula_layer(<name> [DEPENDS <layer>...] [LIBRARIES <third-party target>...] [EXCLUDE <subdir>...])
 # The static library specula_<name> of core/<name>/**/*.cpp. DEPENDS: the layers it may include
 # and links publicly (their headers are part of its own); those are also the only core/ folders
-# its files may include. LIBRARIES: third-party targets linked privately.
+# its files may include. LIBRARIES: third-party targets linked privately. EXCLUDE: subfolders
+# built into targets of their own (a module); their includes are checked like the layer's.
 function(specula_layer name)
-  cmake_parse_arguments(ARG "" "" "DEPENDS;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPENDS;LIBRARIES;EXCLUDE" ${ARGN})
   set(dir "${PROJECT_SOURCE_DIR}/core/${name}")
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${dir}/*.cpp")
+  foreach(subdir IN LISTS ARG_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "^${dir}/${subdir}/")
+  endforeach()
   if(sources)
     add_library(specula_${name} STATIC ${sources})
   else()

@@ -3,7 +3,7 @@
 # files include, only the layers below it (docs/layout.md, "Layers"):
 #
 #   base                                     checks, results, logging, limits
-#   image     -> base                        float RGBA images, OpenImageIO
+#   image     -> base                        float RGBA images, OpenImageIO (a module, loaded on use)
 #   scene     -> base                        Scene, glTF loading
 #   gl        -> base                        the only code that includes GL
 #   metrics   -> base, image
@@ -30,11 +30,13 @@ endif()
 set(SPECULA_FONT_PATH "${SPECULA_FONT_DEFAULT}" CACHE FILEPATH
   "TrueType font the overlay and the bench charts draw their text with")
 target_compile_definitions(specula_base PRIVATE SPECULA_FONT_PATH="${SPECULA_FONT_PATH}")
-specula_layer(image DEPENDS base LIBRARIES OpenImageIO::OpenImageIO)
+specula_layer(image DEPENDS base LIBRARIES ${CMAKE_DL_LIBS} EXCLUDE oiio)
+specula_add_image_module(LAYER specula_image
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/image/oiio/oiio_library.cpp)
 specula_layer(scene DEPENDS base
   LIBRARIES TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer PkgConfig::STB)
 specula_layer(gl DEPENDS base LIBRARIES PkgConfig::EPOXY)
-specula_layer(metrics DEPENDS base image LIBRARIES OpenImageIO::OpenImageIO)
+specula_layer(metrics DEPENDS base image)
 specula_layer(trace DEPENDS base scene image)
 specula_layer(reference DEPENDS base scene image trace LIBRARIES embree TBB::tbb)
 specula_layer(render DEPENDS base scene image gl trace LIBRARIES nlohmann_json::nlohmann_json)

@@ -20,7 +20,15 @@ fi
 cmake --build "$build" -j "$(nproc)"
 
 supp="$root/tests/sanitizers"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1"
+# intercept_tls_get_addr=0: up to GCC 13 the sanitizer runtime's __tls_get_addr interceptor takes
+# a dynamic TLS block whose start lies 16 bytes past a page boundary for one with glibc 2.19's
+# header, and reads the two words before it as an address and a length; since glibc 2.25 there is
+# no such header, and LeakSanitizer's tracer then dies at exit ("Tracer caught signal 11") in a
+# process whose test had passed. Which block lands there depends on the process's layout, so a
+# process that meets it meets it on every run. Off, LeakSanitizer still scans the static TLS and
+# every heap block; Mesa's and LLVM's dynamic TLS, which it no longer sees as roots, reported
+# nothing in the whole suite.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1:check_initialization_order=1:intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 ctest --test-dir "$build" -L unit --output-on-failure -j "$(nproc)" --timeout 1200
@@ -32,12 +40,11 @@ ctest --test-dir "$build" -L unit --output-on-failure -j "$(nproc)" --timeout 12
 # The soak tests (SoakGlTest, SoakOptionsGlTest, CliSoak) are left to the normal stage: they
 # assert that resident memory and glibc's heap stay flat, and under ASan the quarantine of freed
 # blocks makes RSS grow by design while malloc is ASan's own (mallinfo2 reports 0).
-# LeakSanitizer's own stop-the-world tracer sometimes crashes at exit ("Tracer caught signal 11",
-# "LeakSanitizer has encountered a fatal error") in GL processes that also ran the reference
-# tracer: llvmpipe's and TBB's worker threads are being torn down while it suspends them; 3 of 124
-# GL tests in one run here, 0 and 1 in two others, each passing when run again. The test has
-# passed by then and no leak was reported, so a failing GL test gets up to two more runs; a real
-# leak or a real failure fails every run. The CLI tests' children meet the same failure at
-# their exit: tests/support/process.cpp runs such a child again (up to twice).
+# Before intercept_tls_get_addr=0 (above), LeakSanitizer's tracer crashed at exit in a few GL
+# processes a run (3 of 124 GL tests once, 0 and 1 in two other runs), and in every run of two
+# PassTimingGlTest tests once OpenImageIO was no longer loaded at start-up, which moved the
+# processes' layout (docs/reliability.md). A failing GL test still gets up to two more
+# runs, and tests/support/process.cpp still runs a CLI test's child again (up to twice) when the
+# tracer fails: a real leak or a real failure fails every run.
 ctest --test-dir "$build" -L gl -E 'Soak' --output-on-failure -j "$(nproc)" --timeout 1200 \
   --repeat until-pass:3

@@ -22,9 +22,14 @@ foreach(kind unit gl)
   endif()
   add_executable(specula_${kind}_tests ${SPECULA_${KIND}_TESTS} ${SPECULA_TEST_SUPPORT})
   target_link_libraries(specula_${kind}_tests PRIVATE specula_core specula_ui specula_scenegen_lib specula_warnings
-    GTest::gtest GTest::gtest_main PkgConfig::EPOXY nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+    GTest::gtest GTest::gtest_main PkgConfig::EPOXY nlohmann_json::nlohmann_json)
+  # OpenImageIO's headers only, for the header-only pugixml it ships (the SVG tests); its
+  # libraries come through the image module, in the tests that read, write or draw images.
+  target_include_directories(specula_${kind}_tests SYSTEM PRIVATE
+    $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(specula_${kind}_tests PRIVATE ${SPECULA_TEST_DEFS})
   add_dependencies(specula_${kind}_tests specula)
+  specula_use_image_module(specula_${kind}_tests)
   if(kind STREQUAL "gl")
     specula_keep_modules_loaded(specula_gl_tests)
   endif()

@@ -1,23 +1,22 @@
-// Image files through OpenImageIO (see image_io.h). The only OpenImageIO user besides metrics.
+// Image files through OpenImageIO, loaded on first use (see image_io.h, image_library.h).
 #include "core/image/image_io.h"
 
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <new>
+#include <utility>
 #include <vector>
 
 #include "core/base/file_check.h"
 #include "core/base/log.h"
 #include "core/base/message_text.h"
+#include "core/image/image_library.h"
 
 namespace specula {
 namespace {
@@ -39,8 +38,8 @@ std::string oneLine(std::string message) {
   return message;
 }
 
-std::string oiioError(const std::string& fallback) {
-  std::string message = oneLine(OIIO::geterror());
+std::string orElse(std::string message, const std::string& fallback) {
+  message = oneLine(std::move(message));
   return message.empty() ? fallback : message;
 }
 
@@ -107,19 +106,16 @@ class LibpngCapture {
 };
 
 // True when `path` opens as a w x h image and every pixel decodes.
-bool readsBack(const std::string& path, int w, int h) {
+bool readsBack(const imagelib::Library& library, const std::string& path, int w, int h) {
   LibpngCapture capture;  // a truncated file makes libpng talk; the caller words the error
-  auto in = OIIO::ImageInput::open(path);
-  bool ok = in && in->spec().width == w && in->spec().height == h;
+  auto in = library.open(path);
+  bool ok = in && in->header().width == w && in->header().height == h;
   if (ok) {
     std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    ok = in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, pixels.data());
+    ok = in->readBytes(4, pixels.data());
   }
-  // Take (and drop) the reader's own message before it is destroyed: an ImageInput destroyed
-  // with an unretrieved error prints it and leaks it (OpenImageIO 2.4, seen under LSan).
-  if (in && !ok) (void)in->geterror();
-  if (in) in->close();
-  if (!ok) (void)OIIO::geterror();  // the caller words its own message
+  in.reset();  // takes the reader's own message, if any, and closes it
+  if (!ok) (void)library.takeError();  // the caller words its own message
   return ok;
 }
 
@@ -150,6 +146,8 @@ Result<PendingFile> writeImageTemporary(const std::string& path, const Image& im
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
     return makeError(path + ": not a regular file; refusing to replace it");
 
+  Result<const imagelib::Library*> library = imageLibrary();
+  if (!library) return makeError(path + ": " + library.error().message);
   const bool png = lowerExtension(path) == ".png";
   const int w = image.width(), h = image.height();
   const std::size_t count = image.pixelCount() * 4;
@@ -158,49 +156,46 @@ Result<PendingFile> writeImageTemporary(const std::string& path, const Image& im
   PendingFile file(fs::path(path), /*keepExtension=*/true);
   const std::string temp = file.temporary().string();
 
-  auto out = OIIO::ImageOutput::create(temp);
-  if (!out) return makeError(path + ": cannot create writer: " + oiioError("unknown format"));
-  OIIO::ImageSpec spec(w, h, 4, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
-  spec.attribute("oiio:ColorSpace", png ? "sRGB" : "linear");
-  if (!out->open(temp, spec)) {
-    return makeError(path + ": cannot write: " + oiioError(std::strerror(errno)));
-  }
-
-  bool written = false;
+  std::vector<std::uint8_t> bytes;
   if (png) {
-    std::vector<std::uint8_t> bytes(count);
+    bytes.resize(count);
     const float* src = &image.data()->x;
     for (std::size_t i = 0; i < count; ++i) {
       const float v = (i % 4 == 3) ? std::clamp(src[i], 0.0f, 1.0f) : linearToSrgb(src[i]);
       bytes[i] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
     }
-    written = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-  } else {
-    written = out->write_image(OIIO::TypeDesc::FLOAT, image.data());
   }
-  const bool closed = out->close();
-  out.reset();
-  if (!written || !closed)
-    return makeError(path + ": write failed: " + oiioError(std::strerror(errno)));
+  using Stage = imagelib::WriteResult::Stage;
+  const imagelib::WriteResult written =
+      (*library)->write(temp, w, h, png ? bytes.data() : nullptr, png ? nullptr : &image.data()->x,
+                        png ? "sRGB" : "linear");
+  switch (written.stage) {
+    case Stage::Written: break;
+    case Stage::Create:
+      return makeError(path + ": cannot create writer: " + orElse(written.message, "unknown format"));
+    case Stage::Open: return makeError(path + ": cannot write: " + oneLine(written.message));
+    case Stage::Write: return makeError(path + ": write failed: " + oneLine(written.message));
+  }
   // OpenImageIO's PNG writer reports success when the disk fills up under it (measured: a
   // truncated file and true from write_image and close), so the temporary file must read back
   // whole before it may replace anything.
-  if (!readsBack(temp, w, h))
+  if (!readsBack(**library, temp, w, h))
     return makeError(path + ": write failed: the written file does not read back (disk full?)");
   return file;
 }
 
 namespace {
 
-Result<Image> readImageUncaptured(const std::string& path) {
+Result<Image> readImageUncaptured(const imagelib::Library& library, const std::string& path) {
   const std::string shown = printableForMessage(path);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return makeError(shown + ": cannot read image: " + oiioError("unknown format"));
-  const OIIO::ImageSpec& spec = in->spec();
+  auto in = library.open(path);
+  if (!in)
+    return makeError(shown + ": cannot read image: " + orElse(library.takeError(), "unknown format"));
+  const imagelib::Header& spec = in->header();
   const std::string size = std::to_string(spec.width) + "x" + std::to_string(spec.height);
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0)
     return makeError(shown + ": unsupported image size " + size + " with " +
-                     std::to_string(spec.nchannels) + " channels");
+                     std::to_string(spec.channels) + " channels");
   // Before any pixel memory: a 109-byte PNG header may claim 30000x30000 (18 GB decoded).
   if (spec.width > kMaxReadImageSize || spec.height > kMaxReadImageSize)
     return makeError(shown + ": image is " + size + "; at most " +
@@ -209,8 +204,8 @@ Result<Image> readImageUncaptured(const std::string& path) {
   if (spec.depth > 1)
     return makeError(shown + ": a volume image (depth " + std::to_string(spec.depth) +
                      "), not a 2D image");
-  const int channels = std::min(spec.nchannels, 4);
-  const bool linear = spec.format.is_floating_point();
+  const int channels = std::min(spec.channels, 4);
+  const bool linear = spec.floating;
   std::vector<float> pixels;
   Image image;
   bool decoded = false;
@@ -218,14 +213,14 @@ Result<Image> readImageUncaptured(const std::string& path) {
     pixels.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
                   static_cast<std::size_t>(channels));
     image = Image(spec.width, spec.height);
-    decoded = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data());
+    decoded = in->readFloats(channels, pixels.data());
   } catch (const std::bad_alloc&) {
     return makeError(shown + ": out of memory reading a " + size + " image");
   }
   if (!decoded) {
-    std::string reason = oneLine(in->geterror());  // the reader's own error, not the global one
-    return makeError(
-        shown + ": cannot decode image: " + (reason.empty() ? oiioError("read failed") : reason));
+    std::string reason = oneLine(in->takeError());  // the reader's own error, not the global one
+    return makeError(shown + ": cannot decode image: " +
+                     (reason.empty() ? orElse(library.takeError(), "read failed") : reason));
   }
   in->close();
 
@@ -248,8 +243,10 @@ Result<Image> readImageUncaptured(const std::string& path) {
 
 Result<Image> readImage(const std::string& path) {
   if (Status file = checkInputFile(path); !file) return file.error();
+  Result<const imagelib::Library*> library = imageLibrary();
+  if (!library) return makeError(printableForMessage(path) + ": " + library.error().message);
   LibpngCapture capture;
-  Result<Image> image = readImageUncaptured(path);
+  Result<Image> image = readImageUncaptured(**library, path);
   const std::string libpng = capture.finish();
   if (libpng.empty()) return image;
   if (image) {

@@ -1,16 +1,16 @@
-// Text through OpenImageIO's render_text (see text.h). OpenImageIO opens the font file on each
+// Text through OpenImageIO's render_text, loaded on first use (see text.h, image_library.h). OpenImageIO opens the font file on each
 // call; a chart's hundred labels cost tens of milliseconds, so measurements are cached.
 // OpenImageIO 2.4 (Debian 12's) decodes UTF-8 wrongly: it keeps the low 6 bits of a sequence's
 // last byte, so "é" draws as ")". Text is therefore drawn as ASCII, other characters as '?'.
 #include "core/image/text.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
+#include <vector>
 
 #include "core/base/check.h"
 #include "core/base/file_check.h"
 #include "core/base/utf8.h"
+#include "core/image/image_library.h"
 
 namespace specula {
 namespace {
@@ -25,9 +25,16 @@ std::string drawable(std::string_view text) {
   return out;
 }
 
-ImageRect toRect(const OIIO::ROI& roi) {
-  if (!roi.defined() || roi.xend <= roi.xbegin || roi.yend <= roi.ybegin) return {};
-  return {roi.xbegin, roi.ybegin, roi.xend, roi.yend};
+ImageRect toRect(const imagelib::Box& box) {
+  if (box.x1 <= box.x0 || box.y1 <= box.y0) return {};
+  return {box.x0, box.y0, box.x1, box.y1};
+}
+
+// The module's table; TextFace::open checked that it loads.
+const imagelib::Library& library() {
+  Result<const imagelib::Library*> loaded = imageLibrary();
+  SPECULA_CHECK(loaded.ok());
+  return **loaded;
 }
 
 }  // namespace
@@ -41,6 +48,8 @@ Result<TextFace> TextFace::open(const std::string& path, int pixelSize) {
                      " (install fonts-dejavu-core, or configure with "
                      "-DSPECULA_FONT_PATH=another.ttf)");
   }
+  if (Result<const imagelib::Library*> loaded = imageLibrary(); !loaded)
+    return makeError("font '" + path + "': " + loaded.error().message);
   TextFace face;
   face.mPath = path;
   face.mPixelSize = pixelSize;
@@ -54,7 +63,7 @@ Result<TextFace> TextFace::open(const std::string& path, int pixelSize) {
 ImageRect TextFace::measure(std::string_view text) const {
   const std::string key(text);
   if (auto found = mMeasured.find(key); found != mMeasured.end()) return found->second;
-  const ImageRect box = toRect(OIIO::ImageBufAlgo::text_size(drawable(text), mPixelSize, mPath));
+  const ImageRect box = toRect(library().textSize(drawable(text), mPixelSize, mPath));
   mMeasured.emplace(key, box);
   return box;
 }
@@ -64,14 +73,12 @@ void TextFace::draw(Image& image, int x, int baseline, std::string_view text,
   const ImageRect box = measure(text);
   if (box.empty()) return;
   // The glyphs' coverage alone, into a buffer the size of the ink; blended below.
-  OIIO::ImageBuf coverage(OIIO::ImageSpec(box.width(), box.height(), 1, OIIO::TypeDesc::FLOAT));
-  OIIO::ImageBufAlgo::zero(coverage);
-  const float one = 1.0f;
-  OIIO::ImageBufAlgo::render_text(coverage, -box.x0, -box.y0, drawable(text), mPixelSize, mPath,
-                                  OIIO::cspan<float>(&one, 1));
+  std::vector<float> coverage(static_cast<std::size_t>(box.width()) *
+                              static_cast<std::size_t>(box.height()));
+  library().renderText(coverage.data(), box.width(), box.height(), -box.x0, -box.y0,
+                       drawable(text), mPixelSize, mPath);
   const glm::vec3 ink(linearToSrgb(color.r), linearToSrgb(color.g), linearToSrgb(color.b));
-  const float* a = static_cast<const float*>(coverage.localpixels());
-  SPECULA_CHECK(a != nullptr);
+  const float* a = coverage.data();
   for (int row = 0; row < box.height(); ++row) {
     const int y = baseline + box.y0 + row;
     if (y < 0 || y >= image.height()) continue;

@@ -1,11 +1,13 @@
-// Image error metrics (see metrics.h). The false-colour map comes from OpenImageIO.
+// Image error metrics (see metrics.h). The false-colour map comes from OpenImageIO, loaded on
+// first use (core/image/image_library.h).
 #include "core/metrics/metrics.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "core/image/image_library.h"
 
 namespace specula {
 namespace {
@@ -76,7 +78,9 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale) {
   if (a.width() != b.width() || a.height() != b.height())
     return makeError("images differ in size");
   const int w = a.width(), h = a.height();
-  OIIO::ImageBuf error(OIIO::ImageSpec(w, h, 1, OIIO::TypeDesc::FLOAT));
+  Result<const imagelib::Library*> library = imageLibrary();
+  if (!library) return makeError("difference image: " + library.error().message);
+  std::vector<float> error(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       float e = 0.0f;
@@ -85,16 +89,19 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale) {
         e = std::max(e, (u < 0.0f || v < 0.0f) ? 1.0f : std::abs(u - v));
       }
       const float value = std::clamp(e / std::max(scale, 1e-6f), 0.0f, 1.0f);
-      error.setpixel(x, y, &value, 1);
+      error[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] =
+          value;
     }
   }
-  OIIO::ImageBuf coloured = OIIO::ImageBufAlgo::color_map(error, 0, "inferno");
-  if (coloured.has_error()) return makeError("difference image: " + coloured.geterror());
+  std::vector<float> coloured(error.size() * 3);
+  if (std::string failed = (*library)->colorMap(error.data(), w, h, "inferno", coloured.data());
+      !failed.empty())
+    return makeError("difference image: " + failed);
   Image out(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      float rgb[3] = {0, 0, 0};
-      coloured.getpixel(x, y, rgb, 3);
+      const float* rgb = &coloured[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                    static_cast<std::size_t>(x)) * 3];
       // The colour map gives display values; store them linear so PNG output shows the map.
       out.at(x, y) = glm::vec4(srgbToLinear(rgb[0]), srgbToLinear(rgb[1]), srgbToLinear(rgb[2]), 1.0f);
     }

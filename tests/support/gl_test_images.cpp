@@ -1,11 +1,9 @@
-// Test image output (see gl_test_images.h). Uses OpenImageIO directly so it does not depend on
-// core/image/image_io.h.
+// Test image output (see gl_test_images.h).
 #include "tests/support/gl_test_images.h"
 
 #include <filesystem>
-#include <memory>
 
-#include <OpenImageIO/imageio.h>
+#include "core/image/image_io.h"
 
 namespace specula::test {
 
@@ -16,13 +14,10 @@ std::string writeTestImage(const Image& image, const std::string& fileName) {
   fs::create_directories(dir, ec);
   fs::path path = dir / fileName;
   if (path.extension() != ".exr") path += ".exr";
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path.string());
-  if (!out) return "cannot write " + path.string() + ": " + OIIO::geterror();
-  OIIO::ImageSpec spec(image.width(), image.height(), 4, OIIO::TypeDesc::FLOAT);
-  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, image.data())) {
-    return "cannot write " + path.string() + ": " + out->geterror();
-  }
-  out->close();
+  WriteOptions options;
+  options.overwrite = true;  // the last run's image of the same test
+  if (Status written = writeImage(path.string(), image, options); !written)
+    return "cannot write: " + written.error().message;
   return path.string();
 }
 
