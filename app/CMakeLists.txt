@@ -6,6 +6,10 @@ list(REMOVE_ITEM SPECULA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli_common.cpp)
 add_library(specula_cli STATIC cli_common.cpp)
 target_link_libraries(specula_cli PUBLIC specula_core CLI11::CLI11 PRIVATE specula_warnings)
 add_executable(specula ${SPECULA_APP_SOURCES})
+# One compiler run per batch of sub-command files: each file includes CLI11 (header-only; its
+# validators are objects built in every file that includes it), which alone took 12 s a file
+# under ASan.
+set_target_properties(specula PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 target_link_libraries(specula PRIVATE specula_cli specula_core specula_ui specula_warnings
   CLI11::CLI11 glfw PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 specula_keep_modules_loaded(specula)

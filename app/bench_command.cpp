@@ -62,11 +62,6 @@ struct BenchOptions {
   bool chartSvg = false;
 };
 
-int fail(int code, const std::string& message) {
-  std::fprintf(stderr, "specula: %s\n", message.c_str());
-  return code;
-}
-
 bool isBaselineMethod(ReflectionMethod m) {
   return m == ReflectionMethod::Traditional || m == ReflectionMethod::Stencil;
 }

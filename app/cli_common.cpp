@@ -25,6 +25,11 @@ namespace specula::app {
 
 namespace fs = std::filesystem;
 
+int fail(int code, const std::string& message) {
+  std::fprintf(stderr, "specula: %s\n", message.c_str());
+  return code;
+}
+
 void addViewOptions(CLI::App& command, ViewOptions& options) {
   command.add_option("scene", options.scene,
                      std::string("glTF scene (.gltf or .glb); default: ") + kDefaultSceneHelp);

@@ -33,6 +33,9 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   // the work failed: no GL context, a write failed
 inline constexpr int kExitBadInput = 2;  // the input was wrong: bad scene, bad option value
 
+// Prints "specula: MESSAGE" on stderr and returns `code`, for `return fail(kExitBadInput, ...)`.
+int fail(int code, const std::string& message);
+
 struct ViewOptions {
   std::string scene;          // "" = the default scene
   std::string size = "512x512";

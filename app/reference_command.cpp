@@ -21,11 +21,6 @@ struct ReferenceOptions {
   bool force = false;
 };
 
-int fail(int code, const std::string& message) {
-  std::fprintf(stderr, "specula: %s\n", message.c_str());
-  return code;
-}
-
 // What a trace needs once its options are checked: the scene, the view and the tracer's
 // settings (size, depth, samples).
 struct ReferenceJob {

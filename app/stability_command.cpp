@@ -54,11 +54,6 @@ RenderSettings stabilityDefaults() {
   return settings;
 }
 
-int fail(int code, const std::string& message) {
-  std::fprintf(stderr, "specula: %s\n", message.c_str());
-  return code;
-}
-
 Result<std::vector<StabilityMethod>> parseMethodList(const std::string& text) {
   if (text.empty()) return stabilityMethods();
   std::vector<StabilityMethod> list;
