@@ -28,6 +28,12 @@ foreach(kind unit gl)
   target_include_directories(specula_${kind}_tests SYSTEM PRIVATE
     $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(specula_${kind}_tests PRIVATE ${SPECULA_TEST_DEFS})
+  # Under the sanitizers the tests' own files are compiled without optimisation: they take 44 %
+  # less compiler time than at build-asan's -O1 (gltf_loader_test.cpp 65 s to 31 s), and what
+  # they run is mostly the layers', still at -O1. ASan checks -O0 code as well as -O1.
+  if(SPECULA_SANITIZE)
+    target_compile_options(specula_${kind}_tests PRIVATE -O0)
+  endif()
   add_dependencies(specula_${kind}_tests specula)
   specula_use_image_module(specula_${kind}_tests)
   if(kind STREQUAL "gl")
