@@ -20,6 +20,7 @@ function(specula_add_image_module)
   install(TARGETS specula_image_oiio LIBRARY DESTINATION "${SPECULA_IMAGE_MODULE_INSTALL_DIR}")
   # Where to look, relative to the executable's folder (or absolute): the build tree's place
   # (every executable is one folder below the build's root), then the installed one.
+  file(RELATIVE_PATH built "${PROJECT_BINARY_DIR}/app" "${SPECULA_IMAGE_MODULE_DIR}")
   if(IS_ABSOLUTE "${SPECULA_IMAGE_MODULE_INSTALL_DIR}")
     set(installed "${SPECULA_IMAGE_MODULE_INSTALL_DIR}")
   elseif(IS_ABSOLUTE "${CMAKE_INSTALL_BINDIR}")
@@ -29,7 +30,7 @@ function(specula_add_image_module)
       "/prefix/${SPECULA_IMAGE_MODULE_INSTALL_DIR}")
   endif()
   target_compile_definitions(${ARG_LAYER} PRIVATE
-    SPECULA_IMAGE_MODULE_BUILT="../lib/specula" SPECULA_IMAGE_MODULE_INSTALLED="${installed}")
+    SPECULA_IMAGE_MODULE_BUILT="${built}" SPECULA_IMAGE_MODULE_INSTALLED="${installed}")
 endfunction()
 
 # specula_use_image_module(<executable>): building <executable> builds the module it may load.

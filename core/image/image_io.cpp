@@ -222,7 +222,7 @@ Result<Image> readImageUncaptured(const imagelib::Library& library, const std::s
     return makeError(shown + ": cannot decode image: " +
                      (reason.empty() ? orElse(library.takeError(), "read failed") : reason));
   }
-  in->close();
+  in.reset();  // closes the file
 
   for (std::size_t i = 0; i < image.pixelCount(); ++i) {
     const float* p = &pixels[i * static_cast<std::size_t>(channels)];

@@ -42,8 +42,8 @@ class Reader {
   virtual bool readFloats(int channels, float* out) = 0;
   virtual bool readBytes(int channels, unsigned char* out) = 0;
   // The reader's own error message since the last call (taken, so it is not printed at close).
+  // Destroying the reader takes what is left and closes the file.
   virtual std::string takeError() = 0;
-  virtual void close() = 0;
 };
 
 // What a write did: where it stopped and why, in OpenImageIO's words or, where it gave none,

@@ -1,5 +1,6 @@
-// Text through OpenImageIO's render_text, loaded on first use (see text.h, image_library.h). OpenImageIO opens the font file on each
-// call; a chart's hundred labels cost tens of milliseconds, so measurements are cached.
+// Text through OpenImageIO's render_text, loaded on first use (see text.h, image_library.h).
+// OpenImageIO opens the font file on each call; a chart's hundred labels cost tens of
+// milliseconds, so measurements are cached.
 // OpenImageIO 2.4 (Debian 12's) decodes UTF-8 wrongly: it keeps the low 6 bits of a sequence's
 // last byte, so "é" draws as ")". Text is therefore drawn as ASCII, other characters as '?'.
 #include "core/image/text.h"

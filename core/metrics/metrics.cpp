@@ -80,7 +80,10 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale) {
   const int w = a.width(), h = a.height();
   Result<const imagelib::Library*> library = imageLibrary();
   if (!library) return makeError("difference image: " + library.error().message);
-  std::vector<float> error(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  const auto index = [w](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+  };
+  std::vector<float> error(a.pixelCount());
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       float e = 0.0f;
@@ -89,8 +92,7 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale) {
         e = std::max(e, (u < 0.0f || v < 0.0f) ? 1.0f : std::abs(u - v));
       }
       const float value = std::clamp(e / std::max(scale, 1e-6f), 0.0f, 1.0f);
-      error[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] =
-          value;
+      error[index(x, y)] = value;
     }
   }
   std::vector<float> coloured(error.size() * 3);
@@ -100,8 +102,7 @@ Result<Image> differenceImage(const Image& a, const Image& b, float scale) {
   Image out(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const float* rgb = &coloured[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
-                                    static_cast<std::size_t>(x)) * 3];
+      const float* rgb = &coloured[index(x, y) * 3];
       // The colour map gives display values; store them linear so PNG output shows the map.
       out.at(x, y) = glm::vec4(srgbToLinear(rgb[0]), srgbToLinear(rgb[1]), srgbToLinear(rgb[2]), 1.0f);
     }

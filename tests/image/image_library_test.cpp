@@ -1,5 +1,6 @@
 // OpenImageIO lives in a module loaded on first use (core/image/image_library.h): a process that
-// reads, writes or draws no image never maps it; one that does finds the module by its run path.
+// reads, writes or draws no image never maps it; one that does finds the module beside the
+// executable.
 #include "core/image/image_library.h"
 
 #include <gtest/gtest.h>

@@ -37,7 +37,6 @@ class OiioReader final : public Reader {
     return mIn->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, out);
   }
   std::string takeError() override { return mIn->geterror(); }
-  void close() override { mIn->close(); }
 
  private:
   std::unique_ptr<OIIO::ImageInput> mIn;
