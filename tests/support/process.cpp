@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -17,8 +18,73 @@ namespace specula::test {
 
 namespace {
 
+// The read ends of a child's stdout and stderr pipes, and what came through them.
+struct ChildOutput {
+  pollfd fds[2];
+  int open = 2;
+
+  // Waits up to `timeoutMs` (-1: no limit) for output, then appends what is there to `result`;
+  // a pipe whose every writer has gone is closed.
+  void read(ProcessResult& result, int timeoutMs) {
+    if (open == 0 || poll(fds, 2, timeoutMs) <= 0) return;
+    char buffer[4096];
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
+      const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
+      if (n > 0) {
+        (i == 0 ? result.out : result.err).append(buffer, static_cast<std::size_t>(n));
+      } else {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open;
+      }
+    }
+  }
+};
+
+// Collects the output of child `pid` until it exits, running `onStop` (when given) each time
+// it stops and then continuing it. The exited child is left unreaped, so that its process
+// group (its pid) cannot be taken by another process before endChild.
+void awaitExit(pid_t pid, ChildOutput& output, ProcessResult& result,
+               const std::function<void(int)>& onStop) {
+  const int events = WEXITED | (onStop ? WSTOPPED : 0);
+  for (;;) {
+    // While a pipe is open, output is read as it comes, with a look at the child every 20 ms;
+    // once both are closed, the child is simply waited for.
+    output.read(result, 20);
+    siginfo_t info{};
+    const int hang = output.open > 0 ? WNOHANG : 0;
+    if (waitid(P_PID, static_cast<id_t>(pid), &info, events | WNOWAIT | hang) != 0) {
+      if (errno == EINTR) continue;
+      return;
+    }
+    if (info.si_pid == 0) continue;
+    if (info.si_code != CLD_STOPPED) return;
+    int status = 0;
+    waitpid(pid, &status, WUNTRACED);
+    onStop(pid);
+    kill(pid, SIGCONT);
+  }
+}
+
+// Ends child `pid`, which has exited: whatever it left running in its process group (a
+// server that a wrapper script started and failed to stop, say) is killed, since it may hold
+// the pipes open, and the child is reaped. Returns its exit code, -1 if it did not exit.
+int endChild(pid_t pid, ChildOutput& output, ProcessResult& result) {
+  kill(-pid, SIGKILL);
+  int status = 0;
+  const bool reaped = waitpid(pid, &status, 0) == pid;
+  // What was written before the exit is still in the pipes. A process that left the group
+  // could keep them open for ever: it gets 2 s.
+  for (int i = 0; i < 100 && output.open > 0; ++i) output.read(result, 20);
+  for (pollfd& fd : output.fds)
+    if (fd.fd >= 0) close(fd.fd);
+  return reaped && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 // Runs `program` as runProcess does, with `extraEnv` ("NAME=value") added to the environment;
-// `onStop`, when given, runs each time the child stops, which is then continued.
+// `onStop`, when given, runs each time the child stops, which is then continued. The child
+// leads a process group of its own, so that what it leaves behind can be ended with it.
 ProcessResult runChild(const std::string& program, const std::vector<std::string>& args,
                        const std::string& workingDir, const std::vector<std::string>& extraEnv,
                        const std::function<void(int)>& onStop) {
@@ -36,6 +102,7 @@ ProcessResult runChild(const std::string& program, const std::vector<std::string
   envp.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
+    setpgid(0, 0);
     dup2(outPipe[1], 1);
     dup2(errPipe[1], 2);
     close(outPipe[0]);
@@ -48,40 +115,15 @@ ProcessResult runChild(const std::string& program, const std::vector<std::string
   }
   close(outPipe[1]);
   close(errPipe[1]);
-  pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
-  int open = 2;
-  char buffer[4096];
-  int status = 0;
-  bool ended = false;
-  while (open > 0 || !ended) {
-    if (open > 0) {
-      // Without onStop the child's stops need no watching: wait on the pipes alone.
-      if (poll(fds, 2, onStop ? 20 : -1) < 0) break;
-      for (int i = 0; i < 2; ++i) {
-        if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP))) continue;
-        const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
-        if (n <= 0) {
-          close(fds[i].fd);
-          fds[i].fd = -1;
-          --open;
-        } else {
-          (i == 0 ? result.out : result.err).append(buffer, static_cast<std::size_t>(n));
-        }
-      }
-      if (!onStop && open > 0) continue;
-    }
-    const int flags = (onStop ? WUNTRACED : 0) | (open > 0 ? WNOHANG : 0);
-    const pid_t waited = waitpid(pid, &status, flags);
-    if (waited < 0) break;
-    if (waited != pid) continue;
-    if (WIFSTOPPED(status)) {
-      onStop(pid);
-      kill(pid, SIGCONT);
-    } else {
-      ended = true;
-    }
+  if (pid < 0) {
+    close(outPipe[0]);
+    close(errPipe[0]);
+    return result;
   }
-  result.exitCode = ended && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  setpgid(pid, pid);  // also here, so that no kill(-pid) can come before the child's own
+  ChildOutput output{{{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}}};
+  awaitExit(pid, output, result, onStop);
+  result.exitCode = endChild(pid, output, result);
   return result;
 }
 
