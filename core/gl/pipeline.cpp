@@ -116,12 +116,26 @@ void drawTriangles(int indexCount, std::size_t firstIndex, int baseVertex) {
                            reinterpret_cast<const void*>(offset), baseVertex);
 }
 
+namespace {
+// Patches drawn by one call. Mesa's software tessellation (llvmpipe) grows its output buffer
+// with realloc patch by patch, and under AddressSanitizer, whose realloc always moves the
+// block, a draw of a whole mesh's patches costs time quadratic in their number: the test of two
+// balls' view-dependent maps took 55 s there, and takes 13 s in draws of 32 patches. Without
+// the sanitizer such draws are no slower than one (paper_a's and paper_c's view-dependent and
+// paraboloid frames here); in draws of 8 they are 10 % slower.
+constexpr int kPatchesPerDraw = 32;
+}  // namespace
+
 void drawTrianglePatches(int indexCount, std::size_t firstIndex, int baseVertex) {
   if (indexCount <= 0) return;
-  const auto offset = static_cast<std::uintptr_t>(firstIndex * sizeof(std::uint32_t));
   glPatchParameteri(GL_PATCH_VERTICES, 3);
-  glDrawElementsBaseVertex(GL_PATCHES, indexCount, GL_UNSIGNED_INT,
-                           reinterpret_cast<const void*>(offset), baseVertex);
+  const int chunk = 3 * kPatchesPerDraw;
+  for (int first = 0; first < indexCount; first += chunk) {
+    const std::size_t index = firstIndex + static_cast<std::size_t>(first);
+    const auto offset = static_cast<std::uintptr_t>(index * sizeof(std::uint32_t));
+    glDrawElementsBaseVertex(GL_PATCHES, std::min(chunk, indexCount - first), GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(offset), baseVertex);
+  }
 }
 
 int maxTextureSize() {
