@@ -9,8 +9,20 @@ if(SPECULA_GL_TESTS)
   list(REMOVE_ITEM SPECULA_UNIT_TESTS ${SPECULA_GL_TESTS})
 endif()
 file(GLOB SPECULA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER SPECULA_TEST_SUPPORT EXCLUDE REGEX "_test\\.cpp$")
 
-set(SPECULA_TEST_DEFS
+# The tests' own files are compiled without optimisation, in every build: in the Release build
+# -O0 takes 40-50 % less compiler time than -O3 (gltf_loader_test.cpp 21.6 s to 11.3 s here), and
+# what the tests run is mostly the layers' code, still optimised (under the sanitizers, -O1). The
+# sanitizers check -O0 code as well as -O1.
+set(SPECULA_TEST_COMPILE_OPTIONS -O0)
+
+# What both test executables share, compiled once, and optimised: it compares images and builds
+# meshes for the tests.
+add_library(specula_test_support STATIC ${SPECULA_TEST_SUPPORT})
+target_link_libraries(specula_test_support PUBLIC specula_core specula_ui specula_scenegen_lib
+  specula_warnings GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
+target_compile_definitions(specula_test_support PUBLIC
   SPECULA_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/data/corpus"
   SPECULA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   SPECULA_BINARY="$<TARGET_FILE:specula>")
@@ -20,20 +32,13 @@ foreach(kind unit gl)
   if(NOT SPECULA_${KIND}_TESTS)
     continue()
   endif()
-  add_executable(specula_${kind}_tests ${SPECULA_${KIND}_TESTS} ${SPECULA_TEST_SUPPORT})
-  target_link_libraries(specula_${kind}_tests PRIVATE specula_core specula_ui specula_scenegen_lib specula_warnings
-    GTest::gtest GTest::gtest_main PkgConfig::EPOXY nlohmann_json::nlohmann_json)
+  add_executable(specula_${kind}_tests ${SPECULA_${KIND}_TESTS})
+  target_link_libraries(specula_${kind}_tests PRIVATE specula_test_support GTest::gtest_main)
   # OpenImageIO's headers only, for the header-only pugixml it ships (the SVG tests); its
   # libraries come through the image module, in the tests that read, write or draw images.
   target_include_directories(specula_${kind}_tests SYSTEM PRIVATE
     $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
-  target_compile_definitions(specula_${kind}_tests PRIVATE ${SPECULA_TEST_DEFS})
-  # Under the sanitizers the tests' own files are compiled without optimisation: they take 44 %
-  # less compiler time than at build-asan's -O1 (gltf_loader_test.cpp 65 s to 31 s), and what
-  # they run is mostly the layers', still at -O1. ASan checks -O0 code as well as -O1.
-  if(SPECULA_SANITIZE)
-    target_compile_options(specula_${kind}_tests PRIVATE -O0)
-  endif()
+  target_compile_options(specula_${kind}_tests PRIVATE ${SPECULA_TEST_COMPILE_OPTIONS})
   add_dependencies(specula_${kind}_tests specula)
   specula_use_image_module(specula_${kind}_tests)
   if(kind STREQUAL "gl")
