@@ -91,24 +91,22 @@ RenderPlan planRender(const Scene& scene, const RenderSettings& settings, bool c
   if (plan.depth <= 0) plan.glossyReflectors = 0;
 
   // Longest chain, breadth first over path lengths: reach[j] = a path of k reflectors ends at j.
+  // Each step asks only until one reflector of the path's ends sees j, so a scene of many mirrors
+  // that see each other costs about n tests a level instead of n^2.
   const std::size_t n = chain.size();
-  std::vector<std::vector<char>> sees(n, std::vector<char>(n, 0));
-  for (std::size_t a = 0; a < n; ++a) {
+  const auto sees = [&](std::size_t a, std::size_t b) {
+    if (a == b) return false;  // no reflector sees itself (planar: its plane; curved: objref)
     const Object& from = scene.objects[static_cast<std::size_t>(chain[a])];
-    for (std::size_t b = 0; b < n; ++b) {
-      if (a == b) continue;  // no reflector sees itself (planar: its plane; curved: objref)
-      const Object& to = scene.objects[static_cast<std::size_t>(chain[b])];
-      sees[a][b] = from.reflector == ReflectorClass::Curved ||
-                   reachesInFront(scene, to, from.planeNormal, from.planeDistance);
-    }
-  }
+    const Object& to = scene.objects[static_cast<std::size_t>(chain[b])];
+    return from.reflector == ReflectorClass::Curved ||
+           reachesInFront(scene, to, from.planeNormal, from.planeDistance);
+  };
   std::vector<char> reach(n, 1);
   for (int k = 1; k <= plan.depth && std::find(reach.begin(), reach.end(), 1) != reach.end(); ++k) {
     plan.reachableDepth = k;
     std::vector<char> next(n, 0);
-    for (std::size_t a = 0; a < n; ++a)
-      if (reach[a])
-        for (std::size_t b = 0; b < n; ++b) next[b] |= sees[a][b];
+    for (std::size_t b = 0; b < n; ++b)
+      for (std::size_t a = 0; a < n && !next[b]; ++a) next[b] = reach[a] && sees(a, b);
     reach = std::move(next);
   }
 
