@@ -44,6 +44,9 @@ foreach(kind unit gl)
   if(kind STREQUAL "gl")
     specula_keep_modules_loaded(specula_gl_tests)
   endif()
+  # GoogleTest, GLM and the standard headers most test files include, parsed once per executable.
+  target_precompile_headers(specula_${kind}_tests PRIVATE <gtest/gtest.h> <glm/glm.hpp>
+    <algorithm> <cmath> <filesystem> <fstream> <string> <vector>)
   gtest_discover_tests(specula_${kind}_tests
     # A hung test (a display that never starts) fails in 10 minutes instead of holding CI.
     PROPERTIES LABELS ${kind} TIMEOUT 600
