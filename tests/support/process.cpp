@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -76,7 +77,8 @@ int endChild(pid_t pid, ChildOutput& output, ProcessResult& result) {
   const bool reaped = waitpid(pid, &status, 0) == pid;
   // What was written before the exit is still in the pipes. A process that left the group
   // could keep them open for ever: it gets 2 s.
-  for (int i = 0; i < 100 && output.open > 0; ++i) output.read(result, 20);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (output.open > 0 && std::chrono::steady_clock::now() < deadline) output.read(result, 20);
   for (pollfd& fd : output.fds)
     if (fd.fd >= 0) close(fd.fd);
   return reaped && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
