@@ -109,14 +109,16 @@ void drawArrays(int vertexCount, int firstVertex) {
   glDrawArrays(GL_TRIANGLES, firstVertex, vertexCount);
 }
 
-void drawTriangles(int indexCount, std::size_t firstIndex, int baseVertex) {
-  if (indexCount <= 0) return;
-  const auto offset = static_cast<std::uintptr_t>(firstIndex * sizeof(std::uint32_t));
-  glDrawElementsBaseVertex(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
-                           reinterpret_cast<const void*>(offset), baseVertex);
+namespace {
+
+// `count` indices of the bound element buffer from its index `first`, each offset by
+// `baseVertex`, drawn as `mode`.
+void drawElements(GLenum mode, int count, std::size_t first, int baseVertex) {
+  const auto offset = static_cast<std::uintptr_t>(first * sizeof(std::uint32_t));
+  glDrawElementsBaseVertex(mode, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(offset),
+                           baseVertex);
 }
 
-namespace {
 // Patches drawn by one call. Mesa's software tessellation (llvmpipe) grows its output buffer
 // with realloc patch by patch, and under AddressSanitizer, whose realloc always moves the
 // block, a draw of a whole mesh's patches costs time quadratic in their number: the test of two
@@ -124,18 +126,21 @@ namespace {
 // the sanitizer such draws are no slower than one (paper_a's and paper_c's view-dependent and
 // paraboloid frames here); in draws of 8 they are 10 % slower.
 constexpr int kPatchesPerDraw = 32;
+
 }  // namespace
+
+void drawTriangles(int indexCount, std::size_t firstIndex, int baseVertex) {
+  if (indexCount <= 0) return;
+  drawElements(GL_TRIANGLES, indexCount, firstIndex, baseVertex);
+}
 
 void drawTrianglePatches(int indexCount, std::size_t firstIndex, int baseVertex) {
   if (indexCount <= 0) return;
   glPatchParameteri(GL_PATCH_VERTICES, 3);
   const int chunk = 3 * kPatchesPerDraw;
-  for (int first = 0; first < indexCount; first += chunk) {
-    const std::size_t index = firstIndex + static_cast<std::size_t>(first);
-    const auto offset = static_cast<std::uintptr_t>(index * sizeof(std::uint32_t));
-    glDrawElementsBaseVertex(GL_PATCHES, std::min(chunk, indexCount - first), GL_UNSIGNED_INT,
-                             reinterpret_cast<const void*>(offset), baseVertex);
-  }
+  for (int first = 0; first < indexCount; first += chunk)
+    drawElements(GL_PATCHES, std::min(chunk, indexCount - first),
+                 firstIndex + static_cast<std::size_t>(first), baseVertex);
 }
 
 int maxTextureSize() {

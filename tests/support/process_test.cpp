@@ -36,7 +36,8 @@ TEST(ProcessRunner, ASignalledCommandHasNoExitCode) {
 }
 
 TEST(ProcessRunner, ReturnsWhenALeftoverHoldsThePipesAndEndsIt) {
-  // The shell leaves a sleeper behind, which inherits stdout and stderr, prints its pid and exits.
+  // The shell starts a sleep, which inherits its stdout and stderr, prints the sleep's pid and
+  // exits.
   // Before the runner ended leftovers, this call returned only when the sleep did.
   const auto r = runProcess("/bin/sh", {"-c", "sleep 300 & echo $!; echo done >&2; exit 5"});
   EXPECT_EQ(r.exitCode, 5);
